@@ -1,0 +1,145 @@
+// freeboard: the command-line entry point. Parses the command, validates input, dispatches.
+//
+//   freeboard run CASE.toml [--out DIR] [--threads N] [--quiet]
+//   freeboard check CASE.toml          validate only, write nothing
+//   freeboard defaults                 print the fully commented template case
+//   freeboard bench dem --particles N --steps S --threads T [--bed FILE]
+//   freeboard --help | --version
+// Only this file catches exceptions: CaseError (bad input) exits with 2, every other error with 1.
+#include <omp.h>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/dem_benchmark.hpp"
+#include "app/dem_run.hpp"
+#include "casefile/case_config.hpp"
+#include "core/build_info.hpp"
+#include "core/error.hpp"
+
+namespace {
+
+using freeboard::CaseError;
+
+constexpr const char* usage = R"(freeboard: CFD-DEM simulation of gas-fluidized beds
+
+usage:
+  freeboard run CASE.toml [--out DIR] [--threads N] [--quiet]
+      run a case; outputs go to DIR (default: the case's output.directory)
+  freeboard check CASE.toml
+      validate a case file and report every problem; writes nothing
+  freeboard defaults
+      print a fully commented template case with every key and its default
+  freeboard bench dem [--particles N] [--steps S] [--threads T] [--bed FILE] [--quiet]
+      time the DEM engine on a settled slab bed of the reference paper (key=value output)
+  freeboard --help | --version
+
+exit codes: 0 success, 1 runtime failure, 2 bad input, 130 stopped by a signal
+)";
+
+struct Arguments {
+  std::vector<std::string> positional;
+  std::string out, bed;
+  long long threads = 0, particles = 20000, steps = 1000;
+  bool quiet = false;
+};
+
+long long integer_option(const std::string& flag, const std::string& text, long long low, long long high) {
+  std::size_t used = 0;
+  long long value = 0;
+  try {
+    value = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  FREEBOARD_CHECK(used == text.size() && value >= low && value <= high, CaseError,
+                  "command line: " << flag << " = '" << text << "': must be an integer in [" << low << ", " << high
+                                   << "]");
+  return value;
+}
+
+Arguments parse(int argc, char** argv) {
+  Arguments arguments;
+  for (int k = 2; k < argc; ++k) {
+    const std::string word = argv[k];
+    auto value = [&]() -> std::string {
+      FREEBOARD_CHECK(k + 1 < argc, CaseError, "command line: " << word << " needs a value");
+      return argv[++k];
+    };
+    if (word == "--out") arguments.out = value();
+    else if (word == "--bed") arguments.bed = value();
+    else if (word == "--threads") arguments.threads = integer_option(word, value(), 1, 1024);
+    else if (word == "--particles") arguments.particles = integer_option(word, value(), 1, 100000000);
+    else if (word == "--steps") arguments.steps = integer_option(word, value(), 1, 1000000000);
+    else if (word == "--quiet" || word == "-q") arguments.quiet = true;
+    else if (!word.empty() && word[0] == '-') throw CaseError("command line: unknown option '" + word + "'; see freeboard --help");
+    else arguments.positional.push_back(word);
+  }
+  return arguments;
+}
+
+std::string joined(int argc, char** argv) {
+  std::string text;
+  for (int k = 0; k < argc; ++k) {
+    if (k > 0) text += ' ';
+    text += argv[k];
+  }
+  return text;
+}
+
+int dispatch(int argc, char** argv) {
+  const std::string command = argc > 1 ? argv[1] : "--help";
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::fputs(usage, stdout);
+    return 0;
+  }
+  if (command == "--version") {
+    const auto& build = freeboard::build_info();
+    std::printf("freeboard %s (git %s; %s)\n", build.version.c_str(), build.git_hash.c_str(), build.build_flags.c_str());
+    return 0;
+  }
+  const Arguments arguments = parse(argc, argv);
+  if (command == "defaults") {
+    std::fputs(freeboard::casefile::defaults_template().c_str(), stdout);
+    return 0;
+  }
+  if (command == "check" || command == "run") {
+    FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
+                    "command line: '" << command << "' takes exactly one case file; see freeboard --help");
+    const auto config = freeboard::casefile::read_case_file(arguments.positional[0]);
+    if (command == "check") {
+      std::printf("%s: ok\n", arguments.positional[0].c_str());
+      return 0;
+    }
+    const int threads = arguments.threads > 0 ? int(arguments.threads) : omp_get_max_threads();
+    omp_set_num_threads(threads);
+    freeboard::app::RunOptions options{arguments.out.empty() ? config.output.directory : arguments.out, threads,
+                                       arguments.quiet, joined(argc, argv)};
+    return freeboard::app::run_dem_case(config, options);
+  }
+  if (command == "bench") {
+    FREEBOARD_CHECK(arguments.positional.size() == 1 && arguments.positional[0] == "dem", CaseError,
+                    "command line: bench needs a benchmark name: 'dem'");
+    freeboard::app::DemBenchmarkOptions options{arguments.particles, arguments.steps,
+                                                arguments.threads > 0 ? int(arguments.threads) : 1, arguments.bed,
+                                                arguments.quiet};
+    return freeboard::app::run_dem_benchmark(options);
+  }
+  throw CaseError("command line: unknown command '" + command + "'; see freeboard --help");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return dispatch(argc, argv);
+  } catch (const freeboard::CaseError& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,16 @@
+# casefile: TOML case files through toml++ (schema declared once, validation, template, echo).
+# Depends on core only; toml++ stays private so that no other library sees it.
+add_library(freeboard_casefile STATIC
+  build_config.cpp
+  case_schema.cpp
+  case_text.cpp
+  contact_time.cpp
+  cross_checks.cpp
+  problems.cpp
+  read_case.cpp
+  resolve_document.cpp
+  resolved_values.cpp
+  schema.cpp
+  suggestion.cpp
+  toml_text.cpp)
+target_link_libraries(freeboard_casefile PUBLIC freeboard_core PRIVATE tomlplusplus::tomlplusplus)

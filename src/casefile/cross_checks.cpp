@@ -1,0 +1,140 @@
+// Cross-field rules of the case file (see cross_checks.hpp).
+#include "casefile/cross_checks.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <string>
+#include <utility>
+
+#include "casefile/contact_time.hpp"
+#include "casefile/toml_text.hpp"
+
+namespace freeboard::casefile {
+
+namespace {
+
+using KeyName = std::pair<const char*, const char*>;
+
+// The line of the first of `keys` that the file writes, so the message points at what the user set.
+int first_line(const ResolvedValues& values, std::initializer_list<KeyName> keys) {
+  for (const auto& [section, name] : keys) {
+    if (const int line = values.line(section, name); line > 0) return line;
+  }
+  return 0;
+}
+
+std::string significant(double value) { return format_significant(value, 4); }
+
+// A count held in a double (it may exceed 64 bits for a large box of small particles).
+std::string whole_number(double value) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, "%.0f", value);
+  return buffer;
+}
+
+void check_time_step(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
+  const ContactConfig& contact = config.contact;
+  const ParticlesConfig& particles = config.particles;
+  const ContactTimes times = particle_contact_times(contact.normal_stiffness, contact.tangential_stiffness,
+                                                    contact.restitution, particles.diameter, particles.density);
+  const double limit = times.limiting / 10.0;
+  if (config.run.time_step <= limit || config.run.force_time_step) return;
+
+  std::string rule = "above t_c/10 = " + significant(limit) + " s (t_c = " + significant(times.limiting) +
+                     " s, the smaller of the normal contact duration " + significant(times.normal_duration) +
+                     " s from contact.normal_stiffness = " + format_shortest(contact.normal_stiffness) +
+                     " N/m, contact.restitution = " + format_shortest(contact.restitution) +
+                     ", particles.diameter = " + format_shortest(particles.diameter) +
+                     " m, particles.density = " + format_shortest(particles.density) + " kg/m^3";
+  if (std::isinf(times.tangential_period)) {
+    rule += ", and no tangential period as contact.tangential_stiffness = 0";
+  } else {
+    rule += ", and the tangential period " + significant(times.tangential_period) +
+            " s from contact.tangential_stiffness = " + format_shortest(contact.tangential_stiffness) + " N/m";
+  }
+  rule += "); set run.force_time_step = true to allow";
+  const int line = first_line(values, {{"run", "time_step"}, {"contact", "normal_stiffness"},
+                                       {"contact", "tangential_stiffness"}, {"contact", "restitution"},
+                                       {"particles", "diameter"}, {"particles", "density"}});
+  problems.push_back({line, "[run] time_step = " + format_toml_real(config.run.time_step), rule});
+}
+
+// Returns true if the fill box passed, so that the capacity rule only runs on a sensible box.
+bool check_fill_box(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
+  const ParticlesConfig& particles = config.particles;
+  const Vec3& size = config.domain.size;
+  const std::string domain_text = " (domain.size = " + format_toml_vector(size) + ")";
+  const std::string box_text = "[particles] fill_box_min = " + format_toml_vector(particles.fill_box_min) +
+                               ", fill_box_max = " + format_toml_vector(particles.fill_box_max);
+  const int line = first_line(values, {{"particles", "fill_box_max"}, {"particles", "fill_box_min"},
+                                       {"domain", "size"}, {"particles", "diameter"}});
+  std::string outside;
+  std::string too_thin;
+  for (int axis = 0; axis < 3; ++axis) {
+    const char* axis_name = axis == 0 ? "x" : axis == 1 ? "y" : "z";
+    const double lower = particles.fill_box_min[axis];
+    const double upper = particles.fill_box_max[axis];
+    // Written as "inside" tests so that NaN fails them.
+    if (!(lower >= 0.0 && lower <= size[axis] && upper >= 0.0 && upper <= size[axis])) {
+      outside += std::string(outside.empty() ? "" : "; ") + axis_name + " from " + format_shortest(lower) + " to " +
+                 format_shortest(upper) + " m is not inside [0, " + format_shortest(size[axis]) + "] m";
+    }
+    if (!(upper - lower >= particles.diameter)) {
+      too_thin += std::string(too_thin.empty() ? "" : "; ") + axis_name + " width " +
+                  significant(upper - lower) + " m";
+    }
+  }
+  if (!outside.empty()) {
+    problems.push_back({line, box_text, "the fill box must lie inside the domain: " + outside + domain_text});
+  }
+  if (!too_thin.empty()) {
+    problems.push_back({line, box_text, "the fill box must be at least particles.diameter = " +
+                                            format_shortest(particles.diameter) + " m wide along every axis: " +
+                                            too_thin});
+  }
+  return outside.empty() && too_thin.empty();
+}
+
+void check_fill_capacity(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
+  const ParticlesConfig& particles = config.particles;
+  const double spacing = particles.diameter * (1.0 + particles.fill_jitter);
+  double capacity = 1.0;
+  std::string per_axis;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double width = particles.fill_box_max[axis] - particles.fill_box_min[axis];
+    // The small allowance keeps a width of exactly n spacings (in decimal) from rounding down to n - 1.
+    const double n_along_axis = std::floor(width / spacing * (1.0 + 1e-12));
+    capacity *= n_along_axis;
+    per_axis += (axis > 0 ? " x " : "") + whole_number(n_along_axis);
+  }
+  if (static_cast<double>(particles.count) <= capacity) return;
+  const int line = first_line(values, {{"particles", "count"}, {"particles", "fill_box_max"}, {"particles", "fill_box_min"},
+                                       {"particles", "diameter"}, {"particles", "fill_jitter"}, {"domain", "size"}});
+  problems.push_back({line, "[particles] count = " + std::to_string(particles.count),
+                      "more than the fill box holds: " + whole_number(capacity) + " (" + per_axis +
+                          ") on a simple cubic lattice of spacing particles.diameter * (1 + particles.fill_jitter) = " +
+                          significant(spacing) + " m between particles.fill_box_min = " +
+                          format_toml_vector(particles.fill_box_min) + " and particles.fill_box_max = " +
+                          format_toml_vector(particles.fill_box_max)});
+}
+
+void check_skin(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
+  if (config.neighbour.skin < config.particles.diameter) return;
+  const int line = first_line(values, {{"neighbour", "skin"}, {"particles", "diameter"}});
+  problems.push_back({line, "[neighbour] skin = " + format_toml_real(config.neighbour.skin),
+                      "must be smaller than particles.diameter = " + format_shortest(config.particles.diameter) + " m"});
+}
+
+}  // namespace
+
+void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
+  check_time_step(config, values, problems);
+  // A saved bed brings its own particle positions and count; the fill rules do not apply to it.
+  if (config.particles.initial_bed.empty() && check_fill_box(config, values, problems)) {
+    check_fill_capacity(config, values, problems);
+  }
+  check_skin(config, values, problems);
+}
+
+}  // namespace freeboard::casefile

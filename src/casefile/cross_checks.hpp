@@ -1,0 +1,24 @@
+// Cross-field rules: checks that relate several keys, run once every key is individually valid.
+//
+// 1. DEM time step: run.time_step <= t_c/10, t_c the smaller of the particle-particle normal contact
+//    duration and tangential period (contact_time.hpp), unless run.force_time_step = true. Ten steps per
+//    contact is the usual floor for resolving the spring-dashpot oscillation.
+// 2. Fill box (when no initial_bed is given): inside the domain [0, domain.size] and at least one
+//    particle diameter wide along every axis.
+// 3. Fill box capacity: floor(width / s) particles per axis on a simple cubic lattice of spacing
+//    s = diameter (1 + fill_jitter) must hold particles.count.
+// 4. Neighbour skin: smaller than the particle diameter, so that a particle moves less than its own
+//    size between list rebuilds.
+// Each message names every key involved with its value and states the rule with its numbers.
+#pragma once
+
+#include "casefile/case_config.hpp"
+#include "casefile/problems.hpp"
+#include "casefile/resolved_values.hpp"
+
+namespace freeboard::casefile {
+
+// Appends a problem for every broken rule; `values` supplies the lines where the keys are written.
+void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, Problems& problems);
+
+}  // namespace freeboard::casefile

@@ -1,0 +1,26 @@
+// Per-key validation: a parsed TOML document checked against the declarations, defaults filled in.
+//
+// Reports, without stopping at the first: unknown sections and keys (with "did you mean"), a section
+// that is not a table, wrong types (a real where an integer is declared is wrong, an integer where a
+// real is declared is accepted), vectors that are not 3 numbers, numbers outside their range, strings
+// outside their choices and missing required keys. Rules that relate several keys are not checked here
+// but in cross_checks.cpp, once every key is individually valid.
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <vector>
+
+#include "casefile/problems.hpp"
+#include "casefile/resolved_values.hpp"
+#include "casefile/schema.hpp"
+
+namespace freeboard::casefile {
+
+// Every declared key resolved from `document` or from its default; the problems found are appended.
+// Defaults taken from another key (KeyDeclaration::default_from) follow that key's resolved value, so the
+// other key must be declared first.
+ResolvedValues resolve_document(const toml::table& document, const std::vector<SectionDeclaration>& sections,
+                                const std::vector<KeyDeclaration>& keys, Problems& problems);
+
+}  // namespace freeboard::casefile

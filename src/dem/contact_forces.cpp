@@ -1,0 +1,101 @@
+// Contact forces: the coloured block loop and the per-row kernel shared by particles and walls.
+#include "dem/contact_forces.hpp"
+
+#include <algorithm>
+
+namespace freeboard::dem {
+
+namespace {
+
+// Forces of the contacts in row i; partner forces are written directly (the colouring makes it safe).
+void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, std::span<const Wall> walls,
+                    const ContactLaws& laws, double time_step, ContactStatistics& statistics) {
+  const Vec3 xi = particles.position[i];
+  const Vec3 vi = particles.velocity[i];
+  const Vec3 wi = particles.angular_velocity[i];
+  const double ri = particles.radius[i];
+  const double mi = particles.mass[i];
+  Vec3 force_i, torque_i;
+
+  for (std::uint32_t entry = list.row_begin(i); entry < list.row_end(i); ++entry) {
+    const std::uint32_t j = list.partner(entry);
+    Vec3 normal, relative_velocity;
+    double overlap, effective_mass, partner_radius = 0.0;
+    const LinearSpringDashpot* law;
+    if (is_wall_partner(j)) {
+      const Wall& wall = walls[j - wall_partner(0)];
+      overlap = ri - dot(xi - wall.point, wall.normal);
+      if (overlap <= 0.0) {
+        list.displacement(entry) = Vec3{};
+        continue;
+      }
+      normal = -wall.normal;
+      relative_velocity = vi + cross(ri * wi, normal);
+      effective_mass = mi;
+      law = &laws.particle_wall;
+      ++statistics.n_wall_contacts;
+    } else {
+      const Vec3 d = particles.position[j] - xi;
+      const double rj = particles.radius[j];
+      const double distance_squared = dot(d, d);
+      const double touching = ri + rj;
+      if (distance_squared >= touching * touching) {
+        list.displacement(entry) = Vec3{};
+        continue;
+      }
+      const double distance = std::sqrt(distance_squared);
+      normal = (1.0 / distance) * d;
+      overlap = touching - distance;
+      partner_radius = rj;
+      relative_velocity = vi - particles.velocity[j] + cross(ri * wi + rj * particles.angular_velocity[j], normal);
+      const double mj = particles.mass[j];
+      effective_mass = mi * mj / (mi + mj);
+      law = &laws.particle_particle;
+      ++statistics.n_contacts;
+    }
+    statistics.largest_overlap = std::max(statistics.largest_overlap, overlap);
+
+    Vec3 tangential_force;
+    const Vec3 force = law->force(overlap, normal, relative_velocity, effective_mass, time_step,
+                                  list.displacement(entry), tangential_force);
+    const Vec3 normal_cross_tangential = cross(normal, tangential_force);
+    force_i += force;
+    torque_i += ri * normal_cross_tangential;
+    if (!is_wall_partner(j)) {
+      // Torque on j: R_j (-n) × (-F_t) = R_j n × F_t.
+      particles.force[j] -= force;
+      particles.torque[j] += partner_radius * normal_cross_tangential;
+    }
+  }
+  particles.force[i] += force_i;
+  particles.torque[i] += torque_i;
+}
+
+void merge(ContactStatistics& into, const ContactStatistics& part) {
+  into.n_contacts += part.n_contacts;
+  into.n_wall_contacts += part.n_wall_contacts;
+  into.largest_overlap = std::max(into.largest_overlap, part.largest_overlap);
+}
+
+}  // namespace
+
+ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
+                                     const ContactLaws& laws, double time_step) {
+  ContactStatistics total;
+  const bool concurrent = list.blocks_are_independent();
+  for (int colour = 0; colour < 2; ++colour) {
+#pragma omp parallel if (concurrent)
+    {
+      ContactStatistics mine;
+#pragma omp for schedule(dynamic, 1) nowait
+      for (int block = colour; block < NeighbourList::n_blocks; block += 2)
+        for (std::uint32_t i = list.block_start(block); i < list.block_start(block + 1); ++i)
+          add_row_forces(i, particles, list, walls, laws, time_step, mine);
+#pragma omp critical(freeboard_contact_statistics)
+      merge(total, mine);
+    }
+  }
+  return total;
+}
+
+}  // namespace freeboard::dem

@@ -1,0 +1,39 @@
+// Contact forces: the one pair loop over the neighbour list, for particle-particle and particle-wall.
+//
+// Adds to Particles::force and ::torque (callers zero them first, so that other forces such as gas
+// drag can be accumulated in the same arrays) the linear spring-dashpot forces of contact_law.hpp,
+// updating each pair's tangential spring in the neighbour list. A pair of particles is visited once
+// (half list); the force on j is minus the force on i, so linear momentum is conserved to round-off.
+//
+// Threads: the slots are cut into NeighbourList::n_blocks blocks and processed in two colours (even
+// blocks, then odd blocks). When every partner of block b lies in blocks b and b + 1, blocks of one
+// colour never write the same particle and run concurrently; otherwise they run one after another in
+// the same order. Either way each particle receives its contributions in the same order, so the
+// forces are bitwise the same for any number of threads.
+#pragma once
+
+#include <span>
+
+#include "dem/contact_law.hpp"
+#include "dem/neighbour_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/walls.hpp"
+
+namespace freeboard::dem {
+
+struct ContactLaws {
+  LinearSpringDashpot particle_particle;
+  LinearSpringDashpot particle_wall;
+};
+
+struct ContactStatistics {
+  std::int64_t n_contacts = 0;  // particle-particle pairs in contact
+  std::int64_t n_wall_contacts = 0;
+  double largest_overlap = 0.0;  // [m]
+};
+
+// Adds contact forces [N] and torques [N m] for the step of length time_step [s] (for the springs).
+ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
+                                     const ContactLaws& laws, double time_step);
+
+}  // namespace freeboard::dem

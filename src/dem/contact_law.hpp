@@ -1,0 +1,121 @@
+// Linear spring-dashpot contact with a Coulomb-limited tangential spring (physics.md 4.1, 4.2).
+//
+// Normal force on particle i from partner j, with n the unit vector from i to j, overlap δ > 0 and
+// relative contact-point velocity v_ij = v_i - v_j + (R_i ω_i + R_j ω_j) × n:
+//   F_n = -k_n δ n - η_n v_n,         η_n = 2 ζ sqrt(m_eff k_n),  ζ = -ln e / sqrt(π² + ln² e),
+// which makes the restitution exactly e and the contact last t_c = π / (sqrt(k_n/m_eff) sqrt(1-ζ²)).
+// Tangential force from a history spring ξ (the tangential displacement, Cundall & Strack 1979):
+//   ξ is rotated into the current contact plane (magnitude kept), then ξ += v_t Δt,
+//   F_t = -k_t ξ - η_t v_t, truncated to |F_t| <= μ |F_n|; when truncated the spring is reset to
+//   ξ = -(F_t + η_t v_t)/k_t so that it stays consistent with the sliding force (LAMMPS hooke/history).
+// Time staggering of the spring: the stored ξ is the spring at the end of the step being taken. With
+// velocity Verlet the forces are evaluated there (v_t is the half-step velocity), so F_t uses it as
+// is. With Adams-Bashforth the forces are evaluated at the start of the step (v_t at t_n), so F_t uses
+// the spring half an increment back, ξ - (h/2) v_t: the stored spring then advances by the midpoint
+// rule and is second order, where using the full increment would lead the oscillation by h/2 and
+// make the tangential response first order (2-3 % off the sticking limit at the default step). A
+// contact that began during the step is credited with the time since it began, δ / v_n, not a full step.
+// A wall is a partner of infinite mass and zero radius (m_eff = m_i). Rolling friction is not modelled
+// (not in the reference paper's parameter list). The evaluator is a small struct with one pure
+// function so that the pair loop in contact_forces.cpp is written once for particles and walls.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/vec3.hpp"
+
+namespace freeboard::dem {
+
+struct ContactParameters {
+  double normal_stiffness = 1000.0;       // k_n [N/m]
+  double tangential_stiffness = 500.0;    // k_t [N/m]
+  double restitution = 0.94;              // e [-]
+  double friction = 0.3;                  // μ [-]
+  double tangential_damping_ratio = 0.5;  // η_t / η_n [-]
+  bool limit_force = false;               // clip an attractive normal force to zero
+};
+
+// ζ of the linear dashpot that gives restitution e (exact for the linear spring-dashpot).
+inline double damping_ratio(double restitution) {
+  const double log_e = std::log(restitution);
+  return -log_e / std::sqrt(M_PI * M_PI + log_e * log_e);
+}
+
+// Duration [s] of a normal contact for effective mass m_eff [kg].
+inline double contact_duration(const ContactParameters& parameters, double effective_mass) {
+  const double zeta = damping_ratio(parameters.restitution);
+  return M_PI / (std::sqrt(parameters.normal_stiffness / effective_mass) * std::sqrt(1.0 - zeta * zeta));
+}
+
+// Half period [s] of the sticking tangential oscillation, m_t = (2/7) m_eff for solid spheres.
+inline double tangential_half_period(const ContactParameters& parameters, double effective_mass) {
+  if (parameters.tangential_stiffness <= 0.0) return INFINITY;
+  return M_PI * std::sqrt(2.0 / 7.0 * effective_mass / parameters.tangential_stiffness);
+}
+
+// The force on particle i of one contact, with the values the evaluator needs precomputed once.
+struct LinearSpringDashpot {
+  double normal_stiffness;
+  double tangential_stiffness;
+  double friction;
+  double normal_damping_factor;  // 2 ζ sqrt(k_n): η_n = factor * sqrt(m_eff)
+  double tangential_damping_ratio;
+  bool limit_force;
+  double spring_lag = 0.0;  // fraction of this step's spring increment not yet reached when forces are evaluated
+
+  explicit LinearSpringDashpot(const ContactParameters& p)
+      : normal_stiffness(p.normal_stiffness),
+        tangential_stiffness(p.tangential_stiffness),
+        friction(p.friction),
+        normal_damping_factor(2.0 * damping_ratio(p.restitution) * std::sqrt(p.normal_stiffness)),
+        tangential_damping_ratio(p.tangential_damping_ratio),
+        limit_force(p.limit_force) {}
+
+  // Returns the force on i [N] and writes the tangential force into `tangential_force` (for the
+  // torque, R_i n × F_t). `normal` points from i to its partner; `overlap` [m] > 0;
+  // `relative_velocity` [m/s] is v_ij at the contact point; `displacement` [m] is updated in place.
+  Vec3 force(double overlap, const Vec3& normal, const Vec3& relative_velocity, double effective_mass,
+             double time_step, Vec3& displacement, Vec3& tangential_force) const {
+    const double normal_speed = dot(relative_velocity, normal);
+    const Vec3 tangential_velocity = relative_velocity - normal_speed * normal;
+    const double normal_damping = normal_damping_factor * std::sqrt(effective_mass);
+
+    // Signed normal force along n; negative is repulsive (pushes i away from its partner).
+    double normal_component = -normal_stiffness * overlap - normal_damping * normal_speed;
+    if (limit_force && normal_component > 0.0) normal_component = 0.0;
+    const Vec3 normal_force = normal_component * normal;
+
+    // Rotate the stored spring into the current tangent plane, keeping its length (frame
+    // invariance), then extend it by this step's tangential sliding.
+    const double old_length_squared = dot(displacement, displacement);
+    double increment_time = time_step;
+    if (old_length_squared > 0.0) {
+      displacement -= dot(displacement, normal) * normal;
+      const double new_length_squared = dot(displacement, displacement);
+      if (new_length_squared > 0.0) displacement *= std::sqrt(old_length_squared / new_length_squared);
+    } else {
+      // A new contact: it began overlap / v_n ago (at most a step), and the stored spring runs
+      // spring_lag steps ahead of the evaluation time.
+      const double contact_age = normal_speed > 0.0 ? std::min(time_step, overlap / normal_speed) : time_step;
+      increment_time = contact_age + spring_lag * time_step;
+    }
+    const Vec3 lag = (spring_lag * time_step) * tangential_velocity;
+    displacement += increment_time * tangential_velocity;
+    const Vec3 spring = displacement - lag;
+
+    const double tangential_damping = tangential_damping_ratio * normal_damping;
+    tangential_force = -tangential_stiffness * spring - tangential_damping * tangential_velocity;
+    const double coulomb_limit = friction * std::fabs(normal_component);
+    const double tangential_squared = dot(tangential_force, tangential_force);
+    if (tangential_squared > coulomb_limit * coulomb_limit) {
+      tangential_force *= coulomb_limit / std::sqrt(tangential_squared);
+      displacement = tangential_stiffness > 0.0
+                         ? (-1.0 / tangential_stiffness) * (tangential_force + tangential_damping * tangential_velocity) + lag
+                         : Vec3{};
+    }
+    return normal_force + tangential_force;
+  }
+};
+
+}  // namespace freeboard::dem

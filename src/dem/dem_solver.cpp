@@ -1,0 +1,135 @@
+// DemSolver: the step sequence, neighbour maintenance with locality sort, and the health checks.
+#include "dem/dem_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.hpp"
+
+namespace freeboard::dem {
+
+DemSolver::DemSolver(const DemSettings& settings, Particles particles)
+    : m_settings(settings),
+      m_particles(std::move(particles)),
+      m_walls(slab_walls(settings.domain_size, settings.lid)),
+      m_list(settings.skin),
+      m_laws{LinearSpringDashpot(settings.particle_contact), LinearSpringDashpot(settings.wall_contact)} {
+  FREEBOARD_CHECK(m_particles.size() > 0, SolverError, "DEM: no particles");
+  double largest_radius = 0.0, smallest_radius = INFINITY;
+  for (double radius : m_particles.radius) {
+    largest_radius = std::max(largest_radius, radius);
+    smallest_radius = std::min(smallest_radius, radius);
+  }
+  m_smallest_diameter = 2.0 * smallest_radius;
+  m_grid = CellGrid(settings.domain_size, 2.0 * largest_radius + settings.skin);
+  // Adams-Bashforth evaluates forces at the start of the step, so springs are read half an increment back.
+  const double spring_lag = settings.integrator == IntegratorKind::adams_bashforth_3 ? 0.5 : 0.0;
+  m_laws.particle_particle.spring_lag = spring_lag;
+  m_laws.particle_wall.spring_lag = spring_lag;
+  if (m_particles.history.velocity[0].size() != m_particles.size()) m_particles.allocate_history();
+}
+
+void DemSolver::restore(Particles particles, const std::vector<ContactRecord>& history,
+                        std::span<const float> reference_position, double time, std::int64_t step,
+                        std::int64_t steps_since_sort, bool forces_are_current) {
+  m_particles = std::move(particles);
+  m_time = time;
+  m_step = step;
+  m_steps_since_sort = steps_since_sort;
+  m_forces_are_current = forces_are_current;
+  m_list.restore(m_particles, m_walls, m_grid, history, reference_position);
+}
+
+void DemSolver::sort_by_cell() {
+  std::vector<std::uint32_t> cell_start, order;
+  m_grid.bin(m_particles.position, cell_start, order);
+  m_particles.permute(order);
+  m_steps_since_sort = 0;
+}
+
+void DemSolver::check_health() const {
+  const std::size_t n = m_particles.size();
+  const double margin = m_smallest_diameter;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = m_particles.position[i];
+    for (int a = 0; a < 3; ++a) {
+      FREEBOARD_CHECK(std::isfinite(x[a]) && std::isfinite(m_particles.velocity[i][a]), SolverError,
+                      "DEM step " << m_step << " (t = " << m_time << " s): particle " << m_particles.id[i]
+                                  << " has a non-finite position or velocity");
+      FREEBOARD_CHECK(x[a] > -margin && x[a] < m_settings.domain_size[a] + margin, SolverError,
+                      "DEM step " << m_step << " (t = " << m_time << " s): particle " << m_particles.id[i]
+                                  << " left the domain along axis " << a << " at " << x[a] << " m");
+    }
+  }
+}
+
+void DemSolver::maintain_neighbour_list() {
+  if (!m_list.needs_rebuild(m_particles)) return;
+  check_health();
+  std::vector<ContactRecord> history = m_list.export_history(m_particles);
+  if (m_list.n_builds() == 0 || (m_settings.sort_interval > 0 && m_steps_since_sort >= m_settings.sort_interval))
+    sort_by_cell();
+  m_list.build(m_particles, m_walls, m_grid, history);
+}
+
+void DemSolver::evaluate_forces() {
+  std::fill(m_particles.force.begin(), m_particles.force.end(), Vec3{});
+  std::fill(m_particles.torque.begin(), m_particles.torque.end(), Vec3{});
+  if (m_external_forces) m_external_forces(m_particles);
+  m_statistics = add_contact_forces(m_particles, m_list, m_walls, m_laws, m_settings.time_step);
+  FREEBOARD_CHECK(m_statistics.largest_overlap < 0.25 * m_smallest_diameter, SolverError,
+                  "DEM step " << m_step << " (t = " << m_time << " s): overlap " << m_statistics.largest_overlap
+                              << " m exceeds a quarter of the diameter " << m_smallest_diameter
+                              << " m; the time step is too large or the stiffness too low");
+}
+
+void DemSolver::step() {
+  const double h = m_settings.time_step;
+  const Vec3& g = m_settings.gravity;
+  if (m_settings.integrator == IntegratorKind::adams_bashforth_3) {
+    maintain_neighbour_list();
+    evaluate_forces();
+    if (m_particles.n_history_levels < 2) {
+      // Heun starter: the springs are part of the state, ξ^{n+1} = (ξ^n + ξ**)/2 (see integrators.hpp).
+      std::vector<Vec3> springs(m_list.n_entries());
+      NeighbourList& list = m_list;
+      for (std::size_t e = 0; e < springs.size(); ++e) springs[e] = list.displacement(e);
+      HeunStart start;
+      heun_predict(m_particles, g, h, start);
+      evaluate_forces();
+      heun_correct(m_particles, g, h, start);
+      for (std::size_t e = 0; e < springs.size(); ++e)
+        list.displacement(e) = 0.5 * (springs[e] + list.displacement(e));
+    } else {
+      advance_adams_bashforth(m_particles, g, h);
+    }
+  } else {
+    if (!m_forces_are_current) {
+      maintain_neighbour_list();
+      evaluate_forces();
+    }
+    velocity_verlet_kick_drift(m_particles, g, h);
+    maintain_neighbour_list();
+    evaluate_forces();
+    velocity_verlet_kick(m_particles, g, h);
+    m_forces_are_current = true;
+  }
+  m_time += h;
+  ++m_step;
+  ++m_steps_since_sort;
+}
+
+std::size_t DemSolver::bytes() const {
+  const Particles& p = m_particles;
+  std::size_t total = p.id.capacity() * sizeof(ParticleId) + p.species.capacity() * sizeof(std::uint16_t) +
+                      (p.radius.capacity() + p.mass.capacity()) * sizeof(double) +
+                      (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
+                       p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
+  for (int level = 0; level < 2; ++level)
+    total += (p.history.velocity[level].capacity() + p.history.acceleration[level].capacity() +
+              p.history.angular_acceleration[level].capacity()) * sizeof(Vec3);
+  return total + m_list.bytes();
+}
+
+}  // namespace freeboard::dem

@@ -1,0 +1,91 @@
+// DemSolver: one soft-sphere DEM time step, composed of the units of src/dem.
+//
+// A step (Adams-Bashforth 3, the reference paper's scheme):
+//   1. rebuild the neighbour list if a particle moved more than skin/2 (re-sorting particles by cell
+//      first when sort_interval steps have passed), carrying the contact springs over by id;
+//   2. zero forces, add external forces (the gas coupling, later), add contact forces;
+//   3. advance x, v, ω (Heun for the first two steps, then AB3).
+// Velocity Verlet instead kicks and drifts, rebuilds, evaluates forces at the new positions and kicks.
+// The solver checks numerical health at every rebuild and step: non-finite positions, particles far
+// outside the domain and overlaps above a quarter of the smaller diameter end the run with a
+// SolverError naming the particle.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "dem/cell_grid.hpp"
+#include "dem/contact_forces.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/integrators.hpp"
+#include "dem/neighbour_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/walls.hpp"
+
+namespace freeboard::dem {
+
+struct DemSettings {
+  ContactParameters particle_contact;
+  ContactParameters wall_contact;
+  Vec3 domain_size{{0.2001, 0.5328, 0.0096}};  // [m]
+  Vec3 gravity{{0.0, -9.81, 0.0}};              // [m/s^2]
+  bool lid = true;
+  double time_step = 2.5e-6;                   // [s]
+  IntegratorKind integrator = IntegratorKind::adams_bashforth_3;
+  double skin = 2.4e-4;                        // [m]
+  std::int64_t sort_interval = 2000;           // [steps], 0 = never
+};
+
+class DemSolver {
+ public:
+  DemSolver(const DemSettings& settings, Particles particles);
+
+  void step();
+
+  // Forces other than contacts (N, N m), added after the arrays are zeroed at every evaluation.
+  void set_external_forces(std::function<void(Particles&)> add_forces) { m_external_forces = std::move(add_forces); }
+
+  Particles& particles() { return m_particles; }
+  const Particles& particles() const { return m_particles; }
+  const DemSettings& settings() const { return m_settings; }
+  const std::vector<Wall>& walls() const { return m_walls; }
+  const NeighbourList& neighbour_list() const { return m_list; }
+  const ContactStatistics& contact_statistics() const { return m_statistics; }
+  double time() const { return m_time; }
+  std::int64_t step_count() const { return m_step; }
+  std::int64_t steps_since_sort() const { return m_steps_since_sort; }
+
+  // Contact springs keyed by id (for checkpoints).
+  std::vector<ContactRecord> contact_history() const { return m_list.export_history(m_particles); }
+  // Restores a checkpointed state: particles in their saved slot order, springs, the neighbour list's
+  // reference positions, clock and counters; the run then continues bit for bit.
+  void restore(Particles particles, const std::vector<ContactRecord>& history,
+               std::span<const float> reference_position, double time, std::int64_t step,
+               std::int64_t steps_since_sort, bool forces_are_current);
+  bool forces_are_current() const { return m_forces_are_current; }
+
+  // Heap bytes of particles, list and cell arrays (for the memory report).
+  std::size_t bytes() const;
+
+ private:
+  void maintain_neighbour_list();
+  void evaluate_forces();
+  void sort_by_cell();
+  void check_health() const;
+
+  DemSettings m_settings;
+  Particles m_particles;
+  std::vector<Wall> m_walls;
+  CellGrid m_grid;
+  NeighbourList m_list;
+  ContactLaws m_laws;
+  ContactStatistics m_statistics;
+  std::function<void(Particles&)> m_external_forces;
+  double m_time = 0.0;
+  std::int64_t m_step = 0;
+  std::int64_t m_steps_since_sort = 0;
+  bool m_forces_are_current = false;  // velocity Verlet: forces belong to the current state
+  double m_smallest_diameter = 0.0;
+};
+
+}  // namespace freeboard::dem

@@ -1,0 +1,209 @@
+// NeighbourList: linked-cell build (threaded over contiguous slot chunks, so the rows are the same for
+// any thread count), the displacement trigger and the id-keyed transfer of contact history.
+#include "dem/neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <omp.h>
+
+#include "core/error.hpp"
+
+namespace freeboard::dem {
+
+namespace {
+
+// Signed distance [m] from a particle centre to a wall plane, positive inside the domain.
+double wall_distance(const Wall& wall, const Vec3& position) { return dot(position - wall.point, wall.normal); }
+
+}  // namespace
+
+void NeighbourList::build(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
+                          std::span<const ContactRecord> history) {
+  const std::size_t n = particles.size();
+  FREEBOARD_CHECK(n < std::size_t(wall_partner(0)), SolverError, "neighbour list: too many particles " << n);
+  // The rows are a function of the float-rounded reference positions only, so that a run restored from
+  // a checkpoint (which stores them) rebuilds exactly the same rows at exactly the same steps.
+  m_reference_position.resize(3 * n);
+  std::vector<Vec3> reference(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) {
+      m_reference_position[3 * i + a] = float(particles.position[i][a]);
+      reference[i][a] = double(m_reference_position[3 * i + a]);
+    }
+  search(particles, reference, walls, grid);
+  restore_history(particles, history);
+  cut_blocks();
+  ++m_n_builds;
+}
+
+void NeighbourList::restore(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
+                            std::span<const ContactRecord> history, std::span<const float> reference_position) {
+  FREEBOARD_CHECK(reference_position.size() == 3 * particles.size(), SolverError,
+                  "neighbour list: " << reference_position.size() / 3 << " reference positions for "
+                                     << particles.size() << " particles");
+  m_reference_position.assign(reference_position.begin(), reference_position.end());
+  std::vector<Vec3> reference(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    for (int a = 0; a < 3; ++a) reference[i][a] = double(m_reference_position[3 * i + a]);
+  search(particles, reference, walls, grid);
+  restore_history(particles, history);
+  cut_blocks();
+  ++m_n_builds;
+}
+
+void NeighbourList::search(const Particles& particles, std::span<const Vec3> reference, std::span<const Wall> walls,
+                           const CellGrid& grid) {
+  const std::size_t n = particles.size();
+  std::vector<std::uint32_t> cell_start, cell_members;
+  grid.bin(reference, cell_start, cell_members);
+  const auto& n_cells = grid.n_cells();
+
+  // Each thread builds the rows of one contiguous chunk of slots; chunks are concatenated in order.
+  const int n_threads = omp_get_max_threads();
+  std::vector<std::vector<std::uint32_t>> chunk_partners(n_threads), chunk_lengths(n_threads);
+#pragma omp parallel num_threads(n_threads)
+  {
+    const int thread = omp_get_thread_num();
+    const std::size_t first = n * thread / n_threads, last = n * (thread + 1) / n_threads;
+    auto& partners = chunk_partners[thread];
+    auto& lengths = chunk_lengths[thread];
+    partners.reserve((last - first) * 8);
+    lengths.reserve(last - first);
+    for (std::size_t i = first; i < last; ++i) {
+      const Vec3 xi = reference[i];
+      const double ri = particles.radius[i];
+      const auto centre = grid.coordinates_of(xi);
+      const std::size_t row_first = partners.size();
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int cx = centre[0] + dx;
+        if (cx < 0 || cx >= n_cells[0]) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int cy = centre[1] + dy;
+          if (cy < 0 || cy >= n_cells[1]) continue;
+          for (int dz = -1; dz <= 1; ++dz) {
+            const int cz = centre[2] + dz;
+            if (cz < 0 || cz >= n_cells[2]) continue;
+            const std::uint32_t cell = grid.linear_index({cx, cy, cz});
+            for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
+              const std::uint32_t j = cell_members[k];
+              if (j <= i) continue;
+              const Vec3 d = reference[j] - xi;
+              const double reach = ri + particles.radius[j] + m_skin;
+              if (dot(d, d) < reach * reach) partners.push_back(j);
+            }
+          }
+        }
+      }
+      std::sort(partners.begin() + std::ptrdiff_t(row_first), partners.end());
+      for (std::size_t w = 0; w < walls.size(); ++w)
+        if (wall_distance(walls[w], xi) < ri + m_skin) partners.push_back(wall_partner(int(w)));
+      lengths.push_back(std::uint32_t(partners.size() - row_first));
+    }
+  }
+
+  m_row_start.assign(n + 1, 0);
+  std::size_t total = 0, row = 0;
+  for (int t = 0; t < n_threads; ++t) {
+    for (std::uint32_t length : chunk_lengths[t]) {
+      total += length;
+      m_row_start[++row] = std::uint32_t(total);
+    }
+  }
+  m_partner.clear();
+  m_partner.reserve(total);
+  for (int t = 0; t < n_threads; ++t) {
+    m_partner.insert(m_partner.end(), chunk_partners[t].begin(), chunk_partners[t].end());
+    std::vector<std::uint32_t>().swap(chunk_partners[t]);
+  }
+  m_displacement.assign(total, Vec3{});
+}
+
+void NeighbourList::restore_history(const Particles& particles, std::span<const ContactRecord> history) {
+  if (history.empty()) return;
+  ParticleId largest_id = 0;
+  for (ParticleId id : particles.id) largest_id = std::max(largest_id, id);
+  constexpr std::uint32_t absent = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> slot_of(std::size_t(largest_id) + 1, absent);
+  for (std::size_t i = 0; i < particles.size(); ++i) slot_of[particles.id[i]] = std::uint32_t(i);
+
+  for (const ContactRecord& record : history) {
+    if (record.first > largest_id || slot_of[record.first] == absent) continue;
+    std::uint32_t row = slot_of[record.first];
+    std::uint32_t wanted;
+    Vec3 displacement = record.tangential_displacement;
+    if (is_wall_partner(record.second)) {
+      wanted = record.second;
+    } else {
+      if (record.second > largest_id || slot_of[record.second] == absent) continue;
+      wanted = slot_of[record.second];
+      // The pair is stored in the row of the lower slot; the spring seen from the other side is -ξ.
+      if (wanted < row) {
+        std::swap(wanted, row);
+        displacement = -displacement;
+      }
+    }
+    for (std::uint32_t entry = m_row_start[row]; entry < m_row_start[row + 1]; ++entry) {
+      if (m_partner[entry] == wanted) {
+        m_displacement[entry] = displacement;
+        break;
+      }
+    }
+  }
+}
+
+void NeighbourList::cut_blocks() {
+  const std::size_t n = n_rows();
+  m_block_start.resize(n_blocks + 1);
+  for (int b = 0; b <= n_blocks; ++b) m_block_start[b] = std::uint32_t(n * std::size_t(b) / n_blocks);
+  m_blocks_are_independent = true;
+  for (int b = 0; b < n_blocks && m_blocks_are_independent; ++b) {
+    const std::uint32_t limit = b + 2 <= n_blocks ? m_block_start[b + 2] : std::uint32_t(n);
+    // An empty block would let blocks b-1 and b+1 (same colour as each other) touch the same slots.
+    if (m_block_start[b + 1] == m_block_start[b]) m_blocks_are_independent = false;
+    for (std::uint32_t i = m_block_start[b]; i < m_block_start[b + 1] && m_blocks_are_independent; ++i)
+      for (std::uint32_t e = m_row_start[i]; e < m_row_start[i + 1]; ++e)
+        if (!is_wall_partner(m_partner[e]) && m_partner[e] >= limit) {
+          m_blocks_are_independent = false;
+          break;
+        }
+  }
+}
+
+bool NeighbourList::needs_rebuild(const Particles& particles) const {
+  if (m_row_start.size() != particles.size() + 1) return true;
+  const double limit = 0.25 * m_skin * m_skin;
+  const std::size_t n = particles.size();
+  int moved_too_far = 0;
+#pragma omp parallel for reduction(max : moved_too_far) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double squared = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = particles.position[i][a] - double(m_reference_position[3 * i + a]);
+      squared += d * d;
+    }
+    if (squared > limit) moved_too_far = 1;
+  }
+  return moved_too_far != 0;
+}
+
+std::vector<ContactRecord> NeighbourList::export_history(const Particles& particles) const {
+  std::vector<ContactRecord> records;
+  for (std::size_t i = 0; i + 1 < m_row_start.size(); ++i) {
+    for (std::uint32_t e = m_row_start[i]; e < m_row_start[i + 1]; ++e) {
+      const Vec3& displacement = m_displacement[e];
+      if (displacement[0] == 0.0 && displacement[1] == 0.0 && displacement[2] == 0.0) continue;
+      const std::uint32_t j = m_partner[e];
+      records.push_back({particles.id[i], is_wall_partner(j) ? j : particles.id[j], displacement});
+    }
+  }
+  return records;
+}
+
+std::size_t NeighbourList::bytes() const {
+  return m_row_start.capacity() * sizeof(std::uint32_t) + m_partner.capacity() * sizeof(std::uint32_t) +
+         m_displacement.capacity() * sizeof(Vec3) + m_reference_position.capacity() * sizeof(float) +
+         m_block_start.capacity() * sizeof(std::uint32_t);
+}
+
+}  // namespace freeboard::dem

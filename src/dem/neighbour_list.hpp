@@ -1,0 +1,85 @@
+// NeighbourList: a half Verlet list with a skin, built from linked cells, that owns the contact history.
+//
+// Row i (a slot) lists every partner j > i with |x_j - x_i| < R_i + R_j + skin, ascending, followed by
+// the walls closer than R_i + skin (encoded with wall_partner()). Each entry carries the tangential
+// spring ξ of that pair (physics.md 4.2), stored once per pair. The list stays valid until some
+// particle has moved more than skin/2 since the build (then two particles may have closed the skin
+// between them), which `needs_rebuild` tests.
+//
+// Contact history survives rebuilds and re-sorts through ContactRecords keyed by stable ids: before a
+// rebuild the non-zero springs are exported, after it they are looked up by id. A zero spring carries
+// no information (a contact that has just begun starts from zero), so dropping it is exact.
+//
+// For the coloured parallel force loop the slots are cut into a fixed number of equal blocks that does
+// not depend on the thread count; `blocks_are_independent` says whether every partner of block b lies
+// in block b or b + 1, in which case blocks of one colour (even or odd) can run concurrently.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "dem/cell_grid.hpp"
+#include "dem/contact_record.hpp"
+#include "dem/particles.hpp"
+#include "dem/walls.hpp"
+
+namespace freeboard::dem {
+
+class NeighbourList {
+ public:
+  // Number of slot blocks of the coloured force loop; fixed so that results do not depend on threads.
+  static constexpr int n_blocks = 64;
+
+  explicit NeighbourList(double skin = 0.0) : m_skin(skin) {}
+
+  // Rebuilds the rows for the current positions and restores the given springs (ids, any order).
+  void build(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
+             std::span<const ContactRecord> history);
+
+  // Rebuilds the rows from checkpointed reference positions (x, y, z per slot, as reference_position()
+  // returned them), reproducing the rows of the original build exactly.
+  void restore(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
+               std::span<const ContactRecord> history, std::span<const float> reference_position);
+  std::span<const float> reference_position() const { return m_reference_position; }
+
+  // True when some particle has moved more than skin/2 since the last build (or none was built).
+  bool needs_rebuild(const Particles& particles) const;
+
+  // The non-zero springs, keyed by id, in slot order of the first particle.
+  std::vector<ContactRecord> export_history(const Particles& particles) const;
+
+  double skin() const { return m_skin; }
+  std::size_t n_rows() const { return m_row_start.empty() ? 0 : m_row_start.size() - 1; }
+  std::size_t n_entries() const { return m_partner.size(); }
+  std::uint32_t row_begin(std::size_t row) const { return m_row_start[row]; }
+  std::uint32_t row_end(std::size_t row) const { return m_row_start[row + 1]; }
+  std::uint32_t partner(std::size_t entry) const { return m_partner[entry]; }
+  Vec3& displacement(std::size_t entry) { return m_displacement[entry]; }
+  const Vec3& displacement(std::size_t entry) const { return m_displacement[entry]; }
+  std::int64_t n_builds() const { return m_n_builds; }
+
+  // First slot of block b (b = 0 .. n_blocks); block b is [block_start(b), block_start(b + 1)).
+  std::uint32_t block_start(int block) const { return m_block_start[block]; }
+  bool blocks_are_independent() const { return m_blocks_are_independent; }
+
+  // Heap bytes held by the list (for the memory report).
+  std::size_t bytes() const;
+
+ private:
+  void search(const Particles& particles, std::span<const Vec3> reference, std::span<const Wall> walls,
+              const CellGrid& grid);
+  void restore_history(const Particles& particles, std::span<const ContactRecord> history);
+  void cut_blocks();
+
+  double m_skin;
+  std::vector<std::uint32_t> m_row_start;
+  std::vector<std::uint32_t> m_partner;
+  std::vector<Vec3> m_displacement;
+  std::vector<float> m_reference_position;  // x, y, z per slot at the build; float suffices for skin/2
+  std::vector<std::uint32_t> m_block_start;
+  bool m_blocks_are_independent = false;
+  std::int64_t m_n_builds = 0;
+};
+
+}  // namespace freeboard::dem

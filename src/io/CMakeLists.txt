@@ -1,0 +1,20 @@
+# io: HDF5 files (RAII), particle snapshots, DEM checkpoints and the XDMF index; depends on dem and core.
+add_library(freeboard_io STATIC
+  hdf5_file.cpp
+  hdf5_type.cpp
+  hdf5_attribute.cpp
+  hdf5_dataset.cpp
+  atomic_file.cpp
+  provenance.cpp
+  particle_snapshot.cpp
+  dem_checkpoint.cpp
+  xdmf_series.cpp)
+target_link_libraries(freeboard_io PUBLIC freeboard_dem freeboard_core)
+# HDF5 is public: the headers expose hid_t, and tests walk files with the C API.
+if(TARGET hdf5::hdf5)
+  target_link_libraries(freeboard_io PUBLIC hdf5::hdf5)
+else()
+  target_include_directories(freeboard_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(freeboard_io PUBLIC ${HDF5_DEFINITIONS})
+  target_link_libraries(freeboard_io PUBLIC ${HDF5_LIBRARIES})
+endif()

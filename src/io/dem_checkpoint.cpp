@@ -1,0 +1,208 @@
+// DEM checkpoints: see dem_checkpoint.hpp.
+#include "io/dem_checkpoint.hpp"
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/hdf5_attribute.hpp"
+#include "io/hdf5_dataset.hpp"
+
+namespace freeboard::io {
+
+namespace {
+
+Annotation per_particle(const char* unit) { return {.unit = unit, .location = "particle"}; }
+Annotation per_contact(const char* unit) { return {.unit = unit, .location = "contact"}; }
+
+// history level 0 holds step n-1, level 1 step n-2 (dem/particles.hpp).
+std::string history_name(const char* quantity, int level) {
+  return std::string(quantity) + "_n_minus_" + std::to_string(level + 1);
+}
+
+void check_rows(std::size_t n_rows, std::size_t expected, const Group& group, const std::string& name) {
+  FREEBOARD_CHECK(n_rows == expected, IoError,
+                  "HDF5 dataset " << group.describe(name) << " has " << n_rows << " rows, expected " << expected);
+}
+
+std::size_t read_count(const Group& group) {
+  const std::int64_t count = read_int64_attribute(group, "count");
+  FREEBOARD_CHECK(count >= 0, IoError, "HDF5 " << group.describe() << " has count = " << count << " < 0");
+  return std::size_t(count);
+}
+
+void write_history(const Group& particles_group, const dem::MultistepHistory& history) {
+  const Group group = particles_group.create_group("history");
+  for (int level = 0; level < 2; ++level) {
+    write_dataset(group, history_name("velocity", level), history.velocity[level], per_particle("m/s"));
+    write_dataset(group, history_name("acceleration", level), history.acceleration[level], per_particle("m/s^2"));
+    write_dataset(group, history_name("angular_acceleration", level), history.angular_acceleration[level],
+                  per_particle("rad/s^2"));
+  }
+}
+
+// History arrays are either allocated for every particle or not at all (before the first step).
+std::vector<Vec3> read_history_array(const Group& group, const std::string& name, std::size_t count) {
+  std::vector<Vec3> values = read_vec3_dataset(group, name);
+  FREEBOARD_CHECK(values.empty() || values.size() == count, IoError,
+                  "HDF5 dataset " << group.describe(name) << " has " << values.size() << " rows, expected 0 or "
+                                  << count);
+  return values;
+}
+
+dem::MultistepHistory read_history(const Group& particles_group, std::size_t count) {
+  const Group group = particles_group.open_group("history");
+  dem::MultistepHistory history;
+  for (int level = 0; level < 2; ++level) {
+    history.velocity[level] = read_history_array(group, history_name("velocity", level), count);
+    history.acceleration[level] = read_history_array(group, history_name("acceleration", level), count);
+    history.angular_acceleration[level] =
+        read_history_array(group, history_name("angular_acceleration", level), count);
+  }
+  return history;
+}
+
+void write_particles(const Group& checkpoint, const dem::Particles& particles) {
+  const Group group = checkpoint.create_group("particles");
+  write_int64_attribute(group, "count", std::int64_t(particles.size()));
+  write_int64_attribute(group, "n_history_levels", particles.n_history_levels);
+  write_dataset(group, "id", particles.id, per_particle("1"));
+  write_dataset(group, "species", particles.species, per_particle("1"));
+  write_dataset(group, "radius", particles.radius, per_particle("m"));
+  write_dataset(group, "mass", particles.mass, per_particle("kg"));
+  write_dataset(group, "position", particles.position, per_particle("m"));
+  write_dataset(group, "velocity", particles.velocity, per_particle("m/s"));
+  write_dataset(group, "angular_velocity", particles.angular_velocity, per_particle("rad/s"));
+  write_dataset(group, "force", particles.force, per_particle("N"));
+  write_dataset(group, "torque", particles.torque, per_particle("N m"));
+  write_history(group, particles.history);
+}
+
+dem::Particles read_particles(const Group& checkpoint) {
+  const Group group = checkpoint.open_group("particles");
+  const std::size_t count = read_count(group);
+  dem::Particles particles;
+  const std::int64_t n_history_levels = read_int64_attribute(group, "n_history_levels");
+  FREEBOARD_CHECK(n_history_levels >= 0 && n_history_levels <= 2, IoError,
+                  "HDF5 " << group.describe() << " has n_history_levels = " << n_history_levels
+                          << ", expected 0, 1 or 2");
+  particles.n_history_levels = int(n_history_levels);
+  particles.id = read_uint32_dataset(group, "id");
+  check_rows(particles.id.size(), count, group, "id");
+  particles.species = read_uint16_dataset(group, "species");
+  check_rows(particles.species.size(), count, group, "species");
+  particles.radius = read_double_dataset(group, "radius");
+  check_rows(particles.radius.size(), count, group, "radius");
+  particles.mass = read_double_dataset(group, "mass");
+  check_rows(particles.mass.size(), count, group, "mass");
+  particles.position = read_vec3_dataset(group, "position");
+  check_rows(particles.position.size(), count, group, "position");
+  particles.velocity = read_vec3_dataset(group, "velocity");
+  check_rows(particles.velocity.size(), count, group, "velocity");
+  particles.angular_velocity = read_vec3_dataset(group, "angular_velocity");
+  check_rows(particles.angular_velocity.size(), count, group, "angular_velocity");
+  particles.force = read_vec3_dataset(group, "force");
+  check_rows(particles.force.size(), count, group, "force");
+  particles.torque = read_vec3_dataset(group, "torque");
+  check_rows(particles.torque.size(), count, group, "torque");
+  particles.history = read_history(group, count);
+  return particles;
+}
+
+void write_contacts(const Group& checkpoint, std::span<const dem::ContactRecord> contacts) {
+  const Group group = checkpoint.create_group("contacts");
+  std::vector<dem::ParticleId> first;
+  std::vector<dem::ParticleId> second;
+  std::vector<Vec3> tangential_displacement;
+  first.reserve(contacts.size());
+  second.reserve(contacts.size());
+  tangential_displacement.reserve(contacts.size());
+  for (const dem::ContactRecord& contact : contacts) {
+    first.push_back(contact.first);
+    second.push_back(contact.second);
+    tangential_displacement.push_back(contact.tangential_displacement);
+  }
+  write_int64_attribute(group, "count", std::int64_t(contacts.size()));
+  write_dataset(group, "first", first, per_contact("1"));
+  write_dataset(group, "second", second, per_contact("1"));
+  write_dataset(group, "tangential_displacement", tangential_displacement, per_contact("m"));
+}
+
+std::vector<dem::ContactRecord> read_contacts(const Group& checkpoint) {
+  const Group group = checkpoint.open_group("contacts");
+  const std::size_t count = read_count(group);
+  const std::vector<dem::ParticleId> first = read_uint32_dataset(group, "first");
+  check_rows(first.size(), count, group, "first");
+  const std::vector<dem::ParticleId> second = read_uint32_dataset(group, "second");
+  check_rows(second.size(), count, group, "second");
+  const std::vector<Vec3> tangential_displacement = read_vec3_dataset(group, "tangential_displacement");
+  check_rows(tangential_displacement.size(), count, group, "tangential_displacement");
+  std::vector<dem::ContactRecord> contacts(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    contacts[k] = {first[k], second[k], tangential_displacement[k]};
+  }
+  return contacts;
+}
+
+void write_counters(const Group& checkpoint, const std::map<std::string, std::int64_t>& counters) {
+  const Group group = checkpoint.create_group("counters");
+  std::vector<std::string> names;
+  std::vector<std::int64_t> values;
+  for (const auto& [name, value] : counters) {
+    names.push_back(name);
+    values.push_back(value);
+  }
+  write_dataset(group, "name", names, {.unit = "1", .location = "global"});
+  write_dataset(group, "value", values, {.unit = "1", .location = "global"});
+}
+
+std::map<std::string, std::int64_t> read_counters(const Group& checkpoint) {
+  const Group group = checkpoint.open_group("counters");
+  const std::vector<std::string> names = read_string_array_dataset(group, "name");
+  const std::vector<std::int64_t> values = read_int64_dataset(group, "value");
+  check_rows(values.size(), names.size(), group, "value");
+  std::map<std::string, std::int64_t> counters;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    FREEBOARD_CHECK(counters.emplace(names[k], values[k]).second, IoError,
+                    "HDF5 dataset " << group.describe("name") << " lists counter '" << names[k] << "' twice");
+  }
+  return counters;
+}
+
+}  // namespace
+
+void write_dem_checkpoint(const File& file, const dem::Particles& particles,
+                          std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop) {
+  const Group checkpoint = file.root().create_group("checkpoint");
+  write_double_attribute(checkpoint, "time", loop.time);
+  write_int64_attribute(checkpoint, "step", loop.step);
+  write_int64_attribute(checkpoint, "n_steps_since_sort", loop.n_steps_since_sort);
+  write_counters(checkpoint, loop.counters);
+  write_particles(checkpoint, particles);
+  write_contacts(checkpoint, contacts);
+}
+
+DemCheckpoint read_dem_checkpoint(const File& file) {
+  const Group checkpoint = file.root().open_group("checkpoint");
+  DemCheckpoint state;
+  state.loop.time = read_double_attribute(checkpoint, "time");
+  state.loop.step = read_int64_attribute(checkpoint, "step");
+  state.loop.n_steps_since_sort = read_int64_attribute(checkpoint, "n_steps_since_sort");
+  state.loop.counters = read_counters(checkpoint);
+  state.particles = read_particles(checkpoint);
+  state.contacts = read_contacts(checkpoint);
+  return state;
+}
+
+void write_dem_checkpoint_file(const std::filesystem::path& path, const dem::Particles& particles,
+                               std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop,
+                               const RunProvenance& provenance) {
+  write_hdf5_atomically(path, [&](const File& file) {
+    write_run_provenance(file, provenance);
+    write_dem_checkpoint(file, particles, contacts, loop);
+  });
+}
+
+DemCheckpoint read_dem_checkpoint_file(const std::filesystem::path& path) {
+  return read_dem_checkpoint(File::open_read_only(path));
+}
+
+}  // namespace freeboard::io

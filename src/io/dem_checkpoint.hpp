@@ -1,0 +1,59 @@
+// DEM checkpoints: the complete particle and contact state, stored so that a restart continues bit
+// for bit.
+//
+// Everything the next step reads is stored exactly: every Particles array (mass, force and torque
+// included) and the Adams-Bashforth histories with n_history_levels, in SLOT order rather than id
+// order, because the summation order of the pair loop follows the memory order and a restart must
+// reproduce it; the contact records with their tangential springs (dem/contact_record.hpp); the
+// time, the step, the steps since the last re-sort and any named integer counters of the time loop.
+// Doubles are stored as native doubles, so they round-trip bit for bit (-0.0, denormals, infinities).
+// Everything lives below /checkpoint (layout in src/io/README.md), so that the gas state can later be
+// added as /checkpoint/gas in the same file.
+//
+// Deliberately not here: the gas state (a later issue), the decision when to checkpoint, and the check
+// that a restart uses the same case (src/app compares /run/case_text).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dem/contact_record.hpp"
+#include "dem/particles.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/provenance.hpp"
+
+namespace freeboard::io {
+
+// The time loop's own state at the moment of the checkpoint.
+struct TimeLoopState {
+  double time = 0.0;  // [s]
+  std::int64_t step = 0;
+  std::int64_t n_steps_since_sort = 0;
+  std::map<std::string, std::int64_t> counters;  // free-form named counters (outputs written, ...)
+};
+
+struct DemCheckpoint {
+  dem::Particles particles;  // in the slot order of the checkpointed run
+  std::vector<dem::ContactRecord> contacts;
+  TimeLoopState loop;
+};
+
+// Writes group /checkpoint (particles, contacts, loop state) into an open file.
+void write_dem_checkpoint(const File& file, const dem::Particles& particles,
+                          std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop);
+
+// Reads group /checkpoint of an open file; throws IoError on missing or inconsistent data.
+DemCheckpoint read_dem_checkpoint(const File& file);
+
+// Writes the checkpoint file `path` atomically: /run plus /checkpoint.
+void write_dem_checkpoint_file(const std::filesystem::path& path, const dem::Particles& particles,
+                               std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop,
+                               const RunProvenance& provenance);
+
+DemCheckpoint read_dem_checkpoint_file(const std::filesystem::path& path);
+
+}  // namespace freeboard::io

@@ -1,0 +1,207 @@
+// Writing and reading whole HDF5 datasets: see hdf5_dataset.hpp.
+#include "io/hdf5_dataset.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <type_traits>
+
+#include "core/error.hpp"
+#include "io/hdf5_attribute.hpp"
+#include "io/hdf5_type.hpp"
+
+namespace freeboard::io {
+
+namespace {
+
+// An N x 3 dataset is read and written straight from the Vec3 array, which must be three packed doubles.
+static_assert(sizeof(Vec3) == 3 * sizeof(double));
+
+void write_annotation(hid_t dataset, const std::string& where, const Annotation& annotation) {
+  write_string_attribute(dataset, where, "unit", annotation.unit);
+  write_string_attribute(dataset, where, "location", annotation.location);
+}
+
+// Creates dataset `name` of the given shape (rank 0 = scalar) and fills it from `data` in memory type `type`.
+void write_array(const Group& group, const std::string& name, hid_t type, const void* data, int rank,
+                 std::array<hsize_t, 2> dims, const Annotation& annotation) {
+  const std::string where = group.describe(name);
+  const Handle properties(checked_id(H5Pcreate(H5P_DATASET_CREATE), "create dataset properties for", where),
+                          H5Pclose);
+  check_hdf5(H5Pset_obj_track_times(properties.get(), false), "disable time tracking for", where);
+  const Handle space(checked_id(rank == 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(rank, dims.data(), nullptr),
+                                "create the dataspace of", where),
+                     H5Sclose);
+  const Handle dataset(checked_id(H5Dcreate2(group.id(), name.c_str(), type, space.get(), H5P_DEFAULT,
+                                             properties.get(), H5P_DEFAULT),
+                                  "create dataset", where),
+                       H5Dclose);
+  // An empty selection needs no buffer, and an empty std::vector may not have one.
+  const bool is_empty = rank > 0 && dims[0] == 0;
+  if (!is_empty) {
+    check_hdf5(H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write dataset", where);
+  }
+  write_annotation(dataset.get(), where, annotation);
+}
+
+void write_rows(const Group& group, const std::string& name, hid_t type, const void* data, std::size_t n_rows,
+                const Annotation& annotation) {
+  write_array(group, name, type, data, 1, {hsize_t(n_rows), 0}, annotation);
+}
+
+struct OpenDataset {
+  Handle dataset;
+  Handle type;
+  std::size_t n_rows = 0;
+};
+
+// Opens dataset `name` and checks its rank (and, for rank 2, its column count); the caller checks the type.
+OpenDataset open_dataset(const Group& group, const std::string& name, int rank, hsize_t n_columns) {
+  const std::string where = group.describe(name);
+  FREEBOARD_CHECK(group.has(name), IoError, "HDF5 dataset " << where << " does not exist");
+  OpenDataset opened;
+  opened.dataset = Handle(checked_id(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), "open dataset", where),
+                          H5Dclose);
+  opened.type = Handle(checked_id(H5Dget_type(opened.dataset.get()), "get the type of", where), H5Tclose);
+  const Handle space(checked_id(H5Dget_space(opened.dataset.get()), "get the dataspace of", where), H5Sclose);
+  const int stored_rank = H5Sget_simple_extent_ndims(space.get());
+  FREEBOARD_CHECK(stored_rank == rank, IoError,
+                  "HDF5 dataset " << where << " has rank " << stored_rank << ", expected " << rank);
+  std::array<hsize_t, 2> dims = {1, 1};
+  if (rank > 0) {
+    check_hdf5(H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr), "get the shape of", where);
+  }
+  FREEBOARD_CHECK(rank < 2 || dims[1] == n_columns, IoError,
+                  "HDF5 dataset " << where << " has " << dims[1] << " columns, expected " << n_columns);
+  opened.n_rows = std::size_t(dims[0]);
+  return opened;
+}
+
+void read_all(const OpenDataset& opened, hid_t type, void* data, const std::string& where) {
+  if (opened.n_rows > 0) {
+    check_hdf5(H5Dread(opened.dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "read dataset", where);
+  }
+}
+
+// Reads a rank-1 array of native numbers (rank 2 with three columns when Value is Vec3).
+template <typename Value>
+std::vector<Value> read_rows(const Group& group, const std::string& name, hid_t type) {
+  constexpr bool is_vec3 = std::is_same_v<Value, Vec3>;
+  const OpenDataset opened = open_dataset(group, name, is_vec3 ? 2 : 1, 3);
+  check_stored_type(opened.type.get(), type, "dataset " + group.describe(name));
+  std::vector<Value> values(opened.n_rows);
+  read_all(opened, type, values.data(), group.describe(name));
+  return values;
+}
+
+}  // namespace
+
+void write_dataset(const Group& group, const std::string& name, std::span<const double> values,
+                   const Annotation& annotation) {
+  write_rows(group, name, H5T_NATIVE_DOUBLE, values.data(), values.size(), annotation);
+}
+
+void write_dataset(const Group& group, const std::string& name, std::span<const std::int32_t> values,
+                   const Annotation& annotation) {
+  write_rows(group, name, H5T_NATIVE_INT32, values.data(), values.size(), annotation);
+}
+
+void write_dataset(const Group& group, const std::string& name, std::span<const std::uint32_t> values,
+                   const Annotation& annotation) {
+  write_rows(group, name, H5T_NATIVE_UINT32, values.data(), values.size(), annotation);
+}
+
+void write_dataset(const Group& group, const std::string& name, std::span<const std::uint16_t> values,
+                   const Annotation& annotation) {
+  write_rows(group, name, H5T_NATIVE_UINT16, values.data(), values.size(), annotation);
+}
+
+void write_dataset(const Group& group, const std::string& name, std::span<const std::int64_t> values,
+                   const Annotation& annotation) {
+  write_rows(group, name, H5T_NATIVE_INT64, values.data(), values.size(), annotation);
+}
+
+void write_dataset(const Group& group, const std::string& name, std::span<const Vec3> values,
+                   const Annotation& annotation) {
+  write_array(group, name, H5T_NATIVE_DOUBLE, values.data(), 2, {hsize_t(values.size()), 3}, annotation);
+}
+
+void write_dataset(const Group& group, const std::string& name, std::span<const std::string> values,
+                   const Annotation& annotation) {
+  std::size_t field_size = 1;
+  for (const std::string& value : values) {
+    field_size = std::max(field_size, value.size());
+  }
+  // One null-padded field per string, back to back, as HDF5 stores fixed-length string arrays.
+  std::vector<char> fields(values.size() * field_size, '\0');
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    std::memcpy(fields.data() + k * field_size, values[k].data(), values[k].size());
+  }
+  const Handle type = fixed_string_type(field_size, group.describe(name));
+  write_rows(group, name, type.get(), fields.data(), values.size(), annotation);
+}
+
+void write_string_dataset(const Group& group, const std::string& name, const std::string& text,
+                          const Annotation& annotation) {
+  const Handle type = fixed_string_type(text.size(), group.describe(name));
+  const std::string padded = text.empty() ? std::string(1, '\0') : text;
+  write_array(group, name, type.get(), padded.data(), 0, {0, 0}, annotation);
+}
+
+std::vector<double> read_double_dataset(const Group& group, const std::string& name) {
+  return read_rows<double>(group, name, H5T_NATIVE_DOUBLE);
+}
+
+std::vector<std::int32_t> read_int32_dataset(const Group& group, const std::string& name) {
+  return read_rows<std::int32_t>(group, name, H5T_NATIVE_INT32);
+}
+
+std::vector<std::uint32_t> read_uint32_dataset(const Group& group, const std::string& name) {
+  return read_rows<std::uint32_t>(group, name, H5T_NATIVE_UINT32);
+}
+
+std::vector<std::uint16_t> read_uint16_dataset(const Group& group, const std::string& name) {
+  return read_rows<std::uint16_t>(group, name, H5T_NATIVE_UINT16);
+}
+
+std::vector<std::int64_t> read_int64_dataset(const Group& group, const std::string& name) {
+  return read_rows<std::int64_t>(group, name, H5T_NATIVE_INT64);
+}
+
+std::vector<Vec3> read_vec3_dataset(const Group& group, const std::string& name) {
+  return read_rows<Vec3>(group, name, H5T_NATIVE_DOUBLE);
+}
+
+std::vector<std::string> read_string_array_dataset(const Group& group, const std::string& name) {
+  const std::string where = group.describe(name);
+  const OpenDataset opened = open_dataset(group, name, 1, 0);
+  const std::size_t field_size = check_fixed_string_type(opened.type.get(), "dataset " + where);
+  std::vector<char> fields(opened.n_rows * field_size, '\0');
+  read_all(opened, opened.type.get(), fields.data(), where);
+  std::vector<std::string> values;
+  values.reserve(opened.n_rows);
+  for (std::size_t k = 0; k < opened.n_rows; ++k) {
+    values.push_back(unpad(fields.data() + k * field_size, field_size));
+  }
+  return values;
+}
+
+std::string read_string_dataset(const Group& group, const std::string& name) {
+  const std::string where = group.describe(name);
+  const OpenDataset opened = open_dataset(group, name, 0, 0);
+  const std::size_t size = check_fixed_string_type(opened.type.get(), "dataset " + where);
+  std::string buffer(size, '\0');
+  check_hdf5(H5Dread(opened.dataset.get(), opened.type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()),
+             "read dataset", where);
+  return unpad(buffer.data(), buffer.size());
+}
+
+Annotation read_annotation(const Group& group, const std::string& name) {
+  const std::string where = group.describe(name);
+  FREEBOARD_CHECK(group.has(name), IoError, "HDF5 dataset " << where << " does not exist");
+  const Handle dataset(checked_id(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), "open dataset", where),
+                       H5Dclose);
+  return {read_string_attribute(dataset.get(), where, "unit"), read_string_attribute(dataset.get(), where, "location")};
+}
+
+}  // namespace freeboard::io

@@ -1,0 +1,67 @@
+// Writing and reading whole HDF5 datasets: numeric arrays, Vec3 arrays and strings.
+//
+// Every dataset Freeboard writes carries two string attributes, `unit` (SI, e.g. "m", "m/s", "rad/s";
+// "1" for dimensionless numbers, counts, ids and text) and `location` (where the values live:
+// "particle", "contact", "cell", "face_x", "global"), so that a reader never has to guess either.
+// The `Annotation` argument of every writer makes forgetting them impossible.
+//
+// Numbers are stored in the machine's native type (H5T_NATIVE_*), so a double written and read back
+// is the same bit pattern. A Vec3 array is an N x 3 dataset of doubles; a string is a scalar dataset
+// of a fixed-length, null-padded UTF-8 string; a string array is a rank-1 dataset of such strings.
+// Readers check the stored type class, size and signedness and the rank against what they are asked
+// for and throw IoError (naming file and dataset) on any mismatch: no silent conversions.
+//
+// Deliberately not here: partial (hyperslab) reads and writes, chunking and compression; datasets
+// are small enough (one value per particle or cell) to be written contiguously in one call.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "io/hdf5_file.hpp"
+
+namespace freeboard::io {
+
+// The two attributes every dataset carries.
+struct Annotation {
+  std::string unit;      // SI unit, "1" when dimensionless
+  std::string location;  // "particle", "contact", "cell", "face_x", "global", ...
+};
+
+// Writes a rank-1 dataset `name` below `group` with the values and the annotation attributes.
+void write_dataset(const Group& group, const std::string& name, std::span<const double> values,
+                   const Annotation& annotation);
+void write_dataset(const Group& group, const std::string& name, std::span<const std::int32_t> values,
+                   const Annotation& annotation);
+void write_dataset(const Group& group, const std::string& name, std::span<const std::uint32_t> values,
+                   const Annotation& annotation);
+void write_dataset(const Group& group, const std::string& name, std::span<const std::uint16_t> values,
+                   const Annotation& annotation);
+void write_dataset(const Group& group, const std::string& name, std::span<const std::int64_t> values,
+                   const Annotation& annotation);
+// Writes an N x 3 dataset of doubles, row k = values[k].
+void write_dataset(const Group& group, const std::string& name, std::span<const Vec3> values,
+                   const Annotation& annotation);
+// Writes a rank-1 dataset of strings.
+void write_dataset(const Group& group, const std::string& name, std::span<const std::string> values,
+                   const Annotation& annotation);
+// Writes a scalar string dataset (used for texts too long for an attribute, such as the case file).
+void write_string_dataset(const Group& group, const std::string& name, const std::string& text,
+                          const Annotation& annotation);
+
+std::vector<double> read_double_dataset(const Group& group, const std::string& name);
+std::vector<std::int32_t> read_int32_dataset(const Group& group, const std::string& name);
+std::vector<std::uint32_t> read_uint32_dataset(const Group& group, const std::string& name);
+std::vector<std::uint16_t> read_uint16_dataset(const Group& group, const std::string& name);
+std::vector<std::int64_t> read_int64_dataset(const Group& group, const std::string& name);
+std::vector<Vec3> read_vec3_dataset(const Group& group, const std::string& name);
+std::vector<std::string> read_string_array_dataset(const Group& group, const std::string& name);
+std::string read_string_dataset(const Group& group, const std::string& name);
+
+// Reads the `unit` and `location` attributes of dataset `name` below `group`.
+Annotation read_annotation(const Group& group, const std::string& name);
+
+}  // namespace freeboard::io

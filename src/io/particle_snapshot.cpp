@@ -1,0 +1,110 @@
+// Particle snapshots: see particle_snapshot.hpp.
+#include "io/particle_snapshot.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/hdf5_attribute.hpp"
+#include "io/hdf5_dataset.hpp"
+
+namespace freeboard::io {
+
+namespace {
+
+Annotation per_particle(const char* unit) { return {.unit = unit, .location = "particle"}; }
+
+// Slots listed in increasing particle id.
+std::vector<std::size_t> slots_in_id_order(const dem::Particles& particles) {
+  std::vector<std::size_t> slots(particles.size());
+  std::iota(slots.begin(), slots.end(), std::size_t(0));
+  std::sort(slots.begin(), slots.end(),
+            [&](std::size_t a, std::size_t b) { return particles.id[a] < particles.id[b]; });
+  return slots;
+}
+
+template <typename Value>
+std::vector<Value> gathered(const std::vector<Value>& values, const std::vector<std::size_t>& slots) {
+  std::vector<Value> result;
+  result.reserve(slots.size());
+  for (const std::size_t slot : slots) {
+    result.push_back(values[slot]);
+  }
+  return result;
+}
+
+void check_length(std::size_t length, std::size_t count, const Group& group, const std::string& name) {
+  FREEBOARD_CHECK(length == count, IoError,
+                  "HDF5 dataset " << group.describe(name) << " has " << length << " rows, expected count = " << count);
+}
+
+}  // namespace
+
+void write_particle_snapshot(const std::filesystem::path& path, const dem::Particles& particles, double time,
+                             std::int64_t step, const RunProvenance& provenance) {
+  const std::size_t count = particles.size();
+  FREEBOARD_ASSERT(particles.species.size() == count && particles.radius.size() == count &&
+                   particles.position.size() == count && particles.velocity.size() == count &&
+                   particles.angular_velocity.size() == count);
+  const std::vector<std::size_t> slots = slots_in_id_order(particles);
+  std::vector<std::uint32_t> connectivity(count);
+  std::iota(connectivity.begin(), connectivity.end(), std::uint32_t(0));
+
+  write_hdf5_atomically(path, [&](const File& file) {
+    write_run_provenance(file, provenance);
+    const Group group = file.root().create_group("particles");
+    write_double_attribute(group, "time", time);
+    write_int64_attribute(group, "step", step);
+    write_int64_attribute(group, "count", std::int64_t(count));
+    write_dataset(group, "id", gathered(particles.id, slots), per_particle("1"));
+    write_dataset(group, "species", gathered(particles.species, slots), per_particle("1"));
+    write_dataset(group, "radius", gathered(particles.radius, slots), per_particle("m"));
+    write_dataset(group, "position", gathered(particles.position, slots), per_particle("m"));
+    write_dataset(group, "velocity", gathered(particles.velocity, slots), per_particle("m/s"));
+    write_dataset(group, "angular_velocity", gathered(particles.angular_velocity, slots), per_particle("rad/s"));
+    write_dataset(group, "polyvertex_connectivity", connectivity, per_particle("1"));
+  });
+}
+
+ParticleSnapshot read_particle_snapshot(const std::filesystem::path& path) {
+  const File file = File::open_read_only(path);
+  const Group group = file.root().open_group("particles");
+  ParticleSnapshot snapshot;
+  snapshot.time = read_double_attribute(group, "time");
+  snapshot.step = read_int64_attribute(group, "step");
+  const std::int64_t count = read_int64_attribute(group, "count");
+  FREEBOARD_CHECK(count >= 0, IoError, "HDF5 " << group.describe() << " has count = " << count << " < 0");
+
+  dem::Particles& particles = snapshot.particles;
+  particles.id = read_uint32_dataset(group, "id");
+  particles.species = read_uint16_dataset(group, "species");
+  particles.radius = read_double_dataset(group, "radius");
+  particles.position = read_vec3_dataset(group, "position");
+  particles.velocity = read_vec3_dataset(group, "velocity");
+  particles.angular_velocity = read_vec3_dataset(group, "angular_velocity");
+  const std::size_t n = std::size_t(count);
+  check_length(particles.id.size(), n, group, "id");
+  check_length(particles.species.size(), n, group, "species");
+  check_length(particles.radius.size(), n, group, "radius");
+  check_length(particles.position.size(), n, group, "position");
+  check_length(particles.velocity.size(), n, group, "velocity");
+  check_length(particles.angular_velocity.size(), n, group, "angular_velocity");
+  particles.mass.assign(n, 0.0);
+  particles.force.assign(n, Vec3{});
+  particles.torque.assign(n, Vec3{});
+  return snapshot;
+}
+
+std::string particle_snapshot_file_name(std::int64_t output_index) {
+  FREEBOARD_ASSERT(output_index >= 0);
+  std::string number = std::to_string(output_index);
+  // Six digits keep the files of a typical run (< 10^6 outputs) in order under a plain name sort.
+  if (number.size() < 6) {
+    number.insert(0, 6 - number.size(), '0');
+  }
+  return "particles_" + number + ".h5";
+}
+
+}  // namespace freeboard::io

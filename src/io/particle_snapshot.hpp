@@ -1,0 +1,43 @@
+// Particle snapshots: one HDF5 file per output time with the particle state needed for analysis.
+//
+// A snapshot holds /run (io/provenance.hpp) and /particles with one dataset per property, written in
+// id order whatever the current slot order, so that snapshots of one run, of a restarted run or of
+// a run with another re-sort interval compare row by row. Datasets: id, species, radius [m],
+// position [m], velocity [m/s], angular_velocity [rad/s], all with location "particle", plus
+// polyvertex_connectivity (row numbers 0..count-1, the vertex list XDMF readers need to draw the
+// particles as points). /particles carries the attributes time [s], step and count. The files are
+// written atomically (io/atomic_file.hpp); the layout is documented in src/io/README.md.
+//
+// Deliberately not here: mass, forces, torques and integrator histories (they are derived or
+// transient; the checkpoint, io/dem_checkpoint.hpp, stores them for restarts), and gas fields.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "dem/particles.hpp"
+#include "io/provenance.hpp"
+
+namespace freeboard::io {
+
+struct ParticleSnapshot {
+  // In id order. mass, force and torque are zero-filled to the particle count and the multistep
+  // history is empty (n_history_levels = 0): the caller recomputes mass from the species table.
+  dem::Particles particles;
+  double time = 0.0;  // [s]
+  std::int64_t step = 0;
+};
+
+// Writes the snapshot file `path` atomically. `time` [s] and `step` are those of the particle state.
+void write_particle_snapshot(const std::filesystem::path& path, const dem::Particles& particles, double time,
+                             std::int64_t step, const RunProvenance& provenance);
+
+// Reads a snapshot written by write_particle_snapshot; throws IoError on a missing or malformed file.
+ParticleSnapshot read_particle_snapshot(const std::filesystem::path& path);
+
+// The file name of the snapshot with the given output number: particle_snapshot_file_name(42) ==
+// "particles_000042.h5".
+std::string particle_snapshot_file_name(std::int64_t output_index);
+
+}  // namespace freeboard::io

@@ -1,0 +1,6 @@
+# Unit tests of the case-file schema, validation, template and echo. toml++ is linked for the one test
+# that drives resolve_document() with a made-up schema.
+freeboard_add_tests(test_unit_casefile LABEL unit
+  SOURCES test_key_rules.cpp test_cross_checks.cpp test_case_text.cpp test_read_case_file.cpp
+          test_contact_time.cpp test_suggestion.cpp test_schema_extension.cpp
+  LIBS freeboard_casefile tomlplusplus::tomlplusplus)

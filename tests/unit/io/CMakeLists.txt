@@ -1,0 +1,9 @@
+freeboard_add_tests(test_unit_io LABEL unit
+  SOURCES
+    test_hdf5_file.cpp
+    test_atomic_file.cpp
+    test_provenance.cpp
+    test_particle_snapshot.cpp
+    test_dem_checkpoint.cpp
+    test_xdmf_series.cpp
+  LIBS freeboard_io)

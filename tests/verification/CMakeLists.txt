@@ -1,0 +1,3 @@
+freeboard_add_tests(test_verification_dem LABEL verification
+  SOURCES dem_impact_test.cpp dem_rolling_test.cpp dem_integrator_order_test.cpp dem_settled_bed_test.cpp
+  LIBS freeboard_dem)
