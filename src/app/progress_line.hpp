@@ -1,7 +1,8 @@
 // ProgressLine: one updating status line on stderr for long runs.
 //
 // Shows simulated time, steps per second, particle-steps per second and the estimated time to the end,
-// at most a few times per second so that printing never costs measurable time. Silent when quiet.
+// at most a few times per second so that printing never costs measurable time. Silent when quiet or
+// when stderr is not a terminal (logs and scripts get the final key=value summary instead).
 #pragma once
 
 #include <chrono>

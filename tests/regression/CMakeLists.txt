@@ -1,0 +1,12 @@
+# Command-line contract: every shipped case validates; bad input exits with 2 and writes nothing;
+# a short run writes its snapshots, XDMF index, final bed and checkpoint.
+file(GLOB case_files ${PROJECT_SOURCE_DIR}/cases/*/case.toml)
+foreach(case_file IN LISTS case_files)
+  get_filename_component(case_dir ${case_file} DIRECTORY)
+  get_filename_component(case_name ${case_dir} NAME)
+  add_test(NAME regression:check-case-${case_name} COMMAND freeboard check ${case_file})
+  set_tests_properties(regression:check-case-${case_name} PROPERTIES LABELS regression)
+endforeach()
+add_test(NAME regression:command-line-contract
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command_line_contract.sh $<TARGET_FILE:freeboard>)
+set_tests_properties(regression:command-line-contract PROPERTIES LABELS regression)

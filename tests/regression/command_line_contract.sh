@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The command-line contract of `freeboard` (README, issue 2): exit codes, messages naming the key,
+# nothing written on bad input, and the outputs of a short run.
+set -euo pipefail
+freeboard="$1"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAILED: $*" >&2; exit 1; }
+
+"$freeboard" --version | grep -q "freeboard" || fail "--version"
+"$freeboard" --help | grep -q "freeboard run CASE.toml" || fail "--help"
+"$freeboard" defaults > "$work/defaults.toml"
+"$freeboard" check "$work/defaults.toml" > /dev/null || fail "the defaults template does not validate"
+
+cat > "$work/bad.toml" <<'TOML'
+[contact]
+restitutoin = 0.9
+friction = -1.0
+[output]
+directory = "should-not-exist"
+TOML
+set +e
+"$freeboard" run "$work/bad.toml" --out "$work/out" 2> "$work/stderr.txt"
+code=$?
+set -e
+[ "$code" -eq 2 ] || fail "bad case exit code $code, expected 2"
+grep -q "restitutoin" "$work/stderr.txt" || fail "message does not name the unknown key"
+grep -q "restitution" "$work/stderr.txt" || fail "no did-you-mean suggestion"
+grep -q "friction" "$work/stderr.txt" || fail "message does not name the out-of-range key"
+[ ! -e "$work/out" ] || fail "output written for a bad case"
+
+set +e
+"$freeboard" run "$work/defaults.toml" --threads zero 2> "$work/stderr.txt"
+code=$?
+set -e
+[ "$code" -eq 2 ] || fail "bad --threads exit code $code"
+grep -q -- "--threads" "$work/stderr.txt" || fail "message does not name --threads"
+
+cat > "$work/short.toml" <<'TOML'
+[run]
+end_time = 0.0005
+[domain]
+size = [0.03, 0.03, 0.0096]
+[particles]
+count = 500
+[output]
+snapshot_interval = 0.00025
+TOML
+"$freeboard" run "$work/short.toml" --out "$work/run" --threads 2 --quiet > "$work/run.txt"
+grep -q "status=finished" "$work/run.txt" || fail "short run did not finish"
+for file in particles_000000.h5 particles_000001.h5 particles_000002.h5 particles.xmf final.h5 checkpoint.h5; do
+  [ -s "$work/run/$file" ] || fail "missing output $file"
+done
+ls "$work/run" | grep -q '\.tmp' && fail "temporary file left behind"
+echo "command-line contract: all checks passed"
