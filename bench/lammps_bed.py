@@ -103,7 +103,8 @@ atom_style      sphere
 boundary        f f f
 # The bed fills only the bottom of a tall, thin box: split it across its width, never its height.
 processors      * 1 1
-# Granular pair styles with shear history need ghost velocities and no Newton's third law across procs.
+# Dashpots need ghost velocities; newton off lets each rank compute its cross-boundary pairs itself, so no
+# forces or shear history travel back (the usual setting for granular runs).
 newton          off
 comm_modify     vel yes
 read_data       {data_file}
@@ -138,7 +139,7 @@ run             {steps}
 
 def main(argv):
     if len(argv) != 5:
-        sys.exit(__doc__.split("Usage: ")[1].split("\n")[0].join(["usage: ", ""]))
+        sys.exit("usage: lammps_bed.py BED.h5 DATA_FILE INPUT_FILE STEPS")
     bed_path, data_path, input_path, steps = argv[1], argv[2], argv[3], int(argv[4])
     ids, radius, position = read_bed(bed_path)
     height = domain_height(len(ids))

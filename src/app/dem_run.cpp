@@ -51,8 +51,12 @@ int run_dem_case(const casefile::CaseConfig& config, const RunOptions& options) 
   const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   io::write_particle_snapshot(out / "final.h5", solver.particles(), solver.time(), solver.step_count(), provenance);
-  io::TimeLoopState loop{solver.time(), solver.step_count(), solver.steps_since_sort(), {{"snapshots", n_snapshots}}};
-  io::write_dem_checkpoint_file(out / "checkpoint.h5", solver.particles(), solver.contact_history(), loop, provenance);
+  io::TimeLoopState loop{solver.time(),
+                         solver.step_count(),
+                         solver.steps_since_sort(),
+                         {{"snapshots", n_snapshots}, {"forces_are_current", solver.forces_are_current() ? 1 : 0}}};
+  io::write_dem_checkpoint_file(out / "checkpoint.h5", solver.particles(), solver.contact_history(), loop, provenance,
+                                solver.neighbour_list().reference_position());
 
   const auto& statistics = solver.contact_statistics();
   std::printf("status=%s\nsimulated_time_s=%.9g\nsteps=%lld\nparticles=%zu\nthreads=%d\nwall_s=%.3f\n",

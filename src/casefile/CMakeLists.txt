@@ -1,5 +1,5 @@
 # casefile: TOML case files through toml++ (schema declared once, validation, template, echo).
-# Depends on core only; toml++ stays private so that no other library sees it.
+# Depends on core and dem (contact times for the time-step rule); toml++ stays private.
 add_library(freeboard_casefile STATIC
   build_config.cpp
   case_schema.cpp
@@ -13,4 +13,4 @@ add_library(freeboard_casefile STATIC
   schema.cpp
   suggestion.cpp
   toml_text.cpp)
-target_link_libraries(freeboard_casefile PUBLIC freeboard_core PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(freeboard_casefile PUBLIC freeboard_core freeboard_dem PRIVATE tomlplusplus::tomlplusplus)

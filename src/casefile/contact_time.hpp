@@ -7,8 +7,7 @@
 // Tangential period of the spring k_t [N/m] between rolling solid spheres, whose tangential inertia is
 // (2/7) m_eff:
 //     t_t = pi sqrt((2/7) m_eff / k_t)   [s]   (infinite for k_t = 0)
-// The rule uses the smaller of the two. This is the case file's own small copy for validation; the DEM
-// contact law in src/dem is the authority on the forces themselves.
+// The rule uses the smaller of the two; both come from the DEM contact law (src/dem/contact_law.hpp).
 #pragma once
 
 namespace freeboard::casefile {

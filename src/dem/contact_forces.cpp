@@ -19,30 +19,25 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
 
   for (std::uint32_t entry = list.row_begin(i); entry < list.row_end(i); ++entry) {
     const std::uint32_t j = list.partner(entry);
+    const bool was_in_contact = list.in_contact(entry);
+    const bool is_wall = is_wall_partner(j);
     Vec3 normal, relative_velocity;
     double overlap, effective_mass, partner_radius = 0.0;
     const LinearSpringDashpot* law;
-    if (is_wall_partner(j)) {
+    if (is_wall) {
       const Wall& wall = walls[j - wall_partner(0)];
       overlap = ri - dot(xi - wall.point, wall.normal);
-      if (overlap <= 0.0) {
-        list.displacement(entry) = Vec3{};
-        continue;
-      }
+      if (overlap <= 0.0 && !was_in_contact) continue;
       normal = -wall.normal;
       relative_velocity = vi + cross(ri * wi, normal);
       effective_mass = mi;
       law = &laws.particle_wall;
-      ++statistics.n_wall_contacts;
     } else {
       const Vec3 d = particles.position[j] - xi;
       const double rj = particles.radius[j];
       const double distance_squared = dot(d, d);
       const double touching = ri + rj;
-      if (distance_squared >= touching * touching) {
-        list.displacement(entry) = Vec3{};
-        continue;
-      }
+      if (distance_squared >= touching * touching && !was_in_contact) continue;
       const double distance = std::sqrt(distance_squared);
       normal = (1.0 / distance) * d;
       overlap = touching - distance;
@@ -51,17 +46,37 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
       const double mj = particles.mass[j];
       effective_mass = mi * mj / (mi + mj);
       law = &laws.particle_particle;
-      ++statistics.n_contacts;
     }
-    statistics.largest_overlap = std::max(statistics.largest_overlap, overlap);
 
-    Vec3 tangential_force;
-    const Vec3 force = law->force(overlap, normal, relative_velocity, effective_mass, time_step,
-                                  list.displacement(entry), tangential_force);
+    Vec3 force, tangential_force;
+    const double normal_speed = dot(relative_velocity, normal);  // > 0 approaching
+    if (overlap > 0.0) {
+      if (is_wall) ++statistics.n_wall_contacts;
+      else ++statistics.n_contacts;
+      statistics.largest_overlap = std::max(statistics.largest_overlap, overlap);
+      force = law->force(overlap, normal, relative_velocity, effective_mass, time_step, !was_in_contact,
+                         list.displacement(entry), tangential_force);
+    } else {
+      list.displacement(entry) = Vec3{};
+    }
+    if ((overlap > 0.0) != was_in_contact) {
+      // A contact began or ended since the last evaluation. θ, the fraction of the step spent in
+      // contact, follows from the overlap (or gap) and the normal speed; 1/2 (no correction) when the
+      // speed gives no estimate, as for particles placed overlapping.
+      const double step_fraction = overlap > 0.0
+                                       ? (normal_speed > 0.0 ? std::min(1.0, overlap / (normal_speed * time_step)) : 0.5)
+                                       : (normal_speed < 0.0 ? std::max(0.0, 1.0 - overlap / (normal_speed * time_step)) : 0.5);
+      Vec3 tangential_jump;
+      const Vec3 jump = law->event_jump(normal, relative_velocity, effective_mass, tangential_jump);
+      force += (step_fraction - 0.5) * jump;
+      tangential_force += (step_fraction - 0.5) * tangential_jump;
+      list.set_in_contact(entry, overlap > 0.0);
+    }
+
     const Vec3 normal_cross_tangential = cross(normal, tangential_force);
     force_i += force;
     torque_i += ri * normal_cross_tangential;
-    if (!is_wall_partner(j)) {
+    if (!is_wall) {
       // Torque on j: R_j (-n) × (-F_t) = R_j n × F_t.
       particles.force[j] -= force;
       particles.torque[j] += partner_radius * normal_cross_tangential;

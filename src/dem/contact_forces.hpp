@@ -2,7 +2,8 @@
 //
 // Adds to Particles::force and ::torque (callers zero them first, so that other forces such as gas
 // drag can be accumulated in the same arrays) the linear spring-dashpot forces of contact_law.hpp,
-// updating each pair's tangential spring in the neighbour list. A pair of particles is visited once
+// updating each pair's tangential spring in the neighbour list, and the one-off impulse correction of
+// a contact that began or ended within the step (contact_law.hpp). A pair of particles is visited once
 // (half list); the force on j is minus the force on i, so linear momentum is conserved to round-off.
 //
 // Threads: the slots are cut into NeighbourList::n_blocks blocks and processed in two colours (even

@@ -15,6 +15,15 @@
 // rule and is second order, where using the full increment would lead the oscillation by h/2 and
 // make the tangential response first order (2-3 % off the sticking limit at the default step). A
 // contact that began during the step is credited with the time since it began, δ / v_n, not a full step.
+//
+// Contact events. The dashpot force is already η v_n at first touch, so the force jumps when a contact
+// begins or ends between two steps; an explicit integrator that samples forces only at the steps then
+// gets the impulse of that step wrong by (1/2 - θ) h F_jump, where θ h is the time the contact
+// existed within the step (derived for both AB3 and velocity Verlet by summing their weights over the
+// jump). That error reaches 1-2 % of the rebound speed at e = 0.5 and the default step. The force loop
+// therefore adds, at the evaluation that first sees a contact begin or end, the one-off correction
+// (θ - 1/2) F_jump with F_jump = `event_jump` (the dashpot force at zero overlap), which both
+// integrators turn into exactly that impulse (their weights sum to one step).
 // A wall is a partner of infinite mass and zero radius (m_eff = m_i). Rolling friction is not modelled
 // (not in the reference paper's parameter list). The evaluator is a small struct with one pure
 // function so that the pair loop in contact_forces.cpp is written once for particles and walls.
@@ -76,7 +85,7 @@ struct LinearSpringDashpot {
   // torque, R_i n × F_t). `normal` points from i to its partner; `overlap` [m] > 0;
   // `relative_velocity` [m/s] is v_ij at the contact point; `displacement` [m] is updated in place.
   Vec3 force(double overlap, const Vec3& normal, const Vec3& relative_velocity, double effective_mass,
-             double time_step, Vec3& displacement, Vec3& tangential_force) const {
+             double time_step, bool is_new_contact, Vec3& displacement, Vec3& tangential_force) const {
     const double normal_speed = dot(relative_velocity, normal);
     const Vec3 tangential_velocity = relative_velocity - normal_speed * normal;
     const double normal_damping = normal_damping_factor * std::sqrt(effective_mass);
@@ -88,9 +97,9 @@ struct LinearSpringDashpot {
 
     // Rotate the stored spring into the current tangent plane, keeping its length (frame
     // invariance), then extend it by this step's tangential sliding.
-    const double old_length_squared = dot(displacement, displacement);
     double increment_time = time_step;
-    if (old_length_squared > 0.0) {
+    if (!is_new_contact) {
+      const double old_length_squared = dot(displacement, displacement);
       displacement -= dot(displacement, normal) * normal;
       const double new_length_squared = dot(displacement, displacement);
       if (new_length_squared > 0.0) displacement *= std::sqrt(old_length_squared / new_length_squared);
@@ -115,6 +124,23 @@ struct LinearSpringDashpot {
                          : Vec3{};
     }
     return normal_force + tangential_force;
+  }
+
+  // The dashpot force on i [N] at zero overlap for the current velocities, the jump of a contact
+  // event: -η_n v_n n - η_t v_t, the tangential part capped at μ times the normal part. Writes the
+  // tangential part into `tangential_jump` (for the torque).
+  Vec3 event_jump(const Vec3& normal, const Vec3& relative_velocity, double effective_mass,
+                  Vec3& tangential_jump) const {
+    const double normal_speed = dot(relative_velocity, normal);
+    const double normal_damping = normal_damping_factor * std::sqrt(effective_mass);
+    double normal_component = -normal_damping * normal_speed;
+    if (limit_force && normal_component > 0.0) normal_component = 0.0;
+    tangential_jump = (-tangential_damping_ratio * normal_damping) * (relative_velocity - normal_speed * normal);
+    const double coulomb_limit = friction * std::fabs(normal_component);
+    const double tangential_squared = dot(tangential_jump, tangential_jump);
+    if (tangential_squared > coulomb_limit * coulomb_limit)
+      tangential_jump *= coulomb_limit / std::sqrt(tangential_squared);
+    return normal_component * normal + tangential_jump;
   }
 };
 

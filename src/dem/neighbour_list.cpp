@@ -117,6 +117,7 @@ void NeighbourList::search(const Particles& particles, std::span<const Vec3> ref
     std::vector<std::uint32_t>().swap(chunk_partners[t]);
   }
   m_displacement.assign(total, Vec3{});
+  m_in_contact.assign(total, 0);
 }
 
 void NeighbourList::restore_history(const Particles& particles, std::span<const ContactRecord> history) {
@@ -146,6 +147,7 @@ void NeighbourList::restore_history(const Particles& particles, std::span<const 
     for (std::uint32_t entry = m_row_start[row]; entry < m_row_start[row + 1]; ++entry) {
       if (m_partner[entry] == wanted) {
         m_displacement[entry] = displacement;
+        m_in_contact[entry] = 1;
         break;
       }
     }
@@ -191,10 +193,9 @@ std::vector<ContactRecord> NeighbourList::export_history(const Particles& partic
   std::vector<ContactRecord> records;
   for (std::size_t i = 0; i + 1 < m_row_start.size(); ++i) {
     for (std::uint32_t e = m_row_start[i]; e < m_row_start[i + 1]; ++e) {
-      const Vec3& displacement = m_displacement[e];
-      if (displacement[0] == 0.0 && displacement[1] == 0.0 && displacement[2] == 0.0) continue;
+      if (!m_in_contact[e]) continue;
       const std::uint32_t j = m_partner[e];
-      records.push_back({particles.id[i], is_wall_partner(j) ? j : particles.id[j], displacement});
+      records.push_back({particles.id[i], is_wall_partner(j) ? j : particles.id[j], m_displacement[e]});
     }
   }
   return records;
@@ -202,7 +203,8 @@ std::vector<ContactRecord> NeighbourList::export_history(const Particles& partic
 
 std::size_t NeighbourList::bytes() const {
   return m_row_start.capacity() * sizeof(std::uint32_t) + m_partner.capacity() * sizeof(std::uint32_t) +
-         m_displacement.capacity() * sizeof(Vec3) + m_reference_position.capacity() * sizeof(float) +
+         m_displacement.capacity() * sizeof(Vec3) + m_in_contact.capacity() +
+         m_reference_position.capacity() * sizeof(float) +
          m_block_start.capacity() * sizeof(std::uint32_t);
 }
 

@@ -6,9 +6,10 @@
 // particle has moved more than skin/2 since the build (then two particles may have closed the skin
 // between them), which `needs_rebuild` tests.
 //
-// Contact history survives rebuilds and re-sorts through ContactRecords keyed by stable ids: before a
-// rebuild the non-zero springs are exported, after it they are looked up by id. A zero spring carries
-// no information (a contact that has just begun starts from zero), so dropping it is exact.
+// Each entry also remembers whether the pair was in contact at the last force evaluation, so that the
+// force loop can tell a contact that begins or ends (see contact_forces.hpp). Contact history survives
+// rebuilds and re-sorts through ContactRecords keyed by stable ids: before a rebuild the entries in
+// contact are exported with their springs, after it they are looked up by id.
 //
 // For the coloured parallel force loop the slots are cut into a fixed number of equal blocks that does
 // not depend on the thread count; `blocks_are_independent` says whether every partner of block b lies
@@ -46,7 +47,7 @@ class NeighbourList {
   // True when some particle has moved more than skin/2 since the last build (or none was built).
   bool needs_rebuild(const Particles& particles) const;
 
-  // The non-zero springs, keyed by id, in slot order of the first particle.
+  // The entries in contact with their springs, keyed by id, in slot order of the first particle.
   std::vector<ContactRecord> export_history(const Particles& particles) const;
 
   double skin() const { return m_skin; }
@@ -57,6 +58,8 @@ class NeighbourList {
   std::uint32_t partner(std::size_t entry) const { return m_partner[entry]; }
   Vec3& displacement(std::size_t entry) { return m_displacement[entry]; }
   const Vec3& displacement(std::size_t entry) const { return m_displacement[entry]; }
+  bool in_contact(std::size_t entry) const { return m_in_contact[entry] != 0; }
+  void set_in_contact(std::size_t entry, bool touching) { m_in_contact[entry] = touching ? 1 : 0; }
   std::int64_t n_builds() const { return m_n_builds; }
 
   // First slot of block b (b = 0 .. n_blocks); block b is [block_start(b), block_start(b + 1)).
@@ -76,6 +79,7 @@ class NeighbourList {
   std::vector<std::uint32_t> m_row_start;
   std::vector<std::uint32_t> m_partner;
   std::vector<Vec3> m_displacement;
+  std::vector<std::uint8_t> m_in_contact;
   std::vector<float> m_reference_position;  // x, y, z per slot at the build; float suffices for skin/2
   std::vector<std::uint32_t> m_block_start;
   bool m_blocks_are_independent = false;

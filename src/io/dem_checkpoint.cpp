@@ -167,10 +167,28 @@ std::map<std::string, std::int64_t> read_counters(const Group& checkpoint) {
   return counters;
 }
 
+// Floats are stored as N x 3 doubles, which hold every float exactly.
+void write_neighbour_reference(const Group& checkpoint, std::span<const float> reference) {
+  std::vector<Vec3> rows(reference.size() / 3);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (int a = 0; a < 3; ++a) rows[i][a] = double(reference[3 * i + a]);
+  write_dataset(checkpoint, "neighbour_reference_position", std::span<const Vec3>(rows), per_particle("m"));
+}
+
+std::vector<float> read_neighbour_reference(const Group& checkpoint) {
+  if (!checkpoint.has("neighbour_reference_position")) return {};
+  const std::vector<Vec3> rows = read_vec3_dataset(checkpoint, "neighbour_reference_position");
+  std::vector<float> reference(3 * rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (int a = 0; a < 3; ++a) reference[3 * i + a] = float(rows[i][a]);
+  return reference;
+}
+
 }  // namespace
 
 void write_dem_checkpoint(const File& file, const dem::Particles& particles,
-                          std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop) {
+                          std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop,
+                          std::span<const float> neighbour_reference_position) {
   const Group checkpoint = file.root().create_group("checkpoint");
   write_double_attribute(checkpoint, "time", loop.time);
   write_int64_attribute(checkpoint, "step", loop.step);
@@ -178,6 +196,7 @@ void write_dem_checkpoint(const File& file, const dem::Particles& particles,
   write_counters(checkpoint, loop.counters);
   write_particles(checkpoint, particles);
   write_contacts(checkpoint, contacts);
+  if (!neighbour_reference_position.empty()) write_neighbour_reference(checkpoint, neighbour_reference_position);
 }
 
 DemCheckpoint read_dem_checkpoint(const File& file) {
@@ -189,15 +208,16 @@ DemCheckpoint read_dem_checkpoint(const File& file) {
   state.loop.counters = read_counters(checkpoint);
   state.particles = read_particles(checkpoint);
   state.contacts = read_contacts(checkpoint);
+  state.neighbour_reference_position = read_neighbour_reference(checkpoint);
   return state;
 }
 
 void write_dem_checkpoint_file(const std::filesystem::path& path, const dem::Particles& particles,
                                std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop,
-                               const RunProvenance& provenance) {
+                               const RunProvenance& provenance, std::span<const float> neighbour_reference_position) {
   write_hdf5_atomically(path, [&](const File& file) {
     write_run_provenance(file, provenance);
-    write_dem_checkpoint(file, particles, contacts, loop);
+    write_dem_checkpoint(file, particles, contacts, loop, neighbour_reference_position);
   });
 }
 

@@ -40,11 +40,15 @@ struct DemCheckpoint {
   dem::Particles particles;  // in the slot order of the checkpointed run
   std::vector<dem::ContactRecord> contacts;
   TimeLoopState loop;
+  // The neighbour list's reference positions (x, y, z per slot, float): restoring them makes the
+  // restarted run rebuild its list at the same steps as the uninterrupted one (dem/neighbour_list.hpp).
+  std::vector<float> neighbour_reference_position;
 };
 
 // Writes group /checkpoint (particles, contacts, loop state) into an open file.
 void write_dem_checkpoint(const File& file, const dem::Particles& particles,
-                          std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop);
+                          std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop,
+                          std::span<const float> neighbour_reference_position = {});
 
 // Reads group /checkpoint of an open file; throws IoError on missing or inconsistent data.
 DemCheckpoint read_dem_checkpoint(const File& file);
@@ -52,7 +56,8 @@ DemCheckpoint read_dem_checkpoint(const File& file);
 // Writes the checkpoint file `path` atomically: /run plus /checkpoint.
 void write_dem_checkpoint_file(const std::filesystem::path& path, const dem::Particles& particles,
                                std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop,
-                               const RunProvenance& provenance);
+                               const RunProvenance& provenance,
+                               std::span<const float> neighbour_reference_position = {});
 
 DemCheckpoint read_dem_checkpoint_file(const std::filesystem::path& path);
 

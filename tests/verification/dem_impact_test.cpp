@@ -3,7 +3,8 @@
 // Normal: restitution e = exp(-ζπ/sqrt(1-ζ²)) and duration t_c = π/(ω_0 sqrt(1-ζ²)) exactly for the
 // linear model, so the measured values may deviate only by the integrator's error at the default
 // time step (2.5e-6 s, about t_c/43). The contact start and end are located between steps by linear
-// interpolation of the gap, which is accurate to O(h²) because the gap is smooth there.
+// interpolation of the gap, which is accurate to O(h²) because the gap is smooth there. Each impact is
+// repeated from several start gaps, so that contacts begin at different points within a step.
 // Oblique: in gross sliding the tangential impulse is μ times the normal impulse, J_n = m v_n (1 + e);
 // in the sticking limit (μ large, k_t = (2/7) k_n so that the tangential and normal oscillations have
 // the same period, e = 1, no tangential damping) the contact point's tangential velocity reverses,
@@ -69,20 +70,20 @@ ImpactResult run_impact(dem::DemSolver& solver) {
 
 double mass() { return dem::sphere_mass(radius, testing::paper_density); }
 
-ImpactResult particle_pair_impact(double restitution) {
+ImpactResult particle_pair_impact(double restitution, double start_gap) {
   dem::DemSettings settings = testing::paper_settings(box);
   settings.particle_contact.restitution = restitution;
   const double centre = 0.01;
-  dem::Particles p = testing::paper_particles({{{centre - radius - 1e-5, centre, centre}},
-                                               {{centre + radius + 1e-5, centre, centre}}});
+  dem::Particles p = testing::paper_particles({{{centre - radius - 0.5 * start_gap, centre, centre}},
+                                               {{centre + radius + 0.5 * start_gap, centre, centre}}});
   p.velocity[0] = {{0.5, 0.0, 0.0}};
   p.velocity[1] = {{-0.5, 0.0, 0.0}};
   dem::DemSolver solver(settings, std::move(p));
   return run_impact(solver);
 }
 
-ImpactResult wall_impact(const dem::DemSettings& settings, const Vec3& velocity) {
-  dem::Particles p = testing::paper_particles({{{0.01, radius + 1e-5, 0.01}}});
+ImpactResult wall_impact(const dem::DemSettings& settings, const Vec3& velocity, double start_gap = 1e-5) {
+  dem::Particles p = testing::paper_particles({{{0.01, radius + start_gap, 0.01}}});
   p.velocity[0] = velocity;
   dem::DemSolver solver(settings, std::move(p));
   return run_impact(solver);
@@ -99,26 +100,25 @@ TEST_CASE("normal impact: restitution and contact duration match the linear spri
     const double expected_pair_duration = dem::contact_duration(parameters, 0.5 * mass());
     const double expected_wall_duration = dem::contact_duration(parameters, mass());
 
-    // The dashpot force jumps to η v at first touch, which an explicit scheme resolves only to
-    // within a step: the rebound speed carries an error up to about 2 ζ ω h, depending on where in
-    // the step the contact begins. At the default step that is 0.3 % for e = 0.94 (inside the 0.5 %
-    // asked for) but 1.2-1.8 % for e = 0.5, so the tolerance is the larger of 0.5 % and that bound.
-    const double h = dem::DemSettings{}.time_step;
-    const double zeta = dem::damping_ratio(e);
-    const auto tolerance = [&](double duration) { return std::max(0.005, 2.0 * zeta * M_PI / duration * h); };
+    // 0.5 %, the bound asked for. Without the contact-event correction (contact_law.hpp) the error
+    // would reach 1-2 % at e = 0.5, depending on where in a step the contact begins; the sweep over
+    // start gaps below samples that phase.
+    for (double start_gap : {1.0e-5, 1.03e-5, 1.07e-5, 1.1e-5, 1.13e-5, 1.17e-5, 1.2e-5}) {
+      CAPTURE(start_gap);
+      const ImpactResult pair = particle_pair_impact(e, start_gap);
+      CHECK(pair.restitution == approx(e, 0.0, 0.005));
+      // 1 %: the bound asked for; interpolated crossings are accurate to O(h^2).
+      CHECK(pair.duration == approx(expected_pair_duration, 0.0, 0.01));
 
-    const ImpactResult pair = particle_pair_impact(e);
-    CHECK(pair.restitution == approx(e, 0.0, tolerance(expected_pair_duration)));
-    // 1 %: the bound asked for; interpolated crossings are accurate to O(h^2).
-    CHECK(pair.duration == approx(expected_pair_duration, 0.0, 0.01));
-
-    dem::DemSettings settings = testing::paper_settings(box);
-    settings.wall_contact.restitution = e;
-    const ImpactResult wall = wall_impact(settings, {{0.0, -0.5, 0.0}});
-    CHECK(wall.restitution == approx(e, 0.0, tolerance(expected_wall_duration)));
-    CHECK(wall.duration == approx(expected_wall_duration, 0.0, 0.01));
+      dem::DemSettings settings = testing::paper_settings(box);
+      settings.wall_contact.restitution = e;
+      const ImpactResult wall = wall_impact(settings, {{0.0, -0.5, 0.0}}, start_gap);
+      CHECK(wall.restitution == approx(e, 0.0, 0.005));
+      CHECK(wall.duration == approx(expected_wall_duration, 0.0, 0.01));
+    }
   }
 }
+
 
 TEST_CASE("reference contact numbers of physics.md 4.3", "[verification][dem][impact]") {
   dem::ContactParameters parameters;  // k_n 1000 N/m, e 0.94

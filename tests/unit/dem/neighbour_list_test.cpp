@@ -96,6 +96,7 @@ TEST_CASE("contact springs follow their pair of ids through a rebuild with re-so
     for (std::uint32_t e = list.row_begin(i); e < list.row_end(i); ++e) {
       const std::uint32_t j = list.partner(e);
       list.displacement(e) = spring_of(p.id[i], dem::is_wall_partner(j) ? j : p.id[j]);
+      list.set_in_contact(e, true);
     }
   const auto history = list.export_history(p);
 
@@ -113,6 +114,7 @@ TEST_CASE("contact springs follow their pair of ids through a rebuild with re-so
         // Stored in the other particle's row before: the spring seen from here is its negative.
         CHECK(list.displacement(e) == -spring_of(p.id[j], p.id[i]));
       }
+      CHECK(list.in_contact(e));
       ++checked;
     }
   CHECK(checked == history.size());

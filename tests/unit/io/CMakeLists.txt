@@ -6,4 +6,5 @@ freeboard_add_tests(test_unit_io LABEL unit
     test_particle_snapshot.cpp
     test_dem_checkpoint.cpp
     test_xdmf_series.cpp
+    test_dem_restart.cpp
   LIBS freeboard_io)
