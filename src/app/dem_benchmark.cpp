@@ -60,7 +60,7 @@ dem::Particles settled_bed(std::int64_t n, double height, bool quiet, double& se
   if (!quiet)
     std::fprintf(stderr, "bench: settled %lld particles in %.3f s simulated (rms speed %.2e m/s)\n",
                  static_cast<long long>(n), report.settle_time, report.rms_speed);
-  dem::Particles bed = solver.particles();
+  dem::Particles bed = std::move(solver.particles());  // moved, not copied: peak memory is part of the report
   for (auto& v : bed.velocity) v = {};
   for (auto& w : bed.angular_velocity) w = {};
   bed.allocate_history();

@@ -54,10 +54,12 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
       if (is_wall) ++statistics.n_wall_contacts;
       else ++statistics.n_contacts;
       statistics.largest_overlap = std::max(statistics.largest_overlap, overlap);
-      force = law->force(overlap, normal, relative_velocity, effective_mass, time_step, !was_in_contact,
-                         list.displacement(entry), tangential_force);
-    } else {
-      list.displacement(entry) = Vec3{};
+      Vec3 spring = list.displacement(entry);
+      force = law->force(overlap, normal, relative_velocity, effective_mass, time_step, !was_in_contact, spring,
+                         tangential_force);
+      list.set_displacement(entry, spring);
+    } else if (was_in_contact) {
+      list.set_displacement(entry, Vec3{});
     }
     if ((overlap > 0.0) != was_in_contact) {
       // A contact began or ended since the last evaluation. θ, the fraction of the step spent in

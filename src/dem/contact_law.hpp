@@ -72,6 +72,7 @@ struct LinearSpringDashpot {
   double tangential_damping_ratio;
   bool limit_force;
   double spring_lag = 0.0;  // fraction of this step's spring increment not yet reached when forces are evaluated
+  double spring_step_fraction = 1.0;  // fraction of the time step by which the springs advance (Heun starter: 1/2)
 
   explicit LinearSpringDashpot(const ContactParameters& p)
       : normal_stiffness(p.normal_stiffness),
@@ -97,7 +98,8 @@ struct LinearSpringDashpot {
 
     // Rotate the stored spring into the current tangent plane, keeping its length (frame
     // invariance), then extend it by this step's tangential sliding.
-    double increment_time = time_step;
+    const double spring_step = spring_step_fraction * time_step;
+    double increment_time = spring_step;
     if (!is_new_contact) {
       const double old_length_squared = dot(displacement, displacement);
       displacement -= dot(displacement, normal) * normal;
@@ -106,10 +108,10 @@ struct LinearSpringDashpot {
     } else {
       // A new contact: it began overlap / v_n ago (at most a step), and the stored spring runs
       // spring_lag steps ahead of the evaluation time.
-      const double contact_age = normal_speed > 0.0 ? std::min(time_step, overlap / normal_speed) : time_step;
-      increment_time = contact_age + spring_lag * time_step;
+      const double contact_age = normal_speed > 0.0 ? std::min(spring_step, overlap / normal_speed) : spring_step;
+      increment_time = contact_age + spring_lag * spring_step;
     }
-    const Vec3 lag = (spring_lag * time_step) * tangential_velocity;
+    const Vec3 lag = (spring_lag * spring_step) * tangential_velocity;
     displacement += increment_time * tangential_velocity;
     const Vec3 spring = displacement - lag;
 

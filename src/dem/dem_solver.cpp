@@ -73,11 +73,11 @@ void DemSolver::maintain_neighbour_list() {
   m_list.build(m_particles, m_walls, m_grid, history);
 }
 
-void DemSolver::evaluate_forces() {
+void DemSolver::evaluate_forces(const ContactLaws& laws) {
   std::fill(m_particles.force.begin(), m_particles.force.end(), Vec3{});
   std::fill(m_particles.torque.begin(), m_particles.torque.end(), Vec3{});
   if (m_external_forces) m_external_forces(m_particles);
-  m_statistics = add_contact_forces(m_particles, m_list, m_walls, m_laws, m_settings.time_step);
+  m_statistics = add_contact_forces(m_particles, m_list, m_walls, laws, m_settings.time_step);
   FREEBOARD_CHECK(m_statistics.largest_overlap < 0.25 * m_smallest_diameter, SolverError,
                   "DEM step " << m_step << " (t = " << m_time << " s): overlap " << m_statistics.largest_overlap
                               << " m exceeds a quarter of the diameter " << m_smallest_diameter
@@ -89,29 +89,32 @@ void DemSolver::step() {
   const Vec3& g = m_settings.gravity;
   if (m_settings.integrator == IntegratorKind::adams_bashforth_3) {
     maintain_neighbour_list();
-    evaluate_forces();
     if (m_particles.n_history_levels < 2) {
-      // Heun starter: the springs are part of the state, ξ^{n+1} = (ξ^n + ξ**)/2 (see integrators.hpp).
-      std::vector<Vec3> springs(m_list.n_entries());
-      NeighbourList& list = m_list;
-      for (std::size_t e = 0; e < springs.size(); ++e) springs[e] = list.displacement(e);
-      HeunStart start;
-      heun_predict(m_particles, g, h, start);
-      evaluate_forces();
-      heun_correct(m_particles, g, h, start);
-      for (std::size_t e = 0; e < springs.size(); ++e)
-        list.displacement(e) = 0.5 * (springs[e] + list.displacement(e));
+      // Heun starter. The springs are part of the state: each of the two evaluations advances them by
+      // h/2 at its own velocities, which is Heun's trapezoid for ξ; the first reads ξ^n (lag 1), the
+      // second the predicted spring (lag 0).
+      ContactLaws first = m_laws, second = m_laws;
+      for (LinearSpringDashpot* law : {&first.particle_particle, &first.particle_wall, &second.particle_particle,
+                                       &second.particle_wall})
+        law->spring_step_fraction = 0.5;
+      first.particle_particle.spring_lag = first.particle_wall.spring_lag = 1.0;
+      second.particle_particle.spring_lag = second.particle_wall.spring_lag = 0.0;
+      evaluate_forces(first);
+      heun_predict(m_particles, g, h);
+      evaluate_forces(second);
+      heun_correct(m_particles, g, h);
     } else {
+      evaluate_forces(m_laws);
       advance_adams_bashforth(m_particles, g, h);
     }
   } else {
     if (!m_forces_are_current) {
       maintain_neighbour_list();
-      evaluate_forces();
+      evaluate_forces(m_laws);
     }
     velocity_verlet_kick_drift(m_particles, g, h);
     maintain_neighbour_list();
-    evaluate_forces();
+    evaluate_forces(m_laws);
     velocity_verlet_kick(m_particles, g, h);
     m_forces_are_current = true;
   }

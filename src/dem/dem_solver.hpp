@@ -69,7 +69,7 @@ class DemSolver {
 
  private:
   void maintain_neighbour_list();
-  void evaluate_forces();
+  void evaluate_forces(const ContactLaws& laws);
   void sort_by_cell();
   void check_health() const;
 

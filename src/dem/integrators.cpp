@@ -50,11 +50,8 @@ void advance_adams_bashforth(Particles& particles, const Vec3& gravity, double t
   if (particles.n_history_levels < 2) ++particles.n_history_levels;
 }
 
-void heun_predict(Particles& particles, const Vec3& gravity, double time_step, HeunStart& start) {
+void heun_predict(Particles& particles, const Vec3& gravity, double time_step) {
   if (particles.history.velocity[0].size() != particles.size()) particles.allocate_history();
-  start.position = particles.position;
-  start.velocity = particles.velocity;
-  start.angular_velocity = particles.angular_velocity;
   auto& history = particles.history;
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
@@ -71,18 +68,17 @@ void heun_predict(Particles& particles, const Vec3& gravity, double time_step, H
   }
 }
 
-void heun_correct(Particles& particles, const Vec3& gravity, double time_step, const HeunStart& start) {
+void heun_correct(Particles& particles, const Vec3& gravity, double time_step) {
   const double half = 0.5 * time_step;
   const auto& history = particles.history;
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    // y* = y^n + h f^n, so y^{n+1} = y* + (h/2) (f* - f^n).
     const Vec3 predicted_velocity = particles.velocity[i];
-    particles.position[i] = start.position[i] + half * (history.velocity[0][i] + predicted_velocity);
-    particles.velocity[i] =
-        start.velocity[i] + half * (history.acceleration[0][i] + acceleration(particles, i, gravity));
-    particles.angular_velocity[i] =
-        start.angular_velocity[i] + half * (history.angular_acceleration[0][i] + angular_acceleration(particles, i));
+    particles.position[i] += half * (predicted_velocity - history.velocity[0][i]);
+    particles.velocity[i] = history.velocity[0][i] + half * (history.acceleration[0][i] + acceleration(particles, i, gravity));
+    particles.angular_velocity[i] += half * (angular_acceleration(particles, i) - history.angular_acceleration[0][i]);
   }
   if (particles.n_history_levels < 2) ++particles.n_history_levels;
 }

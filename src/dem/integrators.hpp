@@ -11,8 +11,6 @@
 // Accelerations are a = F/m + g and α = T/I with I = (2/5) m R² for solid spheres.
 #pragma once
 
-#include <vector>
-
 #include "core/vec3.hpp"
 #include "dem/particles.hpp"
 
@@ -24,17 +22,14 @@ enum class IntegratorKind { adams_bashforth_3, velocity_verlet };
 // (Adams-Bashforth 3 with the starter above) and shifts the histories.
 void advance_adams_bashforth(Particles& particles, const Vec3& gravity, double time_step);
 
-// State saved by heun_predict for heun_correct: x^n, v^n, ω^n.
-struct HeunStart {
-  std::vector<Vec3> position, velocity, angular_velocity;
-};
-
 // Heun step, part 1, with the forces of the current state: records them as the newest history level
 // (as an Adams-Bashforth step would) and moves to the predicted state y* = y^n + h f(y^n).
-void heun_predict(Particles& particles, const Vec3& gravity, double time_step, HeunStart& start);
+void heun_predict(Particles& particles, const Vec3& gravity, double time_step);
 
 // Heun step, part 2, with the forces of the predicted state: y^{n+1} = y^n + (h/2) (f(y^n) + f(y*)).
-void heun_correct(Particles& particles, const Vec3& gravity, double time_step, const HeunStart& start);
+// y^n is recovered from y* and the recorded f(y^n) (v^n exactly, x^n and ω^n to rounding), so the
+// starter needs no copy of the state.
+void heun_correct(Particles& particles, const Vec3& gravity, double time_step);
 
 // Velocity Verlet, first half: v += (h/2) a(F), ω += (h/2) α(T), x += h v. Forces of the current state.
 void velocity_verlet_kick_drift(Particles& particles, const Vec3& gravity, double time_step);

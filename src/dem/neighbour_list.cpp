@@ -116,7 +116,7 @@ void NeighbourList::search(const Particles& particles, std::span<const Vec3> ref
     m_partner.insert(m_partner.end(), chunk_partners[t].begin(), chunk_partners[t].end());
     std::vector<std::uint32_t>().swap(chunk_partners[t]);
   }
-  m_displacement.assign(total, Vec3{});
+  m_displacement.assign(total, SpringStore{{0.0f, 0.0f, 0.0f}});
   m_in_contact.assign(total, 0);
 }
 
@@ -146,7 +146,7 @@ void NeighbourList::restore_history(const Particles& particles, std::span<const 
     }
     for (std::uint32_t entry = m_row_start[row]; entry < m_row_start[row + 1]; ++entry) {
       if (m_partner[entry] == wanted) {
-        m_displacement[entry] = displacement;
+        set_displacement(entry, displacement);
         m_in_contact[entry] = 1;
         break;
       }
@@ -195,7 +195,7 @@ std::vector<ContactRecord> NeighbourList::export_history(const Particles& partic
     for (std::uint32_t e = m_row_start[i]; e < m_row_start[i + 1]; ++e) {
       if (!m_in_contact[e]) continue;
       const std::uint32_t j = m_partner[e];
-      records.push_back({particles.id[i], is_wall_partner(j) ? j : particles.id[j], m_displacement[e]});
+      records.push_back({particles.id[i], is_wall_partner(j) ? j : particles.id[j], displacement(e)});
     }
   }
   return records;
@@ -203,7 +203,7 @@ std::vector<ContactRecord> NeighbourList::export_history(const Particles& partic
 
 std::size_t NeighbourList::bytes() const {
   return m_row_start.capacity() * sizeof(std::uint32_t) + m_partner.capacity() * sizeof(std::uint32_t) +
-         m_displacement.capacity() * sizeof(Vec3) + m_in_contact.capacity() +
+         m_displacement.capacity() * sizeof(SpringStore) + m_in_contact.capacity() +
          m_reference_position.capacity() * sizeof(float) +
          m_block_start.capacity() * sizeof(std::uint32_t);
 }

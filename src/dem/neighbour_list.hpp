@@ -56,8 +56,16 @@ class NeighbourList {
   std::uint32_t row_begin(std::size_t row) const { return m_row_start[row]; }
   std::uint32_t row_end(std::size_t row) const { return m_row_start[row + 1]; }
   std::uint32_t partner(std::size_t entry) const { return m_partner[entry]; }
-  Vec3& displacement(std::size_t entry) { return m_displacement[entry]; }
-  const Vec3& displacement(std::size_t entry) const { return m_displacement[entry]; }
+  // The tangential spring ξ of an entry [m]. Stored in single precision: |ξ| is at most μ F_n / k_t
+  // (micrometres), so the float's 6e-8 relative rounding is far below anything the contact law
+  // resolves, and it saves 12 bytes per entry (the memory target of the 250k-particle bed).
+  Vec3 displacement(std::size_t entry) const {
+    const SpringStore& s = m_displacement[entry];
+    return {{double(s.c[0]), double(s.c[1]), double(s.c[2])}};
+  }
+  void set_displacement(std::size_t entry, const Vec3& spring) {
+    m_displacement[entry] = {{float(spring[0]), float(spring[1]), float(spring[2])}};
+  }
   bool in_contact(std::size_t entry) const { return m_in_contact[entry] != 0; }
   void set_in_contact(std::size_t entry, bool touching) { m_in_contact[entry] = touching ? 1 : 0; }
   std::int64_t n_builds() const { return m_n_builds; }
@@ -75,10 +83,14 @@ class NeighbourList {
   void restore_history(const Particles& particles, std::span<const ContactRecord> history);
   void cut_blocks();
 
+  struct SpringStore {
+    float c[3];
+  };
+
   double m_skin;
   std::vector<std::uint32_t> m_row_start;
   std::vector<std::uint32_t> m_partner;
-  std::vector<Vec3> m_displacement;
+  std::vector<SpringStore> m_displacement;
   std::vector<std::uint8_t> m_in_contact;
   std::vector<float> m_reference_position;  // x, y, z per slot at the build; float suffices for skin/2
   std::vector<std::uint32_t> m_block_start;

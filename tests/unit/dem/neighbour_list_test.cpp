@@ -91,11 +91,12 @@ TEST_CASE("contact springs follow their pair of ids through a rebuild with re-so
   dem::NeighbourList list(skin);
   list.build(p, walls, grid, {});
   // A spring value unique to each (row id, partner id) pair, as seen from the row particle.
-  auto spring_of = [](dem::ParticleId a, std::uint32_t b) { return Vec3{{double(a), double(b), 1.0}}; };
+  // Small integers, so that the single-precision store holds them exactly.
+  auto spring_of = [](dem::ParticleId a, std::uint32_t b) { return Vec3{{double(a), double(b % 65536u), 1.0}}; };
   for (std::size_t i = 0; i < list.n_rows(); ++i)
     for (std::uint32_t e = list.row_begin(i); e < list.row_end(i); ++e) {
       const std::uint32_t j = list.partner(e);
-      list.displacement(e) = spring_of(p.id[i], dem::is_wall_partner(j) ? j : p.id[j]);
+      list.set_displacement(e, spring_of(p.id[i], dem::is_wall_partner(j) ? j : p.id[j]));
       list.set_in_contact(e, true);
     }
   const auto history = list.export_history(p);
