@@ -15,6 +15,10 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
   const Vec3 wi = particles.angular_velocity[i];
   const double ri = particles.radius[i];
   const double mi = particles.mass[i];
+  // Damping of a pair of equal masses and of the walls, computed once per row: in a monodisperse bed
+  // this saves a division and a square root per contact.
+  const double equal_mass_damping = laws.particle_particle.normal_damping(0.5 * mi);
+  const double wall_damping = laws.particle_wall.normal_damping(mi);
   Vec3 force_i, torque_i;
 
   for (std::uint32_t entry = list.row_begin(i); entry < list.row_end(i); ++entry) {
@@ -22,7 +26,7 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
     const bool was_in_contact = list.in_contact(entry);
     const bool is_wall = is_wall_partner(j);
     Vec3 normal, relative_velocity;
-    double overlap, effective_mass, partner_radius = 0.0;
+    double overlap, normal_damping, partner_radius = 0.0;
     const LinearSpringDashpot* law;
     if (is_wall) {
       const Wall& wall = walls[j - wall_partner(0)];
@@ -30,7 +34,7 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
       if (overlap <= 0.0 && !was_in_contact) continue;
       normal = -wall.normal;
       relative_velocity = vi + cross(ri * wi, normal);
-      effective_mass = mi;
+      normal_damping = wall_damping;
       law = &laws.particle_wall;
     } else {
       const Vec3 d = particles.position[j] - xi;
@@ -44,7 +48,7 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
       partner_radius = rj;
       relative_velocity = vi - particles.velocity[j] + cross(ri * wi + rj * particles.angular_velocity[j], normal);
       const double mj = particles.mass[j];
-      effective_mass = mi * mj / (mi + mj);
+      normal_damping = mj == mi ? equal_mass_damping : laws.particle_particle.normal_damping(mi * mj / (mi + mj));
       law = &laws.particle_particle;
     }
 
@@ -55,7 +59,7 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
       else ++statistics.n_contacts;
       statistics.largest_overlap = std::max(statistics.largest_overlap, overlap);
       Vec3 spring = list.displacement(entry);
-      force = law->force(overlap, normal, relative_velocity, effective_mass, time_step, !was_in_contact, spring,
+      force = law->force(overlap, normal, relative_velocity, normal_damping, time_step, !was_in_contact, spring,
                          tangential_force);
       list.set_displacement(entry, spring);
     } else if (was_in_contact) {
@@ -69,7 +73,7 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
                                        ? (normal_speed > 0.0 ? std::min(1.0, overlap / (normal_speed * time_step)) : 0.5)
                                        : (normal_speed < 0.0 ? std::max(0.0, 1.0 - overlap / (normal_speed * time_step)) : 0.5);
       Vec3 tangential_jump;
-      const Vec3 jump = law->event_jump(normal, relative_velocity, effective_mass, tangential_jump);
+      const Vec3 jump = law->event_jump(normal, relative_velocity, normal_damping, tangential_jump);
       force += (step_fraction - 0.5) * jump;
       tangential_force += (step_fraction - 0.5) * tangential_jump;
       list.set_in_contact(entry, overlap > 0.0);

@@ -5,7 +5,7 @@
 //   F_n = -k_n δ n - η_n v_n,         η_n = 2 ζ sqrt(m_eff k_n),  ζ = -ln e / sqrt(π² + ln² e),
 // which makes the restitution exactly e and the contact last t_c = π / (sqrt(k_n/m_eff) sqrt(1-ζ²)).
 // Tangential force from a history spring ξ (the tangential displacement, Cundall & Strack 1979):
-//   ξ is rotated into the current contact plane (magnitude kept), then ξ += v_t Δt,
+//   ξ is projected into the current contact plane, then ξ += v_t Δt,
 //   F_t = -k_t ξ - η_t v_t, truncated to |F_t| <= μ |F_n|; when truncated the spring is reset to
 //   ξ = -(F_t + η_t v_t)/k_t so that it stays consistent with the sliding force (LAMMPS hooke/history).
 // Time staggering of the spring: the stored ξ is the spring at the end of the step being taken. With
@@ -83,13 +83,16 @@ struct LinearSpringDashpot {
         limit_force(p.limit_force) {}
 
   // Returns the force on i [N] and writes the tangential force into `tangential_force` (for the
-  // torque, R_i n × F_t). `normal` points from i to its partner; `overlap` [m] > 0;
+  // torque, R_i n × F_t). `normal` points from i to its partner; `overlap` [m] > 0; `normal_damping`
+  // is η_n of the pair (normal_damping(m_eff), hoisted out so the pair loop can reuse it);
   // `relative_velocity` [m/s] is v_ij at the contact point; `displacement` [m] is updated in place.
-  Vec3 force(double overlap, const Vec3& normal, const Vec3& relative_velocity, double effective_mass,
+  // η_n [N s/m] of a pair with effective mass m_eff [kg].
+  double normal_damping(double effective_mass) const { return normal_damping_factor * std::sqrt(effective_mass); }
+
+  Vec3 force(double overlap, const Vec3& normal, const Vec3& relative_velocity, double normal_damping,
              double time_step, bool is_new_contact, Vec3& displacement, Vec3& tangential_force) const {
     const double normal_speed = dot(relative_velocity, normal);
     const Vec3 tangential_velocity = relative_velocity - normal_speed * normal;
-    const double normal_damping = normal_damping_factor * std::sqrt(effective_mass);
 
     // Signed normal force along n; negative is repulsive (pushes i away from its partner).
     double normal_component = -normal_stiffness * overlap - normal_damping * normal_speed;
@@ -101,10 +104,10 @@ struct LinearSpringDashpot {
     const double spring_step = spring_step_fraction * time_step;
     double increment_time = spring_step;
     if (!is_new_contact) {
-      const double old_length_squared = dot(displacement, displacement);
+      // Projection onto the new tangent plane: the normal turns by ~v h / R ≈ 4e-3 rad per step, so
+      // the spring shortens by a relative 1e-5 per step; restoring the length would cost a square
+      // root and a division per contact for no measurable change (LAMMPS hooke/history projects too).
       displacement -= dot(displacement, normal) * normal;
-      const double new_length_squared = dot(displacement, displacement);
-      if (new_length_squared > 0.0) displacement *= std::sqrt(old_length_squared / new_length_squared);
     } else {
       // A new contact: it began overlap / v_n ago (at most a step), and the stored spring runs
       // spring_lag steps ahead of the evaluation time.
@@ -131,10 +134,9 @@ struct LinearSpringDashpot {
   // The dashpot force on i [N] at zero overlap for the current velocities, the jump of a contact
   // event: -η_n v_n n - η_t v_t, the tangential part capped at μ times the normal part. Writes the
   // tangential part into `tangential_jump` (for the torque).
-  Vec3 event_jump(const Vec3& normal, const Vec3& relative_velocity, double effective_mass,
+  Vec3 event_jump(const Vec3& normal, const Vec3& relative_velocity, double normal_damping,
                   Vec3& tangential_jump) const {
     const double normal_speed = dot(relative_velocity, normal);
-    const double normal_damping = normal_damping_factor * std::sqrt(effective_mass);
     double normal_component = -normal_damping * normal_speed;
     if (limit_force && normal_component > 0.0) normal_component = 0.0;
     tangential_jump = (-tangential_damping_ratio * normal_damping) * (relative_velocity - normal_speed * normal);

@@ -74,8 +74,12 @@ void DemSolver::maintain_neighbour_list() {
 }
 
 void DemSolver::evaluate_forces(const ContactLaws& laws) {
-  std::fill(m_particles.force.begin(), m_particles.force.end(), Vec3{});
-  std::fill(m_particles.torque.begin(), m_particles.torque.end(), Vec3{});
+  const std::size_t n = m_particles.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    m_particles.force[i] = Vec3{};
+    m_particles.torque[i] = Vec3{};
+  }
   if (m_external_forces) m_external_forces(m_particles);
   m_statistics = add_contact_forces(m_particles, m_list, m_walls, laws, m_settings.time_step);
   FREEBOARD_CHECK(m_statistics.largest_overlap < 0.25 * m_smallest_diameter, SolverError,

@@ -31,6 +31,8 @@ void advance_adams_bashforth(Particles& particles, const Vec3& gravity, double t
   const double h0 = time_step * w0, h1 = time_step * w1, h2 = time_step * w2;
   auto& history = particles.history;
   const std::size_t n = particles.size();
+  // The newest rates overwrite the oldest level in place and the two levels then swap roles, which
+  // halves the history writes of this memory-bound loop compared with shifting every level.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 v = particles.velocity[i];
@@ -40,13 +42,13 @@ void advance_adams_bashforth(Particles& particles, const Vec3& gravity, double t
     particles.velocity[i] += h0 * a + h1 * history.acceleration[0][i] + h2 * history.acceleration[1][i];
     particles.angular_velocity[i] +=
         h0 * alpha + h1 * history.angular_acceleration[0][i] + h2 * history.angular_acceleration[1][i];
-    history.velocity[1][i] = history.velocity[0][i];
-    history.velocity[0][i] = v;
-    history.acceleration[1][i] = history.acceleration[0][i];
-    history.acceleration[0][i] = a;
-    history.angular_acceleration[1][i] = history.angular_acceleration[0][i];
-    history.angular_acceleration[0][i] = alpha;
+    history.velocity[1][i] = v;
+    history.acceleration[1][i] = a;
+    history.angular_acceleration[1][i] = alpha;
   }
+  history.velocity[0].swap(history.velocity[1]);
+  history.acceleration[0].swap(history.acceleration[1]);
+  history.angular_acceleration[0].swap(history.angular_acceleration[1]);
   if (particles.n_history_levels < 2) ++particles.n_history_levels;
 }
 
