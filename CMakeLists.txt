@@ -14,6 +14,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt never needs to set errno here (arguments are non-negative by construction); without this flag
+# every square root in the contact loop carries a compare-and-branch to a library call.
+add_compile_options(-fno-math-errno)
 if(FREEBOARD_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -27,12 +30,8 @@ if(FREEBOARD_TESTS)
   find_package(Catch2 2 REQUIRED)
 endif()
 
-# Provenance compiled into the binary: written to every output file and printed at start-up.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE FREEBOARD_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT FREEBOARD_GIT_HASH)
-  set(FREEBOARD_GIT_HASH "unknown")
-endif()
+# Provenance compiled into the binary: written to every output file and printed at start-up. The git
+# hash is refreshed at every build (src/core/CMakeLists.txt), the flags at configure time.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" FREEBOARD_BUILD_TYPE_UPPER)
 set(FREEBOARD_BUILD_FLAGS "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS_${FREEBOARD_BUILD_TYPE_UPPER}} native=${FREEBOARD_NATIVE}")
 

@@ -1,5 +1,8 @@
-// Build provenance, filled from compile definitions set in src/core/CMakeLists.txt.
+// Build provenance, filled from compile definitions set in src/core/CMakeLists.txt and the git hash
+// header written at build time (cmake/write_git_hash.cmake).
 #include "core/build_info.hpp"
+
+#include "core/git_hash.hpp"
 
 namespace freeboard {
 

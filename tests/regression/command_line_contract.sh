@@ -52,4 +52,20 @@ for file in particles_000000.h5 particles_000001.h5 particles_000002.h5 particle
   [ -s "$work/run/$file" ] || fail "missing output $file"
 done
 ls "$work/run" | grep -q '\.tmp' && fail "temporary file left behind"
+
+# A later case starts from the saved bed of the first one.
+cat > "$work/resume_bed.toml" <<TOML
+[run]
+end_time = 0.00025
+[domain]
+size = [0.03, 0.03, 0.0096]
+[particles]
+count = 500
+initial_bed = "$work/run/final.h5"
+[output]
+snapshot_interval = 0.0
+TOML
+"$freeboard" run "$work/resume_bed.toml" --out "$work/from_bed" --quiet > "$work/from_bed.txt"
+grep -q "particles=500" "$work/from_bed.txt" || fail "run from a saved bed lost particles"
+grep -q "status=finished" "$work/from_bed.txt" || fail "run from a saved bed did not finish"
 echo "command-line contract: all checks passed"
