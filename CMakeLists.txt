@@ -22,7 +22,7 @@ if(FREEBOARD_NATIVE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(SUNDIALS REQUIRED)
+find_package(SUNDIALS REQUIRED COMPONENTS arkode nvecserial)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The DEM performance study recorded in docs/performance.md: the 250,000-particle reference bed on 1 and 2
-# threads (three repeats each, to show the spread), then Freeboard against LAMMPS at both thread counts.
+# threads (three alternating repeats each, to show the spread), then Freeboard against LAMMPS at both
+# thread counts (three alternating repeats, ratio of the medians).
 # Usage: bench/dem-study.sh [--particles N] [--steps S]    (defaults 250000 and 400)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,8 +17,9 @@ done
 mkdir -p bench/beds
 bed="bench/beds/bed_${particles}.h5"
 echo "study=dem particles=$particles steps=$steps machine_cores=$(nproc) cpu=\"$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)\""
-for threads in 1 2; do
-  for repeat in 1 2 3; do
+# Thread counts alternate, so that drift of the virtual machine's speed hits both alike.
+for repeat in 1 2 3; do
+  for threads in 1 2; do
     build/freeboard bench dem --particles "$particles" --steps "$steps" --threads "$threads" --bed "$bed" --quiet |
       grep -E '^(threads|particle_steps_per_second|contacts_per_particle|peak_rss_bytes|bytes_per_particle|data_bytes_per_particle|git_hash)=' |
       tr '\n' ' '
@@ -25,7 +27,8 @@ for threads in 1 2; do
   done
 done
 for threads in 1 2; do
-  bash bench/compare-lammps.sh --particles "$particles" --steps "$steps" --threads "$threads" |
-    grep -E '^(threads|freeboard_particle_steps_per_second|lammps_particle_steps_per_second|ratio)=' | tr '\n' ' '
+  bash bench/compare-lammps.sh --particles "$particles" --steps "$steps" --threads "$threads" --repeats 3 |
+    grep -E '^(threads|freeboard_particle_steps_per_second|lammps_particle_steps_per_second|ratio|freeboard_runs|lammps_runs)=' |
+    tr '\n' ' '
   echo
 done
