@@ -82,13 +82,13 @@ struct LinearSpringDashpot {
         tangential_damping_ratio(p.tangential_damping_ratio),
         limit_force(p.limit_force) {}
 
+  // η_n [N s/m] of a pair with effective mass m_eff [kg].
+  double normal_damping(double effective_mass) const { return normal_damping_factor * std::sqrt(effective_mass); }
+
   // Returns the force on i [N] and writes the tangential force into `tangential_force` (for the
   // torque, R_i n × F_t). `normal` points from i to its partner; `overlap` [m] > 0; `normal_damping`
   // is η_n of the pair (normal_damping(m_eff), hoisted out so the pair loop can reuse it);
   // `relative_velocity` [m/s] is v_ij at the contact point; `displacement` [m] is updated in place.
-  // η_n [N s/m] of a pair with effective mass m_eff [kg].
-  double normal_damping(double effective_mass) const { return normal_damping_factor * std::sqrt(effective_mass); }
-
   Vec3 force(double overlap, const Vec3& normal, const Vec3& relative_velocity, double normal_damping,
              double time_step, bool is_new_contact, Vec3& displacement, Vec3& tangential_force) const {
     const double normal_speed = dot(relative_velocity, normal);
@@ -99,8 +99,7 @@ struct LinearSpringDashpot {
     if (limit_force && normal_component > 0.0) normal_component = 0.0;
     const Vec3 normal_force = normal_component * normal;
 
-    // Rotate the stored spring into the current tangent plane, keeping its length (frame
-    // invariance), then extend it by this step's tangential sliding.
+    // Bring the stored spring into the current tangent plane, then extend it by this step's sliding.
     const double spring_step = spring_step_fraction * time_step;
     double increment_time = spring_step;
     if (!is_new_contact) {
@@ -114,19 +113,21 @@ struct LinearSpringDashpot {
       const double contact_age = normal_speed > 0.0 ? std::min(spring_step, overlap / normal_speed) : spring_step;
       increment_time = contact_age + spring_lag * spring_step;
     }
-    const Vec3 lag = (spring_lag * spring_step) * tangential_velocity;
+    const double lag_time = spring_lag * spring_step;
     displacement += increment_time * tangential_velocity;
-    const Vec3 spring = displacement - lag;
 
+    // F_t = -k_t (ξ - lag_time v_t) - η_t v_t, with the two velocity terms folded into one.
     const double tangential_damping = tangential_damping_ratio * normal_damping;
-    tangential_force = -tangential_stiffness * spring - tangential_damping * tangential_velocity;
+    tangential_force = (-tangential_stiffness) * displacement +
+                       (tangential_stiffness * lag_time - tangential_damping) * tangential_velocity;
     const double coulomb_limit = friction * std::fabs(normal_component);
     const double tangential_squared = dot(tangential_force, tangential_force);
     if (tangential_squared > coulomb_limit * coulomb_limit) {
       tangential_force *= coulomb_limit / std::sqrt(tangential_squared);
-      displacement = tangential_stiffness > 0.0
-                         ? (-1.0 / tangential_stiffness) * (tangential_force + tangential_damping * tangential_velocity) + lag
-                         : Vec3{};
+      displacement = tangential_stiffness > 0.0 ? (-1.0 / tangential_stiffness) *
+                                                      (tangential_force + tangential_damping * tangential_velocity) +
+                                                  lag_time * tangential_velocity
+                                                : Vec3{};
     }
     return normal_force + tangential_force;
   }
