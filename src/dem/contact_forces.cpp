@@ -20,6 +20,10 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
   const double equal_mass_damping = laws.particle_particle.normal_damping(0.5 * mi);
   const double wall_damping = laws.particle_wall.normal_damping(mi);
   Vec3 force_i, torque_i;
+  // Row-local tallies: updating `statistics` through the reference would force a store and reload
+  // per contact, since the compiler cannot rule out that it aliases the force arrays.
+  std::int64_t n_contacts = 0, n_wall_contacts = 0;
+  double largest_overlap = statistics.largest_overlap;
 
   for (std::uint32_t entry = list.row_begin(i); entry < list.row_end(i); ++entry) {
     const std::uint32_t j = list.partner(entry);
@@ -55,9 +59,9 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
     Vec3 force, tangential_force;
     const double normal_speed = dot(relative_velocity, normal);  // > 0 approaching
     if (overlap > 0.0) {
-      if (is_wall) ++statistics.n_wall_contacts;
-      else ++statistics.n_contacts;
-      statistics.largest_overlap = std::max(statistics.largest_overlap, overlap);
+      if (is_wall) ++n_wall_contacts;
+      else ++n_contacts;
+      largest_overlap = std::max(largest_overlap, overlap);
       Vec3 spring = list.displacement(entry);
       force = law->force(overlap, normal, relative_velocity, normal_damping, time_step, !was_in_contact, spring,
                          tangential_force);
@@ -90,6 +94,9 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
   }
   particles.force[i] += force_i;
   particles.torque[i] += torque_i;
+  statistics.n_contacts += n_contacts;
+  statistics.n_wall_contacts += n_wall_contacts;
+  statistics.largest_overlap = largest_overlap;
 }
 
 void merge(ContactStatistics& into, const ContactStatistics& part) {
