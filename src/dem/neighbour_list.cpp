@@ -184,7 +184,8 @@ bool NeighbourList::needs_rebuild(const Particles& particles) const {
       const double d = particles.position[i][a] - double(m_reference_position[3 * i + a]);
       squared += d * d;
     }
-    if (squared > limit) moved_too_far = 1;
+    // Written so that a NaN position also asks for a rebuild, whose health check then reports it.
+    if (!(squared <= limit)) moved_too_far = 1;
   }
   return moved_too_far != 0;
 }

@@ -1,6 +1,9 @@
-// Contact law and pair loop invariants: Newton's third law and the Coulomb bound.
+// Contact law and pair loop invariants: Newton's third law, the Coulomb bound, and the health check.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include "core/error.hpp"
 #include "core/random.hpp"
 #include "dem/contact_forces.hpp"
 #include "dem/dem_solver.hpp"
@@ -60,4 +63,18 @@ TEST_CASE("tangential force never exceeds the Coulomb limit", "[unit][dem][conta
   }
   // μ = 0.3, reached and held within rounding.
   CHECK(largest_ratio == approx(0.3, 1e-12, 0.0));
+}
+
+TEST_CASE("a non-finite particle state ends the run with a SolverError naming the particle", "[unit][dem][health]") {
+  const double d = testing::paper_diameter;
+  dem::Particles p = testing::paper_particles({{{5 * d, 5 * d, 5 * d}}, {{7 * d, 5 * d, 5 * d}}});
+  dem::DemSolver solver(testing::paper_settings({{10 * d, 10 * d, 10 * d}}), std::move(p));
+  solver.step();
+  solver.particles().position[1][0] = std::nan("");
+  try {
+    solver.step();
+    FAIL("no error for a NaN position");
+  } catch (const SolverError& error) {
+    CHECK_THAT(error.what(), Catch::Matchers::Contains("particle 1") && Catch::Matchers::Contains("non-finite"));
+  }
 }
