@@ -7,6 +7,15 @@ namespace freeboard::dem {
 
 namespace {
 
+// θ of a contact that began (overlap > 0) or ended (overlap <= 0, the gap is -overlap) since the last
+// evaluation: the fraction of the step spent in contact, from the overlap or gap and the normal speed
+// (> 0 approaching). 1/2, which means no correction, when the speed gives no estimate, as for
+// particles placed overlapping.
+double event_step_fraction(double overlap, double normal_speed, double time_step) {
+  if (overlap > 0.0) return normal_speed > 0.0 ? std::min(1.0, overlap / (normal_speed * time_step)) : 0.5;
+  return normal_speed < 0.0 ? std::max(0.0, 1.0 - overlap / (normal_speed * time_step)) : 0.5;
+}
+
 // Forces of the contacts in row i; partner forces are written directly (the colouring makes it safe).
 void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, std::span<const Wall> walls,
                     const ContactLaws& laws, double time_step, ContactStatistics& statistics) {
@@ -70,12 +79,7 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
       list.set_displacement(entry, Vec3{});
     }
     if ((overlap > 0.0) != was_in_contact) {
-      // A contact began or ended since the last evaluation. θ, the fraction of the step spent in
-      // contact, follows from the overlap (or gap) and the normal speed; 1/2 (no correction) when the
-      // speed gives no estimate, as for particles placed overlapping.
-      const double step_fraction = overlap > 0.0
-                                       ? (normal_speed > 0.0 ? std::min(1.0, overlap / (normal_speed * time_step)) : 0.5)
-                                       : (normal_speed < 0.0 ? std::max(0.0, 1.0 - overlap / (normal_speed * time_step)) : 0.5);
+      const double step_fraction = event_step_fraction(overlap, normal_speed, time_step);
       Vec3 tangential_jump;
       const Vec3 jump = law->event_jump(normal, relative_velocity, normal_damping, tangential_jump);
       force += (step_fraction - 0.5) * jump;

@@ -94,9 +94,7 @@ struct LinearSpringDashpot {
     const double normal_speed = dot(relative_velocity, normal);
     const Vec3 tangential_velocity = relative_velocity - normal_speed * normal;
 
-    // Signed normal force along n; negative is repulsive (pushes i away from its partner).
-    double normal_component = -normal_stiffness * overlap - normal_damping * normal_speed;
-    if (limit_force && normal_component > 0.0) normal_component = 0.0;
+    const double normal_component = signed_normal_force(overlap, normal_speed, normal_damping);
     const Vec3 normal_force = normal_component * normal;
 
     // Bring the stored spring into the current tangent plane, then extend it by this step's sliding.
@@ -120,10 +118,7 @@ struct LinearSpringDashpot {
     const double tangential_damping = tangential_damping_ratio * normal_damping;
     tangential_force = (-tangential_stiffness) * displacement +
                        (tangential_stiffness * lag_time - tangential_damping) * tangential_velocity;
-    const double coulomb_limit = friction * std::fabs(normal_component);
-    const double tangential_squared = dot(tangential_force, tangential_force);
-    if (tangential_squared > coulomb_limit * coulomb_limit) {
-      tangential_force *= coulomb_limit / std::sqrt(tangential_squared);
+    if (cap_at_coulomb_limit(tangential_force, normal_component)) {
       displacement = tangential_stiffness > 0.0 ? (-1.0 / tangential_stiffness) *
                                                       (tangential_force + tangential_damping * tangential_velocity) +
                                                   lag_time * tangential_velocity
@@ -138,14 +133,27 @@ struct LinearSpringDashpot {
   Vec3 event_jump(const Vec3& normal, const Vec3& relative_velocity, double normal_damping,
                   Vec3& tangential_jump) const {
     const double normal_speed = dot(relative_velocity, normal);
-    double normal_component = -normal_damping * normal_speed;
-    if (limit_force && normal_component > 0.0) normal_component = 0.0;
+    const double normal_component = signed_normal_force(0.0, normal_speed, normal_damping);
     tangential_jump = (-tangential_damping_ratio * normal_damping) * (relative_velocity - normal_speed * normal);
-    const double coulomb_limit = friction * std::fabs(normal_component);
-    const double tangential_squared = dot(tangential_jump, tangential_jump);
-    if (tangential_squared > coulomb_limit * coulomb_limit)
-      tangential_jump *= coulomb_limit / std::sqrt(tangential_squared);
+    cap_at_coulomb_limit(tangential_jump, normal_component);
     return normal_component * normal + tangential_jump;
+  }
+
+ private:
+  // Normal force along n [N] for overlap δ and approach speed v_n; negative is repulsive (pushes i
+  // away from its partner). With limit_force an attractive result is clipped to zero.
+  double signed_normal_force(double overlap, double normal_speed, double normal_damping) const {
+    const double component = -normal_stiffness * overlap - normal_damping * normal_speed;
+    return limit_force && component > 0.0 ? 0.0 : component;
+  }
+
+  // Scales `tangential` down to μ |F_n| if it is longer; returns whether it did (the contact slides).
+  bool cap_at_coulomb_limit(Vec3& tangential, double normal_component) const {
+    const double coulomb_limit = friction * std::fabs(normal_component);
+    const double tangential_squared = dot(tangential, tangential);
+    if (tangential_squared <= coulomb_limit * coulomb_limit) return false;
+    tangential *= coulomb_limit / std::sqrt(tangential_squared);
+    return true;
   }
 };
 

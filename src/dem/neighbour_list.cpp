@@ -25,16 +25,9 @@ void NeighbourList::build(const Particles& particles, std::span<const Wall> wall
   // The rows are a function of the float-rounded reference positions only, so that a run restored from
   // a checkpoint (which stores them) rebuilds exactly the same rows at exactly the same steps.
   m_reference_position.resize(3 * n);
-  std::vector<Vec3> reference(n);
   for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < 3; ++a) {
-      m_reference_position[3 * i + a] = float(particles.position[i][a]);
-      reference[i][a] = double(m_reference_position[3 * i + a]);
-    }
-  search(particles, reference, walls, grid);
-  restore_history(particles, history);
-  cut_blocks();
-  ++m_n_builds;
+    for (int a = 0; a < 3; ++a) m_reference_position[3 * i + a] = float(particles.position[i][a]);
+  build_from_reference(particles, walls, grid, history);
 }
 
 void NeighbourList::restore(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
@@ -43,6 +36,11 @@ void NeighbourList::restore(const Particles& particles, std::span<const Wall> wa
                   "neighbour list: " << reference_position.size() / 3 << " reference positions for "
                                      << particles.size() << " particles");
   m_reference_position.assign(reference_position.begin(), reference_position.end());
+  build_from_reference(particles, walls, grid, history);
+}
+
+void NeighbourList::build_from_reference(const Particles& particles, std::span<const Wall> walls,
+                                         const CellGrid& grid, std::span<const ContactRecord> history) {
   std::vector<Vec3> reference(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i)
     for (int a = 0; a < 3; ++a) reference[i][a] = double(m_reference_position[3 * i + a]);

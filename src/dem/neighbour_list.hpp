@@ -78,6 +78,9 @@ class NeighbourList {
   std::size_t bytes() const;
 
  private:
+  // Rows, springs and blocks from m_reference_position: the one code path of build and restore.
+  void build_from_reference(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
+                            std::span<const ContactRecord> history);
   void search(const Particles& particles, std::span<const Vec3> reference, std::span<const Wall> walls,
               const CellGrid& grid);
   void restore_history(const Particles& particles, std::span<const ContactRecord> history);
