@@ -1,6 +1,7 @@
 // freeboard: the command-line entry point. Parses the command, validates input, dispatches.
 //
-//   freeboard run CASE.toml [--out DIR] [--threads N] [--quiet]
+//   freeboard run CASE.toml [--out DIR] [--threads N] [--max-steps N] [--quiet]
+//   freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
 //   freeboard check CASE.toml          validate only, write nothing
 //   freeboard defaults                 print the fully commented template case
 //   freeboard bench dem --particles N --steps S --threads T [--bed FILE]
@@ -11,13 +12,16 @@
 #include <omp.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/coupled_benchmark.hpp"
 #include "app/dem_benchmark.hpp"
-#include "app/dem_run.hpp"
+#include "app/case_run.hpp"
+#include "app/run_checkpoint.hpp"
 #include "app/flow_benchmark.hpp"
 #include "casefile/case_config.hpp"
 #include "core/build_info.hpp"
@@ -30,8 +34,12 @@ using freeboard::CaseError;
 constexpr const char* usage = R"(freeboard: CFD-DEM simulation of gas-fluidized beds
 
 usage:
-  freeboard run CASE.toml [--out DIR] [--threads N] [--quiet]
-      run a case; outputs go to DIR (default: the case's output.directory)
+  freeboard run CASE.toml [--out DIR] [--threads N] [--max-steps N] [--quiet]
+      run a case; outputs go to DIR (default: the case's output.directory); --max-steps stops
+      cleanly with a checkpoint after N time-loop steps (gas steps of a cfd-dem case)
+  freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
+      continue the run in DIR from DIR/checkpoint.h5, bit for bit with the same thread count (the
+      checkpoint's, unless --threads says otherwise); CASE, when given, may change run.end_time only
   freeboard check CASE.toml
       validate a case file and report every problem; writes nothing
   freeboard defaults
@@ -51,8 +59,8 @@ exit codes: 0 success, 1 runtime failure, 2 bad input, 130 stopped by a signal
 
 struct Arguments {
   std::vector<std::string> positional;
-  std::string out, bed, linear_solver, coupling, freeze_pressure_matrix;   // empty: the solver defaults
-  long long threads = 0, particles = 20000, steps = 0;   // steps 0: the benchmark's own default
+  std::string out, bed, linear_solver, coupling, freeze_pressure_matrix, resume;   // empty: the defaults
+  long long threads = 0, particles = 20000, steps = 0, max_steps = 0;   // steps 0: the benchmark's own default
   double velocity_relaxation = 0.0, pressure_relaxation = 0.0;   // 0: the solver's defaults
   bool quiet = false, log = false;
 };
@@ -97,6 +105,8 @@ Arguments parse(int argc, char** argv) {
     else if (word == "--threads") arguments.threads = integer_option(word, value(), 1, 1024);
     else if (word == "--particles") arguments.particles = integer_option(word, value(), 1, 100000000);
     else if (word == "--steps") arguments.steps = integer_option(word, value(), 1, 1000000000);
+    else if (word == "--max-steps") arguments.max_steps = integer_option(word, value(), 1, 1000000000000LL);
+    else if (word == "--resume") arguments.resume = value();
     else if (word == "--linear-solver") arguments.linear_solver = value();
     else if (word == "--coupling") arguments.coupling = value();
     else if (word == "--velocity-relaxation") arguments.velocity_relaxation = fraction_option(word, value());
@@ -119,6 +129,27 @@ std::string joined(int argc, char** argv) {
   return text;
 }
 
+// `freeboard run [CASE] --resume DIR`: the case and thread count of the checkpoint unless overridden.
+int resume_run(const Arguments& arguments, const std::string& command_line) {
+  FREEBOARD_CHECK(arguments.positional.size() <= 1, CaseError,
+                  "command line: 'run --resume DIR' takes at most one case file; see freeboard --help");
+  FREEBOARD_CHECK(arguments.out.empty(), CaseError,
+                  "command line: --out cannot be combined with --resume: a resumed run writes into DIR");
+  const std::filesystem::path directory = arguments.resume;
+  const std::filesystem::path checkpoint = directory / "checkpoint.h5";
+  const freeboard::app::CheckpointOrigin origin = freeboard::app::read_checkpoint_origin(checkpoint);
+  std::optional<freeboard::casefile::CaseConfig> given;
+  if (!arguments.positional.empty()) given = freeboard::casefile::read_case_file(arguments.positional[0]);
+  const auto config = freeboard::app::case_to_resume(checkpoint, origin, given ? &*given : nullptr);
+  const int threads = arguments.threads > 0 ? int(arguments.threads) : int(origin.threads);
+  if (threads != origin.threads)
+    std::fprintf(stderr, "warning: resuming with %d threads, the checkpoint was written with %lld: the run continues, "
+                         "but not bit for bit\n", threads, static_cast<long long>(origin.threads));
+  omp_set_num_threads(threads);
+  freeboard::app::RunOptions options{directory, threads, arguments.quiet, command_line, true, arguments.max_steps};
+  return freeboard::app::run_case(config, options);
+}
+
 int dispatch(int argc, char** argv) {
   const std::string command = argc > 1 ? argv[1] : "--help";
   if (command == "--help" || command == "-h" || command == "help") {
@@ -135,6 +166,7 @@ int dispatch(int argc, char** argv) {
     std::fputs(freeboard::casefile::defaults_template().c_str(), stdout);
     return 0;
   }
+  if (command == "run" && !arguments.resume.empty()) return resume_run(arguments, joined(argc, argv));
   if (command == "check" || command == "run") {
     FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
                     "command line: '" << command << "' takes exactly one case file; see freeboard --help");
@@ -146,8 +178,8 @@ int dispatch(int argc, char** argv) {
     const int threads = arguments.threads > 0 ? int(arguments.threads) : omp_get_max_threads();
     omp_set_num_threads(threads);
     freeboard::app::RunOptions options{arguments.out.empty() ? config.output.directory : arguments.out, threads,
-                                       arguments.quiet, joined(argc, argv)};
-    return freeboard::app::run_dem_case(config, options);
+                                       arguments.quiet, joined(argc, argv), false, arguments.max_steps};
+    return freeboard::app::run_case(config, options);
   }
   if (command == "bench") {
     FREEBOARD_CHECK(arguments.positional.size() == 1 &&

@@ -57,6 +57,7 @@ CaseConfig build_config(const ResolvedValues& values) {
 
   config.run.end_time = values.real("run", "end_time");
   config.run.time_step = values.real("run", "time_step");
+  config.run.model = enum_from_name<Model>(model_names, values.text("run", "model"));
   config.run.integrator = enum_from_name<Integrator>(integrator_names, values.text("run", "integrator"));
   config.run.force_time_step = values.boolean("run", "force_time_step");
   config.run.seed = values.integer("run", "seed");
@@ -123,6 +124,7 @@ CaseConfig build_config(const ResolvedValues& values) {
   config.neighbour.sort_interval = values.integer("neighbour", "sort_interval");
 
   config.output.snapshot_interval = values.real("output", "snapshot_interval");
+  config.output.checkpoint_interval = values.real("output", "checkpoint_interval");
   config.output.directory = values.text("output", "directory");
   return config;
 }

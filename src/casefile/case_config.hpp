@@ -28,10 +28,13 @@
 
 namespace freeboard::casefile {
 
+// What the case simulates: particles in the gas (the CFD-DEM model) or particles alone.
+enum class Model { cfd_dem, dem };
 enum class Integrator { adams_bashforth_3, velocity_verlet };
 enum class FillPattern { lattice, random };
 
 // Case-file spellings, indexed by the enum value; the schema's allowed choices are built from these.
+inline constexpr std::array<std::string_view, 2> model_names = {"cfd-dem", "dem"};
 inline constexpr std::array<std::string_view, 2> integrator_names = {"adams-bashforth-3", "velocity-verlet"};
 inline constexpr std::array<std::string_view, 2> fill_pattern_names = {"lattice", "random"};
 
@@ -47,6 +50,7 @@ inline constexpr std::array<std::string_view, 2> wall_slip_names = {"no-slip", "
 inline constexpr std::array<std::string_view, 6> boundary_side_names = {"x-low", "x-high", "y-low",
                                                                         "y-high", "z-low", "z-high"};
 
+constexpr std::string_view name(Model model) { return model_names[static_cast<int>(model)]; }
 constexpr std::string_view name(Integrator integrator) { return integrator_names[static_cast<int>(integrator)]; }
 constexpr std::string_view name(FillPattern fill) { return fill_pattern_names[static_cast<int>(fill)]; }
 constexpr std::string_view name(flow::EquationOfState equation) { return equation_of_state_names[static_cast<int>(equation)]; }
@@ -64,6 +68,7 @@ constexpr std::string_view side_name(Axis axis, flow::Side side) {
 struct RunConfig {
   double end_time;         // simulated time span [s]
   double time_step;        // DEM time step [s]
+  Model model;
   Integrator integrator;
   bool force_time_step;    // accept a time step above t_c/10
   std::int64_t seed;       // random number seed for fill and jitter
@@ -109,6 +114,7 @@ struct NeighbourConfig {
 
 struct OutputConfig {
   double snapshot_interval;     // [s]; 0 = final state only
+  double checkpoint_interval;   // [s]; 0 = at the end and on a stop only
   std::string directory;
   friend bool operator==(const OutputConfig&, const OutputConfig&) = default;
 };

@@ -38,6 +38,9 @@ std::vector<KeyDeclaration> declare_keys() {
       {.section = "run", .name = "time_step", .type = ValueType::real, .default_value = 2.5e-6,
        .range = open_closed(0, 1e-2), .unit = "s",
        .help = "DEM time step; must be at most t_c/10, t_c the particle contact duration."},
+      {.section = "run", .name = "model", .type = ValueType::choice,
+       .default_value = std::string(name(Model::cfd_dem)), .choices = choice_list(model_names),
+       .help = "cfd-dem: particles in the volume-averaged gas ([gas], [flow], [coupling], [[boundary]]); dem: particles only."},
       {.section = "run", .name = "integrator", .type = ValueType::choice,
        .default_value = std::string(name(Integrator::adams_bashforth_3)),
        .choices = choice_list(integrator_names), .help = "Time integration scheme of the particle motion."},
@@ -172,6 +175,9 @@ std::vector<KeyDeclaration> declare_keys() {
       // [output]
       {.section = "output", .name = "snapshot_interval", .type = ValueType::real, .default_value = 0.01,
        .range = closed(0, 1e4), .unit = "s", .help = "Simulated time between snapshots; 0 = final state only."},
+      {.section = "output", .name = "checkpoint_interval", .type = ValueType::real, .default_value = 0.1,
+       .range = closed(0, 1e4), .unit = "s",
+       .help = "Simulated time between full-state checkpoints (checkpoint.h5, for --resume); 0 = at the end and on a stop only."},
       {.section = "output", .name = "directory", .type = ValueType::string, .default_value = std::string("output"),
        .help = "Directory the output files are written to."},
 
@@ -222,7 +228,7 @@ const std::vector<SectionDeclaration>& case_sections() {
       {"particles", "Particle properties and the initial bed."},
       {"contact", "Linear spring-dashpot contact with Coulomb friction, particle-particle and particle-wall."},
       {"neighbour", "Verlet neighbour list and cell sorting."},
-      {"output", "Snapshots and where they go."},
+      {"output", "Snapshots, checkpoints and where they go."},
       {"boundary", "What the gas sees on a side of the box, one entry per side; sides not given keep the default set.",
        true},
       {"boundary.segment", "A piece of an inflow profile (inflow sides only); the faces no segment covers are closed.",

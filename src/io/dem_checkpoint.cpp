@@ -39,8 +39,9 @@ void write_history(const Group& particles_group, const dem::MultistepHistory& hi
   }
 }
 
-// History arrays are either allocated for every particle or not at all (before the first step).
-std::vector<Vec3> read_history_array(const Group& group, const std::string& name, std::size_t count) {
+// History and forcing arrays are either allocated for every particle or not at all (before the first
+// step, or without gas).
+std::vector<Vec3> read_all_or_no_rows(const Group& group, const std::string& name, std::size_t count) {
   std::vector<Vec3> values = read_vec3_dataset(group, name);
   FREEBOARD_CHECK(values.empty() || values.size() == count, IoError,
                   "HDF5 dataset " << group.describe(name) << " has " << values.size() << " rows, expected 0 or "
@@ -52,12 +53,37 @@ dem::MultistepHistory read_history(const Group& particles_group, std::size_t cou
   const Group group = particles_group.open_group("history");
   dem::MultistepHistory history;
   for (int level = 0; level < 2; ++level) {
-    history.velocity[level] = read_history_array(group, history_name("velocity", level), count);
-    history.acceleration[level] = read_history_array(group, history_name("acceleration", level), count);
+    history.velocity[level] = read_all_or_no_rows(group, history_name("velocity", level), count);
+    history.acceleration[level] = read_all_or_no_rows(group, history_name("acceleration", level), count);
     history.angular_acceleration[level] =
-        read_history_array(group, history_name("angular_acceleration", level), count);
+        read_all_or_no_rows(group, history_name("angular_acceleration", level), count);
   }
   return history;
+}
+
+// The gas forcing held over the DEM sub-steps (empty in a particle-only run).
+void write_forcing(const Group& particles_group, const dem::LinearForcing& forcing) {
+  const Group group = particles_group.create_group("forcing");
+  write_dataset(group, "coefficient", forcing.coefficient, per_particle("kg/s"));
+  write_dataset(group, "velocity", forcing.velocity, per_particle("m/s"));
+  write_dataset(group, "force", forcing.force, per_particle("N"));
+}
+
+// Checkpoints written before the coupled model carry no forcing: read as empty.
+dem::LinearForcing read_forcing(const Group& particles_group, std::size_t count) {
+  dem::LinearForcing forcing;
+  if (!particles_group.has("forcing")) return forcing;
+  const Group group = particles_group.open_group("forcing");
+  forcing.coefficient = read_double_dataset(group, "coefficient");
+  FREEBOARD_CHECK(forcing.coefficient.empty() || forcing.coefficient.size() == count, IoError,
+                  "HDF5 dataset " << group.describe("coefficient") << " has " << forcing.coefficient.size()
+                                  << " rows, expected 0 or " << count);
+  forcing.velocity = read_all_or_no_rows(group, "velocity", count);
+  forcing.force = read_all_or_no_rows(group, "force", count);
+  FREEBOARD_CHECK(forcing.velocity.size() == forcing.coefficient.size() &&
+                      forcing.force.size() == forcing.coefficient.size(),
+                  IoError, "HDF5 group " << group.describe() << " has forcing arrays of different lengths");
+  return forcing;
 }
 
 void write_particles(const Group& checkpoint, const dem::Particles& particles) {
@@ -74,6 +100,7 @@ void write_particles(const Group& checkpoint, const dem::Particles& particles) {
   write_dataset(group, "force", particles.force, per_particle("N"));
   write_dataset(group, "torque", particles.torque, per_particle("N m"));
   write_history(group, particles.history);
+  write_forcing(group, particles.forcing);
 }
 
 dem::Particles read_particles(const Group& checkpoint) {
@@ -104,6 +131,7 @@ dem::Particles read_particles(const Group& checkpoint) {
   particles.torque = read_vec3_dataset(group, "torque");
   check_rows(particles.torque.size(), count, group, "torque");
   particles.history = read_history(group, count);
+  particles.forcing = read_forcing(group, count);
   return particles;
 }
 

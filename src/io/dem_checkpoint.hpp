@@ -7,11 +7,11 @@
 // reproduce it; the contact records with their tangential springs (dem/contact_record.hpp); the
 // time, the step, the steps since the last re-sort and any named integer counters of the time loop.
 // Doubles are stored as native doubles, so they round-trip bit for bit (-0.0, denormals, infinities).
-// Everything lives below /checkpoint (layout in src/io/README.md), so that the gas state can later be
-// added as /checkpoint/gas in the same file.
+// The gas forcing held over the DEM sub-steps (dem::LinearForcing) is stored with the particles.
+// Everything lives below /checkpoint (layout in src/io/README.md), beside /checkpoint/gas.
 //
-// Deliberately not here: the gas state (a later issue), the decision when to checkpoint, and the check
-// that a restart uses the same case (src/app compares /run/case_text).
+// Deliberately not here: the gas state (io/gas_checkpoint.hpp), the decision when to checkpoint, and
+// the check that a restart uses the same case (src/app compares /run/case_text).
 #pragma once
 
 #include <cstdint>

@@ -24,7 +24,7 @@ void write_annotation(hid_t dataset, const std::string& where, const Annotation&
 
 // Creates dataset `name` of the given shape (rank 0 = scalar) and fills it from `data` in memory type `type`.
 void write_array(const Group& group, const std::string& name, hid_t type, const void* data, int rank,
-                 std::array<hsize_t, 2> dims, const Annotation& annotation) {
+                 std::array<hsize_t, 4> dims, const Annotation& annotation) {
   const std::string where = group.describe(name);
   const Handle properties(checked_id(H5Pcreate(H5P_DATASET_CREATE), "create dataset properties for", where),
                           H5Pclose);
@@ -37,7 +37,7 @@ void write_array(const Group& group, const std::string& name, hid_t type, const 
                                   "create dataset", where),
                        H5Dclose);
   // An empty selection needs no buffer, and an empty std::vector may not have one.
-  const bool is_empty = rank > 0 && dims[0] == 0;
+  const bool is_empty = rank > 0 && std::find(dims.begin(), dims.begin() + rank, hsize_t(0)) != dims.begin() + rank;
   if (!is_empty) {
     check_hdf5(H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write dataset", where);
   }
@@ -46,7 +46,7 @@ void write_array(const Group& group, const std::string& name, hid_t type, const 
 
 void write_rows(const Group& group, const std::string& name, hid_t type, const void* data, std::size_t n_rows,
                 const Annotation& annotation) {
-  write_array(group, name, type, data, 1, {hsize_t(n_rows), 0}, annotation);
+  write_array(group, name, type, data, 1, {hsize_t(n_rows), 0, 0, 0}, annotation);
 }
 
 struct OpenDataset {
@@ -123,7 +123,20 @@ void write_dataset(const Group& group, const std::string& name, std::span<const 
 
 void write_dataset(const Group& group, const std::string& name, std::span<const Vec3> values,
                    const Annotation& annotation) {
-  write_array(group, name, H5T_NATIVE_DOUBLE, values.data(), 2, {hsize_t(values.size()), 3}, annotation);
+  write_array(group, name, H5T_NATIVE_DOUBLE, values.data(), 2, {hsize_t(values.size()), 3, 0, 0}, annotation);
+}
+
+void write_shaped_dataset(const Group& group, const std::string& name, std::span<const double> values,
+                          std::span<const std::size_t> shape, const Annotation& annotation) {
+  FREEBOARD_ASSERT(shape.size() >= 1 && shape.size() <= 4);
+  std::array<hsize_t, 4> dims = {0, 0, 0, 0};
+  std::size_t n_values = 1;
+  for (std::size_t d = 0; d < shape.size(); ++d) {
+    dims[d] = hsize_t(shape[d]);
+    n_values *= shape[d];
+  }
+  FREEBOARD_ASSERT(n_values == values.size());
+  write_array(group, name, H5T_NATIVE_DOUBLE, values.data(), int(shape.size()), dims, annotation);
 }
 
 void write_dataset(const Group& group, const std::string& name, std::span<const std::string> values,
@@ -145,7 +158,7 @@ void write_string_dataset(const Group& group, const std::string& name, const std
                           const Annotation& annotation) {
   const Handle type = fixed_string_type(text.size(), group.describe(name));
   const std::string padded = text.empty() ? std::string(1, '\0') : text;
-  write_array(group, name, type.get(), padded.data(), 0, {0, 0}, annotation);
+  write_array(group, name, type.get(), padded.data(), 0, {0, 0, 0, 0}, annotation);
 }
 
 std::vector<double> read_double_dataset(const Group& group, const std::string& name) {

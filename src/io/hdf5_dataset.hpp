@@ -11,7 +11,8 @@
 // Readers check the stored type class, size and signedness and the rank against what they are asked
 // for and throw IoError (naming file and dataset) on any mismatch: no silent conversions.
 //
-// Deliberately not here: partial (hyperslab) reads and writes, chunking and compression; datasets
+// Deliberately not here: reading shaped datasets back (only Python's analysis/ reads them), partial
+// (hyperslab) reads and writes, chunking and compression; datasets
 // are small enough (one value per particle or cell) to be written contiguously in one call.
 #pragma once
 
@@ -45,6 +46,10 @@ void write_dataset(const Group& group, const std::string& name, std::span<const 
 // Writes an N x 3 dataset of doubles, row k = values[k].
 void write_dataset(const Group& group, const std::string& name, std::span<const Vec3> values,
                    const Annotation& annotation);
+// Writes a dataset of doubles of rank 1 to 4 with the given shape, `values` in row-major order (last
+// index fastest); gas fields use it as nz x ny x nx (x-fastest storage is exactly this order).
+void write_shaped_dataset(const Group& group, const std::string& name, std::span<const double> values,
+                          std::span<const std::size_t> shape, const Annotation& annotation);
 // Writes a rank-1 dataset of strings.
 void write_dataset(const Group& group, const std::string& name, std::span<const std::string> values,
                    const Annotation& annotation);

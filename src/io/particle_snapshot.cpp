@@ -43,7 +43,8 @@ void check_length(std::size_t length, std::size_t count, const Group& group, con
 }  // namespace
 
 void write_particle_snapshot(const std::filesystem::path& path, const dem::Particles& particles, double time,
-                             std::int64_t step, const RunProvenance& provenance) {
+                             std::int64_t step, const RunProvenance& provenance,
+                             const std::function<void(const File&)>& also_write) {
   const std::size_t count = particles.size();
   FREEBOARD_ASSERT(particles.species.size() == count && particles.radius.size() == count &&
                    particles.position.size() == count && particles.velocity.size() == count &&
@@ -65,6 +66,7 @@ void write_particle_snapshot(const std::filesystem::path& path, const dem::Parti
     write_dataset(group, "velocity", gathered(particles.velocity, slots), per_particle("m/s"));
     write_dataset(group, "angular_velocity", gathered(particles.angular_velocity, slots), per_particle("rad/s"));
     write_dataset(group, "polyvertex_connectivity", connectivity, per_particle("1"));
+    if (also_write) also_write(file);
   });
 }
 

@@ -9,11 +9,13 @@
 // written atomically (io/atomic_file.hpp); the layout is documented in src/io/README.md.
 //
 // Deliberately not here: mass, forces, torques and integrator histories (they are derived or
-// transient; the checkpoint, io/dem_checkpoint.hpp, stores them for restarts), and gas fields.
+// transient; the checkpoint, io/dem_checkpoint.hpp, stores them for restarts), and the gas fields,
+// which a coupled run adds to the same file through `also_write` (io/gas_fields.hpp).
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "dem/particles.hpp"
@@ -29,9 +31,11 @@ struct ParticleSnapshot {
   std::int64_t step = 0;
 };
 
-// Writes the snapshot file `path` atomically. `time` [s] and `step` are those of the particle state.
+// Writes the snapshot file `path` atomically. `time` [s] and `step` are those of the particle state;
+// `also_write`, when given, adds further groups to the open file before it is closed and renamed.
 void write_particle_snapshot(const std::filesystem::path& path, const dem::Particles& particles, double time,
-                             std::int64_t step, const RunProvenance& provenance);
+                             std::int64_t step, const RunProvenance& provenance,
+                             const std::function<void(const File&)>& also_write = {});
 
 // Reads a snapshot written by write_particle_snapshot; throws IoError on a missing or malformed file.
 ParticleSnapshot read_particle_snapshot(const std::filesystem::path& path);

@@ -1,7 +1,9 @@
 // XDMF index of the particle snapshots: see xdmf_series.hpp.
 #include "io/xdmf_series.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <type_traits>
 #include <ostream>
 #include <system_error>
 #include <utility>
@@ -9,6 +11,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_attribute.hpp"
+#include "io/hdf5_dataset.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace freeboard::io {
@@ -60,17 +63,67 @@ void write_attribute(std::ostream& out, const std::string& file_name, std::int64
   out << "        </Attribute>\n";
 }
 
+// The three numbers of a grid triple in XDMF's z, y, x order.
+template <class Value>
+std::string reversed_triple(const std::vector<Value>& xyz) {
+  std::string text;
+  for (int d = 2; d >= 0; --d) {
+    if constexpr (std::is_floating_point_v<Value>) text += exact_decimal(xyz[d]);
+    else text += std::to_string(xyz[d]);
+    if (d > 0) text += ' ';
+  }
+  return text;
+}
+
+void write_gas_grid(std::ostream& out, const std::string& grid_name, const std::string& time_text,
+                    const std::string& file_name, const std::vector<std::int64_t>& cells,
+                    const std::vector<double>& origin, const std::vector<double>& spacing) {
+  const std::vector<std::int64_t> nodes = {cells[0] + 1, cells[1] + 1, cells[2] + 1};
+  const std::string cell_dimensions = reversed_triple(cells);
+  out << "      <Grid Name=\"" << xml_escaped(grid_name) << "\" GridType=\"Uniform\">\n"
+      << "        <Time Value=\"" << time_text << "\" />\n"
+      << "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << reversed_triple(nodes) << "\" />\n"
+      << "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
+      << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
+      << reversed_triple(origin) << "</DataItem>\n"
+      << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
+      << reversed_triple(spacing) << "</DataItem>\n"
+      << "        </Geometry>\n";
+  static constexpr std::pair<const char*, bool> attributes[] = {{"void_fraction", false},
+                                                                {"pressure", false},
+                                                                {"density", false},
+                                                                {"interstitial_velocity", true},
+                                                                {"superficial_velocity", true}};
+  for (const auto& [dataset, is_vector] : attributes) {
+    out << "        <Attribute Name=\"" << dataset << "\" AttributeType=\"" << (is_vector ? "Vector" : "Scalar")
+        << "\" Center=\"Cell\">\n"
+        << "          <DataItem Dimensions=\"" << cell_dimensions << (is_vector ? " 3" : "")
+        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << xml_escaped(file_name) << ":/gas/" << dataset
+        << "</DataItem>\n"
+        << "        </Attribute>\n";
+  }
+  out << "      </Grid>\n";
+}
+
 }  // namespace
 
 XdmfSeries::XdmfSeries(std::filesystem::path index_path) : m_path(std::move(index_path)) {}
 
-void XdmfSeries::add_particle_snapshot(const std::filesystem::path& snapshot_path) {
-  ParticleSnapshotEntry entry;
+void XdmfSeries::add_snapshot(const std::filesystem::path& snapshot_path) {
+  SnapshotEntry entry;
   {
     const File file = File::open_read_only(snapshot_path);
     const Group particles = file.root().open_group("particles");
     entry.time = read_double_attribute(particles, "time");
     entry.count = read_int64_attribute(particles, "count");
+    entry.has_gas = file.root().has("gas");
+    if (entry.has_gas) {
+      const Group gas = file.root().open_group("gas");
+      entry.gas = {read_int64_dataset(gas, "cells"), read_double_dataset(gas, "origin"),
+                   read_double_dataset(gas, "spacing")};
+      FREEBOARD_CHECK(entry.gas.cells.size() == 3 && entry.gas.origin.size() == 3 && entry.gas.spacing.size() == 3,
+                      IoError, "HDF5 " << gas.describe() << " does not describe a 3D grid (cells, origin, spacing)");
+    }
   }
   const std::filesystem::path directory = m_path.parent_path().empty() ? "." : m_path.parent_path();
   std::error_code error;
@@ -78,7 +131,7 @@ void XdmfSeries::add_particle_snapshot(const std::filesystem::path& snapshot_pat
   FREEBOARD_CHECK(!error && !entry.file_name.empty(), IoError,
                   "cannot express snapshot '" << snapshot_path.string() << "' relative to the XDMF index directory '"
                                               << directory.string() << "'");
-  m_particle_snapshots.push_back(entry);
+  m_snapshots.push_back(entry);
   rewrite();
 }
 
@@ -97,7 +150,7 @@ void XdmfSeries::rewrite() const {
         << "<Xdmf Version=\"3.0\">\n"
         << "  <Domain>\n"
         << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const ParticleSnapshotEntry& entry : m_particle_snapshots) {
+    for (const SnapshotEntry& entry : m_snapshots) {
       const std::string grid_name = std::filesystem::path(entry.file_name).stem().string();
       out << "      <Grid Name=\"" << xml_escaped(grid_name) << "\" GridType=\"Uniform\">\n"
           << "        <Time Value=\"" << exact_decimal(entry.time) << "\" />\n"
@@ -113,8 +166,18 @@ void XdmfSeries::rewrite() const {
       }
       out << "      </Grid>\n";
     }
-    out << "    </Grid>\n"
-        << "  </Domain>\n"
+    out << "    </Grid>\n";
+    if (std::any_of(m_snapshots.begin(), m_snapshots.end(), [](const SnapshotEntry& entry) { return entry.has_gas; })) {
+      out << "    <Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+      for (const SnapshotEntry& entry : m_snapshots) {
+        if (!entry.has_gas) continue;
+        const std::string grid_name = "gas_" + std::filesystem::path(entry.file_name).stem().string();
+        write_gas_grid(out, grid_name, exact_decimal(entry.time), entry.file_name, entry.gas.cells, entry.gas.origin,
+                       entry.gas.spacing);
+      }
+      out << "    </Grid>\n";
+    }
+    out << "  </Domain>\n"
         << "</Xdmf>\n";
   });
 }

@@ -10,8 +10,10 @@
 //
 // The time and particle count of a snapshot are read from its own /particles attributes, never passed
 // separately, so the index cannot disagree with the data; after a restart the caller can re-add the
-// snapshots already on disk. Cell fields of the gas grid will be a second temporal collection in the
-// same Domain (a later issue), written by `rewrite` next to the particle collection.
+// snapshots already on disk. A snapshot that also holds /gas (io/gas_fields.hpp) adds a step to a
+// second temporal collection, `gas`, in the same Domain: a 3DCoRectMesh of the gas cells (origin and
+// spacing from /gas) with cell attributes void_fraction, pressure, density (scalars) and
+// interstitial_velocity, superficial_velocity (vectors), so ParaView shows particles and fields together.
 // Reference: XDMF model and format, https://www.xdmf.org/index.php/XDMF_Model_and_Format
 #pragma once
 
@@ -27,23 +29,30 @@ class XdmfSeries {
   // `index_path` is the .xmf file to maintain, e.g. "output/particles.xmf".
   explicit XdmfSeries(std::filesystem::path index_path);
 
-  // Adds a particle snapshot file already written by write_particle_snapshot and rewrites the index.
-  void add_particle_snapshot(const std::filesystem::path& snapshot_path);
+  // Adds a snapshot file already written by write_particle_snapshot (with or without /gas) and
+  // rewrites the index.
+  void add_snapshot(const std::filesystem::path& snapshot_path);
 
   const std::filesystem::path& path() const { return m_path; }
-  std::size_t n_particle_snapshots() const { return m_particle_snapshots.size(); }
+  std::size_t n_snapshots() const { return m_snapshots.size(); }
 
  private:
-  struct ParticleSnapshotEntry {
+  struct GasGrid {
+    std::vector<std::int64_t> cells;           // nx, ny, nz
+    std::vector<double> origin, spacing;       // x, y, z [m]
+  };
+  struct SnapshotEntry {
     double time = 0.0;        // [s]
     std::string file_name;    // relative to the index file's directory
     std::int64_t count = 0;   // particles
+    bool has_gas = false;
+    GasGrid gas;
   };
 
   void rewrite() const;
 
   std::filesystem::path m_path;
-  std::vector<ParticleSnapshotEntry> m_particle_snapshots;
+  std::vector<SnapshotEntry> m_snapshots;
 };
 
 }  // namespace freeboard::io

@@ -41,6 +41,8 @@ cat > "$work/short.toml" <<'TOML'
 end_time = 0.0005
 [domain]
 size = [0.03, 0.03, 0.0096]
+[flow]
+cells = [9, 8, 1]
 [particles]
 count = 500
 [output]
@@ -48,7 +50,7 @@ snapshot_interval = 0.00025
 TOML
 "$freeboard" run "$work/short.toml" --out "$work/run" --threads 2 --quiet > "$work/run.txt"
 grep -q "status=finished" "$work/run.txt" || fail "short run did not finish"
-for file in particles_000000.h5 particles_000001.h5 particles_000002.h5 particles.xmf final.h5 checkpoint.h5; do
+for file in particles_000000.h5 particles_000001.h5 particles_000002.h5 particles.xmf final.h5 checkpoint.h5 flow_steps.csv; do
   [ -s "$work/run/$file" ] || fail "missing output $file"
 done
 ls "$work/run" | grep -q '\.tmp' && fail "temporary file left behind"
@@ -56,6 +58,7 @@ ls "$work/run" | grep -q '\.tmp' && fail "temporary file left behind"
 # A later case starts from the saved bed of the first one.
 cat > "$work/resume_bed.toml" <<TOML
 [run]
+model = "dem"
 end_time = 0.00025
 [domain]
 size = [0.03, 0.03, 0.0096]
@@ -68,4 +71,39 @@ TOML
 "$freeboard" run "$work/resume_bed.toml" --out "$work/from_bed" --quiet > "$work/from_bed.txt"
 grep -q "particles=500" "$work/from_bed.txt" || fail "run from a saved bed lost particles"
 grep -q "status=finished" "$work/from_bed.txt" || fail "run from a saved bed did not finish"
+# SIGTERM: the run finishes its step, writes final.h5 and checkpoint.h5, exits with 130; --resume
+# then continues it to the end, and a case that differs in more than end_time is refused.
+sed 's/end_time = 0.0005/end_time = 5.0/' "$work/short.toml" > "$work/long.toml"
+"$freeboard" run "$work/long.toml" --out "$work/long" --threads 1 --quiet > "$work/long.txt" &
+pid=$!
+for attempt in $(seq 1 100); do [ -s "$work/long/particles_000001.h5" ] && break; sleep 0.1; done
+kill -TERM "$pid"
+set +e
+wait "$pid"
+code=$?
+set -e
+[ "$code" -eq 130 ] || fail "SIGTERM exit code $code, expected 130"
+grep -q "status=stopped" "$work/long.txt" || fail "stopped run did not say so"
+[ -s "$work/long/checkpoint.h5" ] || fail "no checkpoint after SIGTERM"
+ls "$work/long" | grep -q '\.tmp' && fail "temporary file left behind after SIGTERM"
+stopped_at=$(sed -n 's/^simulated_time_s=//p' "$work/long.txt")
+end_time=$(awk -v t="$stopped_at" 'BEGIN { printf "%.4f", t + 0.001 }')
+sed "s/end_time = 5.0/end_time = $end_time/" "$work/long.toml" > "$work/shorter.toml"
+"$freeboard" run "$work/shorter.toml" --resume "$work/long" --quiet > "$work/resumed.txt"
+grep -q "status=finished" "$work/resumed.txt" || fail "resumed run did not finish"
+resumed_to=$(sed -n 's/^simulated_time_s=//p' "$work/resumed.txt")
+awk -v a="$resumed_to" -v b="$end_time" 'BEGIN { exit !(a - b < 1e-9 && b - a < 1e-9) }' ||
+  fail "resumed run ended at $resumed_to s, not at the new end time $end_time s"
+sed 's/count = 500/count = 400/' "$work/shorter.toml" > "$work/other.toml"
+set +e
+"$freeboard" run "$work/other.toml" --resume "$work/long" 2> "$work/stderr.txt" > /dev/null
+code=$?
+set -e
+[ "$code" -eq 2 ] || fail "resume with another case: exit code $code, expected 2"
+grep -q "differs from the case of checkpoint" "$work/stderr.txt" || fail "resume with another case: no clear message"
+set +e
+"$freeboard" run --resume "$work/nothing-here" 2> "$work/stderr.txt" > /dev/null
+code=$?
+set -e
+[ "$code" -eq 2 ] || fail "resume without a checkpoint: exit code $code, expected 2"
 echo "command-line contract: all checks passed"

@@ -7,4 +7,5 @@ freeboard_add_tests(test_unit_io LABEL unit
     test_dem_checkpoint.cpp
     test_xdmf_series.cpp
     test_dem_restart.cpp
+    test_gas_output.cpp
   LIBS freeboard_io)

@@ -73,7 +73,7 @@ inline dem::ParticleId scrambled_id(std::size_t slot, std::size_t n) {
 }
 
 // n particles (n coprime with 5) with scrambled ids, every array filled with awkward values, optionally
-// with both multistep history levels filled as well.
+// with both multistep history levels and the gas forcing filled as well.
 inline dem::Particles awkward_particles(std::size_t n, bool with_history) {
   dem::Particles particles;
   for (std::size_t k = 0; k < n; ++k) {
@@ -96,6 +96,11 @@ inline dem::Particles awkward_particles(std::size_t n, bool with_history) {
       }
     }
     particles.n_history_levels = 2;
+    for (std::size_t k = 0; k < n; ++k) {
+      particles.forcing.coefficient.push_back(awkward(k + 14));
+      particles.forcing.velocity.push_back(awkward_vec3(k + 15));
+      particles.forcing.force.push_back(awkward_vec3(k + 16));
+    }
   }
   return particles;
 }

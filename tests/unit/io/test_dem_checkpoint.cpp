@@ -50,6 +50,9 @@ void check_same_bits(const dem::Particles& read, const dem::Particles& written) 
     CHECK(same_bits(read.history.angular_acceleration[level], written.history.angular_acceleration[level]));
   }
   CHECK(read.n_history_levels == written.n_history_levels);
+  CHECK(same_bits(read.forcing.coefficient, written.forcing.coefficient));
+  CHECK(same_bits(read.forcing.velocity, written.forcing.velocity));
+  CHECK(same_bits(read.forcing.force, written.forcing.force));
 }
 
 }  // namespace
@@ -115,8 +118,8 @@ TEST_CASE("a DEM checkpoint has /run and a unit and location on every dataset", 
                                 awkward_loop_state(), test_provenance);
   const io::File file = io::File::open_read_only(path);
   const freeboard::testing::DatasetAnnotationCheck check = freeboard::testing::check_dataset_annotations(file);
-  // case_text, 2 counters, 9 particle arrays, 6 history arrays, 3 contact arrays
-  CHECK(check.n_datasets == 21);
+  // case_text, 2 counters, 9 particle arrays, 6 history arrays, 3 forcing arrays, 3 contact arrays
+  CHECK(check.n_datasets == 24);
   CHECK(check.missing.empty());
   for (const std::string& missing : check.missing) {
     UNSCOPED_INFO("missing attribute: " << missing);

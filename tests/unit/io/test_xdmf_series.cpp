@@ -72,9 +72,9 @@ TEST_CASE("the XDMF index lists every snapshot with its file name and time", "[u
     const auto snapshot = directory / io::particle_snapshot_file_name(std::int64_t(k));
     io::write_particle_snapshot(snapshot, freeboard::testing::ordinary_particles(counts[k]), times[k],
                                 std::int64_t(100 * k), test_provenance);
-    series.add_particle_snapshot(snapshot);
+    series.add_snapshot(snapshot);
   }
-  CHECK(series.n_particle_snapshots() == 3);
+  CHECK(series.n_snapshots() == 3);
   REQUIRE(std::filesystem::exists(series.path()));
   CHECK_FALSE(std::filesystem::exists(io::temporary_path(series.path())));
 
@@ -107,7 +107,7 @@ TEST_CASE("the XDMF index names snapshots in another folder relative to itself",
   const auto snapshot = directory / "snapshots" / io::particle_snapshot_file_name(3);
   io::write_particle_snapshot(snapshot, freeboard::testing::ordinary_particles(2), 1.5, 3, test_provenance);
   io::XdmfSeries series(directory / "particles.xmf");
-  series.add_particle_snapshot(snapshot);
+  series.add_snapshot(snapshot);
   const std::string text = freeboard::testing::read_text(series.path());
   CHECK(text.find(">snapshots/particles_000003.h5:/particles/position<") != std::string::npos);
   CHECK(text.find("<Time Value=\"1.5\"") != std::string::npos);
@@ -116,7 +116,7 @@ TEST_CASE("the XDMF index names snapshots in another folder relative to itself",
 TEST_CASE("adding a snapshot that does not exist is an IoError and keeps the index", "[unit][io]") {
   const TemporaryDirectory directory("xdmf_missing_snapshot");
   io::XdmfSeries series(directory / "particles.xmf");
-  CHECK_THROWS_AS(series.add_particle_snapshot(directory / "particles_000009.h5"), IoError);
-  CHECK(series.n_particle_snapshots() == 0);
+  CHECK_THROWS_AS(series.add_snapshot(directory / "particles_000009.h5"), IoError);
+  CHECK(series.n_snapshots() == 0);
   CHECK_FALSE(std::filesystem::exists(series.path()));
 }

@@ -1,0 +1,194 @@
+// case_run: the time loop of `freeboard run`; see case_run.hpp.
+#include "app/case_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "app/case_to_dem.hpp"
+#include "app/progress_line.hpp"
+#include "app/run_checkpoint.hpp"
+#include "app/stop_signal.hpp"
+#include "core/error.hpp"
+#include "core/wall_clock.hpp"
+#include "io/gas_fields.hpp"
+#include "io/particle_snapshot.hpp"
+#include "io/xdmf_series.hpp"
+
+namespace freeboard::app {
+
+namespace {
+
+// Time-loop steps done: gas steps of the coupled model, DEM steps of the particle-only one.
+std::int64_t loop_steps_of(const Simulation& simulation) {
+  return simulation.has_gas() ? std::int64_t(simulation.gas().state().n_steps) : simulation.dem().step_count();
+}
+
+// Totals of the per-step wall times, for the summary.
+struct PhaseSeconds {
+  double dem = 0.0, coupling = 0.0, gas = 0.0, output = 0.0;
+  double outer_iterations = 0.0;
+  std::int64_t n_flow_steps = 0;
+};
+
+void append_flow_step(std::ofstream& log, std::int64_t step, double time, const CoupledStepReport& report) {
+  char line[512];
+  std::snprintf(line, sizeof(line), "%lld,%.17g,%d,%.6e,%.6e,%.6e,%.6e,%d,%.6e,%.6e,%.6e\n",
+                static_cast<long long>(step), time, report.flow.outer_iterations, report.flow.mass_residual,
+                report.flow.momentum_residual, report.flow.final_mass_residual, report.flow.courant_number,
+                report.flow.linear_iterations, report.dem_seconds, report.coupling_seconds, report.gas_seconds);
+  log << line;
+}
+
+constexpr const char* flow_log_header =
+    "step,time_s,outer_iterations,mass_residual,momentum_residual,final_mass_residual,courant_number,"
+    "linear_iterations,dem_s,coupling_s,gas_s\n";
+
+}  // namespace
+
+int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
+  const auto& out = options.output_directory;
+  std::filesystem::create_directories(out);
+  const io::RunProvenance provenance{config.resolved_text, config.source_path, options.threads, options.command_line};
+  const auto checkpoint_path = out / "checkpoint.h5";
+
+  // 1. The simulation, fresh or from the checkpoint.
+  std::unique_ptr<Simulation> simulation;
+  io::TimeLoopState loop;
+  if (options.resume) {
+    ResumedRun resumed = resume_from_checkpoint(checkpoint_path, config);
+    simulation = std::move(resumed.simulation);
+    loop = std::move(resumed.loop);
+  } else {
+    simulation = std::make_unique<Simulation>(config, initial_particles(config));
+  }
+  std::int64_t& n_snapshots = loop.counters["snapshots"];
+  std::int64_t& n_checkpoints = loop.counters["checkpoints"];
+
+  io::XdmfSeries series(out / "particles.xmf");
+  for (std::int64_t k = 0; k < n_snapshots; ++k) {
+    const auto path = out / io::particle_snapshot_file_name(k);
+    if (std::filesystem::exists(path)) series.add_snapshot(path);
+  }
+  auto write_snapshot_file = [&](const std::filesystem::path& path) {
+    const dem::DemSolver& dem = simulation->dem();
+    std::function<void(const io::File&)> gas_fields;
+    if (simulation->has_gas())
+      gas_fields = [&](const io::File& file) {
+        io::write_gas_fields(file, simulation->gas().grid(), simulation->gas().state());
+      };
+    io::write_particle_snapshot(path, dem.particles(), dem.time(), dem.step_count(), provenance, gas_fields);
+  };
+  auto write_checkpoint = [&]() {
+    const dem::DemSolver& dem = simulation->dem();
+    loop.time = dem.time();
+    loop.step = dem.step_count();
+    loop.n_steps_since_sort = dem.steps_since_sort();
+    loop.counters["forces_are_current"] = dem.forces_are_current() ? 1 : 0;
+    write_run_checkpoint(checkpoint_path, *simulation, loop, provenance);
+  };
+
+  std::ofstream flow_log;
+  if (simulation->has_gas()) {
+    const auto log_path = out / "flow_steps.csv";
+    const bool is_new = !options.resume || !std::filesystem::exists(log_path);
+    flow_log.open(log_path, is_new ? std::ios::trunc : std::ios::app);
+    FREEBOARD_CHECK(flow_log.good(), IoError, "cannot open the gas-step log '" << log_path.string() << "'");
+    if (is_new) flow_log << flow_log_header;
+  }
+
+  // 2. The time loop.
+  install_stop_handlers();
+  const double h = simulation->step_length();
+  const double snapshot_interval = config.output.snapshot_interval;
+  const double checkpoint_interval = config.output.checkpoint_interval;
+  const auto n_steps = std::int64_t(std::llround(config.run.end_time / h));
+  PhaseSeconds seconds;
+  auto timed_output = [&](auto&& write) {
+    const auto start = std::chrono::steady_clock::now();
+    write();
+    seconds.output += seconds_since(start);
+  };
+  auto write_numbered_snapshot = [&] {
+    const auto path = out / io::particle_snapshot_file_name(n_snapshots++);
+    write_snapshot_file(path);
+    series.add_snapshot(path);
+  };
+  if (!options.resume && snapshot_interval > 0.0) timed_output(write_numbered_snapshot);
+
+  ProgressLine progress(options.quiet, config.run.end_time, simulation->dem().particles().size());
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::int64_t session_steps = 0;
+  bool stopped_by_signal = false, paused = false;
+  while (loop_steps_of(*simulation) < n_steps) {
+    if (stop_was_requested()) {
+      stopped_by_signal = true;
+      break;
+    }
+    if (options.max_steps > 0 && session_steps >= options.max_steps) {
+      paused = true;
+      break;
+    }
+    std::optional<CoupledStepReport> report;
+    try {
+      report = simulation->step();
+    } catch (const SolverError& error) {
+      progress.finish();
+      const bool has_checkpoint = std::filesystem::exists(checkpoint_path);
+      throw SolverError(std::string(error.what()) +
+                        (has_checkpoint ? "\nthe last good checkpoint is kept: " + checkpoint_path.string()
+                                        : std::string("\nno checkpoint was written before the failure")));
+    }
+    ++session_steps;
+    const double time = simulation->time();
+    if (report) {
+      append_flow_step(flow_log, loop_steps_of(*simulation), time, *report);
+      seconds.dem += report->dem_seconds;
+      seconds.coupling += report->coupling_seconds;
+      seconds.gas += report->gas_seconds;
+      seconds.outer_iterations += report->flow.outer_iterations;
+      ++seconds.n_flow_steps;
+    }
+    progress.update(time, simulation->dem().step_count());
+    if (snapshot_interval > 0.0 && time >= double(n_snapshots) * snapshot_interval - 0.5 * h)
+      timed_output(write_numbered_snapshot);
+    if (checkpoint_interval > 0.0 && time >= double(n_checkpoints + 1) * checkpoint_interval - 0.5 * h) {
+      ++n_checkpoints;
+      timed_output(write_checkpoint);
+    }
+  }
+  progress.finish();
+  if (flow_log.is_open()) flow_log.flush();
+
+  // 3. The final state and checkpoint.
+  timed_output([&] { write_snapshot_file(out / "final.h5"); });
+  timed_output(write_checkpoint);
+  const double wall_seconds = seconds_since(wall_start);
+
+  const dem::DemSolver& dem = simulation->dem();
+  const auto& statistics = dem.contact_statistics();
+  const char* status = stopped_by_signal ? "stopped" : paused ? "paused" : "finished";
+  std::printf("status=%s\nmodel=%s\nsimulated_time_s=%.9g\nsteps=%lld\nsession_steps=%lld\nparticles=%zu\nthreads=%d\nwall_s=%.3f\n",
+              status, std::string(casefile::name(config.run.model)).c_str(), dem.time(),
+              static_cast<long long>(dem.step_count()), static_cast<long long>(session_steps), dem.particles().size(),
+              options.threads, wall_seconds);
+  const double dem_steps_this_session = double(session_steps) * std::llround(h / config.run.time_step);
+  std::printf("particle_steps_per_second=%.4g\ncontacts=%lld\nwall_contacts=%lld\nlargest_overlap_m=%.4g\nsnapshots=%lld\n",
+              dem_steps_this_session * double(dem.particles().size()) / std::max(wall_seconds, 1e-9),
+              static_cast<long long>(statistics.n_contacts), static_cast<long long>(statistics.n_wall_contacts),
+              statistics.largest_overlap, static_cast<long long>(n_snapshots));
+  if (simulation->has_gas()) {
+    const double total = std::max(wall_seconds, 1e-9);
+    std::printf("flow_steps=%lld\nouter_iterations_per_flow_step=%.2f\n",
+                static_cast<long long>(loop_steps_of(*simulation)),
+                seconds.outer_iterations / double(std::max<std::int64_t>(seconds.n_flow_steps, 1)));
+    std::printf("share_dem=%.3f\nshare_coupling=%.3f\nshare_gas=%.3f\nshare_output=%.3f\n", seconds.dem / total,
+                seconds.coupling / total, seconds.gas / total, seconds.output / total);
+  }
+  std::printf("output=%s\n", out.string().c_str());
+  return stopped_by_signal ? 130 : 0;
+}
+
+}  // namespace freeboard::app

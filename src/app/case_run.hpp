@@ -1,0 +1,38 @@
+// case_run: `freeboard run`, the time loop of a case with its outputs, checkpoints and resumption.
+//
+// Sequence: build the Simulation of the case (app/simulation.hpp) from the initial particles, or from
+// OUT/checkpoint.h5 with --resume; then step to run.end_time writing
+//   - a snapshot particles_NNNNNN.h5 every output.snapshot_interval (particles, and /gas for the
+//     coupled model) with the XDMF index particles.xmf rewritten after each;
+//   - the full-state checkpoint checkpoint.h5 every output.checkpoint_interval (app/run_checkpoint.hpp);
+//   - for the coupled model, one line per gas step in flow_steps.csv (outer iterations, residuals,
+//     Courant number, wall time of DEM, coupling and gas);
+// and at the end, on SIGINT/SIGTERM (after the current step) or after --max-steps steps of this
+// session: final.h5 (a snapshot that later cases can start from via particles.initial_bed) and
+// checkpoint.h5. A step that fails its health checks (NaN, overlap, a diverging gas solve) stops the
+// run with the error and leaves the last good checkpoint in place. Every file is written to a
+// temporary name and renamed. Prints key=value lines with the totals when done.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "casefile/case_config.hpp"
+
+namespace freeboard::app {
+
+struct RunOptions {
+  std::filesystem::path output_directory;
+  int threads = 1;
+  bool quiet = false;
+  std::string command_line;
+  bool resume = false;          // continue from output_directory/checkpoint.h5
+  std::int64_t max_steps = 0;   // stop (with a checkpoint) after this many time-loop steps; 0 = no limit
+};
+
+// Returns 0 when the run reached its end time or --max-steps, 130 when stopped by a signal (outputs
+// written). Throws CaseError for a checkpoint that does not belong to the case.
+int run_case(const casefile::CaseConfig& config, const RunOptions& options);
+
+}  // namespace freeboard::app

@@ -1,0 +1,66 @@
+// Run checkpoints: see run_checkpoint.hpp.
+#include "app/run_checkpoint.hpp"
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/gas_checkpoint.hpp"
+#include "io/hdf5_attribute.hpp"
+#include "io/hdf5_dataset.hpp"
+
+namespace freeboard::app {
+
+void write_run_checkpoint(const std::filesystem::path& path, const Simulation& simulation,
+                          const io::TimeLoopState& loop, const io::RunProvenance& provenance) {
+  const dem::DemSolver& dem = simulation.dem();
+  io::write_hdf5_atomically(path, [&](const io::File& file) {
+    io::write_run_provenance(file, provenance);
+    io::write_dem_checkpoint(file, dem.particles(), dem.contact_history(), loop, dem.neighbour_list().reference_position());
+    if (simulation.has_gas()) io::write_gas_checkpoint(file.root().open_group("checkpoint"), simulation.gas().state());
+  });
+}
+
+CheckpointOrigin read_checkpoint_origin(const std::filesystem::path& path) {
+  FREEBOARD_CHECK(std::filesystem::exists(path), CaseError,
+                  "--resume: no checkpoint '" << path.string() << "' (a run writes it at output.checkpoint_interval, "
+                                                 "at its end and when stopped)");
+  const io::File file = io::File::open_read_only(path);
+  const io::Group run = file.root().open_group("run");
+  return {io::read_string_dataset(run, "case_text"), io::read_int64_attribute(run, "threads")};
+}
+
+casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const CheckpointOrigin& origin,
+                                    const casefile::CaseConfig* given) {
+  casefile::CaseConfig stored = casefile::read_case_text(origin.case_text, path.string() + ":/run/case_text");
+  if (given == nullptr) return stored;
+  casefile::CaseConfig comparable = *given;
+  comparable.run.end_time = stored.run.end_time;
+  comparable.source_path = stored.source_path;
+  comparable.resolved_text = stored.resolved_text;
+  FREEBOARD_CHECK(comparable == stored, CaseError,
+                  given->source_path << ": differs from the case of checkpoint '" << path.string()
+                                     << "' in more than run.end_time; resume with 'freeboard run --resume DIR' alone, "
+                                        "or start a new run in another directory");
+  return *given;
+}
+
+ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casefile::CaseConfig& config) {
+  const io::File file = io::File::open_read_only(path);
+  io::DemCheckpoint saved = io::read_dem_checkpoint(file);
+  ResumedRun resumed;
+  resumed.simulation = std::make_unique<Simulation>(config, saved.particles);
+  const bool has_gas = file.root().open_group("checkpoint").has("gas");
+  FREEBOARD_CHECK(has_gas == resumed.simulation->has_gas(), IoError,
+                  "checkpoint '" << path.string() << "' " << (has_gas ? "holds" : "lacks")
+                                 << " a gas state, but the case's run.model is '" << casefile::name(config.run.model)
+                                 << "'");
+  resumed.simulation->dem().restore(std::move(saved.particles), saved.contacts, saved.neighbour_reference_position,
+                                    saved.loop.time, saved.loop.step, saved.loop.n_steps_since_sort,
+                                    saved.loop.counters.count("forces_are_current") &&
+                                        saved.loop.counters.at("forces_are_current") != 0);
+  if (has_gas)
+    resumed.simulation->restore_gas(io::read_gas_checkpoint(file.root().open_group("checkpoint"), gas_grid_from(config)));
+  resumed.loop = saved.loop;
+  return resumed;
+}
+
+}  // namespace freeboard::app

@@ -1,0 +1,46 @@
+// Run checkpoints: the whole state of a Simulation in one HDF5 file, and the way back from it.
+//
+// The file holds /run (the resolved case text, threads, build: io/provenance.hpp), the particle and
+// contact state below /checkpoint (io/dem_checkpoint.hpp, with the gas forcing held over the DEM
+// sub-steps), the gas state below /checkpoint/gas when the model has a gas (io/gas_checkpoint.hpp), and
+// the time loop's counters. That is everything the next step reads, so a run resumed from it continues
+// bit for bit with the same thread count (tests/verification/coupled_restart_test.cpp).
+//
+// Deliberately not here: when to checkpoint (app/case_run.cpp) and the outputs between checkpoints.
+#pragma once
+
+#include <filesystem>
+
+#include "app/simulation.hpp"
+#include "io/dem_checkpoint.hpp"
+#include "io/provenance.hpp"
+
+namespace freeboard::app {
+
+// Writes the checkpoint file `path` atomically.
+void write_run_checkpoint(const std::filesystem::path& path, const Simulation& simulation,
+                          const io::TimeLoopState& loop, const io::RunProvenance& provenance);
+
+// What a checkpoint file holds besides the solver state: the case it was run with and its threads.
+struct CheckpointOrigin {
+  std::string case_text;
+  std::int64_t threads = 1;
+};
+
+// Throws CaseError when there is no file at `path`.
+CheckpointOrigin read_checkpoint_origin(const std::filesystem::path& path);
+
+// The case a resumed run continues: the checkpoint's own, or `given` when it equals the checkpoint's
+// in everything but run.end_time (so that a run can be extended); otherwise a CaseError.
+casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const CheckpointOrigin& origin,
+                                    const casefile::CaseConfig* given);
+
+// Rebuilds the Simulation of `config` from the checkpoint file `path` and returns it with the time
+// loop's state. `config` must be the case the checkpoint was written with (up to run.end_time).
+struct ResumedRun {
+  std::unique_ptr<Simulation> simulation;
+  io::TimeLoopState loop;
+};
+ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casefile::CaseConfig& config);
+
+}  // namespace freeboard::app

@@ -1,0 +1,124 @@
+// A coupled run stopped and resumed from its checkpoint ends in bitwise the same state as an
+// uninterrupted run (issue 4: "a run stopped and resumed gives bitwise the same state").
+//
+// A small slab with the default boundaries (distributor at U_mf, the 9.84 mm jet on from t = 0, so
+// that particles fall, collide and re-sort) runs 200 gas steps of 20 DEM steps on two threads in one
+// go, and again as 80 steps (--max-steps), a resume for 70 more, and a resume to the end. The two
+// final checkpoints must agree in every particle array (slot order, forces, Adams-Bashforth
+// histories, gas forcing), every contact spring and every gas field with its ghosts and time levels:
+// memcmp, no tolerance, because the restart must reproduce the arithmetic exactly.
+#include <omp.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include <catch2/catch.hpp>
+
+#include "app/case_run.hpp"
+#include "app/simulation.hpp"
+#include "casefile/case_config.hpp"
+#include "io/dem_checkpoint.hpp"
+#include "io/gas_checkpoint.hpp"
+
+using namespace freeboard;
+
+namespace {
+
+constexpr const char* case_text = R"(
+[run]
+end_time = 0.02
+time_step = 5e-6
+[domain]
+size = [0.033, 0.06, 0.0096]
+[flow]
+cells = [10, 17, 1]
+time_step = 1e-4
+[particles]
+count = 800
+fill_box_max = [0.033, 0.03, 0.0096]
+[neighbour]
+sort_interval = 50
+[output]
+snapshot_interval = 0.002
+checkpoint_interval = 0.0
+)";
+
+template <class Value>
+bool same_bytes(const std::vector<Value>& a, const std::vector<Value>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Value)) == 0);
+}
+
+int run(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
+  app::RunOptions options{out, 2, true, "coupled_restart_test", resume, max_steps};
+  return app::run_case(config, options);
+}
+
+}  // namespace
+
+TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[coupling][verification][restart]") {
+  omp_set_num_threads(2);
+  const casefile::CaseConfig config = casefile::read_case_text(case_text, "coupled_restart_test.toml");
+  const auto base = std::filesystem::temp_directory_path() / "freeboard_coupled_restart_test";
+  std::filesystem::remove_all(base);
+  REQUIRE(run(config, base / "whole", false, 0) == 0);
+  REQUIRE(run(config, base / "pieces", false, 80) == 0);
+  REQUIRE(run(config, base / "pieces", true, 70) == 0);
+  REQUIRE(run(config, base / "pieces", true, 0) == 0);
+
+  const io::File whole_file = io::File::open_read_only(base / "whole" / "checkpoint.h5");
+  const io::File pieces_file = io::File::open_read_only(base / "pieces" / "checkpoint.h5");
+  const io::DemCheckpoint whole = io::read_dem_checkpoint(whole_file);
+  const io::DemCheckpoint pieces = io::read_dem_checkpoint(pieces_file);
+  CHECK(whole.loop.step == 4000);
+  CHECK(pieces.loop.step == whole.loop.step);
+  CHECK(std::memcmp(&pieces.loop.time, &whole.loop.time, sizeof(double)) == 0);
+  CHECK(pieces.loop.counters == whole.loop.counters);
+  const dem::Particles& a = whole.particles;
+  const dem::Particles& b = pieces.particles;
+  CHECK(same_bytes(a.id, b.id));
+  CHECK(same_bytes(a.position, b.position));
+  CHECK(same_bytes(a.velocity, b.velocity));
+  CHECK(same_bytes(a.angular_velocity, b.angular_velocity));
+  CHECK(same_bytes(a.force, b.force));
+  CHECK(same_bytes(a.torque, b.torque));
+  for (int level = 0; level < 2; ++level) {
+    CHECK(same_bytes(a.history.velocity[level], b.history.velocity[level]));
+    CHECK(same_bytes(a.history.acceleration[level], b.history.acceleration[level]));
+    CHECK(same_bytes(a.history.angular_acceleration[level], b.history.angular_acceleration[level]));
+  }
+  REQUIRE(a.forcing.coefficient.size() == a.size());
+  CHECK(same_bytes(a.forcing.coefficient, b.forcing.coefficient));
+  CHECK(same_bytes(a.forcing.velocity, b.forcing.velocity));
+  CHECK(same_bytes(a.forcing.force, b.forcing.force));
+  REQUIRE(whole.contacts.size() == pieces.contacts.size());
+  CHECK(whole.contacts.size() > 10);   // particles touch: their springs are part of the comparison
+  for (std::size_t k = 0; k < whole.contacts.size(); ++k) {
+    CHECK(whole.contacts[k].first == pieces.contacts[k].first);
+    CHECK(whole.contacts[k].second == pieces.contacts[k].second);
+    CHECK(std::memcmp(&whole.contacts[k].tangential_displacement, &pieces.contacts[k].tangential_displacement,
+                      sizeof(Vec3)) == 0);
+  }
+
+  const StaggeredGrid grid = app::gas_grid_from(config);
+  const flow::FlowState gas_a = io::read_gas_checkpoint(whole_file.root().open_group("checkpoint"), grid);
+  const flow::FlowState gas_b = io::read_gas_checkpoint(pieces_file.root().open_group("checkpoint"), grid);
+  CHECK(gas_a.n_steps == 200);
+  CHECK(gas_b.n_steps == gas_a.n_steps);
+  CHECK(same_bytes(gas_a.pressure.values, gas_b.pressure.values));
+  CHECK(same_bytes(gas_a.density.values, gas_b.density.values));
+  CHECK(same_bytes(gas_a.void_fraction.values, gas_b.void_fraction.values));
+  CHECK(same_bytes(gas_a.void_density.values, gas_b.void_density.values));
+  CHECK(same_bytes(gas_a.previous_void_density.values, gas_b.previous_void_density.values));
+  CHECK(same_bytes(gas_a.before_previous_void_density.values, gas_b.before_previous_void_density.values));
+  for (const Axis axis : all_axes) {
+    CHECK(same_bytes(gas_a.velocity[axis].values, gas_b.velocity[axis].values));
+    CHECK(same_bytes(gas_a.mass_flux[axis].values, gas_b.mass_flux[axis].values));
+    CHECK(same_bytes(gas_a.previous_velocity[axis].values, gas_b.previous_velocity[axis].values));
+    CHECK(same_bytes(gas_a.before_previous_velocity[axis].values, gas_b.before_previous_velocity[axis].values));
+  }
+  // The gas moved: the comparison is not of two states at rest.
+  double largest_speed = 0.0;
+  for (double u : gas_a.velocity[Axis::y].values) largest_speed = std::max(largest_speed, std::abs(u));
+  CHECK(largest_speed > 1.0);
+  std::filesystem::remove_all(base);
+}
