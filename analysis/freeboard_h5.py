@@ -1,4 +1,6 @@
 """The one Python reader of Freeboard's HDF5 layout (documented in src/io/README.md)."""
+import tomllib
+
 import h5py
 import numpy as np
 
@@ -13,3 +15,32 @@ def read_particles(path):
         data["time"] = float(group.attrs["time"])
         data["step"] = int(group.attrs["step"])
     return data
+
+
+def has_gas(path):
+    """True when the snapshot holds the gas fields of a coupled run (/gas)."""
+    with h5py.File(path, "r") as f:
+        return "gas" in f
+
+
+def read_gas(path):
+    """Gas fields of a snapshot: dict with 'time' [s], 'cells' (nx, ny, nz), 'origin' and 'spacing' [m],
+    the cell fields void_fraction, pressure, density as (nz, ny, nx) arrays, interstitial_velocity and
+    superficial_velocity as (nz, ny, nx, 3), velocity_x/_y/_z on their faces, and 'x', 'y' the cell-centre
+    coordinates [m] along x and y."""
+    with h5py.File(path, "r") as f:
+        group = f["gas"]
+        data = {name: np.asarray(group[name]) for name in
+                ("cells", "origin", "spacing", "void_fraction", "pressure", "density", "velocity_x",
+                 "velocity_y", "velocity_z", "interstitial_velocity", "superficial_velocity")}
+        data["time"] = float(group.attrs["time"])
+    for axis, name in enumerate("xy"):
+        data[name] = data["origin"][axis] + (np.arange(data["cells"][axis]) + 0.5) * data["spacing"][axis]
+    return data
+
+
+def read_case(path):
+    """The resolved case of the run that wrote the file (/run/case_text) as a dict of TOML tables."""
+    with h5py.File(path, "r") as f:
+        text = f["run"]["case_text"][()]
+    return tomllib.loads(text.decode() if isinstance(text, bytes) else text)

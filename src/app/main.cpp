@@ -6,7 +6,7 @@
 //   freeboard defaults                 print the fully commented template case
 //   freeboard bench dem --particles N --steps S --threads T [--bed FILE]
 //   freeboard bench flow [--steps S] [--linear-solver automatic|direct|iterative] [--coupling simple|simplec]
-//   freeboard bench coupled --bed FILE [--steps S] [--threads T]
+//   freeboard bench coupled (--case FILE | --bed FILE) [--steps S] [--threads T]
 //   freeboard --help | --version
 // Only this file catches exceptions: CaseError (bad input) exits with 2, every other error with 1.
 #include <omp.h>
@@ -50,8 +50,9 @@ usage:
                    [--velocity-relaxation A] [--pressure-relaxation A] [--freeze-pressure-matrix on|off] [--log] [--quiet]
       time the gas solver on the paper's 61 x 148 x 1 grid with a bed-like void fraction and the jet;
       --log prints the outer iterations and residuals of every step
-  freeboard bench coupled --bed FILE [--steps S] [--threads T] [--quiet]
-      time S coupled flow steps (40 DEM steps each) on a settled bed against the DEM alone
+  freeboard bench coupled (--case FILE | --bed FILE) [--steps S] [--threads T] [--quiet]
+      time S coupled flow steps of a cfd-dem case (or of the reference case on a settled bed) against
+      the DEM alone on the same particles
   freeboard --help | --version
 
 exit codes: 0 success, 1 runtime failure, 2 bad input, 130 stopped by a signal
@@ -59,7 +60,7 @@ exit codes: 0 success, 1 runtime failure, 2 bad input, 130 stopped by a signal
 
 struct Arguments {
   std::vector<std::string> positional;
-  std::string out, bed, linear_solver, coupling, freeze_pressure_matrix, resume;   // empty: the defaults
+  std::string out, bed, case_file, linear_solver, coupling, freeze_pressure_matrix, resume;   // empty: the defaults
   long long threads = 0, particles = 20000, steps = 0, max_steps = 0;   // steps 0: the benchmark's own default
   double velocity_relaxation = 0.0, pressure_relaxation = 0.0;   // 0: the solver's defaults
   bool quiet = false, log = false;
@@ -102,6 +103,7 @@ Arguments parse(int argc, char** argv) {
     };
     if (word == "--out") arguments.out = value();
     else if (word == "--bed") arguments.bed = value();
+    else if (word == "--case") arguments.case_file = value();
     else if (word == "--threads") arguments.threads = integer_option(word, value(), 1, 1024);
     else if (word == "--particles") arguments.particles = integer_option(word, value(), 1, 100000000);
     else if (word == "--steps") arguments.steps = integer_option(word, value(), 1, 1000000000);
@@ -189,6 +191,7 @@ int dispatch(int argc, char** argv) {
     if (arguments.positional[0] == "coupled") {
       freeboard::app::CoupledBenchmarkOptions options;
       options.bed = arguments.bed;
+      options.case_file = arguments.case_file;
       if (arguments.steps > 0) options.flow_steps = arguments.steps;
       options.threads = arguments.threads > 0 ? int(arguments.threads) : 1;
       options.quiet = arguments.quiet;
