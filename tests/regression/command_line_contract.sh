@@ -106,4 +106,41 @@ set +e
 code=$?
 set -e
 [ "$code" -eq 2 ] || fail "resume without a checkpoint: exit code $code, expected 2"
+# A failing health check (here the Courant limit, crossed as the jet ramps up) stops the run with
+# exit code 1 and a message naming the limit, and keeps the last good checkpoint.
+cat > "$work/failing.toml" <<'TOML'
+[run]
+end_time = 0.01
+[domain]
+size = [0.03, 0.03, 0.0096]
+[flow]
+cells = [9, 8, 1]
+cfl_limit = 0.2
+[particles]
+count = 200
+[output]
+snapshot_interval = 0.0
+checkpoint_interval = 0.0005
+[[boundary]]
+side = "y-low"
+kind = "inflow"
+  [[boundary.segment]]
+  from = [0.0, 0.0, 0.0]
+  to = [0.03, 0.0, 0.0096]
+  superficial_velocity = 0.665
+  [[boundary.segment]]
+  from = [0.01, 0.0, 0.0]
+  to = [0.02, 0.0, 0.0096]
+  superficial_velocity = 50.0
+  ramp_time = 0.005
+TOML
+set +e
+"$freeboard" run "$work/failing.toml" --out "$work/failing" --threads 1 --quiet > /dev/null 2> "$work/stderr.txt"
+code=$?
+set -e
+[ "$code" -eq 1 ] || fail "failing run: exit code $code, expected 1"
+grep -qi "courant" "$work/stderr.txt" || fail "failing run: the message does not name the Courant limit"
+grep -q "the last good checkpoint is kept" "$work/stderr.txt" || fail "failing run: no word of the last checkpoint"
+[ -s "$work/failing/checkpoint.h5" ] || fail "failing run: the last good checkpoint is gone"
+ls "$work/failing" | grep -q '\.tmp' && fail "failing run: temporary file left behind"
 echo "command-line contract: all checks passed"
