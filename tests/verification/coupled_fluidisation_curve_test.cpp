@@ -1,4 +1,5 @@
-// The packed branch of a small bed's fluidisation curve and its minimum fluidisation velocity (issue 4).
+// A small bed's fluidisation curve: its packed branch, minimum fluidisation velocity and fluidised
+// plateau (issue 4).
 //
 // 3,000 of the paper's particles (1.2 mm, 2600 kg/m^3) are poured at random into a 16.5 mm x 9.6 mm
 // column on the paper's cells and settled (DEM with background damping; a bed 30 mm high, solid
@@ -8,9 +9,13 @@
 // and meets the buoyant weight over the cross-section, N m g (1 - rho/rho_p) / A, at a U_mf that must lie
 // within 10 % of the drag law's: where sum_rows beta(eps_j, U/eps_j) U dy / eps_j^2 over the packed
 // bed's void-fraction profile (as the gas sees it) equals the same weight. The walls are frictionless
-// so that the weight is the gas-particle balance alone. (The fluidised plateau itself is not asserted
-// yet: at 1.2 m/s this bed lifts and falls back as a piston with a 0.2 s period and its drop averages
-// 0.81-0.83 of the weight, part of the weight resting on the distributor; see issue 4's notes.)
+// so that the weight is the gas-particle balance alone.
+// Then 1.2 m/s (1.45 U_mf): the bed lifts and falls back as a piston with a period of about 0.2 s, and
+// the drop averaged over 0.5 s (after 0.2 s) must equal the weight within 3 %. The drop is read there
+// from the inflow face, the bottom cell's pressure extrapolated linearly from rows 0 and 1: the
+// particles below the bottom cell centre (about a monolayer) take about 5 % of the weight from the gas,
+// and the drop to the cell centre misses it (0.93 of the weight; docs/fluidisation-plateau.md). About
+// 2-3 % of the weight goes to the distributor in the landings of the slug.
 #include <omp.h>
 
 #include <algorithm>
@@ -32,7 +37,7 @@ namespace {
 constexpr double diameter = 1.2e-3, solid_density = 2600.0;
 constexpr double width = 5 * 3.3e-3, depth = 9.6e-3, height = 30 * 3.6e-3;
 constexpr int n_particles = 3000;
-constexpr int n_columns = 5;
+constexpr int n_columns = 5, n_rows = 30;
 
 dem::DemSettings column_settings() {
   dem::DemSettings settings;
@@ -72,16 +77,18 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
   const double area = width * depth;
   const double plateau = n_particles * particle_mass * 9.81 * (1.0 - gas_density / solid_density) / area;
 
-  const StaggeredGrid grid = StaggeredGrid::box({n_columns, 30, 1}, column_settings().domain_size);
+  const StaggeredGrid grid = StaggeredGrid::box({n_columns, n_rows, 1}, column_settings().domain_size);
   flow::BoundarySet boundaries;
   boundaries.at(Axis::z, flow::Side::low).slip = flow::WallSlip::free_slip;
   boundaries.at(Axis::z, flow::Side::high).slip = flow::WallSlip::free_slip;
   flow::BoundaryCondition& inflow = boundaries.at(Axis::y, flow::Side::low);
   inflow.kind = flow::BoundaryKind::inflow;
-  const std::vector<double> velocities = {0.3, 0.45, 0.6};
+  // Three packed levels, then the fluidised level: 1.45 U_mf, held 0.7 s (the bed slugs with a period
+  // of about 0.2 s) and averaged over its last 0.5 s, about two and a half periods.
+  const std::vector<double> velocities = {0.3, 0.45, 0.6, 1.2};
   // One segment per level, each switched on when its level begins (a later segment overrides the
   // earlier ones once started).
-  const std::vector<double> holds = {0.04, 0.04, 0.04}, windows = {0.02, 0.02, 0.02};
+  const std::vector<double> holds = {0.04, 0.04, 0.04, 0.7}, windows = {0.02, 0.02, 0.02, 0.5};
   double level_start = 0.0;
   for (std::size_t level = 0; level < velocities.size(); ++level) {
     inflow.segments.push_back({Vec3{}, Vec3{{1.0, 0.0, 1.0}}, velocities[level], level_start, 0.0});
@@ -93,34 +100,41 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
   solver.initialise(flow::hydrostatic_pressure(grid, gas, boundaries, column_settings().gravity, 101325.0));
   // The packed bed's void fraction as the gas sees it, row by row: the drag law's prediction integrates
   // over this profile (the kernel smooths the surface over about three cells).
-  std::vector<double> row_void_fraction(30, 0.0);
-  for (int j = 0; j < 30; ++j)
+  std::vector<double> row_void_fraction(n_rows, 0.0);
+  for (int j = 0; j < n_rows; ++j)
     for (int i = 0; i < n_columns; ++i) row_void_fraction[j] += solver.gas().state().void_fraction({i, j, 0}) / n_columns;
 
   const int upper_row = 25;   // 90 mm: above the bed at every velocity
-  std::vector<double> drops;
+  // drops: between the bottom cell centre (dy/2 above the distributor) and row 25; inflow_drops: the
+  // same with the bottom pressure extrapolated linearly from rows 0 and 1 to the inflow face, as a
+  // manometer below the distributor would read it (the gas force on the particles in the bottom half
+  // cell, about 5 % of the weight, acts below the bottom cell centre).
+  std::vector<double> drops, inflow_drops;
   for (std::size_t level = 0; level < velocities.size(); ++level) {
     const int steps = int(std::lround(holds[level] / solver.flow_time_step()));
     const int first_sample = steps - int(std::lround(windows[level] / solver.flow_time_step()));
-    double sum = 0.0;
+    double sum = 0.0, inflow_sum = 0.0;
     int samples = 0;
     for (int step = 0; step < steps; ++step) {
       solver.step();
       if (step < first_sample) continue;
       const flow::FlowState& state = solver.gas().state();
-      double lower = 0.0, upper = 0.0, density = 0.0;
+      double lower = 0.0, second = 0.0, upper = 0.0, density = 0.0;
       for (int i = 0; i < n_columns; ++i) {
         lower += state.pressure({i, 0, 0}) / n_columns;
+        second += state.pressure({i, 1, 0}) / n_columns;
         upper += state.pressure({i, upper_row, 0}) / n_columns;
         density += state.density({i, upper_row, 0}) / n_columns;
       }
       sum += lower - upper - density * 9.81 * upper_row * grid.spacing_along(Axis::y);
+      inflow_sum += lower + 0.5 * (lower - second) - upper - density * 9.81 * (upper_row + 0.5) * grid.spacing_along(Axis::y);
       ++samples;
 
     }
     drops.push_back(sum / samples);
-    UNSCOPED_INFO("U = " << velocities[level] << " m/s: pressure drop " << drops.back() << " Pa (plateau " << plateau
-                         << " Pa)");
+    inflow_drops.push_back(inflow_sum / samples);
+    UNSCOPED_INFO("U = " << velocities[level] << " m/s: pressure drop " << drops.back() << " Pa, from the inflow face "
+                         << inflow_drops.back() << " Pa (plateau " << plateau << " Pa)");
   }
 
   // The packed branch, least squares a U + b U^2 through the three lowest levels, meets the plateau at U_mf.
@@ -156,4 +170,7 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
   CHECK(drops[0] < drops[1]);
   CHECK(drops[1] < drops[2]);
   CHECK(drops[2] < plateau);
+  // The fluidised plateau (issue 4's 3 %), read from the inflow face; measured 0.995 (0.934 at the
+  // bottom cell centre).
+  CHECK(inflow_drops[3] == approx(plateau, 0.0, 0.03));
 }
