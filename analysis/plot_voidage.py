@@ -32,7 +32,7 @@ def main(snapshot, picture, stride=2):
     axes.set_xlabel("x [m]")
     axes.set_ylabel("y [m]")
     peak = np.abs(superficial[..., :2]).max()
-    axes.set_title(f"t = {gas['time']:.4f} s; superficial gas velocity (largest {peak:.2f} m/s)")
+    axes.set_title(f"t = {gas['time']:.4f} s\nsuperficial gas velocity, largest {peak:.2f} m/s")
     figure.colorbar(image, ax=axes, label="solid fraction 1 - eps [-]", shrink=0.8)
     figure.savefig(picture + ".tmp.png", dpi=120, bbox_inches="tight")
     os.replace(picture + ".tmp.png", picture)
