@@ -39,6 +39,7 @@ set(FREEBOARD_BUILD_FLAGS "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION
 add_subdirectory(src/core)
 add_subdirectory(src/dem)
 add_subdirectory(src/flow)
+add_subdirectory(src/scalar)
 add_subdirectory(src/coupling)
 add_subdirectory(src/io)
 add_subdirectory(src/casefile)

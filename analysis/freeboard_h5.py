@@ -44,3 +44,14 @@ def read_case(path):
     with h5py.File(path, "r") as f:
         text = f["run"]["case_text"][()]
     return tomllib.loads(text.decode() if isinstance(text, bytes) else text)
+
+
+def read_tracers(path):
+    """Tracer mass fractions of a snapshot: dict name -> (nz, ny, nx) array, in case order (empty
+    without tracers)."""
+    with h5py.File(path, "r") as f:
+        group = f["gas"]
+        if "tracer_names" not in group:
+            return {}
+        names = [name.decode() if isinstance(name, bytes) else str(name) for name in group["tracer_names"][()]]
+        return {name: np.asarray(group["tracer_" + name]) for name in names}

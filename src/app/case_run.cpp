@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/wall_clock.hpp"
 #include "io/gas_fields.hpp"
+#include "io/tracer_fields.hpp"
 #include "io/particle_snapshot.hpp"
 #include "io/xdmf_series.hpp"
 
@@ -28,23 +29,52 @@ std::int64_t loop_steps_of(const Simulation& simulation) {
 
 // Totals of the per-step wall times, for the summary.
 struct PhaseSeconds {
-  double dem = 0.0, coupling = 0.0, gas = 0.0, output = 0.0;
+  double dem = 0.0, coupling = 0.0, gas = 0.0, tracers = 0.0, output = 0.0;
   double outer_iterations = 0.0;
   std::int64_t n_flow_steps = 0;
 };
 
-void append_flow_step(std::ofstream& log, std::int64_t step, double time, const CoupledStepReport& report) {
-  char line[512];
-  std::snprintf(line, sizeof(line), "%lld,%.17g,%d,%.6e,%.6e,%.6e,%.6e,%d,%.6e,%.6e,%.6e\n",
+// One line per gas step; the tracer columns are zero without tracers.
+void append_flow_step(std::ofstream& log, std::int64_t step, double time, const LoopStepReport& step_report) {
+  const CoupledStepReport& report = *step_report.coupled;
+  const scalar::TracerStepReport tracers = step_report.tracers.value_or(scalar::TracerStepReport{});
+  char line[768];
+  std::snprintf(line, sizeof(line),
+                "%lld,%.17g,%d,%.6e,%.6e,%.6e,%.6e,%d,%.6e,%.6e,%.6e,%d,%ld,%ld,%.6e,%.6e,%.17g,%.17g,%.6e\n",
                 static_cast<long long>(step), time, report.flow.outer_iterations, report.flow.mass_residual,
                 report.flow.momentum_residual, report.flow.final_mass_residual, report.flow.courant_number,
-                report.flow.linear_iterations, report.dem_seconds, report.coupling_seconds, report.gas_seconds);
+                report.flow.linear_iterations, report.dem_seconds, report.coupling_seconds, report.gas_seconds,
+                tracers.n_sub_steps, tracers.n_explicit_rhs_evaluations + tracers.n_implicit_rhs_evaluations,
+                tracers.n_linear_iterations, tracers.largest_courant_number, tracers.carrier_density_drift,
+                tracers.smallest_mass_fraction, tracers.largest_mass_fraction, step_report.tracer_seconds);
   log << line;
 }
 
 constexpr const char* flow_log_header =
     "step,time_s,outer_iterations,mass_residual,momentum_residual,final_mass_residual,courant_number,"
-    "linear_iterations,dem_s,coupling_s,gas_s\n";
+    "linear_iterations,dem_s,coupling_s,gas_s,tracer_sub_steps,tracer_rhs_evaluations,tracer_linear_iterations,"
+    "tracer_courant_number,tracer_carrier_drift,tracer_smallest_mass_fraction,tracer_largest_mass_fraction,tracer_s\n";
+
+// The tracer mass budget at one output: one row per tracer.
+void append_budget(std::ofstream& log, double time, const scalar::TracerTransport& tracers) {
+  for (int k = 0; k < tracers.n_tracers(); ++k) {
+    const scalar::TracerBudget budget = tracers.budget(k);
+    char line[512];
+    std::snprintf(line, sizeof(line), "%.17g,%s,%.17g,%.17g,%.17g\n", time, tracers.names()[k].c_str(), budget.in_domain,
+                  budget.injected, budget.outflow);
+    log << line;
+  }
+  log.flush();
+}
+
+// Opens a log of the run: a new file with its header, or, resuming, the existing one for appending.
+std::ofstream open_log(const std::filesystem::path& path, bool resume, const char* header) {
+  const bool is_new = !resume || !std::filesystem::exists(path);
+  std::ofstream log(path, is_new ? std::ios::trunc : std::ios::app);
+  FREEBOARD_CHECK(log.good(), IoError, "cannot open the log '" << path.string() << "'");
+  if (is_new) log << header;
+  return log;
+}
 
 }  // namespace
 
@@ -78,6 +108,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     if (simulation->has_gas())
       gas_fields = [&](const io::File& file) {
         io::write_gas_fields(file, simulation->gas().grid(), simulation->gas().state());
+        if (simulation->has_tracers()) io::write_tracer_fields(file, simulation->tracers());
       };
     io::write_particle_snapshot(path, dem.particles(), dem.time(), dem.step_count(), provenance, gas_fields);
   };
@@ -90,14 +121,10 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     write_run_checkpoint(checkpoint_path, *simulation, loop, provenance);
   };
 
-  std::ofstream flow_log;
-  if (simulation->has_gas()) {
-    const auto log_path = out / "flow_steps.csv";
-    const bool is_new = !options.resume || !std::filesystem::exists(log_path);
-    flow_log.open(log_path, is_new ? std::ios::trunc : std::ios::app);
-    FREEBOARD_CHECK(flow_log.good(), IoError, "cannot open the gas-step log '" << log_path.string() << "'");
-    if (is_new) flow_log << flow_log_header;
-  }
+  std::ofstream flow_log, budget_log;
+  if (simulation->has_gas()) flow_log = open_log(out / "flow_steps.csv", options.resume, flow_log_header);
+  if (simulation->has_tracers())
+    budget_log = open_log(out / "tracer_budget.csv", options.resume, "time_s,tracer,in_domain_kg,injected_kg,outflow_kg\n");
 
   // 2. The time loop.
   install_stop_handlers();
@@ -115,6 +142,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     const auto path = out / io::particle_snapshot_file_name(n_snapshots++);
     write_snapshot_file(path);
     series.add_snapshot(path);
+    if (simulation->has_tracers()) append_budget(budget_log, simulation->time(), simulation->tracers());
   };
   if (!options.resume && snapshot_interval > 0.0) timed_output(write_numbered_snapshot);
 
@@ -131,7 +159,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
       paused = true;
       break;
     }
-    std::optional<CoupledStepReport> report;
+    LoopStepReport report;
     try {
       report = simulation->step();
     } catch (const SolverError& error) {
@@ -143,12 +171,13 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     }
     ++session_steps;
     const double time = simulation->time();
-    if (report) {
-      append_flow_step(flow_log, loop_steps_of(*simulation), time, *report);
-      seconds.dem += report->dem_seconds;
-      seconds.coupling += report->coupling_seconds;
-      seconds.gas += report->gas_seconds;
-      seconds.outer_iterations += report->flow.outer_iterations;
+    if (report.coupled) {
+      append_flow_step(flow_log, loop_steps_of(*simulation), time, report);
+      seconds.dem += report.coupled->dem_seconds;
+      seconds.coupling += report.coupled->coupling_seconds;
+      seconds.gas += report.coupled->gas_seconds;
+      seconds.tracers += report.tracer_seconds;
+      seconds.outer_iterations += report.coupled->flow.outer_iterations;
       ++seconds.n_flow_steps;
     }
     progress.update(time, simulation->dem().step_count());
@@ -184,8 +213,9 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     std::printf("flow_steps=%lld\nouter_iterations_per_flow_step=%.2f\n",
                 static_cast<long long>(loop_steps_of(*simulation)),
                 seconds.outer_iterations / double(std::max<std::int64_t>(seconds.n_flow_steps, 1)));
-    std::printf("share_dem=%.3f\nshare_coupling=%.3f\nshare_gas=%.3f\nshare_output=%.3f\n", seconds.dem / total,
-                seconds.coupling / total, seconds.gas / total, seconds.output / total);
+    std::printf("share_dem=%.3f\nshare_coupling=%.3f\nshare_gas=%.3f\nshare_tracers=%.3f\nshare_output=%.3f\n",
+                seconds.dem / total, seconds.coupling / total, seconds.gas / total, seconds.tracers / total,
+                seconds.output / total);
   }
   std::printf("output=%s\n", out.string().c_str());
   return stopped_by_signal ? 130 : 0;

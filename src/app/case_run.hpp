@@ -6,7 +6,9 @@
 //     coupled model) with the XDMF index particles.xmf rewritten after each;
 //   - the full-state checkpoint checkpoint.h5 every output.checkpoint_interval (app/run_checkpoint.hpp);
 //   - for the coupled model, one line per gas step in flow_steps.csv (outer iterations, residuals,
-//     Courant number, wall time of DEM, coupling and gas);
+//     Courant number, wall time of DEM, coupling and gas, and the tracer integrator's statistics);
+//   - with tracers, their mass budget (in the domain, injected, out through the outlet) at every
+//     snapshot in tracer_budget.csv;
 // and at the end, on SIGINT/SIGTERM (after the current step) or after --max-steps steps of this
 // session: final.h5 (a snapshot that later cases can start from via particles.initial_bed) and
 // checkpoint.h5. A step that fails its health checks (NaN, overlap, a diverging gas solve) stops the

@@ -83,7 +83,7 @@ int run_coupled_benchmark(const CoupledBenchmarkOptions& options) {
   double dem_seconds = 0.0, coupling_seconds = 0.0, gas_seconds = 0.0, outer = 0.0;
   const auto start = std::chrono::steady_clock::now();
   for (std::int64_t k = 0; k < options.flow_steps; ++k) {
-    const CoupledStepReport report = *simulation.step();
+    const CoupledStepReport report = *simulation.step().coupled;
     dem_seconds += report.dem_seconds;
     coupling_seconds += report.coupling_seconds;
     gas_seconds += report.gas_seconds;

@@ -6,6 +6,7 @@
 #include "io/gas_checkpoint.hpp"
 #include "io/hdf5_attribute.hpp"
 #include "io/hdf5_dataset.hpp"
+#include "io/tracer_checkpoint.hpp"
 
 namespace freeboard::app {
 
@@ -16,6 +17,9 @@ void write_run_checkpoint(const std::filesystem::path& path, const Simulation& s
     io::write_run_provenance(file, provenance);
     io::write_dem_checkpoint(file, dem.particles(), dem.contact_history(), loop, dem.neighbour_list().reference_position());
     if (simulation.has_gas()) io::write_gas_checkpoint(file.root().open_group("checkpoint"), simulation.gas().state());
+    if (simulation.has_tracers())
+      io::write_tracer_checkpoint(file.root().open_group("checkpoint"), simulation.tracers().names(),
+                                  simulation.tracers().checkpoint());
   });
 }
 
@@ -59,6 +63,9 @@ ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casef
                                         saved.loop.counters.at("forces_are_current") != 0);
   if (has_gas)
     resumed.simulation->restore_gas(io::read_gas_checkpoint(file.root().open_group("checkpoint"), gas_grid_from(config)));
+  if (resumed.simulation->has_tracers())
+    resumed.simulation->restore_tracers(
+        io::read_tracer_checkpoint(file.root().open_group("checkpoint"), resumed.simulation->tracers().names()));
   resumed.loop = saved.loop;
   return resumed;
 }

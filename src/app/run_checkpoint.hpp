@@ -2,8 +2,9 @@
 //
 // The file holds /run (the resolved case text, threads, build: io/provenance.hpp), the particle and
 // contact state below /checkpoint (io/dem_checkpoint.hpp, with the gas forcing held over the DEM
-// sub-steps), the gas state below /checkpoint/gas when the model has a gas (io/gas_checkpoint.hpp), and
-// the time loop's counters. That is everything the next step reads, so a run resumed from it continues
+// sub-steps), the gas state below /checkpoint/gas when the model has a gas (io/gas_checkpoint.hpp), the
+// tracers below /checkpoint/tracers when the case has some (io/tracer_checkpoint.hpp), and the time
+// loop's counters. That is everything the next step reads, so a run resumed from it continues
 // bit for bit with the same thread count (tests/verification/coupled_restart_test.cpp).
 //
 // Deliberately not here: when to checkpoint (app/case_run.cpp) and the outputs between checkpoints.

@@ -1,9 +1,11 @@
 // Simulation: see simulation.hpp.
 #include "app/simulation.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "app/case_to_dem.hpp"
+#include "core/wall_clock.hpp"
 
 namespace freeboard::app {
 
@@ -38,12 +40,44 @@ Simulation::Simulation(const casefile::CaseConfig& config, dem::Particles partic
   m_coupled->initialise(flow::hydrostatic_pressure(grid, config.gas, config.boundaries, dem_settings.gravity,
                                                    reference_pressure(config.boundaries)));
   m_step_length = m_coupled->flow_time_step();
+  if (config.tracers.empty()) return;
+
+  std::vector<std::string> names;
+  std::vector<double> diffusivities;
+  std::vector<CellField> initial;
+  for (const casefile::TracerConfig& tracer : config.tracers) {
+    names.push_back(tracer.name);
+    diffusivities.push_back(tracer.diffusivity);
+    initial.emplace_back(grid, tracer.initial_mass_fraction);
+    m_injections.push_back(tracer.injections);
+    m_inflow_mass_fraction.emplace_back(grid, 0.0);
+  }
+  const std::array<bool, 3> periodic = {config.boundaries.is_periodic(Axis::x), config.boundaries.is_periodic(Axis::y),
+                                        config.boundaries.is_periodic(Axis::z)};
+  m_tracers = std::make_unique<scalar::TracerTransport>(grid, periodic, config.tracer_settings, std::move(names),
+                                                         std::move(diffusivities));
+  m_tracers->initialise(m_coupled->gas().state().void_density, initial);
 }
 
-std::optional<CoupledStepReport> Simulation::step() {
-  if (m_coupled) return m_coupled->step();
-  m_dem_only->step();
-  return std::nullopt;
+Simulation::~Simulation() = default;
+
+LoopStepReport Simulation::step() {
+  LoopStepReport report;
+  if (!m_coupled) {
+    m_dem_only->step();
+    return report;
+  }
+  report.coupled = m_coupled->step();
+  if (m_tracers) {
+    const auto start = std::chrono::steady_clock::now();
+    const flow::FlowState& gas = m_coupled->gas().state();
+    // The gas boundary velocities of the step are those at t^(n+1) (flow/gas_solver.hpp): so is the injection.
+    for (std::size_t k = 0; k < m_injections.size(); ++k)
+      scalar::fill_inflow_mass_fraction(m_coupled->gas().grid(), m_injections[k], gas.time, m_inflow_mass_fraction[k]);
+    report.tracers = m_tracers->step(m_step_length, gas.mass_flux, gas.void_density, m_inflow_mass_fraction);
+    report.tracer_seconds = seconds_since(start);
+  }
+  return report;
 }
 
 }  // namespace freeboard::app

@@ -1,37 +1,52 @@
 // Simulation: the model a case asks for, built from the case and advanced one time-loop step at a time.
 //
 // `run.model = "cfd-dem"` gives the coupled model (app/coupled_solver.hpp): one step is one gas step of
-// K = flow.time_step / run.time_step DEM steps. `run.model = "dem"` gives the particles alone: one step
-// is one DEM step. The time loop (app/case_run.cpp) and the checkpoints (app/run_checkpoint.hpp) see
-// one interface for both, so that neither is written twice. The gas starts at rest with the discrete
-// hydrostatic pressure anchored at the outlet's pressure (101325 Pa without an outlet) and the void
-// fraction of the initial particles.
+// K = flow.time_step / run.time_step DEM steps, followed by one step of the passive tracers of the
+// case (src/scalar) with the gas step's converged face mass fluxes and its injection at t^(n+1).
+// `run.model = "dem"` gives the particles alone: one step is one DEM step. The time loop
+// (app/case_run.cpp) and the checkpoints (app/run_checkpoint.hpp) see one interface for both, so that
+// neither is written twice. The gas starts at rest with the discrete hydrostatic pressure anchored at
+// the outlet's pressure (101325 Pa without an outlet) and the void fraction of the initial particles;
+// the tracers start from their initial mass fractions with the gas's eps rho as carrier density.
 #pragma once
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "app/coupled_solver.hpp"
 #include "casefile/case_config.hpp"
+#include "scalar/tracer_transport.hpp"
 
 namespace freeboard::app {
+
+// What one time-loop step did: the coupled report and the tracer report when the model has them.
+struct LoopStepReport {
+  std::optional<CoupledStepReport> coupled;
+  std::optional<scalar::TracerStepReport> tracers;
+  double tracer_seconds = 0.0;   // wall time of the tracer step
+};
 
 class Simulation {
  public:
   // Builds the model of `config` around `particles` (the initial bed, or a checkpoint's particles that
-  // `restore_gas` and DemSolver::restore then complete); the gas, if any, starts as above.
+  // the restore functions and DemSolver::restore then complete).
   Simulation(const casefile::CaseConfig& config, dem::Particles particles);
+  ~Simulation();
 
-  // One step of the time loop; the coupled report when the model has a gas phase.
-  std::optional<CoupledStepReport> step();
+  LoopStepReport step();
 
   bool has_gas() const { return m_coupled != nullptr; }
+  bool has_tracers() const { return m_tracers != nullptr; }
   dem::DemSolver& dem() { return m_coupled ? m_coupled->dem() : *m_dem_only; }
   const dem::DemSolver& dem() const { return m_coupled ? m_coupled->dem() : *m_dem_only; }
   // The gas solver; only when has_gas().
   const flow::GasSolver& gas() const { return m_coupled->gas(); }
-  // Replaces the gas state by a checkpointed one; only when has_gas().
+  // The tracers; only when has_tracers().
+  const scalar::TracerTransport& tracers() const { return *m_tracers; }
+  // Replace the gas or tracer state by a checkpointed one.
   void restore_gas(flow::FlowState state) { m_coupled->gas().state() = std::move(state); }
+  void restore_tracers(const scalar::TracerCheckpoint& checkpoint) { m_tracers->restore(checkpoint); }
   // Simulated time of one time-loop step [s].
   double step_length() const { return m_step_length; }
   double time() const { return dem().time(); }
@@ -39,6 +54,9 @@ class Simulation {
  private:
   std::unique_ptr<CoupledSolver> m_coupled;
   std::unique_ptr<dem::DemSolver> m_dem_only;
+  std::unique_ptr<scalar::TracerTransport> m_tracers;
+  std::vector<std::vector<scalar::TracerInjection>> m_injections;   // per tracer
+  std::vector<FaceVector> m_inflow_mass_fraction;                   // per tracer, rewritten every step
   double m_step_length = 0.0;
 };
 

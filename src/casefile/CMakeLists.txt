@@ -1,5 +1,5 @@
 # casefile: TOML case files through toml++ (schema declared once, validation, template, echo).
-# Depends on core, dem (contact times for the time-step rule), flow and coupling (the gas properties,
+# Depends on core, dem (contact times for the time-step rule), flow, scalar (tracer settings and injections) and coupling (the gas properties,
 # solver and coupling settings and boundary conditions it fills in); toml++ stays private.
 add_library(freeboard_casefile STATIC
   boundary_checks.cpp
@@ -15,7 +15,9 @@ add_library(freeboard_casefile STATIC
   resolve_document.cpp
   resolved_values.cpp
   schema.cpp
+  side_patch_checks.cpp
   suggestion.cpp
-  toml_text.cpp)
-target_link_libraries(freeboard_casefile PUBLIC freeboard_core freeboard_dem freeboard_flow freeboard_coupling
+  toml_text.cpp
+  tracer_checks.cpp)
+target_link_libraries(freeboard_casefile PUBLIC freeboard_core freeboard_dem freeboard_flow freeboard_scalar freeboard_coupling
                       PRIVATE tomlplusplus::tomlplusplus)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "casefile/build_config.hpp"
+#include "casefile/side_patch_checks.hpp"
 #include "casefile/toml_text.hpp"
 
 namespace freeboard::casefile {
@@ -66,35 +67,8 @@ void check_segments(const CaseConfig& config, const ResolvedValues& entry, Probl
                         "an inflow needs at least one [[boundary.segment]]; without one the side is closed"});
     return;
   }
-  const Axis normal = boundary_place(side_text(entry)).axis;
-  const Vec3& size = config.domain.size;
-  for (const ResolvedValues* segment : segments) {
-    const Vec3 from = segment->vector(segment_section, "from");
-    const Vec3 to = segment->vector(segment_section, "to");
-    std::string outside;
-    std::string reversed;
-    for (const Axis axis : all_axes) {
-      if (axis == normal) continue;
-      const int a = index(axis);
-      const std::string span = std::string(freeboard::name(axis)) + " from " + format_shortest(from[a]) + " to " +
-                               format_shortest(to[a]) + " m";
-      // Written as "inside" tests so that NaN fails them.
-      if (!(from[a] >= 0.0 && to[a] <= size[a])) {
-        outside += (outside.empty() ? "" : "; ") + span + " is not inside [0, " + format_shortest(size[a]) + "] m";
-      }
-      if (!(from[a] < to[a])) reversed += (reversed.empty() ? "" : "; ") + span;
-    }
-    const std::string subject = segment->label + " from = " + format_toml_vector(from) + ", to = " + format_toml_vector(to);
-    const int line = segment->line(segment_section, "from") > 0 ? segment->line(segment_section, "from") : segment->header_line;
-    if (!outside.empty()) {
-      problems.push_back({line, subject, "the segment must lie on the " + side_text(entry) + " side of the domain: " +
-                                             outside + " (domain.size = " + format_toml_vector(size) + ")"});
-    }
-    if (!reversed.empty()) {
-      problems.push_back({line, subject, "from must be below to along the axes tangential to the " + side_text(entry) +
-                                             " side: " + reversed});
-    }
-  }
+  for (const ResolvedValues* segment : segments)
+    check_patch_on_side(*segment, segment_section, side_text(entry), config.domain.size, "segment", problems);
 }
 
 void check_wall_velocity(const ResolvedValues& entry, Problems& problems) {

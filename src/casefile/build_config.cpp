@@ -28,6 +28,29 @@ flow::InflowSegment build_segment(const ResolvedValues& entry) {
   return segment;
 }
 
+scalar::TracerInjection build_injection(const ResolvedValues& entry) {
+  const std::string section = "tracer.injection";
+  const BoundaryPlace place = boundary_place(entry.text(section, "side"));
+  scalar::TracerInjection injection;
+  injection.axis = place.axis;
+  injection.is_high_side = place.side == flow::Side::high;
+  injection.from = entry.vector(section, "from");
+  injection.to = entry.vector(section, "to");
+  injection.mass_fraction = entry.real(section, "mass_fraction");
+  injection.start_time = entry.real(section, "start_time");
+  injection.stop_time = entry.real(section, "stop_time");
+  return injection;
+}
+
+TracerConfig build_tracer(const ResolvedValues& entry) {
+  TracerConfig tracer;
+  tracer.name = entry.text("tracer", "name");
+  tracer.diffusivity = entry.real("tracer", "diffusivity");
+  tracer.initial_mass_fraction = entry.real("tracer", "initial_mass_fraction");
+  for (const ResolvedValues* injection : entry.entries_of("tracer.injection")) tracer.injections.push_back(build_injection(*injection));
+  return tracer;
+}
+
 // The keys an entry holds depend on its kind; the others are unresolved there and keep the member
 // defaults of flow::BoundaryCondition.
 flow::BoundaryCondition build_boundary(const ResolvedValues& entry) {
@@ -101,6 +124,13 @@ CaseConfig build_config(const ResolvedValues& values) {
     const BoundaryPlace place = boundary_place(entry->text("boundary", "side"));
     config.boundaries.at(place.axis, place.side) = build_boundary(*entry);
   }
+
+  scalar::TracerSettings& tracer = config.tracer_settings;
+  tracer.integrator = enum_from_name<scalar::TracerIntegrator>(tracer_integrator_names, values.text("tracers", "integrator"));
+  tracer.limiter = enum_from_name<TvdLimiter>(tvd_limiter_names, values.text("tracers", "limiter"));
+  tracer.courant_limit = values.real("tracers", "courant_limit");
+  tracer.diffusion_limit = values.real("tracers", "diffusion_limit");
+  for (const ResolvedValues* entry : values.entries_of("tracer")) config.tracers.push_back(build_tracer(*entry));
 
   config.particles.count = values.integer("particles", "count");
   config.particles.diameter = values.real("particles", "diameter");

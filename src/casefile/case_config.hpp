@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/staggered_grid.hpp"
 #include "core/tvd_limiter.hpp"
@@ -25,6 +26,8 @@
 #include "flow/boundary_conditions.hpp"
 #include "flow/flow_settings.hpp"
 #include "flow/gas_properties.hpp"
+#include "scalar/tracer_injection.hpp"
+#include "scalar/tracer_settings.hpp"
 
 namespace freeboard::casefile {
 
@@ -43,6 +46,7 @@ inline constexpr std::array<std::string_view, 2> time_scheme_names = {"backward-
 inline constexpr std::array<std::string_view, 2> pressure_coupling_names = {"simple", "simplec"};
 inline constexpr std::array<std::string_view, 3> tvd_limiter_names = {"upwind", "van-leer", "barton"};
 inline constexpr std::array<std::string_view, 3> drag_law_names = {"beetstra", "gidaspow", "di-felice"};
+inline constexpr std::array<std::string_view, 3> tracer_integrator_names = {"ssp-rk3", "heun", "imex"};
 inline constexpr std::array<std::string_view, 3> linear_solver_names = {"automatic", "direct", "iterative"};
 inline constexpr std::array<std::string_view, 4> boundary_kind_names = {"wall", "inflow", "outlet", "periodic"};
 inline constexpr std::array<std::string_view, 2> wall_slip_names = {"no-slip", "free-slip"};
@@ -58,6 +62,7 @@ constexpr std::string_view name(flow::TimeScheme scheme) { return time_scheme_na
 constexpr std::string_view name(flow::PressureCoupling coupling) { return pressure_coupling_names[static_cast<int>(coupling)]; }
 constexpr std::string_view name(TvdLimiter limiter) { return tvd_limiter_names[static_cast<int>(limiter)]; }
 constexpr std::string_view name(coupling::DragLaw law) { return drag_law_names[static_cast<int>(law)]; }
+constexpr std::string_view name(scalar::TracerIntegrator integrator) { return tracer_integrator_names[static_cast<int>(integrator)]; }
 constexpr std::string_view name(flow::LinearSolverKind solver) { return linear_solver_names[static_cast<int>(solver)]; }
 constexpr std::string_view name(flow::BoundaryKind kind) { return boundary_kind_names[static_cast<int>(kind)]; }
 constexpr std::string_view name(flow::WallSlip slip) { return wall_slip_names[static_cast<int>(slip)]; }
@@ -127,6 +132,16 @@ struct FlowConfig {
   friend bool operator==(const FlowConfig&, const FlowConfig&) = default;
 };
 
+// One passive tracer: its name (used in output dataset names), molecular diffusivity, initial mass
+// fraction everywhere, and the patches of inflow sides through which it enters.
+struct TracerConfig {
+  std::string name;
+  double diffusivity;                 // [m^2/s]
+  double initial_mass_fraction;       // [-]
+  std::vector<scalar::TracerInjection> injections;
+  friend bool operator==(const TracerConfig&, const TracerConfig&) = default;
+};
+
 struct CaseConfig {
   std::string source_path;      // the file (or name) the case was read from
   std::string resolved_text;    // TOML text of every resolved value, stored in the output files
@@ -137,6 +152,8 @@ struct CaseConfig {
   coupling::CouplingSettings coupling;
   // Every side: the [[boundary]] entries of the file over the default set (default_boundaries.hpp).
   flow::BoundarySet boundaries;
+  scalar::TracerSettings tracer_settings;   // [tracers]
+  std::vector<TracerConfig> tracers;       // [[tracer]] entries, in file order
   ParticlesConfig particles;
   ContactConfig contact;
   NeighbourConfig neighbour;

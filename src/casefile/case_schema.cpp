@@ -31,6 +31,7 @@ std::vector<KeyDeclaration> declare_keys() {
   const flow::GasProperties gas;
   const flow::FlowSettings flow;
   const coupling::CouplingSettings coupling;
+  const scalar::TracerSettings tracer;
   return {
       // [run]
       {.section = "run", .name = "end_time", .type = ValueType::real, .default_value = 0.1,
@@ -119,6 +120,44 @@ std::vector<KeyDeclaration> declare_keys() {
       {.section = "coupling", .name = "minimum_drag_void_fraction", .type = ValueType::real,
        .default_value = coupling.minimum_drag_void_fraction, .range = open(0, 1), .unit = "-",
        .help = "Lower clip of the void fraction in the drag law only (CFDEM's minVoidfraction)."},
+
+      // [tracers]
+      {.section = "tracers", .name = "integrator", .type = ValueType::choice,
+       .default_value = std::string(name(tracer.integrator)), .choices = choice_list(tracer_integrator_names),
+       .help = "Time integration of the tracers: ssp-rk3 and heun are explicit and bounded, imex treats diffusion implicitly."},
+      {.section = "tracers", .name = "limiter", .type = ValueType::choice,
+       .default_value = std::string(name(tracer.limiter)), .choices = choice_list(tvd_limiter_names),
+       .help = "Face values of tracer advection: a bounded TVD limiter, or first-order upwind."},
+      {.section = "tracers", .name = "courant_limit", .type = ValueType::real, .default_value = tracer.courant_limit,
+       .range = open_closed(0, 1), .unit = "-",
+       .help = "Largest advective Courant number of a tracer sub-step; the gas step is split to meet it."},
+      {.section = "tracers", .name = "diffusion_limit", .type = ValueType::real, .default_value = tracer.diffusion_limit,
+       .range = open_closed(0, 1), .unit = "-", .help = "Largest explicit diffusion number of a tracer sub-step."},
+
+      // [[tracer]]
+      {.section = "tracer", .name = "name", .type = ValueType::string, .default_value = std::string("orifice_gas"),
+       .is_required = true,
+       .help = "Name of the tracer: lower-case letters, digits and underscores; output datasets are named after it."},
+      {.section = "tracer", .name = "diffusivity", .type = ValueType::real, .default_value = 1.1e-5,
+       .range = closed(0, 1), .unit = "m^2/s",
+       .help = "Molecular diffusivity in the gas (acetone in air at 298 K: 1.1e-5 m^2/s)."},
+      {.section = "tracer", .name = "initial_mass_fraction", .type = ValueType::real, .default_value = 0.0,
+       .range = closed(0, 1), .unit = "-", .help = "Mass fraction everywhere at the start."},
+
+      // [[tracer.injection]]
+      {.section = "tracer.injection", .name = "side", .type = ValueType::choice, .default_value = std::string("y-low"),
+       .choices = choice_list(boundary_side_names), .help = "Inflow side the tracer enters through."},
+      {.section = "tracer.injection", .name = "from", .type = ValueType::vector, .default_value = Vec3{{0.09513, 0, 0}},
+       .is_required = true, .unit = "m",
+       .help = "Lower corner of the patch on the side; the component normal to the side is ignored."},
+      {.section = "tracer.injection", .name = "to", .type = ValueType::vector, .default_value = Vec3{{0.10497, 0, 0.0096}},
+       .is_required = true, .unit = "m", .help = "Upper corner of the patch: faces with centres in [from, to) inject."},
+      {.section = "tracer.injection", .name = "mass_fraction", .type = ValueType::real, .default_value = 1.0,
+       .range = closed(0, 1), .unit = "-", .help = "Tracer mass fraction of the gas flowing in through the patch."},
+      {.section = "tracer.injection", .name = "start_time", .type = ValueType::real, .default_value = 0.0,
+       .range = closed(0, 1e4), .unit = "s", .help = "Time at which the injection starts."},
+      {.section = "tracer.injection", .name = "stop_time", .type = ValueType::real, .default_value = 1e4,
+       .range = closed(0, 1e4), .unit = "s", .help = "Time at which the injection stops (a pulse tags one bubble); 1e4 = never."},
 
       // [particles]
       {.section = "particles", .name = "count", .type = ValueType::integer,
@@ -230,9 +269,17 @@ const std::vector<SectionDeclaration>& case_sections() {
       {"neighbour", "Verlet neighbour list and cell sorting."},
       {"output", "Snapshots, checkpoints and where they go."},
       {"boundary", "What the gas sees on a side of the box, one entry per side; sides not given keep the default set.",
-       true},
+       true, std::nullopt,
+       "The entries below are the defaults, commented out: a case that leaves them out gets them anyway,\n"
+       "# and they follow domain.size. Uncomment and edit an entry to change its side."},
       {"boundary.segment", "A piece of an inflow profile (inflow sides only); the faces no segment covers are closed.",
        true, Condition{"kind", {"inflow"}}},
+      {"tracers", "Numerics shared by all passive tracers."},
+      {"tracer", "A passive tracer carried by the gas (cfd-dem cases), one entry per tracer.", true, std::nullopt,
+       "A case without entries has no tracer. The entry below is an example, commented out: gas through the\n"
+       "# reference bed's 9.84 mm orifice, tagged with mass fraction 1."},
+      {"tracer.injection", "A patch of an inflow side through which the tracer enters; the gas entering elsewhere carries none.",
+       true},
   };
   return sections;
 }

@@ -118,10 +118,7 @@ std::string case_text(const ResolvedValues& values, const std::vector<SectionDec
       print_plain_section(values, section, out);
       continue;
     }
-    if (out.is_template) {
-      out.text += "\n# " + section.help + "\n# The entries below are the defaults, commented out: a case that leaves them out "
-                  "gets them anyway,\n# and they follow domain.size. Uncomment and edit an entry to change its side.\n";
-    }
+    if (out.is_template) out.text += "\n# " + section.help + "\n# " + section.template_note + "\n";
     print_entries(values, section, out);
   }
   return out.text;

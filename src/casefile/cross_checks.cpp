@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "casefile/boundary_checks.hpp"
+#include "casefile/tracer_checks.hpp"
 #include "casefile/contact_time.hpp"
 #include "casefile/toml_text.hpp"
 
@@ -175,6 +176,7 @@ void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, 
   check_flow_time_step(config, values, problems);
   check_flow_cells(config, values, problems);
   check_boundary_entries(config, values, problems);
+  check_tracer_entries(config, values, problems);
 }
 
 }  // namespace freeboard::casefile

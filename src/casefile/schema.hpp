@@ -75,6 +75,8 @@ struct SectionDeclaration {
   bool is_repeated = false;
   // For a nested repeated section: the parent entries it may appear in (segments only in inflows).
   std::optional<Condition> applies_when{};
+  // For a top-level repeated section: what the template says of its commented-out entries.
+  std::string template_note{};
 };
 
 // "boundary" for "boundary.segment"; empty for a top-level section.

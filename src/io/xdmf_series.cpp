@@ -76,8 +76,8 @@ std::string reversed_triple(const std::vector<Value>& xyz) {
 }
 
 void write_gas_grid(std::ostream& out, const std::string& grid_name, const std::string& time_text,
-                    const std::string& file_name, const std::vector<std::int64_t>& cells,
-                    const std::vector<double>& origin, const std::vector<double>& spacing) {
+                    const std::string& file_name, const XdmfSeries::GasGrid& gas) {
+  const std::vector<std::int64_t>& cells = gas.cells;
   const std::vector<std::int64_t> nodes = {cells[0] + 1, cells[1] + 1, cells[2] + 1};
   const std::string cell_dimensions = reversed_triple(cells);
   out << "      <Grid Name=\"" << xml_escaped(grid_name) << "\" GridType=\"Uniform\">\n"
@@ -85,15 +85,16 @@ void write_gas_grid(std::ostream& out, const std::string& grid_name, const std::
       << "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << reversed_triple(nodes) << "\" />\n"
       << "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
       << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
-      << reversed_triple(origin) << "</DataItem>\n"
+      << reversed_triple(gas.origin) << "</DataItem>\n"
       << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
-      << reversed_triple(spacing) << "</DataItem>\n"
+      << reversed_triple(gas.spacing) << "</DataItem>\n"
       << "        </Geometry>\n";
-  static constexpr std::pair<const char*, bool> attributes[] = {{"void_fraction", false},
-                                                                {"pressure", false},
-                                                                {"density", false},
-                                                                {"interstitial_velocity", true},
-                                                                {"superficial_velocity", true}};
+  std::vector<std::pair<std::string, bool>> attributes = {{"void_fraction", false},
+                                                          {"pressure", false},
+                                                          {"density", false},
+                                                          {"interstitial_velocity", true},
+                                                          {"superficial_velocity", true}};
+  for (const std::string& tracer : gas.tracers) attributes.emplace_back("tracer_" + tracer, false);
   for (const auto& [dataset, is_vector] : attributes) {
     out << "        <Attribute Name=\"" << dataset << "\" AttributeType=\"" << (is_vector ? "Vector" : "Scalar")
         << "\" Center=\"Cell\">\n"
@@ -120,7 +121,8 @@ void XdmfSeries::add_snapshot(const std::filesystem::path& snapshot_path) {
     if (entry.has_gas) {
       const Group gas = file.root().open_group("gas");
       entry.gas = {read_int64_dataset(gas, "cells"), read_double_dataset(gas, "origin"),
-                   read_double_dataset(gas, "spacing")};
+                   read_double_dataset(gas, "spacing"), {}};
+      if (gas.has("tracer_names")) entry.gas.tracers = read_string_array_dataset(gas, "tracer_names");
       FREEBOARD_CHECK(entry.gas.cells.size() == 3 && entry.gas.origin.size() == 3 && entry.gas.spacing.size() == 3,
                       IoError, "HDF5 " << gas.describe() << " does not describe a 3D grid (cells, origin, spacing)");
     }
@@ -172,8 +174,7 @@ void XdmfSeries::rewrite() const {
       for (const SnapshotEntry& entry : m_snapshots) {
         if (!entry.has_gas) continue;
         const std::string grid_name = "gas_" + std::filesystem::path(entry.file_name).stem().string();
-        write_gas_grid(out, grid_name, exact_decimal(entry.time), entry.file_name, entry.gas.cells, entry.gas.origin,
-                       entry.gas.spacing);
+        write_gas_grid(out, grid_name, exact_decimal(entry.time), entry.file_name, entry.gas);
       }
       out << "    </Grid>\n";
     }

@@ -13,7 +13,8 @@
 // snapshots already on disk. A snapshot that also holds /gas (io/gas_fields.hpp) adds a step to a
 // second temporal collection, `gas`, in the same Domain: a 3DCoRectMesh of the gas cells (origin and
 // spacing from /gas) with cell attributes void_fraction, pressure, density (scalars) and
-// interstitial_velocity, superficial_velocity (vectors), so ParaView shows particles and fields together.
+// interstitial_velocity, superficial_velocity (vectors) and one tracer_<name> scalar per tracer
+// (io/tracer_fields.hpp), so ParaView shows particles and fields together.
 // Reference: XDMF model and format, https://www.xdmf.org/index.php/XDMF_Model_and_Format
 #pragma once
 
@@ -26,6 +27,13 @@ namespace freeboard::io {
 
 class XdmfSeries {
  public:
+  // The gas grid of a snapshot, as /gas describes it.
+  struct GasGrid {
+    std::vector<std::int64_t> cells;           // nx, ny, nz
+    std::vector<double> origin, spacing;       // x, y, z [m]
+    std::vector<std::string> tracers;          // names of the tracer_<name> fields
+  };
+
   // `index_path` is the .xmf file to maintain, e.g. "output/particles.xmf".
   explicit XdmfSeries(std::filesystem::path index_path);
 
@@ -37,10 +45,6 @@ class XdmfSeries {
   std::size_t n_snapshots() const { return m_snapshots.size(); }
 
  private:
-  struct GasGrid {
-    std::vector<std::int64_t> cells;           // nx, ny, nz
-    std::vector<double> origin, spacing;       // x, y, z [m]
-  };
   struct SnapshotEntry {
     double time = 0.0;        // [s]
     std::string file_name;    // relative to the index file's directory

@@ -5,8 +5,9 @@
 // that particles fall, collide and re-sort) runs 200 gas steps of 20 DEM steps on two threads in one
 // go, and again as 80 steps (--max-steps), a resume for 70 more, and a resume to the end. The two
 // final checkpoints must agree in every particle array (slot order, forces, Adams-Bashforth
-// histories, gas forcing), every contact spring and every gas field with its ghosts and time levels:
-// memcmp, no tolerance, because the restart must reproduce the arithmetic exactly.
+// histories, gas forcing), every contact spring, every gas field with its ghosts and time levels, and
+// the two tracers (a jet and a pulse) with their carrier density and budget: memcmp, no tolerance,
+// because the restart must reproduce the arithmetic exactly.
 #include <omp.h>
 
 #include <cstring>
@@ -19,6 +20,7 @@
 #include "casefile/case_config.hpp"
 #include "io/dem_checkpoint.hpp"
 #include "io/gas_checkpoint.hpp"
+#include "io/tracer_checkpoint.hpp"
 
 using namespace freeboard;
 
@@ -41,6 +43,19 @@ sort_interval = 50
 [output]
 snapshot_interval = 0.002
 checkpoint_interval = 0.0
+[[tracer]]
+name = "jet"
+  [[tracer.injection]]
+  from = [0.0116, 0.0, 0.0]
+  to = [0.0214, 0.0, 0.0096]
+[[tracer]]
+name = "pulse"
+initial_mass_fraction = 0.5
+  [[tracer.injection]]
+  from = [0.0, 0.0, 0.0]
+  to = [0.033, 0.0, 0.0096]
+  start_time = 0.005
+  stop_time = 0.0075
 )";
 
 template <class Value>
@@ -116,6 +131,16 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
     CHECK(same_bytes(gas_a.previous_velocity[axis].values, gas_b.previous_velocity[axis].values));
     CHECK(same_bytes(gas_a.before_previous_velocity[axis].values, gas_b.before_previous_velocity[axis].values));
   }
+  const std::vector<std::string> names = {"jet", "pulse"};
+  const scalar::TracerCheckpoint tracers_a = io::read_tracer_checkpoint(whole_file.root().open_group("checkpoint"), names);
+  const scalar::TracerCheckpoint tracers_b = io::read_tracer_checkpoint(pieces_file.root().open_group("checkpoint"), names);
+  CHECK(tracers_b.n_steps == 200);
+  CHECK(same_bytes(tracers_a.carrier_density, tracers_b.carrier_density));
+  for (std::size_t k = 0; k < names.size(); ++k) CHECK(same_bytes(tracers_a.mass_fraction[k], tracers_b.mass_fraction[k]));
+  CHECK(same_bytes(tracers_a.injected, tracers_b.injected));
+  CHECK(same_bytes(tracers_a.outflow, tracers_b.outflow));
+  CHECK(tracers_a.injected.at(0) > 0.0);   // the jet tracer came in: its transport is part of the comparison
+
   // The gas moved: the comparison is not of two states at rest.
   double largest_speed = 0.0;
   for (double u : gas_a.velocity[Axis::y].values) largest_speed = std::max(largest_speed, std::abs(u));

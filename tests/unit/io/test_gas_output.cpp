@@ -14,6 +14,8 @@
 #include "io/gas_fields.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io/particle_snapshot.hpp"
+#include "io/tracer_checkpoint.hpp"
+#include "io/tracer_fields.hpp"
 #include "io/xdmf_series.hpp"
 #include "io_test_support.hpp"
 
@@ -144,4 +146,62 @@ TEST_CASE("a snapshot's gas fields have their shapes, values, units and location
   CHECK(text.find(">0 -0.1 0</DataItem>") != std::string::npos);   // origin z y x
   CHECK(text.find(">particles_000000.h5:/gas/superficial_velocity<") != std::string::npos);
   CHECK(text.find("Dimensions=\"2 4 3 3\"") != std::string::npos);
+}
+
+TEST_CASE("tracer fields sit in /gas beside the gas fields and in the XDMF gas grid", "[unit][io]") {
+  const TemporaryDirectory directory("tracer_fields");
+  flow::FlowState state(grid, 101325.0, 1.2);
+  scalar::TracerTransport tracers(grid, {false, false, false}, scalar::TracerSettings{}, {"jet", "pulse_2"}, {1e-5, 2e-5});
+  CellField jet(grid, 0.0), pulse(grid, 0.0);
+  jet({2, 3, 1}) = 0.75;
+  pulse({0, 1, 0}) = 0.5;
+  tracers.initialise(state.void_density, {jet, pulse});
+  const auto path = directory / io::particle_snapshot_file_name(0);
+  io::write_particle_snapshot(path, freeboard::testing::ordinary_particles(2), 0.0, 0, test_provenance,
+                              [&](const io::File& file) {
+                                io::write_gas_fields(file, grid, state);
+                                io::write_tracer_fields(file, tracers);
+                              });
+  {
+    const io::File file = io::File::open_read_only(path);
+    const ShapedData field = read_shaped(file, "/gas/tracer_jet");
+    CHECK(field.shape == std::vector<hsize_t>{2, 4, 3});
+    CHECK(field.values[(1 * 4 + 3) * 3 + 2] == 0.75);
+    CHECK(read_shaped(file, "/gas/tracer_pulse_2").values[(0 * 4 + 1) * 3 + 0] == 0.5);
+    CHECK(freeboard::testing::check_dataset_annotations(file).missing.empty());
+  }
+  io::XdmfSeries series(directory / "particles.xmf");
+  series.add_snapshot(path);
+  const std::string text = freeboard::testing::read_text(series.path());
+  CHECK(text.find("<Attribute Name=\"tracer_jet\" AttributeType=\"Scalar\" Center=\"Cell\">") != std::string::npos);
+  CHECK(text.find(">particles_000000.h5:/gas/tracer_pulse_2<") != std::string::npos);
+}
+
+TEST_CASE("a tracer checkpoint round-trips bit for bit and belongs to its tracers", "[unit][io]") {
+  const TemporaryDirectory directory("tracer_checkpoint");
+  const auto path = directory / "checkpoint.h5";
+  scalar::TracerCheckpoint written;
+  std::size_t k = 0;
+  for (int n = 0; n < 24; ++n) written.carrier_density.push_back(awkward(k++));
+  written.mass_fraction = {std::vector<double>(24), std::vector<double>(24)};
+  for (auto& field : written.mass_fraction)
+    for (double& value : field) value = awkward(k++);
+  written.injected = {awkward(k++), awkward(k++)};
+  written.outflow = {awkward(k++), awkward(k++)};
+  written.time = 0.30000000000000004;
+  written.n_steps = 77;
+  const std::vector<std::string> names = {"jet", "pulse_2"};
+  io::write_hdf5_atomically(path, [&](const io::File& file) {
+    io::write_tracer_checkpoint(file.root().create_group("checkpoint"), names, written);
+  });
+  const io::File file = io::File::open_read_only(path);
+  const scalar::TracerCheckpoint read = io::read_tracer_checkpoint(file.root().open_group("checkpoint"), names);
+  CHECK(same_bits(read.carrier_density, written.carrier_density));
+  CHECK(same_bits(read.mass_fraction[0], written.mass_fraction[0]));
+  CHECK(same_bits(read.mass_fraction[1], written.mass_fraction[1]));
+  CHECK(same_bits(read.injected, written.injected));
+  CHECK(same_bits(read.outflow, written.outflow));
+  CHECK(same_bits(std::vector<double>{read.time}, std::vector<double>{written.time}));
+  CHECK(read.n_steps == 77);
+  CHECK_THROWS_AS(io::read_tracer_checkpoint(file.root().open_group("checkpoint"), {"jet"}), IoError);
 }

@@ -1,0 +1,87 @@
+// SUNDIALS handles: RAII owners of the SUNDIALS 6.x objects the tracer integrator uses, and the one
+// return-code check.
+//
+// Each class owns exactly one object (context, serial vector, ARKODE memory, linear solver, Butcher
+// table), frees it in its destructor and cannot be copied, so no path leaks. Members of an owner must be
+// declared context first and ARKODE memory last, so that destruction frees the integrator before the
+// objects it refers to. Every SUNDIALS call goes through check_sundials, which throws SolverError naming
+// the function and its return code (physics.md 9.3 for the call sequence).
+#pragma once
+
+#include <cstdio>  // arkode_butcher.h names FILE without including stdio
+
+#include <arkode/arkode_butcher.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+
+namespace freeboard::scalar {
+
+// Throws SolverError when `code` < 0 (SUNDIALS failures are negative, warnings positive).
+void check_sundials(int code, const char* function);
+
+class SundialsContext {
+ public:
+  SundialsContext();
+  ~SundialsContext();
+  SundialsContext(const SundialsContext&) = delete;
+  SundialsContext& operator=(const SundialsContext&) = delete;
+  SUNContext get() const { return m_context; }
+
+ private:
+  SUNContext m_context = nullptr;
+};
+
+class SerialVector {
+ public:
+  SerialVector(long length, const SundialsContext& context);
+  ~SerialVector();
+  SerialVector(const SerialVector&) = delete;
+  SerialVector& operator=(const SerialVector&) = delete;
+  N_Vector get() const { return m_vector; }
+  double* data() const { return N_VGetArrayPointer(m_vector); }
+
+ private:
+  N_Vector m_vector = nullptr;
+};
+
+// ARKODE memory of one stepper module, freed by that module's free function.
+class ArkodeMemory {
+ public:
+  enum class Module { erk_step, ark_step };
+  ArkodeMemory(void* memory, Module module, const char* create_function);
+  ~ArkodeMemory();
+  ArkodeMemory(const ArkodeMemory&) = delete;
+  ArkodeMemory& operator=(const ArkodeMemory&) = delete;
+  void* get() const { return m_memory; }
+
+ private:
+  void* m_memory = nullptr;
+  Module m_module;
+};
+
+class LinearSolver {
+ public:
+  explicit LinearSolver(SUNLinearSolver solver, const char* create_function);
+  ~LinearSolver();
+  LinearSolver(const LinearSolver&) = delete;
+  LinearSolver& operator=(const LinearSolver&) = delete;
+  SUNLinearSolver get() const { return m_solver; }
+
+ private:
+  SUNLinearSolver m_solver = nullptr;
+};
+
+class ButcherTable {
+ public:
+  explicit ButcherTable(ARKodeButcherTable table, const char* create_function);
+  ~ButcherTable();
+  ButcherTable(const ButcherTable&) = delete;
+  ButcherTable& operator=(const ButcherTable&) = delete;
+  ARKodeButcherTable get() const { return m_table; }
+
+ private:
+  ARKodeButcherTable m_table = nullptr;
+};
+
+}  // namespace freeboard::scalar

@@ -1,0 +1,61 @@
+#include "scalar/tracer_diffusion.hpp"
+
+#include <algorithm>
+
+namespace freeboard::scalar {
+
+namespace {
+
+// Calls visit(below, above) for every face that carries diffusion: interior faces, and along periodic
+// axes the wrapped face 0.
+template <class Visit>
+void for_each_diffusive_face(const TracerTopology& topology, Axis axis, Visit&& visit) {
+  topology.for_each_face(axis, [&](const Index3& face) {
+    if (topology.is_boundary_face(axis, face)) return;
+    const Index3 below = topology.wrapped(shifted(face, axis, -1));
+    // One cell along a periodic axis: the face joins the cell to itself and carries nothing.
+    if (below == face) return;
+    visit(below, face);
+  });
+}
+
+}  // namespace
+
+void add_diffusion_rate(const TracerTopology& topology, double diffusivity, const CellField& carrier_density,
+                        const CellField& mass_fraction, CellField& rate) {
+  if (diffusivity == 0.0) return;
+  const StaggeredGrid& grid = topology.grid;
+  for (Axis axis : all_axes) {
+    const double spacing = grid.spacing_along(axis);
+    // D A / (dx V) = D / dx^2 on a uniform grid.
+    const double coefficient = 0.5 * diffusivity / (spacing * spacing);
+    for_each_diffusive_face(topology, axis, [&](const Index3& below, const Index3& above) {
+      const double flow = coefficient * (carrier_density(below) + carrier_density(above)) *
+                          (mass_fraction(above) - mass_fraction(below));
+      rate(below) += flow;
+      rate(above) -= flow;
+    });
+  }
+}
+
+double largest_diffusion_number_per_diffusivity(const TracerTopology& topology, const CellField& start_density,
+                                                const CellField& end_density) {
+  const StaggeredGrid& grid = topology.grid;
+  CellField conductance(grid, 0.0);
+  for (Axis axis : all_axes) {
+    const double spacing = grid.spacing_along(axis);
+    for_each_diffusive_face(topology, axis, [&](const Index3& below, const Index3& above) {
+      const double face_density = 0.5 * std::max(start_density(below) + start_density(above),
+                                                 end_density(below) + end_density(above));
+      conductance(below) += face_density / (spacing * spacing);
+      conductance(above) += face_density / (spacing * spacing);
+    });
+  }
+  double largest = 0.0;
+  for_each_interior(conductance.layout, [&](const Index3& cell) {
+    largest = std::max(largest, conductance(cell) / std::min(start_density(cell), end_density(cell)));
+  });
+  return largest;
+}
+
+}  // namespace freeboard::scalar
