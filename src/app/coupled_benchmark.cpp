@@ -80,10 +80,12 @@ int run_coupled_benchmark(const CoupledBenchmarkOptions& options) {
   // 2. The coupled steps.
   Simulation simulation(config, initial_particles(config));
   for (int k = 0; k < warm_up_flow_steps; ++k) simulation.step();
-  double dem_seconds = 0.0, coupling_seconds = 0.0, gas_seconds = 0.0, outer = 0.0;
+  double dem_seconds = 0.0, coupling_seconds = 0.0, gas_seconds = 0.0, tracer_seconds = 0.0, outer = 0.0;
   const auto start = std::chrono::steady_clock::now();
   for (std::int64_t k = 0; k < options.flow_steps; ++k) {
-    const CoupledStepReport report = *simulation.step().coupled;
+    const LoopStepReport step = simulation.step();
+    const CoupledStepReport& report = *step.coupled;
+    tracer_seconds += step.tracer_seconds;
     dem_seconds += report.dem_seconds;
     coupling_seconds += report.coupling_seconds;
     gas_seconds += report.gas_seconds;
@@ -102,8 +104,9 @@ int run_coupled_benchmark(const CoupledBenchmarkOptions& options) {
   std::printf("dem_only_particle_steps_per_second=%.5g\ncoupled_particle_steps_per_second=%.5g\n", dem_only_rate,
               coupled_rate);
   std::printf("coupled_over_dem_only=%.3f\n", coupled_rate / dem_only_rate);
-  std::printf("share_dem=%.3f\nshare_coupling=%.3f\nshare_gas=%.3f\nshare_output=0\n", dem_seconds / coupled_seconds,
-              coupling_seconds / coupled_seconds, gas_seconds / coupled_seconds);
+  std::printf("share_dem=%.3f\nshare_coupling=%.3f\nshare_gas=%.3f\nshare_tracers=%.3f\nshare_output=0\n",
+              dem_seconds / coupled_seconds, coupling_seconds / coupled_seconds, gas_seconds / coupled_seconds,
+              tracer_seconds / coupled_seconds);
   const double per_step = 1e3 / double(options.flow_steps);
   std::printf("ms_dem_per_flow_step=%.2f\nms_coupling_per_flow_step=%.2f\nms_gas_per_flow_step=%.2f\n",
               dem_seconds * per_step, coupling_seconds * per_step, gas_seconds * per_step);

@@ -7,7 +7,7 @@
 // of `bench dem --bed` as particles.initial_bed. It first times the same number of DEM steps without the
 // gas on a copy of the initial particles (the DEM-only rate of the same run), then the coupled steps,
 // and prints key=value lines: particle-steps per second of both, their ratio, and the share of the
-// coupled wall time spent in the DEM, the coupling stages and the gas solve (bench/README.md); no
+// coupled wall time spent in the DEM, the coupling stages, the gas solve and the tracers (bench/README.md); no
 // output is written, so share_output is 0.
 #pragma once
 
