@@ -55,3 +55,20 @@ def read_tracers(path):
             return {}
         names = [name.decode() if isinstance(name, bytes) else str(name) for name in group["tracer_names"][()]]
         return {name: np.asarray(group["tracer_" + name]) for name in names}
+
+
+def read_averages(path):
+    """Time averages (averages.h5): dict with start_time, sampled_time, n_samples, first/last_sample_time,
+    cells, origin, spacing, 'x', 'y' cell centres, void_fraction (nz, ny, nx) and interstitial_velocity,
+    superficial_velocity, particle_velocity (nz, ny, nx, 3; NaN where no particle was)."""
+    with h5py.File(path, "r") as f:
+        group = f["averages"]
+        data = {name: np.asarray(group[name]) for name in
+                ("cells", "origin", "spacing", "void_fraction", "interstitial_velocity", "superficial_velocity",
+                 "particle_velocity")}
+        for name in ("start_time", "sampled_time", "first_sample_time", "last_sample_time"):
+            data[name] = float(group.attrs[name])
+        data["n_samples"] = int(group.attrs["n_samples"])
+    for axis, name in enumerate("xy"):
+        data[name] = data["origin"][axis] + (np.arange(data["cells"][axis]) + 0.5) * data["spacing"][axis]
+    return data

@@ -13,6 +13,7 @@
 #include "app/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/wall_clock.hpp"
+#include "io/average_fields.hpp"
 #include "io/gas_fields.hpp"
 #include "io/tracer_fields.hpp"
 #include "io/particle_snapshot.hpp"
@@ -143,6 +144,8 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     write_snapshot_file(path);
     series.add_snapshot(path);
     if (simulation->has_tracers()) append_budget(budget_log, simulation->time(), simulation->tracers());
+    if (simulation->has_averages() && simulation->averages().has_samples())
+      io::write_average_file(out / "averages.h5", simulation->averages(), provenance);
   };
   if (!options.resume && snapshot_interval > 0.0) timed_output(write_numbered_snapshot);
 
@@ -193,6 +196,8 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
 
   // 3. The final state and checkpoint.
   timed_output([&] { write_snapshot_file(out / "final.h5"); });
+  if (simulation->has_averages() && simulation->averages().has_samples())
+    timed_output([&] { io::write_average_file(out / "averages.h5", simulation->averages(), provenance); });
   timed_output(write_checkpoint);
   const double wall_seconds = seconds_since(wall_start);
 

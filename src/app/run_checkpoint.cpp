@@ -3,6 +3,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/average_fields.hpp"
 #include "io/gas_checkpoint.hpp"
 #include "io/hdf5_attribute.hpp"
 #include "io/hdf5_dataset.hpp"
@@ -17,6 +18,8 @@ void write_run_checkpoint(const std::filesystem::path& path, const Simulation& s
     io::write_run_provenance(file, provenance);
     io::write_dem_checkpoint(file, dem.particles(), dem.contact_history(), loop, dem.neighbour_list().reference_position());
     if (simulation.has_gas()) io::write_gas_checkpoint(file.root().open_group("checkpoint"), simulation.gas().state());
+    if (simulation.has_averages())
+      io::write_average_checkpoint(file.root().open_group("checkpoint"), simulation.averages().sums());
     if (simulation.has_tracers())
       io::write_tracer_checkpoint(file.root().open_group("checkpoint"), simulation.tracers().names(),
                                   simulation.tracers().checkpoint());
@@ -63,6 +66,8 @@ ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casef
                                         saved.loop.counters.at("forces_are_current") != 0);
   if (has_gas)
     resumed.simulation->restore_gas(io::read_gas_checkpoint(file.root().open_group("checkpoint"), gas_grid_from(config)));
+  if (resumed.simulation->has_averages())
+    resumed.simulation->restore_averages(io::read_average_checkpoint(file.root().open_group("checkpoint")));
   if (resumed.simulation->has_tracers())
     resumed.simulation->restore_tracers(
         io::read_tracer_checkpoint(file.root().open_group("checkpoint"), resumed.simulation->tracers().names()));

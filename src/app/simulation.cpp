@@ -40,6 +40,8 @@ Simulation::Simulation(const casefile::CaseConfig& config, dem::Particles partic
   m_coupled->initialise(flow::hydrostatic_pressure(grid, config.gas, config.boundaries, dem_settings.gravity,
                                                    reference_pressure(config.boundaries)));
   m_step_length = m_coupled->flow_time_step();
+  if (config.averages.start_time < config.run.end_time)
+    m_averages = std::make_unique<diagnostics::TimeAverages>(grid, config.averages.start_time);
   if (config.tracers.empty()) return;
 
   std::vector<std::string> names;
@@ -76,6 +78,10 @@ LoopStepReport Simulation::step() {
       scalar::fill_inflow_mass_fraction(m_coupled->gas().grid(), m_injections[k], gas.time, m_inflow_mass_fraction[k]);
     report.tracers = m_tracers->step(m_step_length, gas.mass_flux, gas.void_density, m_inflow_mass_fraction);
     report.tracer_seconds = seconds_since(start);
+  }
+  if (m_averages) {
+    const flow::FlowState& gas = m_coupled->gas().state();
+    m_averages->add_sample(gas.time, m_step_length, gas, m_coupled->dem().particles());
   }
   return report;
 }

@@ -7,7 +7,8 @@
 // (app/case_run.cpp) and the checkpoints (app/run_checkpoint.hpp) see one interface for both, so that
 // neither is written twice. The gas starts at rest with the discrete hydrostatic pressure anchored at
 // the outlet's pressure (101325 Pa without an outlet) and the void fraction of the initial particles;
-// the tracers start from their initial mass fractions with the gas's eps rho as carrier density.
+// the tracers start from their initial mass fractions with the gas's eps rho as carrier density. After
+// averages.start_time every gas step is also a sample of the time averages (diagnostics/time_averages.hpp).
 #pragma once
 
 #include <memory>
@@ -16,6 +17,7 @@
 
 #include "app/coupled_solver.hpp"
 #include "casefile/case_config.hpp"
+#include "diagnostics/time_averages.hpp"
 #include "scalar/tracer_transport.hpp"
 
 namespace freeboard::app {
@@ -38,6 +40,10 @@ class Simulation {
 
   bool has_gas() const { return m_coupled != nullptr; }
   bool has_tracers() const { return m_tracers != nullptr; }
+  // Time averages: cfd-dem cases whose averages.start_time lies before run.end_time.
+  bool has_averages() const { return m_averages != nullptr; }
+  const diagnostics::TimeAverages& averages() const { return *m_averages; }
+  void restore_averages(diagnostics::TimeAverageSums sums) { m_averages->restore(std::move(sums)); }
   dem::DemSolver& dem() { return m_coupled ? m_coupled->dem() : *m_dem_only; }
   const dem::DemSolver& dem() const { return m_coupled ? m_coupled->dem() : *m_dem_only; }
   // The gas solver; only when has_gas().
@@ -55,6 +61,7 @@ class Simulation {
   std::unique_ptr<CoupledSolver> m_coupled;
   std::unique_ptr<dem::DemSolver> m_dem_only;
   std::unique_ptr<scalar::TracerTransport> m_tracers;
+  std::unique_ptr<diagnostics::TimeAverages> m_averages;
   std::vector<std::vector<scalar::TracerInjection>> m_injections;   // per tracer
   std::vector<FaceVector> m_inflow_mass_fraction;                   // per tracer, rewritten every step
   double m_step_length = 0.0;

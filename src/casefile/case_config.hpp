@@ -124,6 +124,11 @@ struct OutputConfig {
   friend bool operator==(const OutputConfig&, const OutputConfig&) = default;
 };
 
+struct AveragesConfig {
+  double start_time;            // [s]; averaging starts after it; 1e4 = never
+  friend bool operator==(const AveragesConfig&, const AveragesConfig&) = default;
+};
+
 // The gas grid and the numerics of the gas solver.
 struct FlowConfig {
   Index3 cells;                 // gas cells along x, y, z; z = 1 is the pseudo-2D slab
@@ -158,6 +163,7 @@ struct CaseConfig {
   ContactConfig contact;
   NeighbourConfig neighbour;
   OutputConfig output;
+  AveragesConfig averages;
   friend bool operator==(const CaseConfig&, const CaseConfig&) = default;
 };
 

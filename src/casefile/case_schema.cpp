@@ -220,6 +220,11 @@ std::vector<KeyDeclaration> declare_keys() {
       {.section = "output", .name = "directory", .type = ValueType::string, .default_value = std::string("output"),
        .help = "Directory the output files are written to."},
 
+      // [averages]
+      {.section = "averages", .name = "start_time", .type = ValueType::real, .default_value = 1e4,
+       .range = closed(0, 1e4), .unit = "s",
+       .help = "Time after which the gas and particle fields are time-averaged into averages.h5 (cfd-dem); 1e4 = never."},
+
       // [[boundary]]
       {.section = "boundary", .name = "side", .type = ValueType::choice, .default_value = std::string("y-low"),
        .is_required = true, .choices = choice_list(boundary_side_names),
@@ -268,6 +273,7 @@ const std::vector<SectionDeclaration>& case_sections() {
       {"contact", "Linear spring-dashpot contact with Coulomb friction, particle-particle and particle-wall."},
       {"neighbour", "Verlet neighbour list and cell sorting."},
       {"output", "Snapshots, checkpoints and where they go."},
+      {"averages", "Time averages of the gas and particle fields (the reference paper's Fig. 5)."},
       {"boundary", "What the gas sees on a side of the box, one entry per side; sides not given keep the default set.",
        true, std::nullopt,
        "The entries below are the defaults, commented out: a case that leaves them out gets them anyway,\n"

@@ -1,4 +1,4 @@
-# io: HDF5 files (RAII), particle snapshots, DEM checkpoints and the XDMF index; depends on dem, flow, scalar and core.
+# io: HDF5 files (RAII), particle snapshots, DEM checkpoints and the XDMF index; depends on dem, flow, scalar, diagnostics and core.
 add_library(freeboard_io STATIC
   hdf5_file.cpp
   hdf5_type.cpp
@@ -9,11 +9,12 @@ add_library(freeboard_io STATIC
   particle_snapshot.cpp
   dem_checkpoint.cpp
   gas_checkpoint.cpp
+  average_fields.cpp
   gas_fields.cpp
   tracer_checkpoint.cpp
   tracer_fields.cpp
   xdmf_series.cpp)
-target_link_libraries(freeboard_io PUBLIC freeboard_dem freeboard_flow freeboard_scalar freeboard_core)
+target_link_libraries(freeboard_io PUBLIC freeboard_dem freeboard_flow freeboard_scalar freeboard_diagnostics freeboard_core)
 # HDF5 is public: the headers expose hid_t, and tests walk files with the C API.
 if(TARGET hdf5::hdf5)
   target_link_libraries(freeboard_io PUBLIC hdf5::hdf5)

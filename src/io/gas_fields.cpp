@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "flow/cell_centred_velocity.hpp"
 #include "io/hdf5_attribute.hpp"
 #include "io/hdf5_dataset.hpp"
 
@@ -28,13 +29,13 @@ std::vector<std::size_t> shape_of(const FieldLayout& layout, bool is_vector = fa
   return shape;
 }
 
-// The cell-centred average of a face quantity, per axis: values (nz, ny, nx, 3).
-template <class FaceValue>
-std::vector<double> cell_average(const StaggeredGrid& grid, const FieldLayout& cells, FaceValue&& face_value) {
+// A cell-centred vector at every interior cell: values (nz, ny, nx, 3).
+template <class CellVector>
+std::vector<double> cell_vectors(const FieldLayout& cells, CellVector&& at) {
   std::vector<double> values;
-  values.reserve(3 * std::size_t(grid.n_cells_total()));
   for_each_interior(cells, [&](const Index3& cell) {
-    for (const Axis axis : all_axes) values.push_back(0.5 * (face_value(axis, cell) + face_value(axis, shifted(cell, axis, 1))));
+    const Vec3 vector = at(cell);
+    values.insert(values.end(), {vector[0], vector[1], vector[2]});
   });
   return values;
 }
@@ -61,15 +62,12 @@ void write_gas_fields(const File& file, const StaggeredGrid& grid, const flow::F
     write_shaped_dataset(gas, "velocity_" + suffix, interior_values(velocity), shape_of(velocity.layout),
                          {.unit = "m/s", .location = "face_" + suffix});
   }
-  const auto interstitial = [&](Axis axis, const Index3& face) { return state.velocity[axis](face); };
-  const auto superficial = [&](Axis axis, const Index3& face) {
-    const double face_void_fraction = 0.5 * (state.void_fraction(shifted(face, axis, -1)) + state.void_fraction(face));
-    return face_void_fraction * state.velocity[axis](face);
-  };
-  write_shaped_dataset(gas, "interstitial_velocity", cell_average(grid, layout, interstitial), shape_of(layout, true),
-                       {.unit = "m/s", .location = "cell"});
-  write_shaped_dataset(gas, "superficial_velocity", cell_average(grid, layout, superficial), shape_of(layout, true),
-                       {.unit = "m/s", .location = "cell"});
+  write_shaped_dataset(gas, "interstitial_velocity",
+                       cell_vectors(layout, [&](const Index3& cell) { return flow::interstitial_velocity_at(state, cell); }),
+                       shape_of(layout, true), {.unit = "m/s", .location = "cell"});
+  write_shaped_dataset(gas, "superficial_velocity",
+                       cell_vectors(layout, [&](const Index3& cell) { return flow::superficial_velocity_at(state, cell); }),
+                       shape_of(layout, true), {.unit = "m/s", .location = "cell"});
 }
 
 }  // namespace freeboard::io

@@ -2,9 +2,8 @@
 //
 // What a reader needs to see the gas: void fraction eps [-], pressure p [Pa] and density rho [kg/m^3]
 // at cell centres; the interstitial velocity u [m/s] on its own faces (velocity_x on the x faces, ...);
-// and, for plotting, the interstitial and superficial velocity at cell centres, u_c = (u_low + u_high)/2
-// along each axis and U_c = (eps_f u)_c with eps_f = (eps_L + eps_R)/2 on each face, the superficial
-// velocity U = eps u of the reference paper's Fig. 3-5. Shaped datasets are nz x ny x nx (x fastest),
+// and, for plotting, the interstitial and superficial velocity at cell centres
+// (flow/cell_centred_velocity.hpp), the superficial velocity U = eps u of the reference paper's Fig. 3-5. Shaped datasets are nz x ny x nx (x fastest),
 // faces one longer along their own axis, cell vectors nz x ny x nx x 3; `cells`, `origin` and `spacing`
 // describe the grid, so the XDMF index (io/xdmf_series.hpp) and analysis/ need nothing else.
 //

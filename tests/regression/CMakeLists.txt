@@ -1,9 +1,11 @@
 # Command-line contract: every shipped case validates; bad input exits with 2 and writes nothing;
 # a short run writes its snapshots, XDMF index, final bed and checkpoint.
-file(GLOB case_files ${PROJECT_SOURCE_DIR}/cases/*/case.toml)
+file(GLOB case_files ${PROJECT_SOURCE_DIR}/cases/*/*.toml)
 foreach(case_file IN LISTS case_files)
   get_filename_component(case_dir ${case_file} DIRECTORY)
-  get_filename_component(case_name ${case_dir} NAME)
+  get_filename_component(case_folder ${case_dir} NAME)
+  get_filename_component(case_file_name ${case_file} NAME_WE)
+  set(case_name ${case_folder}/${case_file_name})
   add_test(NAME regression:check-case-${case_name} COMMAND freeboard check ${case_file})
   set_tests_properties(regression:check-case-${case_name} PROPERTIES LABELS regression)
 endforeach()

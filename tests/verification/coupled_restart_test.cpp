@@ -6,7 +6,8 @@
 // go, and again as 80 steps (--max-steps), a resume for 70 more, and a resume to the end. The two
 // final checkpoints must agree in every particle array (slot order, forces, Adams-Bashforth
 // histories, gas forcing), every contact spring, every gas field with its ghosts and time levels, and
-// the two tracers (a jet and a pulse) with their carrier density and budget: memcmp, no tolerance,
+// the two tracers (a jet and a pulse) with their carrier density and budget, and the running sums of
+// the time averages (from 5 ms, so they span both resumes): memcmp, no tolerance,
 // because the restart must reproduce the arithmetic exactly.
 #include <omp.h>
 
@@ -19,6 +20,7 @@
 #include "app/simulation.hpp"
 #include "casefile/case_config.hpp"
 #include "io/dem_checkpoint.hpp"
+#include "io/average_fields.hpp"
 #include "io/gas_checkpoint.hpp"
 #include "io/tracer_checkpoint.hpp"
 
@@ -43,6 +45,8 @@ sort_interval = 50
 [output]
 snapshot_interval = 0.002
 checkpoint_interval = 0.0
+[averages]
+start_time = 0.005
 [[tracer]]
 name = "jet"
   [[tracer.injection]]
@@ -140,6 +144,18 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
   CHECK(same_bytes(tracers_a.injected, tracers_b.injected));
   CHECK(same_bytes(tracers_a.outflow, tracers_b.outflow));
   CHECK(tracers_a.injected.at(0) > 0.0);   // the jet tracer came in: its transport is part of the comparison
+
+  const diagnostics::TimeAverageSums sums_a = io::read_average_checkpoint(whole_file.root().open_group("checkpoint"));
+  const diagnostics::TimeAverageSums sums_b = io::read_average_checkpoint(pieces_file.root().open_group("checkpoint"));
+  CHECK(sums_a.n_samples == 150);
+  CHECK(sums_b.n_samples == sums_a.n_samples);
+  CHECK(std::memcmp(&sums_a.sampled_time, &sums_b.sampled_time, sizeof(double)) == 0);
+  CHECK(same_bytes(sums_a.void_fraction, sums_b.void_fraction));
+  CHECK(same_bytes(sums_a.interstitial_velocity, sums_b.interstitial_velocity));
+  CHECK(same_bytes(sums_a.superficial_velocity, sums_b.superficial_velocity));
+  CHECK(same_bytes(sums_a.particle_momentum, sums_b.particle_momentum));
+  CHECK(same_bytes(sums_a.particle_volume, sums_b.particle_volume));
+  CHECK(std::filesystem::exists(base / "pieces" / "averages.h5"));
 
   // The gas moved: the comparison is not of two states at rest.
   double largest_speed = 0.0;
