@@ -1,0 +1,61 @@
+// BubbleTracker: see bubble_tracker.hpp.
+#include "diagnostics/bubble_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace freeboard::diagnostics {
+
+BubbleTracker::BubbleTracker(double largest_jump) : m_largest_jump(largest_jump) {}
+
+void BubbleTracker::add_frame(double time, const std::vector<Bubble>& bubbles) {
+  // Candidate pairs (distance, open track, bubble), closest first; ties by index keep it deterministic.
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t t = 0; t < m_tracks.size(); ++t) {
+    if (!m_tracks[t].is_open) continue;
+    const Bubble& last = m_tracks[t].states.back();
+    for (std::size_t b = 0; b < bubbles.size(); ++b) {
+      const Vec3 jump = bubbles[b].centroid - last.centroid;
+      const double distance = std::sqrt(dot(jump, jump));
+      if (distance <= m_largest_jump * std::max(last.equivalent_diameter, bubbles[b].equivalent_diameter))
+        pairs.emplace_back(distance, t, b);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<bool> track_taken(m_tracks.size(), false), bubble_taken(bubbles.size(), false);
+  for (const auto& [distance, t, b] : pairs) {
+    if (track_taken[t] || bubble_taken[b]) continue;
+    track_taken[t] = bubble_taken[b] = true;
+    m_tracks[t].times.push_back(time);
+    m_tracks[t].states.push_back(bubbles[b]);
+  }
+  for (std::size_t t = 0; t < track_taken.size(); ++t)
+    if (!track_taken[t]) m_tracks[t].is_open = false;
+  for (std::size_t b = 0; b < bubbles.size(); ++b) {
+    if (bubble_taken[b]) continue;
+    BubbleTrack track;
+    track.id = int(m_tracks.size());
+    track.times = {time};
+    track.states = {bubbles[b]};
+    m_tracks.push_back(std::move(track));
+  }
+}
+
+double rise_velocity(const BubbleTrack& track) {
+  const std::size_t n = track.times.size();
+  if (n < 2) return 0.0;
+  double mean_t = 0.0, mean_y = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    mean_t += track.times[k] / double(n);
+    mean_y += track.states[k].centroid[1] / double(n);
+  }
+  double covariance = 0.0, variance = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    covariance += (track.times[k] - mean_t) * (track.states[k].centroid[1] - mean_y);
+    variance += (track.times[k] - mean_t) * (track.times[k] - mean_t);
+  }
+  return covariance / variance;
+}
+
+}  // namespace freeboard::diagnostics
