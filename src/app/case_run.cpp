@@ -68,6 +68,26 @@ void append_budget(std::ofstream& log, double time, const scalar::TracerTranspor
   log.flush();
 }
 
+// One row per bubble of a frame, and one row of bed-surface statistics.
+void append_bubble_frame(std::ofstream& bubbles_log, std::ofstream& surface_log, const BubbleFrame& frame) {
+  char line[512];
+  for (std::size_t b = 0; b < frame.bubbles.size(); ++b) {
+    const diagnostics::Bubble& bubble = frame.bubbles[b];
+    std::snprintf(line, sizeof(line), "%.17g,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", frame.time, frame.track_ids[b],
+                  bubble.n_cells, bubble.area, bubble.equivalent_diameter, bubble.centroid[0], bubble.centroid[1],
+                  bubble.centroid[2], bubble.lowest, bubble.highest);
+    bubbles_log << line;
+  }
+  double mean = 0.0, lowest = frame.surface_heights.front(), highest = lowest;
+  for (const double height : frame.surface_heights) {
+    mean += height / double(frame.surface_heights.size());
+    lowest = std::min(lowest, height);
+    highest = std::max(highest, height);
+  }
+  std::snprintf(line, sizeof(line), "%.17g,%zu,%.9g,%.9g,%.9g\n", frame.time, frame.bubbles.size(), mean, lowest, highest);
+  surface_log << line;
+}
+
 // Opens a log of the run: a new file with its header, or, resuming, the existing one for appending.
 std::ofstream open_log(const std::filesystem::path& path, bool resume, const char* header) {
   const bool is_new = !resume || !std::filesystem::exists(path);
@@ -122,7 +142,12 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     write_run_checkpoint(checkpoint_path, *simulation, loop, provenance);
   };
 
-  std::ofstream flow_log, budget_log;
+  std::ofstream flow_log, budget_log, bubbles_log, surface_log;
+  if (simulation->has_bubble_tracker()) {
+    bubbles_log = open_log(out / "bubbles.csv", options.resume,
+                           "time_s,track,n_cells,area,equivalent_diameter_m,centroid_x_m,centroid_y_m,centroid_z_m,lowest_m,highest_m\n");
+    surface_log = open_log(out / "bed_surface.csv", options.resume, "time_s,n_bubbles,mean_height_m,lowest_m,highest_m\n");
+  }
   if (simulation->has_gas()) flow_log = open_log(out / "flow_steps.csv", options.resume, flow_log_header);
   if (simulation->has_tracers())
     budget_log = open_log(out / "tracer_budget.csv", options.resume, "time_s,tracer,in_domain_kg,injected_kg,outflow_kg\n");
@@ -146,6 +171,9 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     if (simulation->has_tracers()) append_budget(budget_log, simulation->time(), simulation->tracers());
     if (simulation->has_averages() && simulation->averages().has_samples())
       io::write_average_file(out / "averages.h5", simulation->averages(), provenance);
+    // The logs reach the disk at every snapshot: a killed run loses at most the lines since.
+    for (std::ofstream* log : {&flow_log, &bubbles_log, &surface_log})
+      if (log->is_open()) log->flush();
   };
   if (!options.resume && snapshot_interval > 0.0) timed_output(write_numbered_snapshot);
 
@@ -174,6 +202,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     }
     ++session_steps;
     const double time = simulation->time();
+    if (report.bubbles) append_bubble_frame(bubbles_log, surface_log, *report.bubbles);
     if (report.coupled) {
       append_flow_step(flow_log, loop_steps_of(*simulation), time, report);
       seconds.dem += report.coupled->dem_seconds;
@@ -192,7 +221,8 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     }
   }
   progress.finish();
-  if (flow_log.is_open()) flow_log.flush();
+  for (std::ofstream* log : {&flow_log, &bubbles_log, &surface_log})
+    if (log->is_open()) log->flush();
 
   // 3. The final state and checkpoint.
   timed_output([&] { write_snapshot_file(out / "final.h5"); });

@@ -9,6 +9,8 @@
 //     Courant number, wall time of DEM, coupling and gas, and the tracer integrator's statistics);
 //   - with tracers, their mass budget (in the domain, injected, out through the outlet) at every
 //     snapshot in tracer_budget.csv;
+//   - with bubbles.interval > 0, every bubble of every frame with its track id in bubbles.csv and the
+//     bed surface (mean, lowest, highest) in bed_surface.csv;
 //   - with averages.start_time before the end, the time averages so far in averages.h5 at every
 //     snapshot and at the end;
 // and at the end, on SIGINT/SIGTERM (after the current step) or after --max-steps steps of this

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/average_fields.hpp"
+#include "io/bubble_checkpoint.hpp"
 #include "io/gas_checkpoint.hpp"
 #include "io/hdf5_attribute.hpp"
 #include "io/hdf5_dataset.hpp"
@@ -18,6 +19,8 @@ void write_run_checkpoint(const std::filesystem::path& path, const Simulation& s
     io::write_run_provenance(file, provenance);
     io::write_dem_checkpoint(file, dem.particles(), dem.contact_history(), loop, dem.neighbour_list().reference_position());
     if (simulation.has_gas()) io::write_gas_checkpoint(file.root().open_group("checkpoint"), simulation.gas().state());
+    if (simulation.has_bubble_tracker())
+      io::write_bubble_checkpoint(file.root().open_group("checkpoint"), simulation.bubble_tracker().tracks());
     if (simulation.has_averages())
       io::write_average_checkpoint(file.root().open_group("checkpoint"), simulation.averages().sums());
     if (simulation.has_tracers())
@@ -66,6 +69,8 @@ ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casef
                                         saved.loop.counters.at("forces_are_current") != 0);
   if (has_gas)
     resumed.simulation->restore_gas(io::read_gas_checkpoint(file.root().open_group("checkpoint"), gas_grid_from(config)));
+  if (resumed.simulation->has_bubble_tracker())
+    resumed.simulation->restore_bubble_tracks(io::read_bubble_checkpoint(file.root().open_group("checkpoint")));
   if (resumed.simulation->has_averages())
     resumed.simulation->restore_averages(io::read_average_checkpoint(file.root().open_group("checkpoint")));
   if (resumed.simulation->has_tracers())

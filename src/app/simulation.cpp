@@ -42,6 +42,11 @@ Simulation::Simulation(const casefile::CaseConfig& config, dem::Particles partic
   m_step_length = m_coupled->flow_time_step();
   if (config.averages.start_time < config.run.end_time)
     m_averages = std::make_unique<diagnostics::TimeAverages>(grid, config.averages.start_time);
+  if (config.bubbles.interval > 0.0) {
+    m_bubble_tracker = std::make_unique<diagnostics::BubbleTracker>();
+    m_bubble_interval = config.bubbles.interval;
+    m_bubble_threshold = config.bubbles.threshold;
+  }
   if (config.tracers.empty()) return;
 
   std::vector<std::string> names;
@@ -79,9 +84,18 @@ LoopStepReport Simulation::step() {
     report.tracers = m_tracers->step(m_step_length, gas.mass_flux, gas.void_density, m_inflow_mass_fraction);
     report.tracer_seconds = seconds_since(start);
   }
-  if (m_averages) {
-    const flow::FlowState& gas = m_coupled->gas().state();
-    m_averages->add_sample(gas.time, m_step_length, gas, m_coupled->dem().particles());
+  const flow::FlowState& gas = m_coupled->gas().state();
+  if (m_averages) m_averages->add_sample(gas.time, m_step_length, gas, m_coupled->dem().particles());
+  if (m_bubble_tracker) {
+    const double frames = gas.time / m_bubble_interval;
+    if (std::fabs(frames - std::round(frames)) * m_bubble_interval < 0.5 * m_step_length) {
+      BubbleFrame frame;
+      frame.time = gas.time;
+      frame.bubbles = diagnostics::find_bubbles(m_coupled->gas().grid(), gas.void_fraction, m_bubble_threshold);
+      frame.track_ids = m_bubble_tracker->add_frame(gas.time, frame.bubbles);
+      frame.surface_heights = diagnostics::bed_surface_heights(m_coupled->gas().grid(), gas.void_fraction, m_bubble_threshold);
+      report.bubbles = std::move(frame);
+    }
   }
   return report;
 }

@@ -8,7 +8,9 @@
 // neither is written twice. The gas starts at rest with the discrete hydrostatic pressure anchored at
 // the outlet's pressure (101325 Pa without an outlet) and the void fraction of the initial particles;
 // the tracers start from their initial mass fractions with the gas's eps rho as carrier density. After
-// averages.start_time every gas step is also a sample of the time averages (diagnostics/time_averages.hpp).
+// averages.start_time every gas step is also a sample of the time averages (diagnostics/time_averages.hpp),
+// and every bubbles.interval a bubble frame (diagnostics/bubbles.hpp, bubble_tracker.hpp); whether a step
+// ends on a frame time follows from its time alone, so a resumed run takes the same frames.
 #pragma once
 
 #include <memory>
@@ -17,13 +19,24 @@
 
 #include "app/coupled_solver.hpp"
 #include "casefile/case_config.hpp"
+#include "diagnostics/bubble_tracker.hpp"
 #include "diagnostics/time_averages.hpp"
 #include "scalar/tracer_transport.hpp"
 
 namespace freeboard::app {
 
-// What one time-loop step did: the coupled report and the tracer report when the model has them.
+// The bubbles of one frame, with their track ids, and the bed surface heights of the columns.
+struct BubbleFrame {
+  double time = 0.0;   // [s]
+  std::vector<diagnostics::Bubble> bubbles;
+  std::vector<int> track_ids;
+  std::vector<double> surface_heights;   // [m], one per column
+};
+
+// What one time-loop step did: the coupled report, the tracer report and a bubble frame when the
+// model has them.
 struct LoopStepReport {
+  std::optional<BubbleFrame> bubbles;
   std::optional<CoupledStepReport> coupled;
   std::optional<scalar::TracerStepReport> tracers;
   double tracer_seconds = 0.0;   // wall time of the tracer step
@@ -44,6 +57,10 @@ class Simulation {
   bool has_averages() const { return m_averages != nullptr; }
   const diagnostics::TimeAverages& averages() const { return *m_averages; }
   void restore_averages(diagnostics::TimeAverageSums sums) { m_averages->restore(std::move(sums)); }
+  // Bubble tracking: cfd-dem cases with bubbles.interval > 0.
+  bool has_bubble_tracker() const { return m_bubble_tracker != nullptr; }
+  const diagnostics::BubbleTracker& bubble_tracker() const { return *m_bubble_tracker; }
+  void restore_bubble_tracks(std::vector<diagnostics::BubbleTrack> tracks) { m_bubble_tracker->restore(std::move(tracks)); }
   dem::DemSolver& dem() { return m_coupled ? m_coupled->dem() : *m_dem_only; }
   const dem::DemSolver& dem() const { return m_coupled ? m_coupled->dem() : *m_dem_only; }
   // The gas solver; only when has_gas().
@@ -62,6 +79,8 @@ class Simulation {
   std::unique_ptr<dem::DemSolver> m_dem_only;
   std::unique_ptr<scalar::TracerTransport> m_tracers;
   std::unique_ptr<diagnostics::TimeAverages> m_averages;
+  std::unique_ptr<diagnostics::BubbleTracker> m_bubble_tracker;
+  double m_bubble_interval = 0.0, m_bubble_threshold = 0.8;
   std::vector<std::vector<scalar::TracerInjection>> m_injections;   // per tracer
   std::vector<FaceVector> m_inflow_mass_fraction;                   // per tracer, rewritten every step
   double m_step_length = 0.0;

@@ -129,6 +129,12 @@ struct AveragesConfig {
   friend bool operator==(const AveragesConfig&, const AveragesConfig&) = default;
 };
 
+struct BubblesConfig {
+  double interval;              // [s] between frames; 0 = off
+  double threshold;             // void fraction [-]
+  friend bool operator==(const BubblesConfig&, const BubblesConfig&) = default;
+};
+
 // The gas grid and the numerics of the gas solver.
 struct FlowConfig {
   Index3 cells;                 // gas cells along x, y, z; z = 1 is the pseudo-2D slab
@@ -164,6 +170,7 @@ struct CaseConfig {
   NeighbourConfig neighbour;
   OutputConfig output;
   AveragesConfig averages;
+  BubblesConfig bubbles;
   friend bool operator==(const CaseConfig&, const CaseConfig&) = default;
 };
 

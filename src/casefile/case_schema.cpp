@@ -225,6 +225,13 @@ std::vector<KeyDeclaration> declare_keys() {
        .range = closed(0, 1e4), .unit = "s",
        .help = "Time after which the gas and particle fields are time-averaged into averages.h5 (cfd-dem); 1e4 = never."},
 
+      // [bubbles]
+      {.section = "bubbles", .name = "interval", .type = ValueType::real, .default_value = 0.0,
+       .range = closed(0, 1e4), .unit = "s",
+       .help = "Simulated time between bubble frames (bubbles.csv, bed_surface.csv; cfd-dem); 0 = no bubble tracking."},
+      {.section = "bubbles", .name = "threshold", .type = ValueType::real, .default_value = 0.8,
+       .range = open(0, 1), .unit = "-", .help = "Void fraction above which a cell belongs to a bubble; also the bed surface."},
+
       // [[boundary]]
       {.section = "boundary", .name = "side", .type = ValueType::choice, .default_value = std::string("y-low"),
        .is_required = true, .choices = choice_list(boundary_side_names),
@@ -274,6 +281,7 @@ const std::vector<SectionDeclaration>& case_sections() {
       {"neighbour", "Verlet neighbour list and cell sorting."},
       {"output", "Snapshots, checkpoints and where they go."},
       {"averages", "Time averages of the gas and particle fields (the reference paper's Fig. 5)."},
+      {"bubbles", "Bubbles found and tracked in the void fraction as the run goes, and the bed surface."},
       {"boundary", "What the gas sees on a side of the box, one entry per side; sides not given keep the default set.",
        true, std::nullopt,
        "The entries below are the defaults, commented out: a case that leaves them out gets them anyway,\n"

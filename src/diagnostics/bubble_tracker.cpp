@@ -9,7 +9,8 @@ namespace freeboard::diagnostics {
 
 BubbleTracker::BubbleTracker(double largest_jump) : m_largest_jump(largest_jump) {}
 
-void BubbleTracker::add_frame(double time, const std::vector<Bubble>& bubbles) {
+std::vector<int> BubbleTracker::add_frame(double time, const std::vector<Bubble>& bubbles) {
+  std::vector<int> ids(bubbles.size(), -1);
   // Candidate pairs (distance, open track, bubble), closest first; ties by index keep it deterministic.
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
   for (std::size_t t = 0; t < m_tracks.size(); ++t) {
@@ -27,6 +28,7 @@ void BubbleTracker::add_frame(double time, const std::vector<Bubble>& bubbles) {
   for (const auto& [distance, t, b] : pairs) {
     if (track_taken[t] || bubble_taken[b]) continue;
     track_taken[t] = bubble_taken[b] = true;
+    ids[b] = m_tracks[t].id;
     m_tracks[t].times.push_back(time);
     m_tracks[t].states.push_back(bubbles[b]);
   }
@@ -38,8 +40,10 @@ void BubbleTracker::add_frame(double time, const std::vector<Bubble>& bubbles) {
     track.id = int(m_tracks.size());
     track.times = {time};
     track.states = {bubbles[b]};
+    ids[b] = track.id;
     m_tracks.push_back(std::move(track));
   }
+  return ids;
 }
 
 double rise_velocity(const BubbleTrack& track) {

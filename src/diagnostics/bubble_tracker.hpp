@@ -26,8 +26,11 @@ class BubbleTracker {
  public:
   explicit BubbleTracker(double largest_jump = 1.0);
 
-  void add_frame(double time, const std::vector<Bubble>& bubbles);
+  // Matches `bubbles` to the open tracks; returns the track id of each bubble, in order.
+  std::vector<int> add_frame(double time, const std::vector<Bubble>& bubbles);
   const std::vector<BubbleTrack>& tracks() const { return m_tracks; }
+  // Replaces the tracks by checkpointed ones (ids must be their positions).
+  void restore(std::vector<BubbleTrack> tracks) { m_tracks = std::move(tracks); }
 
  private:
   double m_largest_jump;

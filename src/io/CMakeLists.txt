@@ -10,6 +10,7 @@ add_library(freeboard_io STATIC
   dem_checkpoint.cpp
   gas_checkpoint.cpp
   average_fields.cpp
+  bubble_checkpoint.cpp
   gas_fields.cpp
   tracer_checkpoint.cpp
   tracer_fields.cpp

@@ -7,7 +7,7 @@
 // final checkpoints must agree in every particle array (slot order, forces, Adams-Bashforth
 // histories, gas forcing), every contact spring, every gas field with its ghosts and time levels, and
 // the two tracers (a jet and a pulse) with their carrier density and budget, and the running sums of
-// the time averages (from 5 ms, so they span both resumes): memcmp, no tolerance,
+// the time averages (from 5 ms, so they span both resumes) and the bubble tracks: memcmp, no tolerance,
 // because the restart must reproduce the arithmetic exactly.
 #include <omp.h>
 
@@ -21,6 +21,7 @@
 #include "casefile/case_config.hpp"
 #include "io/dem_checkpoint.hpp"
 #include "io/average_fields.hpp"
+#include "io/bubble_checkpoint.hpp"
 #include "io/gas_checkpoint.hpp"
 #include "io/tracer_checkpoint.hpp"
 
@@ -47,6 +48,8 @@ snapshot_interval = 0.002
 checkpoint_interval = 0.0
 [averages]
 start_time = 0.005
+[bubbles]
+interval = 0.001
 [[tracer]]
 name = "jet"
   [[tracer.injection]]
@@ -156,6 +159,18 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
   CHECK(same_bytes(sums_a.particle_momentum, sums_b.particle_momentum));
   CHECK(same_bytes(sums_a.particle_volume, sums_b.particle_volume));
   CHECK(std::filesystem::exists(base / "pieces" / "averages.h5"));
+
+  const auto tracks_a = io::read_bubble_checkpoint(whole_file.root().open_group("checkpoint"));
+  const auto tracks_b = io::read_bubble_checkpoint(pieces_file.root().open_group("checkpoint"));
+  REQUIRE(tracks_a.size() == tracks_b.size());
+  for (std::size_t t = 0; t < tracks_a.size(); ++t) {
+    CHECK(tracks_a[t].is_open == tracks_b[t].is_open);
+    CHECK(same_bytes(tracks_a[t].times, tracks_b[t].times));
+    REQUIRE(tracks_a[t].states.size() == tracks_b[t].states.size());
+    for (std::size_t k = 0; k < tracks_a[t].states.size(); ++k)
+      CHECK(std::memcmp(&tracks_a[t].states[k].centroid, &tracks_b[t].states[k].centroid, sizeof(Vec3)) == 0);
+  }
+  UNSCOPED_INFO("bubble tracks: " << tracks_a.size());
 
   // The gas moved: the comparison is not of two states at rest.
   double largest_speed = 0.0;
