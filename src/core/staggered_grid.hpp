@@ -34,6 +34,8 @@ struct StaggeredGrid {
   int cells_along(Axis axis) const { return n_cells[index(axis)]; }
   double spacing_along(Axis axis) const { return spacing[index(axis)]; }
   long n_cells_total() const { return long(n_cells[0]) * n_cells[1] * n_cells[2]; }
+  // Position of interior cell `cell` in a flat array of the interior cells, x fastest.
+  long linear_index(const Index3& cell) const { return cell[0] + long(n_cells[0]) * (cell[1] + long(n_cells[1]) * cell[2]); }
   double cell_volume() const { return spacing[0] * spacing[1] * spacing[2]; }
   // Area of a face normal to `axis` [m^2].
   double face_area(Axis axis) const { return cell_volume() / spacing_along(axis); }

@@ -6,14 +6,6 @@
 
 namespace freeboard::diagnostics {
 
-namespace {
-
-long position(const StaggeredGrid& grid, const Index3& cell) {
-  return cell[0] + long(grid.n_cells[0]) * (cell[1] + long(grid.n_cells[1]) * cell[2]);
-}
-
-}  // namespace
-
 std::vector<Bubble> find_bubbles(const StaggeredGrid& grid, const CellField& void_fraction, double threshold) {
   const long n = grid.n_cells_total();
   std::vector<int> label(std::size_t(n), -1);
@@ -21,13 +13,13 @@ std::vector<Bubble> find_bubbles(const StaggeredGrid& grid, const CellField& voi
   const bool is_slab = grid.n_cells[2] == 1;
   std::vector<Index3> stack, members;
   for_each_interior(void_fraction.layout, [&](const Index3& seed) {
-    if (!(void_fraction(seed) > threshold) || label[position(grid, seed)] >= 0) return;
+    if (!(void_fraction(seed) > threshold) || label[grid.linear_index(seed)] >= 0) return;
     // Flood fill of the region of `seed` (an explicit stack: regions can span thousands of cells).
     const int region = int(bubbles.size());
     bool reaches_top = false;
     members.clear();
     stack.assign(1, seed);
-    label[position(grid, seed)] = region;
+    label[grid.linear_index(seed)] = region;
     while (!stack.empty()) {
       const Index3 cell = stack.back();
       stack.pop_back();
@@ -38,7 +30,7 @@ std::vector<Bubble> find_bubbles(const StaggeredGrid& grid, const CellField& voi
           const Index3 next = shifted(cell, axis, step);
           const int a = index(axis);
           if (next[a] < 0 || next[a] >= grid.n_cells[a]) continue;
-          int& next_label = label[position(grid, next)];
+          int& next_label = label[grid.linear_index(next)];
           if (next_label >= 0 || !(void_fraction(next) > threshold)) continue;
           next_label = region;
           stack.push_back(next);

@@ -10,14 +10,6 @@
 
 namespace freeboard::diagnostics {
 
-namespace {
-
-long cell_position(const StaggeredGrid& grid, const Index3& cell) {
-  return cell[0] + long(grid.n_cells[0]) * (cell[1] + long(grid.n_cells[1]) * cell[2]);
-}
-
-}  // namespace
-
 TimeAverages::TimeAverages(const StaggeredGrid& grid, double start_time) : m_grid(grid) {
   const auto n = std::size_t(grid.n_cells_total());
   m_sums.start_time = start_time;
@@ -31,7 +23,7 @@ TimeAverages::TimeAverages(const StaggeredGrid& grid, double start_time) : m_gri
 void TimeAverages::add_sample(double time, double time_step, const flow::FlowState& gas, const dem::Particles& particles) {
   if (!(time > m_sums.start_time)) return;
   for_each_interior(gas.pressure.layout, [&](const Index3& cell) {
-    const long k = cell_position(m_grid, cell);
+    const long k = m_grid.linear_index(cell);
     m_sums.void_fraction[k] += time_step * gas.void_fraction(cell);
     const Vec3 interstitial = flow::interstitial_velocity_at(gas, cell);
     const Vec3 superficial = flow::superficial_velocity_at(gas, cell);
@@ -47,7 +39,7 @@ void TimeAverages::add_sample(double time, double time_step, const flow::FlowSta
       const int found = int(std::floor((particles.position[i][a] - m_grid.origin[a]) / m_grid.spacing[a]));
       cell[a] = std::min(std::max(found, 0), m_grid.n_cells[a] - 1);
     }
-    const long k = cell_position(m_grid, cell);
+    const long k = m_grid.linear_index(cell);
     const double volume = time_step * sphere_volume(particles.radius[i]);
     m_sums.particle_volume[k] += volume;
     for (int a = 0; a < 3; ++a) m_sums.particle_momentum[3 * k + a] += volume * particles.velocity[i][a];

@@ -36,9 +36,7 @@ struct TracerTopology {
   }
 
   // Position of an interior cell in a flat array, x fastest (the order of for_each_interior).
-  long linear_index(const Index3& cell) const {
-    return cell[0] + long(grid.n_cells[0]) * (cell[1] + long(grid.n_cells[1]) * cell[2]);
-  }
+  long linear_index(const Index3& cell) const { return grid.linear_index(cell); }
 
   // Calls visit(face) for every distinct face normal to `axis`, boundary faces included.
   template <class Visit>
