@@ -9,7 +9,6 @@ velocity 0.48 sqrt(g D) (Pyle & Harrison, physics.md 8.2, unverified) and, if gi
 U_mf (bubbles slower than it are "slow", the gas uses them as a short cut).
 Writes OUT.csv (one row per track) and OUT.png, prints key=value lines.
 Usage: bubble_statistics.py RUN_DIR OUT_PREFIX [FROM_S] [TO_S] [INTERSTITIAL_UMF]"""
-import math
 import os
 import sys
 
@@ -18,6 +17,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+
+from atomic_output import save_csv, save_figure
 
 MIN_FRAMES = 4
 BIRTH_HEIGHT = 0.02  # [m]
@@ -42,9 +43,7 @@ def main(run_dir, out_prefix, start=0.0, stop=1e4, interstitial_minimum=None):
         tracks.append((track, mine["time_s"][0], mine["time_s"][-1], mine["lowest_m"][0], len(mine),
                        float(np.median(mine["equivalent_diameter_m"])), slope))
     table = np.array(tracks) if tracks else np.zeros((0, 7))
-    np.savetxt(out_prefix + ".csv.tmp", table, delimiter=",", comments="", fmt="%.9g",
-               header="track,birth_s,last_s,birth_lowest_m,frames,diameter_m,rise_velocity_m_per_s")
-    os.replace(out_prefix + ".csv.tmp", out_prefix + ".csv")
+    save_csv(out_prefix + ".csv", table, "track,birth_s,last_s,birth_lowest_m,frames,diameter_m,rise_velocity_m_per_s")
     orifice = [t for t in tracks if t[3] < BIRTH_HEIGHT]
     frequency = len(orifice) / duration if duration > 0 else float("nan")
     bed_height = float(surface["mean_height_m"][window].mean()) if window.any() else float("nan")
@@ -59,8 +58,7 @@ def main(run_dir, out_prefix, start=0.0, stop=1e4, interstitial_minimum=None):
     axes.set_xlabel("equivalent diameter D [mm]")
     axes.set_ylabel("rise velocity [m/s]")
     axes.legend()
-    figure.savefig(out_prefix + ".tmp.png", dpi=120, bbox_inches="tight")
-    os.replace(out_prefix + ".tmp.png", out_prefix + ".png")
+    save_figure(figure, out_prefix + ".png")
 
     print(f"window_s={duration:.4f}\ntracks={len(tracks)}\norifice_bubbles={len(orifice)}")
     print(f"orifice_frequency_hz={frequency:.3f}\nmean_bed_height_m={bed_height:.4f}")

@@ -21,6 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from atomic_output import save_csv, save_figure
 from freeboard_h5 import read_case, read_gas, read_particles
 
 
@@ -84,9 +85,7 @@ def main(run_dir, out_prefix):
     minimum = (-a + math.sqrt(a * a + 4.0 * b * weight)) / (2.0 * b)
 
     table = np.array([(row[0], row[1], row[2]) for row in rows])
-    np.savetxt(out_prefix + ".csv.tmp", table, delimiter=",", header="superficial_velocity_m_per_s,pressure_drop_pa,samples",
-               comments="", fmt="%.9g")
-    os.replace(out_prefix + ".csv.tmp", out_prefix + ".csv")
+    save_csv(out_prefix + ".csv", table, "superficial_velocity_m_per_s,pressure_drop_pa,samples")
     figure, axes = plt.subplots(figsize=(6, 4))
     fit = np.linspace(0.0, 1.2 * minimum, 100)
     axes.plot(velocities, drops, "o", label="Freeboard, packed levels")
@@ -96,8 +95,7 @@ def main(run_dir, out_prefix):
     axes.set_xlabel("superficial velocity U [m/s]")
     axes.set_ylabel("pressure drop [Pa]")
     axes.legend()
-    figure.savefig(out_prefix + ".tmp.png", dpi=120, bbox_inches="tight")
-    os.replace(out_prefix + ".tmp.png", out_prefix + ".png")
+    save_figure(figure, out_prefix + ".png")
 
     print(f"particles={count}\nbed_height_m={bed_height:.5f}\nbed_voidage={bed_voidage:.4f}")
     print(f"weight_over_area_pa={weight:.2f}")

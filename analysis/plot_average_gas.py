@@ -1,7 +1,6 @@
 """The reference paper's Fig. 5a: the time-averaged interstitial gas velocity of a run, vectors with the
 vertical component in colour (slab cell layer k = 0), from averages.h5. Writes OUT.png and OUT.csv
 (x, y, <u_x>, <u_y>, <eps> per cell). Usage: plot_average_gas.py RUN_DIR/averages.h5 OUT_PREFIX [TOP_M]"""
-import os
 import sys
 
 import matplotlib
@@ -10,6 +9,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from atomic_output import save_csv, save_figure
 from freeboard_h5 import read_averages
 
 
@@ -33,13 +33,10 @@ def main(path, out_prefix, top=None):
     axes.set_title(f"time-averaged interstitial gas velocity\n{averages['first_sample_time']:.2f}-"
                    f"{averages['last_sample_time']:.2f} s, {averages['n_samples']} samples")
     figure.colorbar(image, ax=axes, label="<u_y> interstitial [m/s]", shrink=0.8)
-    figure.savefig(out_prefix + ".tmp.png", dpi=120, bbox_inches="tight")
-    os.replace(out_prefix + ".tmp.png", out_prefix + ".png")
+    save_figure(figure, out_prefix + ".png")
     table = np.column_stack([grid_x.ravel(), grid_y.ravel(), velocity[..., 0].ravel(), velocity[..., 1].ravel(),
                              averages["void_fraction"][0].ravel()])
-    np.savetxt(out_prefix + ".csv.tmp", table, delimiter=",", comments="", fmt="%.9g",
-               header="x_m,y_m,u_x_m_per_s,u_y_m_per_s,void_fraction")
-    os.replace(out_prefix + ".csv.tmp", out_prefix + ".csv")
+    save_csv(out_prefix + ".csv", table, "x_m,y_m,u_x_m_per_s,u_y_m_per_s,void_fraction")
 
 
 if __name__ == "__main__":

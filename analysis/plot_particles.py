@@ -1,6 +1,5 @@
 """Particles of one snapshot seen through the slab's front wall, coloured by speed (reference paper
 Fig. 3a style). Usage: plot_particles.py SNAPSHOT.h5 OUT.png"""
-import os
 import sys
 
 import matplotlib
@@ -9,6 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from atomic_output import save_figure
 from freeboard_h5 import read_case, read_particles
 
 
@@ -30,8 +30,7 @@ def main(snapshot, picture):
     axes.set_ylabel("y [m]")
     axes.set_title(f"t = {data['time']:.4f} s, {len(x)} particles")
     figure.colorbar(image, ax=axes, label="speed [m/s]", shrink=0.8)
-    figure.savefig(picture + ".tmp.png", dpi=120, bbox_inches="tight")
-    os.replace(picture + ".tmp.png", picture)
+    save_figure(figure, picture)
 
 
 if __name__ == "__main__":

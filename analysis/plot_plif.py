@@ -12,6 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from atomic_output import save_csv, save_figure
 from freeboard_h5 import read_gas, read_tracers
 
 BUBBLE_VOID_FRACTION = 0.8
@@ -43,9 +44,7 @@ def write_csv(path, gas, tracers, tracer):
     velocity = gas["interstitial_velocity"][0]
     table = np.column_stack([grid_x.ravel(), grid_y.ravel(), tracers[tracer][0].ravel(), gas["void_fraction"][0].ravel(),
                              velocity[..., 0].ravel(), velocity[..., 1].ravel()])
-    np.savetxt(path + ".tmp", table, delimiter=",", header="x_m,y_m,mass_fraction,void_fraction,u_x_m_per_s,u_y_m_per_s",
-               comments="", fmt="%.9g")
-    os.replace(path + ".tmp", path)
+    save_csv(path, table, "x_m,y_m,mass_fraction,void_fraction,u_x_m_per_s,u_y_m_per_s")
 
 
 def main(snapshot, picture, tracer=None, stride=2):
@@ -58,8 +57,7 @@ def main(snapshot, picture, tracer=None, stride=2):
     image = draw(axes, gas, tracers, tracer, stride)
     axes.set_title(f"t = {gas['time']:.4f} s: {tracer}\ngas velocity (white), bubbles eps = 0.8 (blue)")
     figure.colorbar(image, ax=axes, label=f"{tracer} mass fraction [-]", shrink=0.8)
-    figure.savefig(picture + ".tmp.png", dpi=120, bbox_inches="tight")
-    os.replace(picture + ".tmp.png", picture)
+    save_figure(figure, picture)
     write_csv(os.path.splitext(picture)[0] + ".csv", gas, tracers, tracer)
 
 

@@ -2,7 +2,6 @@
 height (0.28 m in the paper) for several runs on one plot, from their averages.h5, interpolated linearly
 between the two cell rows around the height. Writes OUT.png and OUT.csv (x and one column per run).
 Usage: plot_velocity_profiles.py HEIGHT_M OUT_PREFIX LABEL=RUN_DIR/averages.h5 [LABEL=...]"""
-import os
 import sys
 
 import matplotlib
@@ -11,6 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from atomic_output import save_csv, save_figure
 from freeboard_h5 import read_averages
 
 
@@ -37,11 +37,8 @@ def main(height, out_prefix, runs):
     axes.set_xlabel("x [m]")
     axes.set_ylabel(f"<u_y> at y = {height} m [m/s]")
     axes.legend()
-    figure.savefig(out_prefix + ".tmp.png", dpi=120, bbox_inches="tight")
-    os.replace(out_prefix + ".tmp.png", out_prefix + ".png")
-    np.savetxt(out_prefix + ".csv.tmp", np.column_stack([x] + columns), delimiter=",", comments="", fmt="%.9g",
-               header=",".join(header))
-    os.replace(out_prefix + ".csv.tmp", out_prefix + ".csv")
+    save_figure(figure, out_prefix + ".png")
+    save_csv(out_prefix + ".csv", np.column_stack([x] + columns), ",".join(header))
     for (label, _), profile in zip(runs, columns):
         middle = len(profile) // 2
         print(f"run={label} centre_m_per_s={profile[middle]:.4f} left_wall_m_per_s={profile[0]:.4f} "

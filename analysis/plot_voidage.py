@@ -1,6 +1,5 @@
 """Solid fraction 1 - eps of one snapshot with the superficial gas velocity as vectors (reference paper
 Fig. 3b style), slab cell layer k = 0. Usage: plot_voidage.py SNAPSHOT.h5 OUT.png [VECTOR_STRIDE]"""
-import os
 import sys
 
 import matplotlib
@@ -9,6 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from atomic_output import save_figure
 from freeboard_h5 import read_gas
 
 
@@ -34,8 +34,7 @@ def main(snapshot, picture, stride=2):
     peak = np.abs(superficial[..., :2]).max()
     axes.set_title(f"t = {gas['time']:.4f} s\nsuperficial gas velocity, largest {peak:.2f} m/s")
     figure.colorbar(image, ax=axes, label="solid fraction 1 - eps [-]", shrink=0.8)
-    figure.savefig(picture + ".tmp.png", dpi=120, bbox_inches="tight")
-    os.replace(picture + ".tmp.png", picture)
+    save_figure(figure, picture)
 
 
 if __name__ == "__main__":

@@ -20,27 +20,17 @@ namespace {
 
 constexpr int warm_up_flow_steps = 3;
 
-// The reference case: every default, the settled bed, the jet ramped in over 5 ms.
+// The reference case: every default (the case files' default boundary set is the reference bed's),
+// the settled bed, and the jet ramped in over 5 ms so that the timed steps are not its start-up shock.
 casefile::CaseConfig reference_case(const std::filesystem::path& bed) {
   FREEBOARD_CHECK(!bed.empty() && std::filesystem::exists(bed), CaseError,
                   "command line: --bed '" << bed.string()
                                           << "': a settled bed file is required; make one with "
                                              "'freeboard bench dem --particles 250000 --bed FILE'");
-  std::string text = "[particles]\ninitial_bed = \"" + bed.string() + "\"\n";
-  text += R"([[boundary]]
-side = "y-low"
-kind = "inflow"
-  [[boundary.segment]]
-  from = [0.0, 0.0, 0.0]
-  to = [0.2001, 0.0, 0.0096]
-  superficial_velocity = 0.665
-  [[boundary.segment]]
-  from = [0.09513, 0.0, 0.0]
-  to = [0.10497, 0.0, 0.0096]
-  superficial_velocity = 3.64
-  ramp_time = 5e-3
-)";
-  return casefile::read_case_text(text, "bench coupled reference case");
+  casefile::CaseConfig config = casefile::read_case_text("[particles]\ninitial_bed = \"" + bed.string() + "\"\n",
+                                                         "bench coupled reference case");
+  config.boundaries.at(Axis::y, flow::Side::low).segments.at(1).ramp_time = 5e-3;
+  return config;
 }
 
 casefile::CaseConfig benchmark_case(const CoupledBenchmarkOptions& options) {

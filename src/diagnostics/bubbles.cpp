@@ -8,18 +8,17 @@ namespace freeboard::diagnostics {
 
 std::vector<Bubble> find_bubbles(const StaggeredGrid& grid, const CellField& void_fraction, double threshold) {
   const long n = grid.n_cells_total();
-  std::vector<int> label(std::size_t(n), -1);
+  std::vector<char> is_visited(std::size_t(n), 0);
   std::vector<Bubble> bubbles;
   const bool is_slab = grid.n_cells[2] == 1;
   std::vector<Index3> stack, members;
   for_each_interior(void_fraction.layout, [&](const Index3& seed) {
-    if (!(void_fraction(seed) > threshold) || label[grid.linear_index(seed)] >= 0) return;
+    if (!(void_fraction(seed) > threshold) || is_visited[grid.linear_index(seed)]) return;
     // Flood fill of the region of `seed` (an explicit stack: regions can span thousands of cells).
-    const int region = int(bubbles.size());
     bool reaches_top = false;
     members.clear();
     stack.assign(1, seed);
-    label[grid.linear_index(seed)] = region;
+    is_visited[grid.linear_index(seed)] = 1;
     while (!stack.empty()) {
       const Index3 cell = stack.back();
       stack.pop_back();
@@ -30,12 +29,14 @@ std::vector<Bubble> find_bubbles(const StaggeredGrid& grid, const CellField& voi
           const Index3 next = shifted(cell, axis, step);
           const int a = index(axis);
           if (next[a] < 0 || next[a] >= grid.n_cells[a]) continue;
-          int& next_label = label[grid.linear_index(next)];
-          if (next_label >= 0 || !(void_fraction(next) > threshold)) continue;
-          next_label = region;
+          char& visited = is_visited[grid.linear_index(next)];
+          if (visited || !(void_fraction(next) > threshold)) continue;
+          visited = 1;
           stack.push_back(next);
         }
     }
+    // The region open to the freeboard stays visited (it is not searched again) but is no bubble.
+    if (reaches_top) return;
     Bubble bubble;
     bubble.n_cells = int(members.size());
     const double cell_measure = is_slab ? grid.spacing[0] * grid.spacing[1] : grid.cell_volume();
@@ -50,14 +51,9 @@ std::vector<Bubble> find_bubbles(const StaggeredGrid& grid, const CellField& voi
       bubble.lowest = std::min(bubble.lowest, centre[1]);
       bubble.highest = std::max(bubble.highest, centre[1]);
     }
-    // The region open to the freeboard keeps its label (so it is not searched again) but is no bubble.
     bubbles.push_back(bubble);
-    if (reaches_top) bubbles.back().n_cells = -1;
   });
-  std::vector<Bubble> closed;
-  for (const Bubble& bubble : bubbles)
-    if (bubble.n_cells > 0) closed.push_back(bubble);
-  return closed;
+  return bubbles;
 }
 
 std::vector<double> bed_surface_heights(const StaggeredGrid& grid, const CellField& void_fraction, double threshold) {

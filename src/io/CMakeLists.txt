@@ -9,6 +9,7 @@ add_library(freeboard_io STATIC
   particle_snapshot.cpp
   dem_checkpoint.cpp
   gas_checkpoint.cpp
+  grid_datasets.cpp
   average_fields.cpp
   bubble_checkpoint.cpp
   gas_fields.cpp
