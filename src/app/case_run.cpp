@@ -9,6 +9,7 @@
 
 #include "app/case_to_dem.hpp"
 #include "app/progress_line.hpp"
+#include "app/run_log.hpp"
 #include "app/run_checkpoint.hpp"
 #include "app/stop_signal.hpp"
 #include "core/error.hpp"
@@ -88,15 +89,6 @@ void append_bubble_frame(std::ofstream& bubbles_log, std::ofstream& surface_log,
   surface_log << line;
 }
 
-// Opens a log of the run: a new file with its header, or, resuming, the existing one for appending.
-std::ofstream open_log(const std::filesystem::path& path, bool resume, const char* header) {
-  const bool is_new = !resume || !std::filesystem::exists(path);
-  std::ofstream log(path, is_new ? std::ios::trunc : std::ios::app);
-  FREEBOARD_CHECK(log.good(), IoError, "cannot open the log '" << path.string() << "'");
-  if (is_new) log << header;
-  return log;
-}
-
 }  // namespace
 
 int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
@@ -142,15 +134,22 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     write_run_checkpoint(checkpoint_path, *simulation, loop, provenance);
   };
 
+  // Resuming, every log is cut back to the checkpoint's time (app/run_log.hpp).
   std::ofstream flow_log, budget_log, bubbles_log, surface_log;
+  const std::optional<double> resume_time = options.resume ? std::optional<double>(loop.time) : std::nullopt;
   if (simulation->has_bubble_tracker()) {
-    bubbles_log = open_log(out / "bubbles.csv", options.resume,
-                           "time_s,track,n_cells,area,equivalent_diameter_m,centroid_x_m,centroid_y_m,centroid_z_m,lowest_m,highest_m\n");
-    surface_log = open_log(out / "bed_surface.csv", options.resume, "time_s,n_bubbles,mean_height_m,lowest_m,highest_m\n");
+    bubbles_log = open_run_log(out / "bubbles.csv",
+                               "time_s,track,n_cells,area,equivalent_diameter_m,centroid_x_m,centroid_y_m,centroid_z_m,lowest_m,highest_m\n",
+                               0, resume_time);
+    surface_log = open_run_log(out / "bed_surface.csv", "time_s,n_bubbles,mean_height_m,lowest_m,highest_m\n", 0, resume_time);
   }
-  if (simulation->has_gas()) flow_log = open_log(out / "flow_steps.csv", options.resume, flow_log_header);
+  if (simulation->has_gas()) flow_log = open_run_log(out / "flow_steps.csv", flow_log_header, 1, resume_time);
   if (simulation->has_tracers())
-    budget_log = open_log(out / "tracer_budget.csv", options.resume, "time_s,tracer,in_domain_kg,injected_kg,outflow_kg\n");
+    budget_log = open_run_log(out / "tracer_budget.csv", "time_s,tracer,in_domain_kg,injected_kg,outflow_kg\n", 0, resume_time);
+  auto flush_logs = [&] {
+    for (std::ofstream* log : {&flow_log, &budget_log, &bubbles_log, &surface_log})
+      if (log->is_open()) log->flush();
+  };
 
   // 2. The time loop.
   install_stop_handlers();
@@ -171,9 +170,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     if (simulation->has_tracers()) append_budget(budget_log, simulation->time(), simulation->tracers());
     if (simulation->has_averages() && simulation->averages().has_samples())
       io::write_average_file(out / "averages.h5", simulation->averages(), provenance);
-    // The logs reach the disk at every snapshot: a killed run loses at most the lines since.
-    for (std::ofstream* log : {&flow_log, &bubbles_log, &surface_log})
-      if (log->is_open()) log->flush();
+    flush_logs();
   };
   if (!options.resume && snapshot_interval > 0.0) timed_output(write_numbered_snapshot);
 
@@ -217,12 +214,13 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
       timed_output(write_numbered_snapshot);
     if (checkpoint_interval > 0.0 && time >= double(n_checkpoints + 1) * checkpoint_interval - 0.5 * h) {
       ++n_checkpoints;
+      // The logs first: on disk they then hold every row up to the checkpoint (app/run_log.hpp).
+      flush_logs();
       timed_output(write_checkpoint);
     }
   }
   progress.finish();
-  for (std::ofstream* log : {&flow_log, &bubbles_log, &surface_log})
-    if (log->is_open()) log->flush();
+  flush_logs();
 
   // 3. The final state and checkpoint.
   timed_output([&] { write_snapshot_file(out / "final.h5"); });

@@ -21,9 +21,10 @@ void for_each_diffusive_face(const TracerTopology& topology, Axis axis, Visit&& 
 
 }  // namespace
 
-void add_diffusion_rate(const TracerTopology& topology, double diffusivity, const CellField& carrier_density,
-                        const CellField& mass_fraction, CellField& rate) {
-  if (diffusivity == 0.0) return;
+double add_diffusion_rate(const TracerTopology& topology, double diffusivity, const CellField& carrier_density,
+                          const CellField& mass_fraction, const std::vector<FixedMassFractionSide>& fixed_sides,
+                          DiffusionPart part, CellField& rate) {
+  if (diffusivity == 0.0) return 0.0;
   const StaggeredGrid& grid = topology.grid;
   for (Axis axis : all_axes) {
     const double spacing = grid.spacing_along(axis);
@@ -36,10 +37,24 @@ void add_diffusion_rate(const TracerTopology& topology, double diffusivity, cons
       rate(above) -= flow;
     });
   }
+  // Fixed sides: the gradient over the half cell, D A / ((dx / 2) V) = 2 D / dx^2, with the cell's m.
+  double boundary_inflow = 0.0;
+  for (const FixedMassFractionSide& side : fixed_sides) {
+    const double spacing = grid.spacing_along(side.axis);
+    const double coefficient = 2.0 * diffusivity / (spacing * spacing);
+    const double wall_value = part == DiffusionPart::full ? side.mass_fraction : 0.0;
+    for_each_cell_on_side(topology, side, [&](const Index3& cell) {
+      const double flow = coefficient * carrier_density(cell) * (wall_value - mass_fraction(cell));
+      rate(cell) += flow;
+      boundary_inflow += flow;
+    });
+  }
+  return boundary_inflow * grid.cell_volume();
 }
 
 double largest_diffusion_number_per_diffusivity(const TracerTopology& topology, const CellField& start_density,
-                                                const CellField& end_density) {
+                                                const CellField& end_density,
+                                                const std::vector<FixedMassFractionSide>& fixed_sides) {
   const StaggeredGrid& grid = topology.grid;
   CellField conductance(grid, 0.0);
   for (Axis axis : all_axes) {
@@ -49,6 +64,12 @@ double largest_diffusion_number_per_diffusivity(const TracerTopology& topology, 
                                                  end_density(below) + end_density(above));
       conductance(below) += face_density / (spacing * spacing);
       conductance(above) += face_density / (spacing * spacing);
+    });
+  }
+  for (const FixedMassFractionSide& side : fixed_sides) {
+    const double spacing = grid.spacing_along(side.axis);
+    for_each_cell_on_side(topology, side, [&](const Index3& cell) {
+      conductance(cell) += 2.0 * std::max(start_density(cell), end_density(cell)) / (spacing * spacing);
     });
   }
   double largest = 0.0;

@@ -34,7 +34,7 @@ TracerStepIntegrator::TracerStepIntegrator(const TracerSettings& settings, Trace
         SUNLinSol_SPGMR(m_state.get(), SUN_PREC_NONE, settings.krylov_max_dimension, m_context.get()), "SUNLinSol_SPGMR");
     check_sundials(ARKStepSetLinearSolver(memory, m_linear_solver->get(), nullptr), "ARKStepSetLinearSolver");
     check_sundials(ARKStepSetJacTimes(memory, nullptr, jacobian_times), "ARKStepSetJacTimes");
-    // Diffusion is linear in q; its Jacobian changes in time with the carrier density.
+    // Diffusion is affine in q (one Newton iteration solves it); its Jacobian changes in time with m.
     check_sundials(ARKStepSetLinear(memory, 1), "ARKStepSetLinear");
     return;
   }
@@ -90,9 +90,11 @@ int TracerStepIntegrator::total_rhs(sunrealtype tau, N_Vector state, N_Vector ra
 
 int TracerStepIntegrator::jacobian_times(N_Vector direction, N_Vector product, sunrealtype tau, N_Vector, N_Vector,
                                          void* user_data, N_Vector) {
-  // The implicit part is linear and homogeneous in q, so J v is the diffusion rate of v itself.
+  // The implicit part is affine in q, so J v is the rate of v under its homogeneous part (c_w = 0).
   TracerStepIntegrator& self = integrator_of(user_data);
-  return self.guarded([&] { self.m_rates.diffusion(tau, N_VGetArrayPointer(direction), N_VGetArrayPointer(product)); });
+  return self.guarded([&] {
+    self.m_rates.diffusion(tau, N_VGetArrayPointer(direction), N_VGetArrayPointer(product), DiffusionPart::homogeneous);
+  });
 }
 
 void TracerStepIntegrator::reinitialise(double sub_step) {

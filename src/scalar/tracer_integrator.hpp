@@ -7,7 +7,7 @@
 //   third stage, because ERKStep 6.4 mistakes Heun for a first-same-as-last method (llnl/sundials#311).
 // imex: ARKStep, advection explicit and diffusion implicit with the ARK324L2SA pair (Kennedy & Carpenter
 //   2003), Newton with the matrix-free SPGMR solver and the exact Jacobian-vector product (diffusion is
-//   linear in q), ARKStepSetLinear(1) because m, hence the Jacobian, changes in time.
+//   affine in q), ARKStepSetLinear(1) because m, hence the Jacobian, changes in time.
 // All use a fixed step h and run in ARK_ONE_STEP mode, so that the mass-fraction range is checked after
 // every sub-step. Every flow step starts with ERKStepReInit / ARKStepReInit from tau = 0: nothing (step
 // history, Newton state) carries over between flow steps, which keeps restarts bitwise reproducible. The

@@ -10,7 +10,7 @@ namespace freeboard::scalar {
 
 TracerRates::TracerRates(const TracerTopology& topology, TvdLimiter limiter, std::vector<double> diffusivities)
     : m_topology(topology), m_limiter(limiter), m_diffusivities(std::move(diffusivities)),
-      m_layout{topology.grid.n_cells_total(), int(m_diffusivities.size())}, m_density(topology.grid, 0.0),
+      m_fixed_sides(m_diffusivities.size()), m_layout{topology.grid.n_cells_total(), int(m_diffusivities.size())}, m_density(topology.grid, 0.0),
       m_mass_fraction(topology.grid, 0.0), m_rate(topology.grid, 0.0) {}
 
 void TracerRates::load_density(double tau) {
@@ -42,13 +42,14 @@ void TracerRates::advection(double tau, const double* state, double* rate) {
   }
 }
 
-void TracerRates::diffusion(double tau, const double* state, double* rate) {
+void TracerRates::diffusion(double tau, const double* state, double* rate, DiffusionPart part) {
   load_density(tau);
   for (int tracer = 0; tracer < m_layout.n_tracers; ++tracer) {
     load_mass_fraction(tracer, state);
-    add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density, m_mass_fraction, m_rate);
+    const double diffused_in = add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density, m_mass_fraction,
+                                                  m_fixed_sides[tracer], part, m_rate);
     store_rate(tracer, rate);
-    rate[m_layout.injected_entry(tracer)] = 0.0;
+    rate[m_layout.injected_entry(tracer)] = diffused_in;
     rate[m_layout.outflow_entry(tracer)] = 0.0;
   }
 }
@@ -59,9 +60,10 @@ void TracerRates::total(double tau, const double* state, double* rate) {
     load_mass_fraction(tracer, state);
     fill_mass_fraction_ghosts(m_topology, *m_inputs.mass_flux, (*m_inputs.inflow_mass_fraction)[tracer], m_mass_fraction);
     const BoundaryFlow boundary = add_advection_rate(m_topology, m_limiter, *m_inputs.mass_flux, m_mass_fraction, m_rate);
-    add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density, m_mass_fraction, m_rate);
+    const double diffused_in = add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density, m_mass_fraction,
+                                                  m_fixed_sides[tracer], DiffusionPart::full, m_rate);
     store_rate(tracer, rate);
-    rate[m_layout.injected_entry(tracer)] = boundary.inflow;
+    rate[m_layout.injected_entry(tracer)] = boundary.inflow + diffused_in;
     rate[m_layout.outflow_entry(tracer)] = boundary.outflow;
   }
 }

@@ -4,7 +4,9 @@
 // entered and left through the boundary since the start of the step [kg]. With m(tau) the carrier density
 // at tau (carrier_density.hpp) and c = q / m,
 //   dq/dt = -(1/V) sum_f F_f c_f  +  (1/V) sum_f m_f D A_f (c_N - c_P) / dx_f
-//   d(injected)/dt = sum_in |F| c_b,   d(outflow)/dt = sum_out |F| c_P.
+//   d(injected)/dt = sum_in |F| c_b + sum_fixed m_P D A (c_w - c_P) / (dx / 2),
+//   d(outflow)/dt = sum_out |F| c_P,
+// the second sum over the faces of the tracer's fixed sides (fixed_mass_fraction_side.hpp).
 // Integrating the two boundary entries with the same Runge-Kutta weights as q makes the budget close to
 // round-off. The advective part (with the budget entries) is `advection`, the diffusive part
 // `diffusion`; the explicit integrators use their sum. The fields of the step are held by reference and
@@ -16,6 +18,8 @@
 
 #include "core/grid_field.hpp"
 #include "core/tvd_limiter.hpp"
+#include "scalar/fixed_mass_fraction_side.hpp"
+#include "scalar/tracer_diffusion.hpp"
 #include "scalar/tracer_topology.hpp"
 
 namespace freeboard::scalar {
@@ -46,11 +50,14 @@ class TracerRates {
 
   const TracerStateLayout& layout() const { return m_layout; }
   void set_step(const TracerStepInputs& inputs) { m_inputs = inputs; }
+  // The sides on which `tracer` has a fixed mass fraction for diffusion (none by default).
+  void set_fixed_sides(int tracer, std::vector<FixedMassFractionSide> sides) { m_fixed_sides.at(tracer) = std::move(sides); }
 
   // Advective rate and boundary flows at tau [s] after the start of the step.
   void advection(double tau, const double* state, double* rate);
-  // Diffusive rate at tau; zero in the boundary entries. Linear in `state`.
-  void diffusion(double tau, const double* state, double* rate);
+  // Diffusive rate at tau and the diffusive inflow through fixed sides in the injected entry; zero in the
+  // outflow entry. Affine in `state`; DiffusionPart::homogeneous gives its linear part.
+  void diffusion(double tau, const double* state, double* rate, DiffusionPart part = DiffusionPart::full);
   // advection + diffusion.
   void total(double tau, const double* state, double* rate);
 
@@ -65,6 +72,7 @@ class TracerRates {
   TracerTopology m_topology;
   TvdLimiter m_limiter;
   std::vector<double> m_diffusivities;
+  std::vector<std::vector<FixedMassFractionSide>> m_fixed_sides;  // per tracer
   TracerStateLayout m_layout;
   TracerStepInputs m_inputs;
   CellField m_density;        // m(tau)

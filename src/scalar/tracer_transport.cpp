@@ -64,6 +64,7 @@ TracerTransport::TracerTransport(const StaggeredGrid& grid, std::array<bool, 3> 
   FREEBOARD_CHECK(settings.krylov_max_dimension >= 1, CaseError,
                   "tracer: krylov_max_dimension = " << settings.krylov_max_dimension << ", must be >= 1");
   m_mass_fraction.assign(m_names.size(), CellField(grid, 0.0));
+  m_fixed_sides.assign(m_names.size(), {});
   m_injected.assign(m_names.size(), 0.0);
   m_outflow.assign(m_names.size(), 0.0);
   m_rates = std::make_unique<TracerRates>(m_topology, settings.limiter, m_diffusivities);
@@ -76,6 +77,21 @@ int TracerTransport::tracer_index(const std::string& name) const {
   const auto found = std::find(m_names.begin(), m_names.end(), name);
   FREEBOARD_CHECK(found != m_names.end(), CaseError, "tracer '" << name << "' is not one of the transported tracers");
   return int(found - m_names.begin());
+}
+
+void TracerTransport::fix_mass_fraction_on_side(int tracer, const FixedMassFractionSide& side) {
+  FREEBOARD_CHECK(tracer >= 0 && tracer < n_tracers(), CaseError,
+                  "tracer " << tracer << ": no such tracer (there are " << n_tracers() << ")");
+  FREEBOARD_CHECK(!m_topology.is_periodic(side.axis), CaseError,
+                  "tracer '" << m_names[tracer] << "': a fixed mass fraction on a " << name(side.axis)
+                             << " side, but that axis is periodic");
+  FREEBOARD_CHECK(side.mass_fraction >= 0.0 && side.mass_fraction <= 1.0, CaseError,
+                  "tracer '" << m_names[tracer] << "': fixed mass fraction " << side.mass_fraction << " on the "
+                             << (side.is_high_side ? "high " : "low ") << name(side.axis) << " side, must be in [0, 1]");
+  std::vector<FixedMassFractionSide>& sides = m_fixed_sides[tracer];
+  std::erase_if(sides, [&](const FixedMassFractionSide& held) { return is_same_side(held, side); });
+  sides.push_back(side);
+  m_rates->set_fixed_sides(tracer, sides);
 }
 
 void TracerTransport::initialise(const CellField& void_density, const std::vector<CellField>& initial_mass_fractions) {
@@ -160,8 +176,14 @@ TracerStepReport TracerTransport::step(double time_step, const FaceVector& mass_
 
   // 2. Sub-steps under the Courant and diffusion bounds.
   const double largest_diffusivity = *std::max_element(m_diffusivities.begin(), m_diffusivities.end());
+  std::vector<FixedMassFractionSide> any_fixed_side;  // each fixed side once, whichever tracer holds it
+  for (const std::vector<FixedMassFractionSide>& sides : m_fixed_sides)
+    for (const FixedMassFractionSide& side : sides)
+      if (std::none_of(any_fixed_side.begin(), any_fixed_side.end(),
+                       [&](const FixedMassFractionSide& held) { return is_same_side(held, side); }))
+        any_fixed_side.push_back(side);
   const SubStepPlan plan = plan_sub_steps(m_topology, mass_flux, m_carrier_density, end_density, time_step,
-                                          largest_diffusivity, m_settings);
+                                          largest_diffusivity, any_fixed_side, m_settings);
 
   // 3. State q = m c and zeroed boundary flows; integrate.
   const TracerStateLayout& layout = m_rates->layout();

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/grid_field.hpp"
+#include "scalar/fixed_mass_fraction_side.hpp"
 #include "scalar/tracer_checkpoint.hpp"
 #include "scalar/tracer_settings.hpp"
 #include "scalar/tracer_step_report.hpp"
@@ -30,7 +31,7 @@ class TracerStepIntegrator;
 // Tracer mass bookkeeping [kg]: in_domain = initial + injected - outflow.
 struct TracerBudget {
   double in_domain = 0.0;   // sum m c V
-  double injected = 0.0;    // cumulative, through inflow faces
+  double injected = 0.0;    // cumulative, through inflow faces and (signed) by diffusion through fixed sides
   double outflow = 0.0;     // cumulative, through outflow faces
 };
 
@@ -46,6 +47,11 @@ class TracerTransport {
   // Sets m = eps rho (cell centres, > 0) and each tracer's c (in [0, 1]); resets the budget, time and
   // step count. Throws CaseError naming the tracer and cell for values out of range.
   void initialise(const CellField& void_density, const std::vector<CellField>& initial_mass_fractions);
+
+  // Gives `tracer` a fixed mass fraction for diffusion on `side` (fixed_mass_fraction_side.hpp),
+  // replacing an earlier one on the same side. Configuration, not state: checkpoints do not hold it.
+  // Throws CaseError for a periodic axis or a value outside [0, 1].
+  void fix_mass_fraction_on_side(int tracer, const FixedMassFractionSide& side);
 
   // Advances every tracer by `time_step` [s] with the face mass fluxes `mass_flux` [kg/s] (all faces, the
   // boundary ones included), the gas's eps rho at the end of the step `new_void_density` (for the drift
@@ -76,6 +82,7 @@ class TracerTransport {
   TracerSettings m_settings;
   std::vector<std::string> m_names;
   std::vector<double> m_diffusivities;
+  std::vector<std::vector<FixedMassFractionSide>> m_fixed_sides;  // per tracer
   CellField m_carrier_density;
   std::vector<CellField> m_mass_fraction;
   std::vector<double> m_injected;

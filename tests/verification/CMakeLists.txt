@@ -13,5 +13,5 @@ freeboard_add_tests(test_verification_coupling LABEL verification
           coupled_fluidisation_curve_test.cpp coupled_restart_test.cpp coupled_tracer_budget_test.cpp
   LIBS freeboard_coupling freeboard_app)
 freeboard_add_tests(test_verification_scalar LABEL verification
-  SOURCES scalar_gaussian_diffusion_test.cpp scalar_advection_order_test.cpp
+  SOURCES scalar_gaussian_diffusion_test.cpp scalar_advection_order_test.cpp scalar_steady_profile_test.cpp
   LIBS freeboard_scalar)

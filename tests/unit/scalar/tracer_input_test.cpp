@@ -78,3 +78,38 @@ TEST_CASE("scalar: step inputs of the wrong size or value are solver errors nami
   // Nothing was committed by the failed steps.
   CHECK(transport.n_steps() == 0);
 }
+
+TEST_CASE("scalar: a fixed mass fraction needs a non-periodic side, a value in [0, 1] and a known tracer",
+          "[scalar][unit]") {
+  TracerTransport transport(grid, {true, false, false}, {}, {"acetone"}, {1.1e-5});
+  CHECK_ERROR(transport.fix_mass_fraction_on_side(0, {Axis::x, true, 1.0}), CaseError,
+              Contains("acetone") && Contains("periodic"));
+  CHECK_ERROR(transport.fix_mass_fraction_on_side(0, {Axis::y, false, 1.2}), CaseError,
+              Contains("1.2") && Contains("low y side"));
+  CHECK_ERROR(transport.fix_mass_fraction_on_side(1, {Axis::y, false, 0.5}), CaseError, Contains("no such tracer"));
+  CHECK_NOTHROW(transport.fix_mass_fraction_on_side(0, {Axis::y, true, 0.5}));
+}
+
+TEST_CASE("scalar: a fixed side diffuses tracer in, counted as injected, and bounds the sub-step", "[scalar][unit]") {
+  // Still gas, c = 0 inside, c_w = 1 on the high y side: one forward step brings in exactly the half-cell
+  // flux 2 m D A / dy per face over the step (to the integrator's accuracy while c stays near 0).
+  const double diffusivity = 1e-5, density = 1.2, time_step = 1e-3;
+  TracerTransport transport(grid, {false, false, false}, {}, {"acetone"}, {diffusivity});
+  transport.fix_mass_fraction_on_side(0, {Axis::y, true, 1.0});
+  transport.initialise(CellField(grid, density), {CellField(grid, 0.0)});
+  const TracerStepReport report =
+      transport.step(time_step, FaceVector(grid, 0.0), CellField(grid, density), {FaceVector(grid, 0.0)});
+  const double spacing = grid.spacing_along(Axis::y);
+  const double half_cell_flow = 4 * 2.0 * density * diffusivity * grid.face_area(Axis::y) / spacing;  // 4 faces
+  const TracerBudget budget = transport.budget(0);
+  // c next to the side reaches 2 D dt / dy^2 = 2e-4 in the step, so the flow falls short by about half
+  // that fraction; a full-cell gradient would be off by a factor 2.
+  CHECK(budget.injected == Approx(half_cell_flow * time_step).epsilon(3e-4));
+  CHECK(budget.in_domain == Approx(budget.injected).epsilon(1e-13));
+  // The explicit bound counts the half-cell face: in a cell on the side, two x faces, one y face and the
+  // fixed face, h D (2 / dx^2 + 1 / dy^2 + 2 / dy^2).
+  const double x_spacing = grid.spacing_along(Axis::x);
+  const double expected = time_step / report.n_sub_steps * diffusivity *
+                          (2.0 / (x_spacing * x_spacing) + 3.0 / (spacing * spacing));
+  CHECK(report.largest_diffusion_number == Approx(expected).epsilon(1e-12));
+}

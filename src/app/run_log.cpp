@@ -1,0 +1,64 @@
+#include "app/run_log.hpp"
+
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+
+namespace freeboard::app {
+
+namespace {
+
+// The time in column `time_column` of a complete row, or nothing when the row is cut off or malformed.
+std::optional<double> row_time(const std::string& row, int time_column) {
+  std::size_t start = 0;
+  for (int column = 0; column < time_column; ++column) {
+    start = row.find(',', start);
+    if (start == std::string::npos) return std::nullopt;
+    ++start;
+  }
+  const char* begin = row.c_str() + start;
+  char* end = nullptr;
+  const double time = std::strtod(begin, &end);
+  if (end == begin || (*end != ',' && *end != '\0')) return std::nullopt;
+  return time;
+}
+
+// The header and the complete rows of `path` up to `resume_time`, rewritten in place.
+void cut_back(const std::filesystem::path& path, const std::string& header, int time_column, double resume_time) {
+  std::ifstream in(path, std::ios::binary);
+  FREEBOARD_CHECK(in.good(), IoError, "cannot read the log '" << path.string() << "' to resume it");
+  std::string first;
+  std::getline(in, first);
+  FREEBOARD_CHECK(first + "\n" == header, IoError,
+                  "the log '" << path.string() << "' has the header '" << first << "', not that of this run");
+  std::vector<std::string> kept;
+  std::string row;
+  // A row is complete when a newline ends it: getline at the end of a cut-off file sets eof.
+  while (std::getline(in, row) && !in.eof()) {
+    const std::optional<double> time = row_time(row, time_column);
+    if (time && *time <= resume_time) kept.push_back(row);
+  }
+  in.close();
+  io::write_text_atomically(path, [&](std::ostream& out) {
+    out << header;
+    for (const std::string& line : kept) out << line << '\n';
+  });
+}
+
+}  // namespace
+
+std::ofstream open_run_log(const std::filesystem::path& path, const char* header, int time_column,
+                           std::optional<double> resume_time) {
+  const bool continues = resume_time && std::filesystem::exists(path);
+  if (continues) cut_back(path, header, time_column, *resume_time);
+  std::ofstream log(path, continues ? std::ios::app : std::ios::trunc);
+  FREEBOARD_CHECK(log.good(), IoError, "cannot open the log '" << path.string() << "'");
+  if (!continues) log << header;
+  return log;
+}
+
+}  // namespace freeboard::app
