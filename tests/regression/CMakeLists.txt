@@ -12,3 +12,8 @@ endforeach()
 add_test(NAME regression:command-line-contract
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command_line_contract.sh $<TARGET_FILE:freeboard>)
 set_tests_properties(regression:command-line-contract PROPERTIES LABELS regression)
+
+# The reference bed scaled down: a slice of it through the whole coupled model (issue 5).
+freeboard_add_tests(test_regression_paper_bed LABEL regression
+  SOURCES paper_bed_slice_test.cpp
+  LIBS freeboard_app)
