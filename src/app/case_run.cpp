@@ -7,6 +7,7 @@
 #include <fstream>
 #include <memory>
 
+#include "app/bubble_log.hpp"
 #include "app/case_to_dem.hpp"
 #include "app/progress_line.hpp"
 #include "app/run_log.hpp"
@@ -69,26 +70,6 @@ void append_budget(std::ofstream& log, double time, const scalar::TracerTranspor
   log.flush();
 }
 
-// One row per bubble of a frame, and one row of bed-surface statistics.
-void append_bubble_frame(std::ofstream& bubbles_log, std::ofstream& surface_log, const BubbleFrame& frame) {
-  char line[512];
-  for (std::size_t b = 0; b < frame.bubbles.size(); ++b) {
-    const diagnostics::Bubble& bubble = frame.bubbles[b];
-    std::snprintf(line, sizeof(line), "%.17g,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", frame.time, frame.track_ids[b],
-                  bubble.n_cells, bubble.area, bubble.equivalent_diameter, bubble.centroid[0], bubble.centroid[1],
-                  bubble.centroid[2], bubble.lowest, bubble.highest);
-    bubbles_log << line;
-  }
-  double mean = 0.0, lowest = frame.surface_heights.front(), highest = lowest;
-  for (const double height : frame.surface_heights) {
-    mean += height / double(frame.surface_heights.size());
-    lowest = std::min(lowest, height);
-    highest = std::max(highest, height);
-  }
-  std::snprintf(line, sizeof(line), "%.17g,%zu,%.9g,%.9g,%.9g\n", frame.time, frame.bubbles.size(), mean, lowest, highest);
-  surface_log << line;
-}
-
 }  // namespace
 
 int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
@@ -138,10 +119,8 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   std::ofstream flow_log, budget_log, bubbles_log, surface_log;
   const std::optional<double> resume_time = options.resume ? std::optional<double>(loop.time) : std::nullopt;
   if (simulation->has_bubble_tracker()) {
-    bubbles_log = open_run_log(out / "bubbles.csv",
-                               "time_s,track,n_cells,area,equivalent_diameter_m,centroid_x_m,centroid_y_m,centroid_z_m,lowest_m,highest_m\n",
-                               0, resume_time);
-    surface_log = open_run_log(out / "bed_surface.csv", "time_s,n_bubbles,mean_height_m,lowest_m,highest_m\n", 0, resume_time);
+    bubbles_log = open_run_log(out / "bubbles.csv", bubbles_log_header, 0, resume_time);
+    surface_log = open_run_log(out / "bed_surface.csv", bed_surface_log_header, 0, resume_time);
   }
   if (simulation->has_gas()) flow_log = open_run_log(out / "flow_steps.csv", flow_log_header, 1, resume_time);
   if (simulation->has_tracers())

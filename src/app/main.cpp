@@ -2,6 +2,7 @@
 //
 //   freeboard run CASE.toml [--out DIR] [--threads N] [--max-steps N] [--quiet]
 //   freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
+//   freeboard analyse DIR [--threshold X] [--averages-from T]   diagnostics from a run's snapshots
 //   freeboard check CASE.toml          validate only, write nothing
 //   freeboard defaults                 print the fully commented template case
 //   freeboard bench dem --particles N --steps S --threads T [--bed FILE]
@@ -11,6 +12,7 @@
 // Only this file catches exceptions: CaseError (bad input) exits with 2, every other error with 1.
 #include <omp.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +23,7 @@
 #include "app/coupled_benchmark.hpp"
 #include "app/dem_benchmark.hpp"
 #include "app/case_run.hpp"
+#include "app/snapshot_analysis.hpp"
 #include "app/run_checkpoint.hpp"
 #include "app/flow_benchmark.hpp"
 #include "casefile/case_config.hpp"
@@ -40,6 +43,9 @@ usage:
   freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
       continue the run in DIR from DIR/checkpoint.h5, bit for bit with the same thread count (the
       checkpoint's, unless --threads says otherwise); CASE, when given, may change run.end_time only
+  freeboard analyse DIR [--threshold X] [--averages-from T] [--quiet]
+      bubbles, bed surface, bubble tracks and time averages from the snapshots of the run in DIR, with
+      the case's bubbles.threshold and averages.start_time unless given; writes DIR/from-snapshots/
   freeboard check CASE.toml
       validate a case file and report every problem; writes nothing
   freeboard defaults
@@ -63,6 +69,7 @@ struct Arguments {
   std::string out, bed, case_file, linear_solver, coupling, freeze_pressure_matrix, resume;   // empty: the defaults
   long long threads = 0, particles = 20000, steps = 0, max_steps = 0;   // steps 0: the benchmark's own default
   double velocity_relaxation = 0.0, pressure_relaxation = 0.0;   // 0: the solver's defaults
+  std::optional<double> threshold, averages_from;                 // analyse: the case's unless given
   bool quiet = false, log = false;
 };
 
@@ -93,6 +100,19 @@ double fraction_option(const std::string& flag, const std::string& text) {
   return value;
 }
 
+double time_option(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double value = -1.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  FREEBOARD_CHECK(used == text.size() && std::isfinite(value) && value >= 0.0, CaseError,
+                  "command line: " << flag << " = '" << text << "': must be a time >= 0 in seconds");
+  return value;
+}
+
 Arguments parse(int argc, char** argv) {
   Arguments arguments;
   for (int k = 2; k < argc; ++k) {
@@ -114,6 +134,8 @@ Arguments parse(int argc, char** argv) {
     else if (word == "--velocity-relaxation") arguments.velocity_relaxation = fraction_option(word, value());
     else if (word == "--pressure-relaxation") arguments.pressure_relaxation = fraction_option(word, value());
     else if (word == "--freeze-pressure-matrix") arguments.freeze_pressure_matrix = value();
+    else if (word == "--threshold") arguments.threshold = fraction_option(word, value());
+    else if (word == "--averages-from") arguments.averages_from = time_option(word, value());
     else if (word == "--log") arguments.log = true;
     else if (word == "--quiet" || word == "-q") arguments.quiet = true;
     else if (!word.empty() && word[0] == '-') throw CaseError("command line: unknown option '" + word + "'; see freeboard --help");
@@ -182,6 +204,12 @@ int dispatch(int argc, char** argv) {
     freeboard::app::RunOptions options{arguments.out.empty() ? config.output.directory : arguments.out, threads,
                                        arguments.quiet, joined(argc, argv), false, arguments.max_steps};
     return freeboard::app::run_case(config, options);
+  }
+  if (command == "analyse") {
+    FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
+                    "command line: 'analyse' takes exactly one run directory; see freeboard --help");
+    return freeboard::app::analyse_snapshots(
+        {arguments.positional[0], arguments.threshold, arguments.averages_from, arguments.quiet, joined(argc, argv)});
   }
   if (command == "bench") {
     FREEBOARD_CHECK(arguments.positional.size() == 1 &&

@@ -89,12 +89,8 @@ LoopStepReport Simulation::step() {
   if (m_bubble_tracker) {
     const double frames = gas.time / m_bubble_interval;
     if (std::fabs(frames - std::round(frames)) * m_bubble_interval < 0.5 * m_step_length) {
-      BubbleFrame frame;
-      frame.time = gas.time;
-      frame.bubbles = diagnostics::find_bubbles(m_coupled->gas().grid(), gas.void_fraction, m_bubble_threshold);
-      frame.track_ids = m_bubble_tracker->add_frame(gas.time, frame.bubbles);
-      frame.surface_heights = diagnostics::bed_surface_heights(m_coupled->gas().grid(), gas.void_fraction, m_bubble_threshold);
-      report.bubbles = std::move(frame);
+      report.bubbles = diagnostics::measure_bubble_frame(gas.time, m_coupled->gas().grid(), gas.void_fraction,
+                                                         m_bubble_threshold, *m_bubble_tracker);
     }
   }
   return report;

@@ -19,24 +19,16 @@
 
 #include "app/coupled_solver.hpp"
 #include "casefile/case_config.hpp"
-#include "diagnostics/bubble_tracker.hpp"
+#include "diagnostics/bubble_frame.hpp"
 #include "diagnostics/time_averages.hpp"
 #include "scalar/tracer_transport.hpp"
 
 namespace freeboard::app {
 
-// The bubbles of one frame, with their track ids, and the bed surface heights of the columns.
-struct BubbleFrame {
-  double time = 0.0;   // [s]
-  std::vector<diagnostics::Bubble> bubbles;
-  std::vector<int> track_ids;
-  std::vector<double> surface_heights;   // [m], one per column
-};
-
 // What one time-loop step did: the coupled report, the tracer report and a bubble frame when the
 // model has them.
 struct LoopStepReport {
-  std::optional<BubbleFrame> bubbles;
+  std::optional<diagnostics::BubbleFrame> bubbles;
   std::optional<CoupledStepReport> coupled;
   std::optional<scalar::TracerStepReport> tracers;
   double tracer_seconds = 0.0;   // wall time of the tracer step

@@ -1,6 +1,7 @@
 // Gas fields in a snapshot: see gas_fields.hpp.
 #include "io/gas_fields.hpp"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -21,6 +22,19 @@ std::vector<double> cell_vectors(const FieldLayout& cells, CellVector&& at) {
     values.insert(values.end(), {vector[0], vector[1], vector[2]});
   });
   return values;
+}
+
+// The zero-gradient ghosts the gas solver gives the void fraction on non-periodic sides (flow/
+// boundary_fill.hpp), which the superficial velocity next to a boundary reads. A snapshot does not say
+// which axes are periodic; on a periodic axis the ghosts would hold the image instead.
+void copy_interior_into_ghosts(CellField& field) {
+  const Index3& n = field.layout.interior();
+  for (int k = -1; k <= n[2]; ++k)
+    for (int j = -1; j <= n[1]; ++j)
+      for (int i = -1; i <= n[0]; ++i) {
+        const Index3 inside = {std::clamp(i, 0, n[0] - 1), std::clamp(j, 0, n[1] - 1), std::clamp(k, 0, n[2] - 1)};
+        if (inside != Index3{i, j, k}) field({i, j, k}) = field(inside);
+      }
 }
 
 }  // namespace
@@ -45,6 +59,20 @@ void write_gas_fields(const File& file, const StaggeredGrid& grid, const flow::F
   write_shaped_dataset(gas, "superficial_velocity",
                        cell_vectors(layout, [&](const Index3& cell) { return flow::superficial_velocity_at(state, cell); }),
                        interior_shape(layout, true), {.unit = "m/s", .location = "cell"});
+}
+
+SnapshotGas read_gas_fields(const File& file) {
+  const Group gas = file.root().open_group("gas");
+  const StaggeredGrid grid = read_grid_description(gas);
+  SnapshotGas snapshot{grid, flow::FlowState(grid, 0.0, 0.0)};
+  flow::FlowState& state = snapshot.state;
+  state.time = read_double_attribute(gas, "time");
+  read_interior_field(gas, "void_fraction", state.void_fraction);
+  copy_interior_into_ghosts(state.void_fraction);
+  read_interior_field(gas, "pressure", state.pressure);
+  read_interior_field(gas, "density", state.density);
+  for (const Axis axis : all_axes) read_interior_field(gas, "velocity_" + std::string(name(axis)), state.velocity[axis]);
+  return snapshot;
 }
 
 }  // namespace freeboard::io

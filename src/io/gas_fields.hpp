@@ -7,8 +7,10 @@
 // faces one longer along their own axis, cell vectors nz x ny x nx x 3; `cells`, `origin` and `spacing`
 // describe the grid, so the XDMF index (io/xdmf_series.hpp) and analysis/ need nothing else.
 //
-// Deliberately not here: ghost values and time-scheme history (the checkpoint keeps those,
-// io/gas_checkpoint.hpp), and reading back (analysis/freeboard_h5.py reads this layout).
+// Reading back gives the grid and the stored fields (void fraction, pressure, density, face velocities)
+// for diagnostics from saved snapshots (app/snapshot_analysis.hpp); analysis/freeboard_h5.py reads the
+// same layout. Deliberately not here: ghost values and time-scheme history (the checkpoint keeps those,
+// io/gas_checkpoint.hpp).
 #pragma once
 
 #include "core/staggered_grid.hpp"
@@ -19,5 +21,15 @@ namespace freeboard::io {
 
 // Writes group /gas into an open file: the grid description, the fields above and the attribute time [s].
 void write_gas_fields(const File& file, const StaggeredGrid& grid, const flow::FlowState& state);
+
+// The gas of a snapshot: its grid and a flow state with the stored fields and time (ghosts, mass
+// fluxes, the void density and the previous time levels are zero).
+struct SnapshotGas {
+  StaggeredGrid grid;
+  flow::FlowState state;
+};
+
+// Reads group /gas of an open snapshot; throws IoError when it is missing or malformed.
+SnapshotGas read_gas_fields(const File& file);
 
 }  // namespace freeboard::io

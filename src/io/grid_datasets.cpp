@@ -1,6 +1,8 @@
 // Gas-grid datasets: see grid_datasets.hpp.
 #include "io/grid_datasets.hpp"
 
+#include "core/error.hpp"
+
 namespace freeboard::io {
 
 void write_grid_description(const Group& group, const StaggeredGrid& grid) {
@@ -10,6 +12,24 @@ void write_grid_description(const Group& group, const StaggeredGrid& grid) {
   write_dataset(group, "cells", cells, {.unit = "1", .location = "global"});
   write_dataset(group, "origin", origin, {.unit = "m", .location = "global"});
   write_dataset(group, "spacing", spacing, {.unit = "m", .location = "global"});
+}
+
+StaggeredGrid read_grid_description(const Group& group) {
+  const std::vector<std::int64_t> cells = read_int64_dataset(group, "cells");
+  const std::vector<double> origin = read_double_dataset(group, "origin");
+  const std::vector<double> spacing = read_double_dataset(group, "spacing");
+  FREEBOARD_CHECK(cells.size() == 3 && origin.size() == 3 && spacing.size() == 3, IoError,
+                  "the grid description in " << group.describe("cells") << " does not hold three values each");
+  StaggeredGrid grid;
+  for (int a = 0; a < 3; ++a) {
+    FREEBOARD_CHECK(cells[a] >= 1 && spacing[a] > 0.0, IoError,
+                    "the grid description in " << group.describe("cells") << " has " << cells[a]
+                                               << " cells of " << spacing[a] << " m along axis " << a);
+    grid.n_cells[a] = int(cells[a]);
+    grid.origin[a] = origin[a];
+    grid.spacing[a] = spacing[a];
+  }
+  return grid;
 }
 
 std::vector<std::size_t> interior_shape(const FieldLayout& layout, bool is_vector) {

@@ -18,6 +18,8 @@ namespace freeboard::io {
 
 // Writes `cells`, `origin` and `spacing` of `grid` below `group`.
 void write_grid_description(const Group& group, const StaggeredGrid& grid);
+// Reads them back; throws IoError when a dataset is missing or has the wrong length.
+StaggeredGrid read_grid_description(const Group& group);
 
 // The HDF5 shape nz x ny x nx of a layout's interior, with a trailing 3 for a vector.
 std::vector<std::size_t> interior_shape(const FieldLayout& layout, bool is_vector = false);
@@ -29,6 +31,15 @@ void write_interior_field(const Group& group, const std::string& name, const Fie
   values.reserve(std::size_t(field.layout.interior()[0]) * field.layout.interior()[1] * field.layout.interior()[2]);
   for_each_interior(field.layout, [&](const Index3& at) { values.push_back(field(at)); });
   write_shaped_dataset(group, name, values, interior_shape(field.layout), annotation);
+}
+
+// Reads the interior values of a cell or face field written by write_interior_field into `field`
+// (ghosts untouched); throws IoError when the dataset's shape does not fit the field.
+template <class Field>
+void read_interior_field(const Group& group, const std::string& name, Field& field) {
+  const std::vector<double> values = read_shaped_dataset(group, name, interior_shape(field.layout));
+  std::size_t next = 0;
+  for_each_interior(field.layout, [&](const Index3& at) { field(at) = values[next++]; });
 }
 
 }  // namespace freeboard::io

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <sstream>
 #include <type_traits>
 
 #include "core/error.hpp"
@@ -163,6 +164,31 @@ void write_string_dataset(const Group& group, const std::string& name, const std
 
 std::vector<double> read_double_dataset(const Group& group, const std::string& name) {
   return read_rows<double>(group, name, H5T_NATIVE_DOUBLE);
+}
+
+std::vector<double> read_shaped_dataset(const Group& group, const std::string& name, std::span<const std::size_t> shape) {
+  const std::string where = group.describe(name);
+  FREEBOARD_CHECK(group.has(name), IoError, "HDF5 dataset " << where << " does not exist");
+  const Handle dataset(checked_id(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), "open dataset", where), H5Dclose);
+  const Handle type(checked_id(H5Dget_type(dataset.get()), "get the type of", where), H5Tclose);
+  check_stored_type(type.get(), H5T_NATIVE_DOUBLE, "dataset " + where);
+  const Handle space(checked_id(H5Dget_space(dataset.get()), "get the dataspace of", where), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  std::array<hsize_t, 4> dims = {0, 0, 0, 0};
+  bool matches = rank == int(shape.size()) && rank >= 1 && rank <= 4;
+  if (matches) check_hdf5(H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr), "get the shape of", where);
+  std::size_t n_values = 1;
+  for (std::size_t d = 0; matches && d < shape.size(); ++d) {
+    matches = dims[d] == hsize_t(shape[d]);
+    n_values *= shape[d];
+  }
+  std::ostringstream expected;
+  for (std::size_t d = 0; d < shape.size(); ++d) expected << (d ? " x " : "") << shape[d];
+  FREEBOARD_CHECK(matches, IoError, "HDF5 dataset " << where << " does not have the shape " << expected.str());
+  std::vector<double> values(n_values);
+  if (n_values > 0)
+    check_hdf5(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "read dataset", where);
+  return values;
 }
 
 std::vector<std::int32_t> read_int32_dataset(const Group& group, const std::string& name) {

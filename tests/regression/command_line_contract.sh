@@ -55,6 +55,21 @@ for file in particles_000000.h5 particles_000001.h5 particles_000002.h5 particle
 done
 ls "$work/run" | grep -q '\.tmp' && fail "temporary file left behind"
 
+# Diagnostics again from the snapshots; a directory without snapshots is bad input.
+"$freeboard" analyse "$work/run" --quiet > "$work/analyse.txt" || fail "analyse failed"
+grep -q "snapshots=3" "$work/analyse.txt" || fail "analyse did not read the three snapshots"
+[ -s "$work/run/from-snapshots/bed_surface.csv" ] || fail "analyse wrote no bed_surface.csv"
+set +e
+"$freeboard" analyse "$work/nothing-here" 2> "$work/stderr.txt"
+code=$?
+"$freeboard" analyse "$work/run" --threshold 1.5 2> "$work/stderr-threshold.txt"
+code_threshold=$?
+set -e
+[ "$code" -eq 2 ] || fail "analyse without snapshots: exit code $code, expected 2"
+grep -q "nothing-here" "$work/stderr.txt" || fail "analyse: the message does not name the directory"
+[ "$code_threshold" -eq 2 ] || fail "analyse --threshold 1.5: exit code $code_threshold, expected 2"
+grep -q -- "--threshold" "$work/stderr-threshold.txt" || fail "analyse: the message does not name --threshold"
+
 # A later case starts from the saved bed of the first one.
 cat > "$work/resume_bed.toml" <<TOML
 [run]

@@ -52,7 +52,7 @@ TEST_CASE("a slice of the paper bed fluidizes at U_mf and the jet opens a tracke
 
   double pressure_drop_at_umf = 0.0, surface_before_jet = 0.0;
   double smallest = 1.0, largest = 0.0;
-  std::optional<app::BubbleFrame> last_frame;
+  std::optional<diagnostics::BubbleFrame> last_frame;
   const double jet_start = 0.02;
   while (simulation.time() < config.run.end_time - 0.5 * simulation.step_length()) {
     const app::LoopStepReport report = simulation.step();
