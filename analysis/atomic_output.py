@@ -17,3 +17,11 @@ def save_csv(path, table, header):
     temporary = path + ".tmp"
     np.savetxt(temporary, table, delimiter=",", header=header, comments="", fmt="%.9g")
     os.replace(temporary, path)
+
+
+def save_text(path, text):
+    """Writes `text` to `path`."""
+    temporary = path + ".tmp"
+    with open(temporary, "w") as file:
+        file.write(text)
+    os.replace(temporary, path)
