@@ -15,10 +15,12 @@
 #include "app/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/wall_clock.hpp"
+#include "io/atomic_file.hpp"
 #include "io/average_fields.hpp"
 #include "io/gas_fields.hpp"
-#include "io/tracer_fields.hpp"
 #include "io/particle_snapshot.hpp"
+#include "io/provenance.hpp"
+#include "io/tracer_fields.hpp"
 #include "io/xdmf_series.hpp"
 
 namespace freeboard::app {
@@ -106,6 +108,17 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
       };
     io::write_particle_snapshot(path, dem.particles(), dem.time(), dem.step_count(), provenance, gas_fields);
   };
+  // Gas frames: /gas and the tracers alone, at the multiples of their interval (the interval may change
+  // on a resume, so the next frame time follows from the time, the numbering from the checkpoint).
+  std::int64_t& n_gas_frames = loop.counters["gas_frames"];
+  const double gas_frame_interval = simulation->has_gas() ? config.output.gas_frame_interval : 0.0;
+  auto write_gas_frame = [&] {
+    io::write_hdf5_atomically(out / io::gas_frame_file_name(n_gas_frames++), [&](const io::File& file) {
+      io::write_run_provenance(file, provenance);
+      io::write_gas_fields(file, simulation->gas().grid(), simulation->gas().state());
+      if (simulation->has_tracers()) io::write_tracer_fields(file, simulation->tracers());
+    });
+  };
   auto write_checkpoint = [&]() {
     const dem::DemSolver& dem = simulation->dem();
     loop.time = dem.time();
@@ -152,6 +165,14 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     flush_logs();
   };
   if (!options.resume && snapshot_interval > 0.0) timed_output(write_numbered_snapshot);
+  // The first multiple of the interval after the current time (a resumed run wrote the frame at its
+  // checkpoint time before the checkpoint).
+  auto gas_frame_time_after = [&](double time) { return std::ceil((time + 0.5 * h) / gas_frame_interval) * gas_frame_interval; };
+  double next_gas_frame_time = 0.0;
+  if (gas_frame_interval > 0.0) {
+    if (!options.resume) timed_output(write_gas_frame);
+    next_gas_frame_time = gas_frame_time_after(simulation->time());
+  }
 
   ProgressLine progress(options.quiet, config.run.end_time, simulation->dem().particles().size());
   const auto wall_start = std::chrono::steady_clock::now();
@@ -191,6 +212,10 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     progress.update(time, simulation->dem().step_count());
     if (snapshot_interval > 0.0 && time >= double(n_snapshots) * snapshot_interval - 0.5 * h)
       timed_output(write_numbered_snapshot);
+    if (gas_frame_interval > 0.0 && time >= next_gas_frame_time - 0.5 * h) {
+      timed_output(write_gas_frame);
+      next_gas_frame_time = gas_frame_time_after(time);
+    }
     if (checkpoint_interval > 0.0 && time >= double(n_checkpoints + 1) * checkpoint_interval - 0.5 * h) {
       ++n_checkpoints;
       // The logs first: on disk they then hold every row up to the checkpoint (app/run_log.hpp).

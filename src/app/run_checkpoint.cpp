@@ -44,11 +44,12 @@ casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const Che
   if (given == nullptr) return stored;
   casefile::CaseConfig comparable = *given;
   comparable.run.end_time = stored.run.end_time;
+  comparable.output.gas_frame_interval = stored.output.gas_frame_interval;
   comparable.source_path = stored.source_path;
   comparable.resolved_text = stored.resolved_text;
   FREEBOARD_CHECK(comparable == stored, CaseError,
                   given->source_path << ": differs from the case of checkpoint '" << path.string()
-                                     << "' in more than run.end_time; resume with 'freeboard run --resume DIR' alone, "
+                                     << "' in more than run.end_time and output.gas_frame_interval; resume with 'freeboard run --resume DIR' alone, "
                                         "or start a new run in another directory");
   return *given;
 }

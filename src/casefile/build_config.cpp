@@ -155,6 +155,7 @@ CaseConfig build_config(const ResolvedValues& values) {
 
   config.output.snapshot_interval = values.real("output", "snapshot_interval");
   config.output.checkpoint_interval = values.real("output", "checkpoint_interval");
+  config.output.gas_frame_interval = values.real("output", "gas_frame_interval");
   config.averages.start_time = values.real("averages", "start_time");
   config.bubbles.interval = values.real("bubbles", "interval");
   config.bubbles.threshold = values.real("bubbles", "threshold");

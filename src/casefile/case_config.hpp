@@ -120,6 +120,7 @@ struct NeighbourConfig {
 struct OutputConfig {
   double snapshot_interval;     // [s]; 0 = final state only
   double checkpoint_interval;   // [s]; 0 = at the end and on a stop only
+  double gas_frame_interval;    // [s]; 0 = no gas frames
   std::string directory;
   friend bool operator==(const OutputConfig&, const OutputConfig&) = default;
 };

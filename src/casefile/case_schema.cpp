@@ -217,6 +217,10 @@ std::vector<KeyDeclaration> declare_keys() {
       {.section = "output", .name = "checkpoint_interval", .type = ValueType::real, .default_value = 0.1,
        .range = closed(0, 1e4), .unit = "s",
        .help = "Simulated time between full-state checkpoints (checkpoint.h5, for --resume); 0 = at the end and on a stop only."},
+      {.section = "output", .name = "gas_frame_interval", .type = ValueType::real, .default_value = 0.0,
+       .range = closed(0, 1e4), .unit = "s",
+       .help = "Simulated time between gas frames gas_NNNNNN.h5: the gas fields and tracers without the particles, "
+               "light enough for the millisecond frames an eruption needs (cfd-dem); 0 = none. May change on --resume."},
       {.section = "output", .name = "directory", .type = ValueType::string, .default_value = std::string("output"),
        .help = "Directory the output files are written to."},
 

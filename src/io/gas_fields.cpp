@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <vector>
 
 #include "flow/cell_centred_velocity.hpp"
@@ -59,6 +60,12 @@ void write_gas_fields(const File& file, const StaggeredGrid& grid, const flow::F
   write_shaped_dataset(gas, "superficial_velocity",
                        cell_vectors(layout, [&](const Index3& cell) { return flow::superficial_velocity_at(state, cell); }),
                        interior_shape(layout, true), {.unit = "m/s", .location = "cell"});
+}
+
+std::string gas_frame_file_name(std::int64_t output_index) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "gas_%06lld.h5", static_cast<long long>(output_index));
+  return name;
 }
 
 SnapshotGas read_gas_fields(const File& file) {

@@ -13,6 +13,9 @@
 // io/gas_checkpoint.hpp).
 #pragma once
 
+#include <cstdint>
+#include <string>
+
 #include "core/staggered_grid.hpp"
 #include "flow/flow_state.hpp"
 #include "io/hdf5_file.hpp"
@@ -31,5 +34,9 @@ struct SnapshotGas {
 
 // Reads group /gas of an open snapshot; throws IoError when it is missing or malformed.
 SnapshotGas read_gas_fields(const File& file);
+
+// The file name of the gas frame with the given output number: gas_frame_file_name(7) == "gas_000007.h5".
+// A gas frame holds /run, /gas and the tracers of a snapshot, without /particles.
+std::string gas_frame_file_name(std::int64_t output_index);
 
 }  // namespace freeboard::io

@@ -1,0 +1,73 @@
+// Gas frames (output.gas_frame_interval): one light file with /gas and the tracers at every multiple
+// of the interval, numbered without gaps, also when a run is stopped and resumed with another interval.
+#include <omp.h>
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "app/case_run.hpp"
+#include "casefile/case_config.hpp"
+#include "io/gas_fields.hpp"
+#include "io/hdf5_attribute.hpp"
+#include "io/hdf5_file.hpp"
+
+using namespace freeboard;
+
+namespace {
+
+std::string case_text(double gas_frame_interval) {
+  return R"(
+[run]
+end_time = 0.012
+time_step = 5e-6
+[domain]
+size = [0.033, 0.06, 0.0096]
+[flow]
+cells = [10, 17, 1]
+time_step = 1e-4
+[particles]
+count = 400
+fill_box_max = [0.033, 0.02, 0.0096]
+[output]
+snapshot_interval = 0.0
+checkpoint_interval = 1.0
+gas_frame_interval = )" + std::to_string(gas_frame_interval) + "\n[[tracer]]\nname = \"marker\"\ninitial_mass_fraction = 0.5\n";
+}
+
+double frame_time(const std::filesystem::path& path) {
+  const io::File file = io::File::open_read_only(path);
+  return io::read_double_attribute(file.root().open_group("gas"), "time");
+}
+
+}  // namespace
+
+TEST_CASE("gas frames come at every multiple of their interval, across a resume with a new interval",
+          "[regression][io]") {
+  omp_set_num_threads(1);
+  const auto directory = std::filesystem::temp_directory_path() / "freeboard_gas_frames_test";
+  std::filesystem::remove_all(directory);
+  app::RunOptions run;
+  run.output_directory = directory;
+  run.quiet = true;
+  run.max_steps = 53;   // stop at 5.3 ms with a checkpoint
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(2e-3), "first.toml"), run) == 0);
+  run.resume = true;
+  run.max_steps = 0;
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(1e-3), "second.toml"), run) == 0);
+
+  // 0, 2, 4 ms before the stop; 6, 7, ..., 12 ms after it.
+  std::vector<double> expected = {0.0, 2e-3, 4e-3};
+  for (int k = 6; k <= 12; ++k) expected.push_back(k * 1e-3);
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const auto path = directory / io::gas_frame_file_name(std::int64_t(k));
+    REQUIRE(std::filesystem::exists(path));
+    // Frame times are step ends: within half a gas step (5e-5 s) of the multiple.
+    CHECK(frame_time(path) == Approx(expected[k]).margin(5e-5));
+    const io::File file = io::File::open_read_only(path);
+    CHECK_FALSE(file.root().has("particles"));
+    CHECK(file.root().open_group("gas").has("tracer_marker"));
+  }
+  CHECK_FALSE(std::filesystem::exists(directory / io::gas_frame_file_name(std::int64_t(expected.size()))));
+  std::filesystem::remove_all(directory);
+}
