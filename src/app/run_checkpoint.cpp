@@ -45,11 +45,12 @@ casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const Che
   casefile::CaseConfig comparable = *given;
   comparable.run.end_time = stored.run.end_time;
   comparable.output.gas_frame_interval = stored.output.gas_frame_interval;
+  comparable.averages.start_time = stored.averages.start_time;
   comparable.source_path = stored.source_path;
   comparable.resolved_text = stored.resolved_text;
   FREEBOARD_CHECK(comparable == stored, CaseError,
                   given->source_path << ": differs from the case of checkpoint '" << path.string()
-                                     << "' in more than run.end_time and output.gas_frame_interval; resume with 'freeboard run --resume DIR' alone, "
+                                     << "' in more than run.end_time, output.gas_frame_interval and averages.start_time; resume with 'freeboard run --resume DIR' alone, "
                                         "or start a new run in another directory");
   return *given;
 }
@@ -72,8 +73,11 @@ ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casef
     resumed.simulation->restore_gas(io::read_gas_checkpoint(file.root().open_group("checkpoint"), gas_grid_from(config)));
   if (resumed.simulation->has_bubble_tracker())
     resumed.simulation->restore_bubble_tracks(io::read_bubble_checkpoint(file.root().open_group("checkpoint")));
-  if (resumed.simulation->has_averages())
-    resumed.simulation->restore_averages(io::read_average_checkpoint(file.root().open_group("checkpoint")));
+  // Averages with another start time begin afresh (case_to_resume lets the start time change).
+  if (resumed.simulation->has_averages() && file.root().open_group("checkpoint").has("averages")) {
+    diagnostics::TimeAverageSums sums = io::read_average_checkpoint(file.root().open_group("checkpoint"));
+    if (sums.start_time == config.averages.start_time) resumed.simulation->restore_averages(std::move(sums));
+  }
   if (resumed.simulation->has_tracers())
     resumed.simulation->restore_tracers(
         io::read_tracer_checkpoint(file.root().open_group("checkpoint"), resumed.simulation->tracers().names()));

@@ -32,12 +32,15 @@ struct CheckpointOrigin {
 CheckpointOrigin read_checkpoint_origin(const std::filesystem::path& path);
 
 // The case a resumed run continues: the checkpoint's own, or `given` when it equals the checkpoint's
-// in everything but run.end_time (so that a run can be extended); otherwise a CaseError.
+// in everything but run.end_time (a run can be extended), output.gas_frame_interval and
+// averages.start_time (averages with a new start time begin afresh: the diagnostics of a run can be
+// changed without touching its physics); otherwise a CaseError.
 casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const CheckpointOrigin& origin,
                                     const casefile::CaseConfig* given);
 
 // Rebuilds the Simulation of `config` from the checkpoint file `path` and returns it with the time
-// loop's state. `config` must be the case the checkpoint was written with (up to run.end_time).
+// loop's state. `config` must be the case the checkpoint was written with (up to what case_to_resume
+// lets change).
 struct ResumedRun {
   std::unique_ptr<Simulation> simulation;
   io::TimeLoopState loop;

@@ -1,0 +1,111 @@
+// What a resume may change without touching the physics: gas frames (output.gas_frame_interval: one
+// light file with /gas and the tracers at every multiple of the interval, numbered without gaps, also
+// when the run is stopped and resumed with another interval) and the start of the time averages (a
+// resumed run with a later averages.start_time averages afresh from it).
+#include <omp.h>
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "app/case_run.hpp"
+#include "app/run_checkpoint.hpp"
+#include "core/error.hpp"
+#include "casefile/case_config.hpp"
+#include "io/gas_fields.hpp"
+#include "io/hdf5_attribute.hpp"
+#include "io/hdf5_dataset.hpp"
+#include "io/hdf5_file.hpp"
+
+using namespace freeboard;
+
+namespace {
+
+std::string case_text(double gas_frame_interval, double averages_start = 1e4) {
+  return R"(
+[run]
+end_time = 0.012
+time_step = 5e-6
+[domain]
+size = [0.033, 0.06, 0.0096]
+[flow]
+cells = [10, 17, 1]
+time_step = 1e-4
+[particles]
+count = 400
+fill_box_max = [0.033, 0.02, 0.0096]
+[output]
+snapshot_interval = 0.0
+checkpoint_interval = 1.0
+gas_frame_interval = )" + std::to_string(gas_frame_interval) +
+         "\n[averages]\nstart_time = " + std::to_string(averages_start) + "\n[[tracer]]\nname = \"marker\"\ninitial_mass_fraction = 0.5\n";
+}
+
+double frame_time(const std::filesystem::path& path) {
+  const io::File file = io::File::open_read_only(path);
+  return io::read_double_attribute(file.root().open_group("gas"), "time");
+}
+
+}  // namespace
+
+TEST_CASE("gas frames come at every multiple of their interval, across a resume with a new interval",
+          "[regression][io]") {
+  omp_set_num_threads(1);
+  const auto directory = std::filesystem::temp_directory_path() / "freeboard_gas_frames_test";
+  std::filesystem::remove_all(directory);
+  app::RunOptions run;
+  run.output_directory = directory;
+  run.quiet = true;
+  run.max_steps = 53;   // stop at 5.3 ms with a checkpoint
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(2e-3), "first.toml"), run) == 0);
+  run.resume = true;
+  run.max_steps = 0;
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(1e-3), "second.toml"), run) == 0);
+
+  // 0, 2, 4 ms before the stop; 6, 7, ..., 12 ms after it.
+  std::vector<double> expected = {0.0, 2e-3, 4e-3};
+  for (int k = 6; k <= 12; ++k) expected.push_back(k * 1e-3);
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const auto path = directory / io::gas_frame_file_name(std::int64_t(k));
+    REQUIRE(std::filesystem::exists(path));
+    // Frame times are step ends: within half a gas step (5e-5 s) of the multiple.
+    CHECK(frame_time(path) == Approx(expected[k]).margin(5e-5));
+    const io::File file = io::File::open_read_only(path);
+    CHECK_FALSE(file.root().has("particles"));
+    CHECK(file.root().open_group("gas").has("tracer_marker"));
+  }
+  CHECK_FALSE(std::filesystem::exists(directory / io::gas_frame_file_name(std::int64_t(expected.size()))));
+  std::filesystem::remove_all(directory);
+}
+
+TEST_CASE("a resume with a later averages.start_time averages afresh from it", "[regression][diagnostics]") {
+  omp_set_num_threads(1);
+  const auto directory = std::filesystem::temp_directory_path() / "freeboard_resume_averages_test";
+  std::filesystem::remove_all(directory);
+  app::RunOptions run;
+  run.output_directory = directory;
+  run.quiet = true;
+  run.max_steps = 53;   // stop at 5.3 ms, 3.3 ms into the first window
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002), "first.toml"), run) == 0);
+  run.resume = true;
+  run.max_steps = 0;
+  // The command line's check: the later start time is accepted, a change to the physics is refused.
+  const auto checkpoint = directory / "checkpoint.h5";
+  const casefile::CaseConfig later = casefile::read_case_text(case_text(0.0, 0.008), "second.toml");
+  CHECK_NOTHROW(app::case_to_resume(checkpoint, app::read_checkpoint_origin(checkpoint), &later));
+  std::string other = case_text(0.0, 0.008);
+  other.replace(other.find("count = 400"), 11, "count = 401");
+  const casefile::CaseConfig changed = casefile::read_case_text(other, "third.toml");
+  CHECK_THROWS_AS(app::case_to_resume(checkpoint, app::read_checkpoint_origin(checkpoint), &changed), CaseError);
+  REQUIRE(app::run_case(later, run) == 0);
+  const io::File file = io::File::open_read_only(directory / "averages.h5");
+  const io::Group averages = file.root().open_group("averages");
+  // Samples are the gas steps of 1e-4 s that end after 8 ms (the step ending at 8 ms may count: its
+  // accumulated time lies a round-off above or below), each of them sampled up to 12 ms, none before.
+  CHECK(io::read_double_attribute(averages, "start_time") == 0.008);
+  const double first = io::read_double_attribute(averages, "first_sample_time");
+  CHECK(first >= 0.008 - 1e-12);
+  CHECK(first <= 0.0081 + 1e-12);
+  CHECK(io::read_double_attribute(averages, "sampled_time") == Approx(0.012 - first + 1e-4).margin(1e-12));
+  std::filesystem::remove_all(directory);
+}
