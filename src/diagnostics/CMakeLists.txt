@@ -1,4 +1,5 @@
 # diagnostics: bubbles, bed surface, eruptions, release patterns, vortices, time averages. Depends on
 # core, dem and flow (it reads particles and gas fields, never steps them).
-add_library(freeboard_diagnostics STATIC bubbles.cpp bubble_frame.cpp bubble_tracker.cpp time_averages.cpp)
+add_library(freeboard_diagnostics STATIC bubbles.cpp bubble_frame.cpp bubble_tracker.cpp time_averages.cpp
+  vortex_plane.cpp vortex_criteria.cpp vortex_cores.cpp vortex_tracker.cpp vortex_pairs.cpp vortex_frame.cpp)
 target_link_libraries(freeboard_diagnostics PUBLIC freeboard_dem freeboard_flow freeboard_core)

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <tuple>
 
+#include "diagnostics/fitted_slope.hpp"
+
 namespace freeboard::diagnostics {
 
 BubbleTracker::BubbleTracker(double largest_jump) : m_largest_jump(largest_jump) {}
@@ -47,19 +49,9 @@ std::vector<int> BubbleTracker::add_frame(double time, const std::vector<Bubble>
 }
 
 double rise_velocity(const BubbleTrack& track) {
-  const std::size_t n = track.times.size();
-  if (n < 2) return 0.0;
-  double mean_t = 0.0, mean_y = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    mean_t += track.times[k] / double(n);
-    mean_y += track.states[k].centroid[1] / double(n);
-  }
-  double covariance = 0.0, variance = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    covariance += (track.times[k] - mean_t) * (track.states[k].centroid[1] - mean_y);
-    variance += (track.times[k] - mean_t) * (track.times[k] - mean_t);
-  }
-  return covariance / variance;
+  std::vector<double> heights;
+  for (const Bubble& state : track.states) heights.push_back(state.centroid[1]);
+  return fitted_slope(track.times, heights);
 }
 
 }  // namespace freeboard::diagnostics

@@ -15,3 +15,6 @@ freeboard_add_tests(test_verification_coupling LABEL verification
 freeboard_add_tests(test_verification_scalar LABEL verification
   SOURCES scalar_gaussian_diffusion_test.cpp scalar_advection_order_test.cpp scalar_steady_profile_test.cpp
   LIBS freeboard_scalar)
+freeboard_add_tests(test_verification_diagnostics LABEL verification
+  SOURCES vortex_cavity_test.cpp
+  LIBS freeboard_diagnostics freeboard_flow)

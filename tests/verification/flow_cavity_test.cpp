@@ -36,12 +36,11 @@
 // below it, so the exclusion is noticed if it ever stops being needed.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <optional>
 
 #include "support/approx.hpp"
-#include "support/flow_builders.hpp"
+#include "support/lid_driven_cavity.hpp"
 
 using namespace freeboard;
 using namespace freeboard::flow;
@@ -79,48 +78,8 @@ const GhiaTable ghia_re400{400.0,
                             0.30174, 0.30203, 0.28124, 0.22965, 0.20920, 0.19713, 0.18360, 0.0},
                            5};
 
-constexpr double lid_speed = 1.0;     // U [m/s]
-constexpr double cavity_size = 1.0;   // L [m]
-constexpr double density = 1.0;       // rho [kg/m^3]
-
-struct CavitySolution {
-  StaggeredGrid grid;
-  FaceVector velocity;
-  int outer_iterations = 0;
-  double seconds = 0.0;
-};
-
-// The steady cavity on n x n cells at Reynolds number U L rho / mu = `reynolds_number`.
-CavitySolution solve_cavity(int n, double reynolds_number) {
-  const auto start = std::chrono::steady_clock::now();
-  const StaggeredGrid grid = StaggeredGrid::box({n, n, 1}, Vec3{{cavity_size, cavity_size, cavity_size / n}});
-  BoundarySet boundaries = testing::closed_box();
-  boundaries.at(Axis::z, Side::low).slip = WallSlip::free_slip;
-  boundaries.at(Axis::z, Side::high).slip = WallSlip::free_slip;
-  boundaries.at(Axis::y, Side::high).wall_velocity = Vec3{{lid_speed, 0.0, 0.0}};
-
-  FlowSettings settings = testing::tight_settings();
-  settings.convection = TvdLimiter::van_leer;
-  // SIMPLEC at 0.9/0.9 took the fewest outer iterations of the pairs tried (SIMPLE at 0.7/0.3: 375
-  // against 202 on 32 x 32 at Re = 100; SIMPLEC at 0.97/0.97 or 0.9/0.5: 1.6 to 2.6 times as many).
-  settings.coupling = PressureCoupling::simplec;
-  settings.velocity_relaxation = 0.9;
-  settings.pressure_relaxation = 0.9;
-  // Tightening both tolerances to 1e-8 moves the deviations from Ghia by 1e-4 of U.
-  settings.mass_tolerance = 1e-6;
-  settings.momentum_tolerance = 1e-6;
-  settings.max_outer_iterations = 2000;
-  // One huge step changes the pressure-correction matrix much between outer iterations: refactorise
-  // each time (frozen: 436 instead of 307 iterations at Re = 400), which also balances every cell exactly.
-  settings.freeze_pressure_matrix = false;
-
-  const double viscosity = density * lid_speed * cavity_size / reynolds_number;   // mu = rho U L / Re
-  GasSolver solver(grid, testing::incompressible_gas(viscosity, density), boundaries, settings, Vec3{});
-  solver.initialise(testing::uniform_cells(grid, 0.0), testing::uniform_cells(grid, 1.0));
-  const FlowStepReport report = solver.step(1e12, testing::uniform_cells(grid, 1.0), InterphaseMomentum(grid));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {grid, solver.state().velocity, report.outer_iterations, seconds};
-}
+using testing::cavity_size;
+using testing::lid_speed;
 
 // Bilinear interpolation of a velocity component to (x, y) in the z = 0 layer, over the stored faces
 // (ghosts included, so that a mirror ghost puts the wall velocity on the wall) [m/s].
@@ -150,9 +109,9 @@ double trapezoid(const Stations& stations, const Stations& values) {
 }
 
 void check_against_ghia(const GhiaTable& table, int n) {
-  const CavitySolution solution = solve_cavity(n, table.reynolds_number);
-  const FaceField& u = solution.velocity[Axis::x];
-  const FaceField& v = solution.velocity[Axis::y];
+  const testing::CavitySolution solution = testing::solve_lid_driven_cavity(n, table.reynolds_number);
+  const FaceField& u = solution.state.velocity[Axis::x];
+  const FaceField& v = solution.state.velocity[Axis::y];
   INFO("Re = " << table.reynolds_number << " on " << n << " x " << n << " cells, " << solution.outer_iterations
                << " outer iterations, " << solution.seconds << " s");
 

@@ -1,3 +1,3 @@
 freeboard_add_tests(test_unit_diagnostics LABEL unit
-  SOURCES time_averages_test.cpp bubbles_test.cpp
+  SOURCES time_averages_test.cpp bubbles_test.cpp vortex_detection_test.cpp vortex_tracking_test.cpp
   LIBS freeboard_diagnostics)
