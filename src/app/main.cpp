@@ -3,6 +3,7 @@
 //   freeboard run CASE.toml [--out DIR] [--threads N] [--max-steps N] [--quiet]
 //   freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
 //   freeboard analyse DIR [--threshold X] [--averages-from T]   diagnostics from a run's snapshots
+//   freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N]
 //   freeboard check CASE.toml          validate only, write nothing
 //   freeboard defaults                 print the fully commented template case
 //   freeboard bench dem --particles N --steps S --threads T [--bed FILE]
@@ -24,6 +25,7 @@
 #include "app/dem_benchmark.hpp"
 #include "app/case_run.hpp"
 #include "app/snapshot_analysis.hpp"
+#include "app/vortex_analysis.hpp"
 #include "app/run_checkpoint.hpp"
 #include "app/flow_benchmark.hpp"
 #include "casefile/case_config.hpp"
@@ -46,6 +48,10 @@ usage:
   freeboard analyse DIR [--threshold X] [--averages-from T] [--quiet]
       bubbles, bed surface, bubble tracks and time averages from the snapshots of the run in DIR, with
       the case's bubbles.threshold and averages.start_time unless given; writes DIR/from-snapshots/
+  freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N] [--quiet]
+      freeboard vortices (Graftieaux Gamma1/Gamma2 cores, tracks, counter-rotating pairs) in the
+      snapshots of the run in DIR, gas cells where eps > X (default 0.95), a (2N+1)^2 window (N = 3),
+      cores of at least N cells (9); writes DIR/from-snapshots/vortex_*.csv and vortices.h5
   freeboard check CASE.toml
       validate a case file and report every problem; writes nothing
   freeboard defaults
@@ -70,6 +76,8 @@ struct Arguments {
   long long threads = 0, particles = 20000, steps = 0, max_steps = 0;   // steps 0: the benchmark's own default
   double velocity_relaxation = 0.0, pressure_relaxation = 0.0;   // 0: the solver's defaults
   std::optional<double> threshold, averages_from;                 // analyse: the case's unless given
+  std::optional<double> void_threshold;                           // analyse vortices: the defaults unless given
+  std::optional<long long> gamma_radius, min_core_cells;
   bool quiet = false, log = false;
 };
 
@@ -97,6 +105,19 @@ double fraction_option(const std::string& flag, const std::string& text) {
   }
   FREEBOARD_CHECK(used == text.size() && value > 0.0 && value <= 1.0, CaseError,
                   "command line: " << flag << " = '" << text << "': must be a number in (0, 1]");
+  return value;
+}
+
+double number_option(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  FREEBOARD_CHECK(used == text.size() && std::isfinite(value), CaseError,
+                  "command line: " << flag << " = '" << text << "': must be a number");
   return value;
 }
 
@@ -136,6 +157,9 @@ Arguments parse(int argc, char** argv) {
     else if (word == "--freeze-pressure-matrix") arguments.freeze_pressure_matrix = value();
     else if (word == "--threshold") arguments.threshold = fraction_option(word, value());
     else if (word == "--averages-from") arguments.averages_from = time_option(word, value());
+    else if (word == "--void-threshold") arguments.void_threshold = number_option(word, value());
+    else if (word == "--gamma-radius") arguments.gamma_radius = integer_option(word, value(), 1, 50);
+    else if (word == "--min-core-cells") arguments.min_core_cells = integer_option(word, value(), 1, 100000000);
     else if (word == "--log") arguments.log = true;
     else if (word == "--quiet" || word == "-q") arguments.quiet = true;
     else if (!word.empty() && word[0] == '-') throw CaseError("command line: unknown option '" + word + "'; see freeboard --help");
@@ -205,9 +229,20 @@ int dispatch(int argc, char** argv) {
                                        arguments.quiet, joined(argc, argv), false, arguments.max_steps};
     return freeboard::app::run_case(config, options);
   }
+  if (command == "analyse" && arguments.positional.size() == 2 && arguments.positional[0] == "vortices") {
+    FREEBOARD_CHECK(!arguments.threshold && !arguments.averages_from, CaseError,
+                    "command line: --threshold and --averages-from belong to 'analyse DIR', not 'analyse vortices'");
+    std::optional<int> gamma_radius, min_core_cells;
+    if (arguments.gamma_radius) gamma_radius = int(*arguments.gamma_radius);
+    if (arguments.min_core_cells) min_core_cells = int(*arguments.min_core_cells);
+    return freeboard::app::analyse_vortices({arguments.positional[1], arguments.void_threshold, gamma_radius,
+                                             min_core_cells, arguments.quiet, joined(argc, argv)});
+  }
   if (command == "analyse") {
     FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
-                    "command line: 'analyse' takes exactly one run directory; see freeboard --help");
+                    "command line: 'analyse' takes exactly one run directory (or 'vortices' and one); see freeboard --help");
+    FREEBOARD_CHECK(!arguments.void_threshold && !arguments.gamma_radius && !arguments.min_core_cells, CaseError,
+                    "command line: --void-threshold, --gamma-radius and --min-core-cells belong to 'analyse vortices DIR'");
     return freeboard::app::analyse_snapshots(
         {arguments.positional[0], arguments.threshold, arguments.averages_from, arguments.quiet, joined(argc, argv)});
   }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/bubble_log.hpp"
+#include "app/snapshot_series.hpp"
 #include "casefile/case_config.hpp"
 #include "core/error.hpp"
 #include "diagnostics/bubble_frame.hpp"
@@ -12,23 +13,11 @@
 #include "io/atomic_file.hpp"
 #include "io/average_fields.hpp"
 #include "io/gas_fields.hpp"
-#include "io/hdf5_dataset.hpp"
 #include "io/particle_snapshot.hpp"
 
 namespace freeboard::app {
 
 namespace {
-
-// The numbered snapshots of a run, in order, up to the first missing number.
-std::vector<std::filesystem::path> snapshot_paths(const std::filesystem::path& directory) {
-  std::vector<std::filesystem::path> paths;
-  for (std::int64_t k = 0;; ++k) {
-    const auto path = directory / io::particle_snapshot_file_name(k);
-    if (!std::filesystem::exists(path)) break;
-    paths.push_back(path);
-  }
-  return paths;
-}
 
 // One row per track: id, frames, first and last time [s], mean equivalent diameter [m], rise velocity [m/s].
 void write_track_table(std::ostream& out, const std::vector<diagnostics::BubbleTrack>& tracks) {
@@ -46,16 +35,10 @@ void write_track_table(std::ostream& out, const std::vector<diagnostics::BubbleT
 }  // namespace
 
 int analyse_snapshots(const AnalysisOptions& options) {
-  const std::vector<std::filesystem::path> paths = snapshot_paths(options.run_directory);
-  FREEBOARD_CHECK(!paths.empty(), CaseError,
-                  "analyse: no snapshot '" << (options.run_directory / io::particle_snapshot_file_name(0)).string()
-                                           << "' (a run writes them every output.snapshot_interval)");
-  const io::File first = io::File::open_read_only(paths.front());
-  const std::string case_text = io::read_string_dataset(first.root().open_group("run"), "case_text");
-  const casefile::CaseConfig config = casefile::read_case_text(case_text, paths.front().string() + ":/run/case_text");
-  FREEBOARD_CHECK(config.run.model == casefile::Model::cfd_dem, CaseError,
-                  "analyse: the run in '" << options.run_directory.string()
-                                          << "' is particle-only (run.model = \"dem\"): its snapshots hold no gas");
+  const SnapshotSeries series = read_snapshot_series(options.run_directory, "analyse");
+  const std::vector<std::filesystem::path>& paths = series.paths;
+  const std::string& case_text = series.case_text;
+  const casefile::CaseConfig& config = series.config;
   const double threshold = options.threshold.value_or(config.bubbles.threshold);
   const double averages_start = options.averages_start.value_or(config.averages.start_time);
   FREEBOARD_CHECK(threshold > 0.0 && threshold < 1.0, CaseError,

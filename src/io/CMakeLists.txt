@@ -11,6 +11,7 @@ add_library(freeboard_io STATIC
   gas_checkpoint.cpp
   grid_datasets.cpp
   average_fields.cpp
+  column_table.cpp
   bubble_checkpoint.cpp
   gas_fields.cpp
   tracer_checkpoint.cpp

@@ -70,6 +70,35 @@ grep -q "nothing-here" "$work/stderr.txt" || fail "analyse: the message does not
 [ "$code_threshold" -eq 2 ] || fail "analyse --threshold 1.5: exit code $code_threshold, expected 2"
 grep -q -- "--threshold" "$work/stderr-threshold.txt" || fail "analyse: the message does not name --threshold"
 
+# Vortices from the same snapshots (`analyse vortices DIR`); bad options and a missing directory are bad
+# input, named in the message.
+"$freeboard" analyse vortices "$work/run" --quiet > "$work/vortices.txt" || fail "analyse vortices failed"
+grep -q "snapshots=3" "$work/vortices.txt" || fail "analyse vortices did not read the three snapshots"
+grep -q "void_threshold=0.95" "$work/vortices.txt" || fail "analyse vortices: no default void threshold"
+for file in vortex_cores.csv vortex_tracks.csv vortex_pairs.csv vortices.h5; do
+  [ -s "$work/run/from-snapshots/$file" ] || fail "analyse vortices wrote no $file"
+done
+head -1 "$work/run/from-snapshots/vortex_cores.csv" | grep -q "^time_s,track,sense," || fail "vortex_cores.csv header"
+ls "$work/run/from-snapshots" | grep -q '\.tmp' && fail "analyse vortices left a temporary file"
+set +e
+"$freeboard" analyse vortices "$work/nothing-here" 2> "$work/stderr.txt"
+code=$?
+"$freeboard" analyse vortices "$work/run" --void-threshold 1.5 2> "$work/stderr-void.txt"
+code_void=$?
+"$freeboard" analyse vortices "$work/run" --gamma-radius 0 2> "$work/stderr-radius.txt"
+code_radius=$?
+"$freeboard" analyse "$work/run" --min-core-cells 4 2> "$work/stderr-form.txt"
+code_form=$?
+set -e
+[ "$code" -eq 2 ] || fail "analyse vortices without snapshots: exit code $code, expected 2"
+grep -q "nothing-here" "$work/stderr.txt" || fail "analyse vortices: the message does not name the directory"
+[ "$code_void" -eq 2 ] || fail "analyse vortices --void-threshold 1.5: exit code $code_void, expected 2"
+grep -q -- "--void-threshold = 1.5" "$work/stderr-void.txt" || fail "analyse vortices: the message does not name --void-threshold"
+[ "$code_radius" -eq 2 ] || fail "analyse vortices --gamma-radius 0: exit code $code_radius, expected 2"
+grep -q -- "--gamma-radius" "$work/stderr-radius.txt" || fail "analyse vortices: the message does not name --gamma-radius"
+[ "$code_form" -eq 2 ] || fail "analyse DIR --min-core-cells: exit code $code_form, expected 2"
+grep -q -- "--min-core-cells" "$work/stderr-form.txt" || fail "analyse DIR: the message does not name --min-core-cells"
+
 # A later case starts from the saved bed of the first one.
 cat > "$work/resume_bed.toml" <<TOML
 [run]

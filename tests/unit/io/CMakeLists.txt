@@ -8,4 +8,5 @@ freeboard_add_tests(test_unit_io LABEL unit
     test_xdmf_series.cpp
     test_dem_restart.cpp
     test_gas_output.cpp
+    test_column_table.cpp
   LIBS freeboard_io)

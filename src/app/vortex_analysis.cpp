@@ -1,0 +1,96 @@
+// vortex_analysis: see vortex_analysis.hpp.
+#include "app/vortex_analysis.hpp"
+
+#include <cstdio>
+#include <vector>
+
+#include "app/snapshot_series.hpp"
+#include "app/vortex_tables.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/gas_fields.hpp"
+#include "io/hdf5_attribute.hpp"
+#include "io/provenance.hpp"
+
+namespace freeboard::app {
+
+namespace {
+
+// The resolved parameters as attributes of /vortices, so that the file says how it was made.
+void write_parameter_attributes(const io::Group& group, const diagnostics::VortexParameters& parameters,
+                                std::size_t n_frames) {
+  io::write_int64_attribute(group, "n_frames", std::int64_t(n_frames));
+  io::write_double_attribute(group, "void_threshold", parameters.void_threshold);
+  io::write_int64_attribute(group, "gamma_radius", parameters.criteria.gamma_radius);
+  io::write_double_attribute(group, "min_window_fraction", parameters.criteria.min_window_fraction);
+  io::write_double_attribute(group, "gamma2_threshold", parameters.cores.gamma2_threshold);
+  io::write_int64_attribute(group, "min_core_cells", parameters.cores.min_core_cells);
+  io::write_double_attribute(group, "min_peak_gamma1", parameters.cores.min_peak_gamma1);
+  io::write_double_attribute(group, "min_swirling_fraction", parameters.cores.min_swirling_fraction);
+  io::write_string_attribute(group, "centre_frame",
+                             parameters.cores.centre_frame == diagnostics::CentreFrame::core ? "core" : "lab");
+  io::write_int64_attribute(group, "max_missed_frames", parameters.tracking.max_missed_frames);
+  io::write_double_attribute(group, "search_margin_cells", parameters.tracking.search_margin_cells);
+  io::write_double_attribute(group, "strength_weight", parameters.tracking.strength_weight);
+  io::write_double_attribute(group, "max_height_difference_ratio", parameters.pairs.max_height_difference_ratio);
+  io::write_double_attribute(group, "max_circulation_imbalance", parameters.pairs.max_circulation_imbalance);
+}
+
+}  // namespace
+
+int analyse_vortices(const VortexAnalysisOptions& options) {
+  diagnostics::VortexParameters parameters;
+  if (options.void_threshold) {
+    FREEBOARD_CHECK(*options.void_threshold > 0.0 && *options.void_threshold < 1.0, CaseError,
+                    "analyse vortices: --void-threshold = " << *options.void_threshold << ", must be in (0, 1)");
+    parameters.void_threshold = *options.void_threshold;
+  }
+  if (options.gamma_radius) {
+    FREEBOARD_CHECK(*options.gamma_radius >= 1, CaseError,
+                    "analyse vortices: --gamma-radius = " << *options.gamma_radius << ", must be at least 1 cell");
+    parameters.criteria.gamma_radius = *options.gamma_radius;
+  }
+  if (options.min_core_cells) {
+    FREEBOARD_CHECK(*options.min_core_cells >= 1, CaseError,
+                    "analyse vortices: --min-core-cells = " << *options.min_core_cells << ", must be at least 1");
+    parameters.cores.min_core_cells = *options.min_core_cells;
+  }
+  const SnapshotSeries series = read_snapshot_series(options.run_directory, "analyse vortices");
+
+  diagnostics::VortexTracker tracker(parameters.tracking);
+  diagnostics::VortexPairHistory pair_history;
+  std::vector<diagnostics::VortexFrame> frames;
+  for (std::size_t k = 0; k < series.paths.size(); ++k) {
+    const io::File file = io::File::open_read_only(series.paths[k]);
+    const io::SnapshotGas gas = io::read_gas_fields(file);
+    frames.push_back(
+        diagnostics::measure_vortex_frame(gas.state.time, gas.grid, gas.state, parameters, tracker, pair_history));
+    if (!options.quiet) std::fprintf(stderr, "\ranalyse vortices: %zu of %zu snapshots", k + 1, series.paths.size());
+  }
+  if (!options.quiet) std::fprintf(stderr, "\n");
+
+  const io::ColumnTable cores = vortex_core_table(frames);
+  const io::ColumnTable tracks = vortex_track_table(tracker.tracks());
+  const io::ColumnTable pairs = vortex_pair_table(pair_history.records());
+  const auto out = options.run_directory / "from-snapshots";
+  std::filesystem::create_directories(out);
+  io::write_text_atomically(out / "vortex_cores.csv", [&](std::ostream& file) { io::write_csv(file, cores); });
+  io::write_text_atomically(out / "vortex_tracks.csv", [&](std::ostream& file) { io::write_csv(file, tracks); });
+  io::write_text_atomically(out / "vortex_pairs.csv", [&](std::ostream& file) { io::write_csv(file, pairs); });
+  const io::RunProvenance provenance{series.case_text, series.paths.front().string(), 1, options.command_line};
+  io::write_hdf5_atomically(out / "vortices.h5", [&](const io::File& file) {
+    io::write_run_provenance(file, provenance);
+    const io::Group group = file.root().create_group("vortices");
+    write_parameter_attributes(group, parameters, frames.size());
+    io::write_table_group(group, "cores", cores, "vortex_core");
+    io::write_table_group(group, "tracks", tracks, "vortex_track");
+    io::write_table_group(group, "pairs", pairs, "vortex_pair");
+  });
+  std::printf("snapshots=%zu\nvoid_threshold=%.6g\ngamma_radius=%d\nmin_core_cells=%d\nvortex_cores=%zu\n"
+              "vortex_tracks=%zu\nvortex_pairs=%zu\noutput=%s\n",
+              series.paths.size(), parameters.void_threshold, parameters.criteria.gamma_radius,
+              parameters.cores.min_core_cells, cores.n_rows(), tracks.n_rows(), pairs.n_rows(), out.string().c_str());
+  return 0;
+}
+
+}  // namespace freeboard::app

@@ -1,0 +1,42 @@
+// ColumnTable: a table of named numeric columns, written as CSV and as an HDF5 group from one
+// description, so that the two files of a diagnostic (vortex_cores.csv and /vortices/cores, ...) cannot
+// drift apart.
+//
+// Each column has a name (the CSV header and the HDF5 dataset name, its unit spelled into it as in every
+// Freeboard CSV: `time_s`, `centre_x_m`), an SI unit for the dataset's `unit` attribute, and a kind:
+// `integer` (ids, counts, flags; CSV as integers, HDF5 int64), `real` (CSV with 9 significant digits,
+// HDF5 float64) or `time` (17 digits, so that a time read back is the time written). All columns hold
+// the same number of rows. Deliberately not here: which tables exist (their builders, e.g.
+// app/vortex_tables.hpp) and the files around them.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "io/hdf5_file.hpp"
+
+namespace freeboard::io {
+
+enum class ColumnKind { integer, real, time };
+
+struct TableColumn {
+  std::string name;
+  std::string unit;            // SI, "1" for dimensionless numbers, ids and counts
+  ColumnKind kind = ColumnKind::real;
+  std::vector<double> values;
+};
+
+struct ColumnTable {
+  std::vector<TableColumn> columns;
+  std::size_t n_rows() const { return columns.empty() ? 0 : columns.front().values.size(); }
+};
+
+// The header line and one line per row.
+void write_csv(std::ostream& out, const ColumnTable& table);
+
+// Group `name` below `parent` with one rank-1 dataset per column, location `location` (one entry per row).
+void write_table_group(const Group& parent, const std::string& name, const ColumnTable& table,
+                       const std::string& location);
+
+}  // namespace freeboard::io
