@@ -72,3 +72,16 @@ def read_averages(path):
     for axis, name in enumerate("xy"):
         data[name] = data["origin"][axis] + (np.arange(data["cells"][axis]) + 0.5) * data["spacing"][axis]
     return data
+
+
+def read_vortices(path):
+    """Vortex tables of `freeboard analyse vortices` (from-snapshots/vortices.h5): dict with 'parameters'
+    (the attributes of /vortices) and 'cores', 'tracks', 'pairs', each a dict of column arrays named as in
+    the CSV files (src/io/README.md)."""
+    with h5py.File(path, "r") as f:
+        group = f["vortices"]
+        data = {"parameters": {name: (value.decode() if isinstance(value, bytes) else value)
+                               for name, value in group.attrs.items()}}
+        for table in ("cores", "tracks", "pairs"):
+            data[table] = {name: np.asarray(group[table][name]) for name in group[table]}
+    return data

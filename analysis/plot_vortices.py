@@ -1,0 +1,73 @@
+"""Freeboard vortices over the gas of one snapshot: the vorticity omega = du_y/dx - du_x/dy of the
+interstitial gas velocity (thickness mean, central differences) in colour, grey where the cell is not gas
+(eps <= the void threshold in some cell of its column, as the detector masks it; np.gradient here is
+for the picture only, the detector's own differences skip masked cells), the vortex cores of that
+frame from `freeboard analyse vortices` (circles of the equivalent radius at the centres: red
+counter-clockwise, blue clockwise, labelled with the track id) and the paths of all tracks up to that time.
+Usage: plot_vortices.py SNAPSHOT.h5 VORTEX_CORES.csv OUT.png [VOID_THRESHOLD, default 0.95]"""
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from atomic_output import save_figure
+from freeboard_h5 import read_gas
+
+
+def read_cores(path):
+    """The rows of vortex_cores.csv as a dict of column arrays (empty arrays for a table without rows)."""
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+        rows = [line for line in f if line.strip()]
+    table = np.loadtxt(rows, delimiter=",", ndmin=2) if rows else np.zeros((0, len(names)))
+    return {name: table[:, k] for k, name in enumerate(names)}
+
+
+def main(snapshot, cores_path, out, void_threshold=0.95):
+    gas = read_gas(snapshot)
+    dx, dy = gas["spacing"][0], gas["spacing"][1]
+    velocity = gas["interstitial_velocity"].mean(axis=0)
+    is_gas = (gas["void_fraction"] > void_threshold).all(axis=0)
+    vorticity = np.gradient(velocity[..., 1], dx, axis=1) - np.gradient(velocity[..., 0], dy, axis=0)
+    shown = np.where(is_gas, vorticity, np.nan)
+    cores = read_cores(cores_path)
+    time = gas["time"]
+
+    width = gas["cells"][0] * dx
+    height = gas["cells"][1] * dy
+    figure, axes = plt.subplots(figsize=(6, 6 * height / width + 1.2))
+    colours = matplotlib.colormaps["coolwarm"].copy()
+    colours.set_bad("0.6")
+    # The 98th percentile of |omega|: a jet's void in the bed would otherwise wash out the freeboard.
+    limit = np.nanpercentile(np.abs(shown), 98) if np.isfinite(shown).any() else 1.0
+    limit = limit if limit > 0 else 1.0
+    image = axes.pcolormesh(gas["x"], gas["y"], shown, cmap=colours, vmin=-limit, vmax=limit, shading="nearest")
+    # Paths: every track's centres up to this frame.
+    seen = cores["time_s"] <= time * (1 + 1e-12) + 1e-15
+    for track in np.unique(cores["track"][seen]):
+        rows = seen & (cores["track"] == track)
+        axes.plot(cores["centre_x_m"][rows], cores["centre_y_m"][rows], "-", color="k", linewidth=0.8)
+    # This frame's cores: the rows written with this snapshot's time (17 digits, so equal to round-off).
+    now = np.abs(cores["time_s"] - time) <= 1e-9 * max(abs(time), 1e-9)
+    for k in np.flatnonzero(now):
+        colour = "red" if cores["sense"][k] > 0 else "blue"
+        centre = (cores["centre_x_m"][k], cores["centre_y_m"][k])
+        axes.add_patch(plt.Circle(centre, cores["equivalent_radius_m"][k], fill=False, color=colour, linewidth=1.5))
+        axes.plot(*centre, "+", color=colour)
+        axes.annotate(str(int(cores["track"][k])), centre, textcoords="offset points", xytext=(4, 4), fontsize=8)
+    axes.set_aspect("equal")
+    axes.set_xlim(0.0, width)
+    axes.set_ylim(0.0, height)
+    axes.set_xlabel("x [m]")
+    axes.set_ylabel("y [m]")
+    axes.set_title(f"t = {time:.4f} s: {int(now.sum())} vortex cores\n(red counter-clockwise, blue clockwise; "
+                   "paths black)", fontsize=10)
+    figure.colorbar(image, ax=axes, label="vorticity [1/s]", shrink=0.8)
+    save_figure(figure, out)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]) if len(sys.argv) > 4 else 0.95)
