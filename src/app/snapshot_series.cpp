@@ -2,16 +2,20 @@
 #include "app/snapshot_series.hpp"
 
 #include "core/error.hpp"
+#include "io/gas_fields.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/particle_snapshot.hpp"
 
 namespace freeboard::app {
 
-SnapshotSeries read_snapshot_series(const std::filesystem::path& run_directory, const std::string& command) {
+SnapshotSeries read_snapshot_series(const std::filesystem::path& run_directory, const std::string& command,
+                                    SeriesSource source) {
   SnapshotSeries series;
+  const bool gas_frames =
+      source == SeriesSource::gas_frames_if_any && std::filesystem::exists(run_directory / io::gas_frame_file_name(0));
   for (std::int64_t k = 0;; ++k) {
-    const auto path = run_directory / io::particle_snapshot_file_name(k);
+    const auto path = run_directory / (gas_frames ? io::gas_frame_file_name(k) : io::particle_snapshot_file_name(k));
     if (!std::filesystem::exists(path)) break;
     series.paths.push_back(path);
   }

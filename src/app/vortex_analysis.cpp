@@ -55,7 +55,7 @@ int analyse_vortices(const VortexAnalysisOptions& options) {
                     "analyse vortices: --min-core-cells = " << *options.min_core_cells << ", must be at least 1");
     parameters.cores.min_core_cells = *options.min_core_cells;
   }
-  const SnapshotSeries series = read_snapshot_series(options.run_directory, "analyse vortices");
+  const SnapshotSeries series = read_snapshot_series(options.run_directory, "analyse vortices", SeriesSource::gas_frames_if_any);
 
   diagnostics::VortexTracker tracker(parameters.tracking);
   diagnostics::VortexPairHistory pair_history;

@@ -1,7 +1,8 @@
 // vortex_analysis: `freeboard analyse vortices DIR`, the freeboard vortices of a run found and tracked
 // in its saved snapshots.
 //
-// Reads DIR/particles_NNNNNN.h5 in order (app/snapshot_series.hpp, as `freeboard analyse` does) and
+// Reads the gas frames DIR/gas_NNNNNN.h5 in order when the run wrote them, else DIR/particles_NNNNNN.h5
+// (app/snapshot_series.hpp, as `freeboard analyse` does), and
 // gives the gas of each to the one vortex-frame function (diagnostics/vortex_frame.hpp: the masked
 // plane, Gamma1/Gamma2/lambda_ci, cores, tracks, counter-rotating pairs), the tracker and the pair
 // history carried from frame to frame. Writes DIR/from-snapshots/vortex_cores.csv, vortex_tracks.csv,
