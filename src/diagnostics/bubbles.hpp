@@ -7,12 +7,14 @@
 // sphere), the equivalent diameter D = sqrt(4A/pi) (of a circle, in a slab), the centroid and the lowest
 // and highest cell centre. The bed surface y_s(x) of a column is where eps, going down from the top,
 // first falls to the threshold: linear interpolation between the cell centres on either side (averaged
-// over the thickness in 3D). Deliberately not here: tracking in time (bubble_tracker.hpp), files.
+// over the thickness in 3D). The flood fill is connected_regions.hpp's. Deliberately not here: tracking in
+// time (bubble_tracker.hpp), files.
 #pragma once
 
 #include <vector>
 
 #include "core/grid_field.hpp"
+#include "diagnostics/connected_regions.hpp"
 
 namespace freeboard::diagnostics {
 
@@ -23,6 +25,9 @@ struct Bubble {
   Vec3 centroid;                     // [m]
   double lowest = 0.0, highest = 0.0;  // cell-centre heights [m]
 };
+
+// The bubble a closed void region makes: its size, centroid and height range.
+Bubble bubble_of(const StaggeredGrid& grid, const CellRegion& region);
 
 // The bubbles of `void_fraction` (interior cells), in order of their lowest cell (x fastest).
 std::vector<Bubble> find_bubbles(const StaggeredGrid& grid, const CellField& void_fraction, double threshold = 0.8);

@@ -1,3 +1,3 @@
 freeboard_add_tests(test_unit_diagnostics LABEL unit
-  SOURCES time_averages_test.cpp bubbles_test.cpp
+  SOURCES time_averages_test.cpp bubbles_test.cpp release_features_test.cpp eruption_analysis_test.cpp
   LIBS freeboard_diagnostics)

@@ -1,0 +1,96 @@
+// EruptionAnalysis: eruptions of bubbles at the bed surface and how each releases its tracer along
+// the dome (issue 7; reference 1.5, Steps A-D), fed one frame at a time so that `freeboard analyse
+// eruptions` (saved frames) and, later, the run loop (on the fly) share one code path.
+//
+// Each frame (time, grid, void fraction, interstitial velocity, gas density, tracer mass fraction):
+//   1. the bed surface y_s(x), where 1 - eps first exceeds surface_solids_fraction from the top
+//      (bubbles.hpp), and its velocity dy_s/dt from the previous frame (0 at the first);
+//   2. the upward tracer flux f_i through the sampling line h_s cells above y_s (sampling_line_flux.hpp),
+//      kept for the windows below;
+//   3. the pocket test (tracer_pocket.hpp) for every eruption whose window is open after t_e;
+//   4. the eruptions whose window has closed are finished: profile, features and class;
+//   5. the bubbles (closed regions with eps > eps_b, connected_regions.hpp), tracked from frame to frame
+//      (bubble_tracker.hpp), each with its dome (dome.hpp). A bubble erupts at t_e, the first frame in
+//      which its dome is at most eruption_thickness x d_p thick while it is closed, or in which its
+//      track ends and a cell it held in the previous frame now belongs to the region open to the
+//      freeboard (the bubble connected to it). The pre-eruption dome (x_0, w, y_s(x_0)) is the one of
+//      the last frame in which the bubble was closed.
+// Window: tau_1 = pre_window d_b/u_b before t_e; after t_e the frames are followed up to the cap
+// post_window_cap d_b/u_b, and tau_2 ends at the first frame interval after t_e by which
+// release_fraction of the window's tracer has crossed (the cap when nothing crosses). d_b is the
+// track's mean equivalent diameter and u_b its fitted rise velocity, floored at minimum_rise_velocity.
+// The flux is held from each frame to the next (left-endpoint rule), so t_e's own frame counts after
+// t_e. q_i before and after t_e become the segments of a ReleaseProfile in xi = (x - x_0)/w.
+// Dome kinematics: dy_s/dt at the apex column in the frame of the largest release rate; pocket: any
+// frame in (t_e, t_e + tau_2] with a pocket at c_th = tracer_threshold x max(c) in the bubble just
+// before t_e. Frames older than every window still to come are dropped. Deliberately not here: files
+// (app/eruption_table.hpp) and frequencies (release_frequencies.hpp).
+#pragma once
+
+#include <deque>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "diagnostics/bubble_tracker.hpp"
+#include "diagnostics/dome.hpp"
+#include "diagnostics/eruption_event.hpp"
+#include "diagnostics/eruption_settings.hpp"
+#include "flow/flow_state.hpp"
+
+namespace freeboard::diagnostics {
+
+class EruptionAnalysis {
+ public:
+  // `particle_diameter` d_p [m] scales the thin-dome criterion.
+  EruptionAnalysis(const EruptionSettings& settings, double particle_diameter);
+
+  // One frame at gas.time [s], later than the previous one: the void fraction, interstitial face
+  // velocity and density of `gas` and the tracer mass fraction `tracer` at cell centres of `grid`.
+  void add_frame(const StaggeredGrid& grid, const flow::FlowState& gas, const CellField& tracer);
+  // Finishes the eruptions whose window is still open with the frames seen (is_window_complete false).
+  void finish();
+
+  // The finished eruptions, in order of t_e.
+  std::vector<EruptionEvent> events() const;
+  const BubbleTracker& tracker() const { return m_tracker; }
+  int n_frames() const { return m_n_frames; }
+
+ private:
+  struct FrameRecord {
+    double time;
+    std::vector<double> surface_velocities;   // dy_s/dt per column [m/s]
+    std::vector<double> upward_fluxes;        // f_i per column [kg/(m^2 s)]
+  };
+  struct ClosedBubble {
+    int track_id;
+    std::vector<Index3> cells;
+    Dome dome;
+    double largest_tracer;    // max c over its cells [-]
+  };
+  struct OpenEruption {
+    EruptionEvent event;
+    int apex_column;
+    double cap_time;                                 // t_e + the cap of tau_2 [s]
+    std::vector<std::pair<double, bool>> pockets;    // (frame time, pocket found) after t_e
+  };
+
+  void open_eruption(const ClosedBubble& bubble, EruptionCause cause, double time);
+  void close_eruption(OpenEruption& eruption, bool is_complete);
+  void drop_old_frames();
+
+  EruptionSettings m_settings;
+  double m_particle_diameter;
+  BubbleTracker m_tracker;
+  int m_n_frames = 0;
+  StaggeredGrid m_grid;                // the first frame's; every frame must have its cells
+  double m_longest_pre_window = 0.0;   // tau_1 of the largest bubble the domain holds at the slowest rise [s]
+  std::vector<double> m_previous_surface;
+  std::deque<FrameRecord> m_history;
+  std::vector<ClosedBubble> m_previous_bubbles;
+  std::vector<OpenEruption> m_open;
+  std::set<int> m_erupted_tracks;
+  std::vector<EruptionEvent> m_events;
+};
+
+}  // namespace freeboard::diagnostics

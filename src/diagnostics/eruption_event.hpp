@@ -1,0 +1,43 @@
+// EruptionEvent: one bubble that reached the surface, with its dome, windows, release profile,
+// features and class, as EruptionAnalysis (eruption_analysis.hpp) reports it.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+#include "diagnostics/release_class.hpp"
+#include "diagnostics/release_features.hpp"
+#include "diagnostics/release_profile.hpp"
+
+namespace freeboard::diagnostics {
+
+// How t_e was found: the bubble joined the region open to the freeboard, or its dome thinned to
+// EruptionSettings::eruption_thickness particle diameters while it was still closed.
+enum class EruptionCause { connected, thin_dome };
+inline constexpr std::array<std::string_view, 2> eruption_cause_names = {"connected", "thin-dome"};
+constexpr std::string_view name(EruptionCause cause) { return eruption_cause_names[static_cast<int>(cause)]; }
+
+struct EruptionEvent {
+  int track_id = 0;                  // the bubble's track (bubble_tracker.hpp)
+  double eruption_time = 0.0;        // t_e [s]
+  EruptionCause cause = EruptionCause::connected;
+  // The dome of the last frame in which the bubble was closed (at t_e itself for a thin dome).
+  double apex_x = 0.0;               // x_0 [m]
+  double apex_height = 0.0;          // y_s(x_0) [m]
+  double half_width = 0.0;           // w [m]
+  double minimum_thickness = 0.0;    // min delta [m]
+  // The bubble's track up to t_e.
+  double bubble_diameter = 0.0;      // d_b, the mean equivalent diameter [m]
+  double rise_velocity = 0.0;        // u_b, the track's fitted slope [m/s]
+  // The window [t_e - tau_1, t_e + tau_2] and the release in it.
+  double pre_window = 0.0;           // tau_1 [s]
+  double post_window = 0.0;          // tau_2 [s]
+  bool is_window_complete = true;    // false when the frames ended before t_e + tau_2's cap
+  double tracer_threshold = 0.0;     // c_th of the pocket test [-]
+  double peak_release_time = 0.0;    // the frame of the largest release rate [s]
+  ReleaseProfile profile;
+  ReleaseFeatures features;
+  ReleaseClass release_class = ReleaseClass::no_release;
+};
+
+}  // namespace freeboard::diagnostics
