@@ -1,6 +1,6 @@
 # casefile: TOML case files through toml++ (schema declared once, validation, template, echo).
-# Depends on core, dem (contact times for the time-step rule), flow, scalar (tracer settings and injections) and coupling (the gas properties,
-# solver and coupling settings and boundary conditions it fills in); toml++ stays private.
+# Depends on core, dem (contact times for the time-step rule), flow, scalar (tracer settings and injections), coupling (the gas properties,
+# solver and coupling settings and boundary conditions it fills in) and diagnostics (the eruption settings); toml++ stays private.
 add_library(freeboard_casefile STATIC
   boundary_checks.cpp
   boundary_entries.cpp
@@ -19,5 +19,5 @@ add_library(freeboard_casefile STATIC
   suggestion.cpp
   toml_text.cpp
   tracer_checks.cpp)
-target_link_libraries(freeboard_casefile PUBLIC freeboard_core freeboard_dem freeboard_flow freeboard_scalar freeboard_coupling
+target_link_libraries(freeboard_casefile PUBLIC freeboard_core freeboard_dem freeboard_flow freeboard_scalar freeboard_coupling freeboard_diagnostics
                       PRIVATE tomlplusplus::tomlplusplus)

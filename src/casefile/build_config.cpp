@@ -160,6 +160,39 @@ CaseConfig build_config(const ResolvedValues& values) {
   config.bubbles.interval = values.real("bubbles", "interval");
   config.bubbles.threshold = values.real("bubbles", "threshold");
   config.output.directory = values.text("output", "directory");
+
+  diagnostics::EruptionSettings& eruptions = config.eruptions.settings;
+  auto eruption_key = [&](const char* name) { return values.real("eruptions", name); };
+  eruptions.void_threshold = eruption_key("void_threshold");
+  eruptions.surface_solids_fraction = eruption_key("surface_solids_fraction");
+  eruptions.eruption_thickness = eruption_key("eruption_thickness");
+  // The ranges of the two integer keys keep them inside int.
+  eruptions.sampling_height = static_cast<int>(values.integer("eruptions", "sampling_height"));
+  eruptions.pre_window = eruption_key("pre_window");
+  eruptions.post_window_cap = eruption_key("post_window_cap");
+  eruptions.release_fraction = eruption_key("release_fraction");
+  eruptions.minimum_rise_velocity = eruption_key("minimum_rise_velocity");
+  eruptions.tracer_threshold = eruption_key("tracer_threshold");
+  eruptions.central_band = eruption_key("central_band");
+  eruptions.side_band_inner = eruption_key("side_band_inner");
+  eruptions.side_band_outer = eruption_key("side_band_outer");
+  eruptions.entropy_bins = static_cast<int>(values.integer("eruptions", "entropy_bins"));
+  eruptions.smoothing_width = eruption_key("smoothing_width");
+  eruptions.peak_threshold = eruption_key("peak_threshold");
+  eruptions.pocket_aspect_min = eruption_key("pocket_aspect_min");
+  eruptions.pocket_aspect_max = eruption_key("pocket_aspect_max");
+  eruptions.pocket_offset = eruption_key("pocket_offset");
+  eruptions.pocket_rise = eruption_key("pocket_rise");
+  eruptions.pocket_centroid = eruption_key("pocket_centroid");
+  eruptions.central_centroid = eruption_key("central_centroid");
+  eruptions.lateral_centroid = eruption_key("lateral_centroid");
+  eruptions.pocket_central_fraction = eruption_key("pocket_central_fraction");
+  eruptions.homogeneous_entropy = eruption_key("homogeneous_entropy");
+  eruptions.flank_asymmetry = eruption_key("flank_asymmetry");
+  eruptions.apex_peak_offset = eruption_key("apex_peak_offset");
+  eruptions.side_peak_offset = eruption_key("side_peak_offset");
+  eruptions.interstitial_minimum_fluidisation_velocity = eruption_key("interstitial_minimum_fluidisation_velocity");
+  config.eruptions.tracer = values.text("eruptions", "tracer");
   return config;
 }
 

@@ -23,6 +23,7 @@
 #include "core/tvd_limiter.hpp"
 #include "core/vec3.hpp"
 #include "coupling/interphase_exchange.hpp"
+#include "diagnostics/eruption_settings.hpp"
 #include "flow/boundary_conditions.hpp"
 #include "flow/flow_settings.hpp"
 #include "flow/gas_properties.hpp"
@@ -136,6 +137,14 @@ struct BubblesConfig {
   friend bool operator==(const BubblesConfig&, const BubblesConfig&) = default;
 };
 
+// The eruption and release-pattern analysis: its thresholds (diagnostics/eruption_settings.hpp) and
+// which tracer it follows (empty: the first).
+struct EruptionsConfig {
+  diagnostics::EruptionSettings settings;
+  std::string tracer;
+  friend bool operator==(const EruptionsConfig&, const EruptionsConfig&) = default;
+};
+
 // The gas grid and the numerics of the gas solver.
 struct FlowConfig {
   Index3 cells;                 // gas cells along x, y, z; z = 1 is the pseudo-2D slab
@@ -172,6 +181,7 @@ struct CaseConfig {
   OutputConfig output;
   AveragesConfig averages;
   BubblesConfig bubbles;
+  EruptionsConfig eruptions;
   friend bool operator==(const CaseConfig&, const CaseConfig&) = default;
 };
 

@@ -1,10 +1,12 @@
 // Cross-field rules of the case file (see cross_checks.hpp).
 #include "casefile/cross_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "casefile/boundary_checks.hpp"
@@ -164,6 +166,30 @@ void check_flow_cells(const CaseConfig& config, const ResolvedValues& values, Pr
                       "allowed); " + too_few + (too_few.size() > 1 ? " have 1" : " has 1")});
 }
 
+// The eruption thresholds that bound one another: each pair (lower, upper) must be in order, or a band
+// or a class would be empty; a named tracer must be one of the [[tracer]] entries.
+void check_eruption_thresholds(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
+  const diagnostics::EruptionSettings& eruptions = config.eruptions.settings;
+  const std::initializer_list<std::tuple<const char*, double, const char*, double>> pairs = {
+      {"pocket_aspect_min", eruptions.pocket_aspect_min, "pocket_aspect_max", eruptions.pocket_aspect_max},
+      {"central_band", eruptions.central_band, "side_band_inner", eruptions.side_band_inner},
+      {"side_band_inner", eruptions.side_band_inner, "side_band_outer", eruptions.side_band_outer},
+      {"pocket_centroid", eruptions.pocket_centroid, "central_centroid", eruptions.central_centroid},
+      {"central_centroid", eruptions.central_centroid, "lateral_centroid", eruptions.lateral_centroid}};
+  for (const auto& [lower, lower_value, upper, upper_value] : pairs) {
+    if (lower_value <= upper_value) continue;
+    problems.push_back({first_line(values, {{"eruptions", lower}, {"eruptions", upper}}),
+                        std::string("[eruptions] ") + lower + " = " + format_toml_real(lower_value),
+                        std::string("must not exceed eruptions.") + upper + " = " + format_shortest(upper_value)});
+  }
+  const std::string& tracer = config.eruptions.tracer;
+  if (tracer.empty() || std::any_of(config.tracers.begin(), config.tracers.end(),
+                                    [&](const TracerConfig& entry) { return entry.name == tracer; }))
+    return;
+  problems.push_back({values.line("eruptions", "tracer"), "[eruptions] tracer = \"" + tracer + "\"",
+                      "names no [[tracer]] entry of the case"});
+}
+
 }  // namespace
 
 void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
@@ -177,6 +203,7 @@ void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, 
   check_flow_cells(config, values, problems);
   check_boundary_entries(config, values, problems);
   check_tracer_entries(config, values, problems);
+  check_eruption_thresholds(config, values, problems);
 }
 
 }  // namespace freeboard::casefile

@@ -15,6 +15,8 @@
 //    a single cell along z is the pseudo-2D slab. (Cells narrower than a particle are not rejected: a
 //    DEM-only case such as cases/settle-slab keeps the reference 61 x 148 cells over a lower box.)
 // 7. The [[boundary]] entries: sides, periodic pairs, inflow segments, wall velocities (boundary_checks.hpp).
+// 8. [eruptions]: the thresholds that bound one another in order (pocket aspect range, the three xi-bands,
+//    the R limits of the classes), and a named tracer among the [[tracer]] entries.
 // Each message names every key involved with its value and states the rule with its numbers.
 #pragma once
 
