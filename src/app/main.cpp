@@ -3,6 +3,7 @@
 //   freeboard run CASE.toml [--out DIR] [--threads N] [--max-steps N] [--quiet]
 //   freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
 //   freeboard analyse DIR [--threshold X] [--averages-from T]   diagnostics from a run's snapshots
+//   freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
 //   freeboard check CASE.toml          validate only, write nothing
 //   freeboard defaults                 print the fully commented template case
 //   freeboard bench dem --particles N --steps S --threads T [--bed FILE]
@@ -23,6 +24,7 @@
 #include "app/coupled_benchmark.hpp"
 #include "app/dem_benchmark.hpp"
 #include "app/case_run.hpp"
+#include "app/eruption_snapshot_analysis.hpp"
 #include "app/snapshot_analysis.hpp"
 #include "app/run_checkpoint.hpp"
 #include "app/flow_benchmark.hpp"
@@ -46,6 +48,11 @@ usage:
   freeboard analyse DIR [--threshold X] [--averages-from T] [--quiet]
       bubbles, bed surface, bubble tracks and time averages from the snapshots of the run in DIR, with
       the case's bubbles.threshold and averages.start_time unless given; writes DIR/from-snapshots/
+  freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
+                   [--tracer NAME] [--quiet]
+      bubble eruptions and their tracer release patterns (classes P1-P5) from the gas frames of the run
+      in DIR (its snapshots if it wrote none), with the case's [eruptions] keys unless given; U is the
+      interstitial velocity at minimum fluidisation for alpha = u_b/U; writes DIR/from-snapshots/
   freeboard check CASE.toml
       validate a case file and report every problem; writes nothing
   freeboard defaults
@@ -70,6 +77,8 @@ struct Arguments {
   long long threads = 0, particles = 20000, steps = 0, max_steps = 0;   // steps 0: the benchmark's own default
   double velocity_relaxation = 0.0, pressure_relaxation = 0.0;   // 0: the solver's defaults
   std::optional<double> threshold, averages_from;                 // analyse: the case's unless given
+  std::optional<double> void_threshold, tracer_threshold, interstitial_velocity;   // analyse eruptions
+  std::string tracer;
   bool quiet = false, log = false;
 };
 
@@ -113,6 +122,19 @@ double time_option(const std::string& flag, const std::string& text) {
   return value;
 }
 
+double velocity_option(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double value = -1.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  FREEBOARD_CHECK(used == text.size() && std::isfinite(value) && value >= 0.0, CaseError,
+                  "command line: " << flag << " = '" << text << "': must be a velocity >= 0 in m/s");
+  return value;
+}
+
 Arguments parse(int argc, char** argv) {
   Arguments arguments;
   for (int k = 2; k < argc; ++k) {
@@ -136,6 +158,10 @@ Arguments parse(int argc, char** argv) {
     else if (word == "--freeze-pressure-matrix") arguments.freeze_pressure_matrix = value();
     else if (word == "--threshold") arguments.threshold = fraction_option(word, value());
     else if (word == "--averages-from") arguments.averages_from = time_option(word, value());
+    else if (word == "--void-threshold") arguments.void_threshold = fraction_option(word, value());
+    else if (word == "--tracer-threshold") arguments.tracer_threshold = fraction_option(word, value());
+    else if (word == "--interstitial-velocity") arguments.interstitial_velocity = velocity_option(word, value());
+    else if (word == "--tracer") arguments.tracer = value();
     else if (word == "--log") arguments.log = true;
     else if (word == "--quiet" || word == "-q") arguments.quiet = true;
     else if (!word.empty() && word[0] == '-') throw CaseError("command line: unknown option '" + word + "'; see freeboard --help");
@@ -205,7 +231,18 @@ int dispatch(int argc, char** argv) {
                                        arguments.quiet, joined(argc, argv), false, arguments.max_steps};
     return freeboard::app::run_case(config, options);
   }
+  if (command == "analyse" && arguments.positional.size() == 2 && arguments.positional[0] == "eruptions") {
+    FREEBOARD_CHECK(!arguments.threshold && !arguments.averages_from, CaseError,
+                    "command line: 'analyse eruptions' takes --void-threshold, not --threshold or --averages-from; see freeboard --help");
+    return freeboard::app::analyse_eruptions({arguments.positional[1], arguments.void_threshold, arguments.tracer_threshold,
+                                              arguments.interstitial_velocity, arguments.tracer, arguments.quiet,
+                                              joined(argc, argv)});
+  }
   if (command == "analyse") {
+    FREEBOARD_CHECK(!arguments.void_threshold && !arguments.tracer_threshold && !arguments.interstitial_velocity &&
+                        arguments.tracer.empty(),
+                    CaseError, "command line: --void-threshold, --tracer-threshold, --interstitial-velocity and --tracer "
+                               "belong to 'analyse eruptions DIR'; see freeboard --help");
     FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
                     "command line: 'analyse' takes exactly one run directory; see freeboard --help");
     return freeboard::app::analyse_snapshots(

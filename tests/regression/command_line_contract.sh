@@ -47,6 +47,9 @@ cells = [9, 8, 1]
 count = 500
 [output]
 snapshot_interval = 0.00025
+[[tracer]]
+name = "marker"
+initial_mass_fraction = 0.5
 TOML
 "$freeboard" run "$work/short.toml" --out "$work/run" --threads 2 --quiet > "$work/run.txt"
 grep -q "status=finished" "$work/run.txt" || fail "short run did not finish"
@@ -69,6 +72,24 @@ set -e
 grep -q "nothing-here" "$work/stderr.txt" || fail "analyse: the message does not name the directory"
 [ "$code_threshold" -eq 2 ] || fail "analyse --threshold 1.5: exit code $code_threshold, expected 2"
 grep -q -- "--threshold" "$work/stderr-threshold.txt" || fail "analyse: the message does not name --threshold"
+
+# Eruptions from the same snapshots (the run wrote no gas frames); bad options are bad input.
+"$freeboard" analyse eruptions "$work/run" --quiet > "$work/eruptions.txt" || fail "analyse eruptions failed"
+grep -q "source=snapshots" "$work/eruptions.txt" || fail "analyse eruptions did not fall back to the snapshots"
+grep -q "tracer=marker" "$work/eruptions.txt" || fail "analyse eruptions did not follow the case's tracer"
+for file in eruptions.csv release_classes.csv eruptions.h5; do
+  [ -s "$work/run/from-snapshots/$file" ] || fail "analyse eruptions wrote no $file"
+done
+set +e
+"$freeboard" analyse eruptions "$work/run" --void-threshold 1.5 2> "$work/stderr-void.txt"
+code_void=$?
+"$freeboard" analyse eruptions "$work/run" --tracer acetone 2> "$work/stderr-tracer.txt"
+code_tracer=$?
+set -e
+[ "$code_void" -eq 2 ] || fail "analyse eruptions --void-threshold 1.5: exit code $code_void, expected 2"
+grep -q -- "--void-threshold" "$work/stderr-void.txt" || fail "analyse eruptions: the message does not name --void-threshold"
+[ "$code_tracer" -eq 2 ] || fail "analyse eruptions --tracer acetone: exit code $code_tracer, expected 2"
+grep -q "acetone" "$work/stderr-tracer.txt" || fail "analyse eruptions: the message does not name the tracer"
 
 # A later case starts from the saved bed of the first one.
 cat > "$work/resume_bed.toml" <<TOML

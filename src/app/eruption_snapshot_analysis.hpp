@@ -1,0 +1,34 @@
+// eruption_snapshot_analysis: `freeboard analyse eruptions DIR`, bubble eruptions and their tracer
+// release patterns (diagnostics/eruption_analysis.hpp) from the saved frames of a run.
+//
+// Reads DIR/gas_NNNNNN.h5 (output.gas_frame_interval) from 0 up to the first missing number or, when a
+// run wrote none, DIR/particles_NNNNNN.h5, which hold the same /gas and tracers; the case comes from the
+// first file's /run/case_text. Each frame goes to one EruptionAnalysis, the class that a run can feed on
+// the fly. The thresholds are the case's [eruptions] keys; the command line may override the bubble's
+// void threshold and the pocket's tracer threshold (the sensitivity scan of the reference rule), the
+// interstitial minimum-fluidisation velocity u_i of alpha = u_b/u_i, and the tracer. Writes
+// DIR/from-snapshots/eruptions.csv, release_classes.csv and eruptions.h5 (app/eruption_table.hpp) and
+// key=value lines on stdout. The frames are only read, so a run still writing them can be analysed.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace freeboard::app {
+
+struct EruptionAnalysisOptions {
+  std::filesystem::path run_directory;
+  std::optional<double> void_threshold;     // eps_b [-], in (0, 1)
+  std::optional<double> tracer_threshold;   // c_th / max c in the bubble [-], in (0, 1]
+  std::optional<double> interstitial_minimum_fluidisation_velocity;   // u_i [m/s], >= 0
+  std::string tracer;                       // empty: [eruptions] tracer, else the case's first
+  bool quiet = false;
+  std::string command_line;
+};
+
+// Returns 0; throws CaseError for a directory without frames, a case without the tracer or an option
+// out of range (naming the option and value), IoError for an unreadable frame.
+int analyse_eruptions(const EruptionAnalysisOptions& options);
+
+}  // namespace freeboard::app

@@ -1,0 +1,43 @@
+// eruption_table: the files of `freeboard analyse eruptions` (and, later, of a run): one row per
+// eruption and the class frequencies of the run.
+//
+//   eruptions.csv         one row per eruption: track, t_e [s], cause, the pre-eruption dome (x_0, y_s(x_0),
+//                         w, min delta [m]), d_b [m], u_b [m/s], alpha = u_b/u_i, tau_1, tau_2 [s], whether
+//                         the window was complete, c_th, the time of peak release [s], the features (Q_tot,
+//                         R, F_c, F_m, F_s, H, peaks, A, F_pre, dy_s/dt(x_0) at peak release [m/s], pocket)
+//                         and the class label and name (diagnostics/release_class.hpp)
+//   release_classes.csv   one row per class: count, n, fraction and its Wilson 95 % interval, and the
+//                         mean alpha of the class's eruptions
+//   eruptions.h5          the same table as one dataset per column in /eruptions, the release profiles
+//                         q_before, q_after, xi_low, xi_high (eruptions x columns, kg/m^2 and -) and the
+//                         classes in /eruptions/classes, with /run provenance
+// NaN stands for what is unknown (alpha without u_i, the features of an eruption without release).
+// Every file is written atomically (io/atomic_file.hpp).
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+#include "diagnostics/eruption_event.hpp"
+#include "diagnostics/release_frequencies.hpp"
+#include "io/provenance.hpp"
+
+namespace freeboard::app {
+
+struct EruptionReport {
+  std::vector<diagnostics::EruptionEvent> events;
+  std::vector<double> regimes;   // alpha of each event [-]
+  std::vector<diagnostics::ClassFrequency> frequencies;
+};
+
+// The report of `events` with u_i [m/s] (0: unknown).
+EruptionReport eruption_report(std::vector<diagnostics::EruptionEvent> events, double interstitial_minimum_fluidisation_velocity);
+
+void write_eruption_rows(std::ostream& out, const EruptionReport& report);
+void write_class_rows(std::ostream& out, const EruptionReport& report);
+
+// eruptions.csv, release_classes.csv and eruptions.h5 into `directory`.
+void write_eruption_files(const std::filesystem::path& directory, const EruptionReport& report, const io::RunProvenance& provenance);
+
+}  // namespace freeboard::app
