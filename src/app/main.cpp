@@ -4,6 +4,7 @@
 //   freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
 //   freeboard analyse DIR [--threshold X] [--averages-from T]   diagnostics from a run's snapshots
 //   freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N]
+//   freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
 //   freeboard check CASE.toml          validate only, write nothing
 //   freeboard defaults                 print the fully commented template case
 //   freeboard bench dem --particles N --steps S --threads T [--bed FILE]
@@ -24,6 +25,7 @@
 #include "app/coupled_benchmark.hpp"
 #include "app/dem_benchmark.hpp"
 #include "app/case_run.hpp"
+#include "app/eruption_snapshot_analysis.hpp"
 #include "app/snapshot_analysis.hpp"
 #include "app/vortex_analysis.hpp"
 #include "app/run_checkpoint.hpp"
@@ -53,6 +55,11 @@ usage:
       freeboard vortices (Graftieaux Gamma1/Gamma2 cores, tracks, counter-rotating pairs) in the
       snapshots of the run in DIR, gas cells where eps > X (default 0.95), a (2N+1)^2 window (N = 3),
       cores of at least N cells (9); writes DIR/from-snapshots/vortex_*.csv and vortices.h5
+  freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
+                   [--tracer NAME] [--quiet]
+      bubble eruptions and their tracer release patterns (classes P1-P5) from the gas frames of the run
+      in DIR (its snapshots if it wrote none), with the case's [eruptions] keys unless given; U is the
+      interstitial velocity at minimum fluidisation for alpha = u_b/U; writes DIR/from-snapshots/
   freeboard check CASE.toml
       validate a case file and report every problem; writes nothing
   freeboard defaults
@@ -77,8 +84,10 @@ struct Arguments {
   long long threads = 0, particles = 20000, steps = 0, max_steps = 0;   // steps 0: the benchmark's own default
   double velocity_relaxation = 0.0, pressure_relaxation = 0.0;   // 0: the solver's defaults
   std::optional<double> threshold, averages_from;                 // analyse: the case's unless given
-  std::optional<double> void_threshold;                           // analyse vortices: the defaults unless given
-  std::optional<long long> gamma_radius, min_core_cells;
+  std::optional<double> void_threshold;                           // analyse vortices and eruptions: theirs unless given
+  std::optional<long long> gamma_radius, min_core_cells;          // analyse vortices
+  std::optional<double> tracer_threshold, interstitial_velocity;  // analyse eruptions
+  std::string tracer;
   bool quiet = false, log = false;
 };
 
@@ -135,6 +144,19 @@ double time_option(const std::string& flag, const std::string& text) {
   return value;
 }
 
+double velocity_option(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double value = -1.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  FREEBOARD_CHECK(used == text.size() && std::isfinite(value) && value >= 0.0, CaseError,
+                  "command line: " << flag << " = '" << text << "': must be a velocity >= 0 in m/s");
+  return value;
+}
+
 Arguments parse(int argc, char** argv) {
   Arguments arguments;
   for (int k = 2; k < argc; ++k) {
@@ -161,6 +183,9 @@ Arguments parse(int argc, char** argv) {
     else if (word == "--void-threshold") arguments.void_threshold = number_option(word, value());
     else if (word == "--gamma-radius") arguments.gamma_radius = integer_option(word, value(), 1, 50);
     else if (word == "--min-core-cells") arguments.min_core_cells = integer_option(word, value(), 1, 100000000);
+    else if (word == "--tracer-threshold") arguments.tracer_threshold = fraction_option(word, value());
+    else if (word == "--interstitial-velocity") arguments.interstitial_velocity = velocity_option(word, value());
+    else if (word == "--tracer") arguments.tracer = value();
     else if (word == "--log") arguments.log = true;
     else if (word == "--quiet" || word == "-q") arguments.quiet = true;
     else if (!word.empty() && word[0] == '-') throw CaseError("command line: unknown option '" + word + "'; see freeboard --help");
@@ -236,14 +261,30 @@ int dispatch(int argc, char** argv) {
     std::optional<int> gamma_radius, min_core_cells;
     if (arguments.gamma_radius) gamma_radius = int(*arguments.gamma_radius);
     if (arguments.min_core_cells) min_core_cells = int(*arguments.min_core_cells);
+    FREEBOARD_CHECK(!arguments.tracer_threshold && !arguments.interstitial_velocity && arguments.tracer.empty(), CaseError,
+                    "command line: --tracer-threshold, --interstitial-velocity and --tracer belong to 'analyse eruptions DIR'");
     return freeboard::app::analyse_vortices({arguments.positional[1], arguments.void_threshold, gamma_radius,
                                              min_core_cells, arguments.quiet, joined(argc, argv)});
   }
+  if (command == "analyse" && arguments.positional.size() == 2 && arguments.positional[0] == "eruptions") {
+    FREEBOARD_CHECK(!arguments.threshold && !arguments.averages_from, CaseError,
+                    "command line: 'analyse eruptions' takes --void-threshold, not --threshold or --averages-from; see freeboard --help");
+    FREEBOARD_CHECK(!arguments.gamma_radius && !arguments.min_core_cells, CaseError,
+                    "command line: --gamma-radius and --min-core-cells belong to 'analyse vortices DIR'");
+    return freeboard::app::analyse_eruptions({arguments.positional[1], arguments.void_threshold, arguments.tracer_threshold,
+                                              arguments.interstitial_velocity, arguments.tracer, arguments.quiet,
+                                              joined(argc, argv)});
+  }
   if (command == "analyse") {
+    FREEBOARD_CHECK(!arguments.tracer_threshold && !arguments.interstitial_velocity && arguments.tracer.empty(),
+                    CaseError, "command line: --tracer-threshold, --interstitial-velocity and --tracer "
+                               "belong to 'analyse eruptions DIR'; see freeboard --help");
     FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
-                    "command line: 'analyse' takes exactly one run directory (or 'vortices' and one); see freeboard --help");
+                    "command line: 'analyse' takes exactly one run directory (or 'vortices' or 'eruptions' and one); "
+                    "see freeboard --help");
     FREEBOARD_CHECK(!arguments.void_threshold && !arguments.gamma_radius && !arguments.min_core_cells, CaseError,
-                    "command line: --void-threshold, --gamma-radius and --min-core-cells belong to 'analyse vortices DIR'");
+                    "command line: --void-threshold, --gamma-radius and --min-core-cells belong to 'analyse vortices DIR' "
+                    "or 'analyse eruptions DIR'");
     return freeboard::app::analyse_snapshots(
         {arguments.positional[0], arguments.threshold, arguments.averages_from, arguments.quiet, joined(argc, argv)});
   }

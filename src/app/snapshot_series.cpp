@@ -14,6 +14,7 @@ SnapshotSeries read_snapshot_series(const std::filesystem::path& run_directory, 
   SnapshotSeries series;
   const bool gas_frames =
       source == SeriesSource::gas_frames_if_any && std::filesystem::exists(run_directory / io::gas_frame_file_name(0));
+  series.is_gas_frames = gas_frames;
   for (std::int64_t k = 0;; ++k) {
     const auto path = run_directory / (gas_frames ? io::gas_frame_file_name(k) : io::particle_snapshot_file_name(k));
     if (!std::filesystem::exists(path)) break;

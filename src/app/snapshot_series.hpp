@@ -19,6 +19,7 @@ namespace freeboard::app {
 
 struct SnapshotSeries {
   std::vector<std::filesystem::path> paths;
+  bool is_gas_frames = false;   // gas_NNNNNN.h5 rather than particles_NNNNNN.h5
   std::string case_text;
   casefile::CaseConfig config;
 };
