@@ -10,7 +10,7 @@
 //                         mean alpha of the class's eruptions
 //   eruptions.h5          the same table as one dataset per column in /eruptions, the release profiles
 //                         q_before, q_after, xi_low, xi_high (eruptions x columns, kg/m^2 and -) and the
-//                         classes in /eruptions/classes, with /run provenance
+//                         class table in /eruptions/classes, with /run provenance
 // NaN stands for what is unknown (alpha without u_i, the features of an eruption without release).
 // Every file is written atomically (io/atomic_file.hpp).
 #pragma once
@@ -21,6 +21,7 @@
 
 #include "diagnostics/eruption_event.hpp"
 #include "diagnostics/release_frequencies.hpp"
+#include "io/column_table.hpp"
 #include "io/provenance.hpp"
 
 namespace freeboard::app {
@@ -34,8 +35,9 @@ struct EruptionReport {
 // The report of `events` with u_i [m/s] (0: unknown).
 EruptionReport eruption_report(std::vector<diagnostics::EruptionEvent> events, double interstitial_minimum_fluidisation_velocity);
 
-void write_eruption_rows(std::ostream& out, const EruptionReport& report);
-void write_class_rows(std::ostream& out, const EruptionReport& report);
+// The two tables: one row per eruption, and one per class (io/column_table.hpp).
+io::ColumnTable eruption_table(const EruptionReport& report);
+io::ColumnTable class_table(const EruptionReport& report);
 
 // eruptions.csv, release_classes.csv and eruptions.h5 into `directory`.
 void write_eruption_files(const std::filesystem::path& directory, const EruptionReport& report, const io::RunProvenance& provenance);

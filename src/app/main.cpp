@@ -105,7 +105,10 @@ long long integer_option(const std::string& flag, const std::string& text, long 
   return value;
 }
 
-double fraction_option(const std::string& flag, const std::string& text) {
+// A real-number option: the whole of `text` must parse to a finite number that `accepts`; otherwise a
+// CaseError naming the option, the text and `rule`.
+template <class Accepts>
+double real_option(const std::string& flag, const std::string& text, Accepts&& accepts, const char* rule) {
   std::size_t used = 0;
   double value = 0.0;
   try {
@@ -113,48 +116,25 @@ double fraction_option(const std::string& flag, const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  FREEBOARD_CHECK(used == text.size() && value > 0.0 && value <= 1.0, CaseError,
-                  "command line: " << flag << " = '" << text << "': must be a number in (0, 1]");
+  FREEBOARD_CHECK(used == text.size() && std::isfinite(value) && accepts(value), CaseError,
+                  "command line: " << flag << " = '" << text << "': must be " << rule);
   return value;
+}
+
+double fraction_option(const std::string& flag, const std::string& text) {
+  return real_option(flag, text, [](double value) { return value > 0.0 && value <= 1.0; }, "a number in (0, 1]");
 }
 
 double number_option(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  FREEBOARD_CHECK(used == text.size() && std::isfinite(value), CaseError,
-                  "command line: " << flag << " = '" << text << "': must be a number");
-  return value;
+  return real_option(flag, text, [](double) { return true; }, "a number");
 }
 
 double time_option(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double value = -1.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  FREEBOARD_CHECK(used == text.size() && std::isfinite(value) && value >= 0.0, CaseError,
-                  "command line: " << flag << " = '" << text << "': must be a time >= 0 in seconds");
-  return value;
+  return real_option(flag, text, [](double value) { return value >= 0.0; }, "a time >= 0 in seconds");
 }
 
 double velocity_option(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double value = -1.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  FREEBOARD_CHECK(used == text.size() && std::isfinite(value) && value >= 0.0, CaseError,
-                  "command line: " << flag << " = '" << text << "': must be a velocity >= 0 in m/s");
-  return value;
+  return real_option(flag, text, [](double value) { return value >= 0.0; }, "a velocity >= 0 in m/s");
 }
 
 Arguments parse(int argc, char** argv) {

@@ -20,7 +20,7 @@ struct ColumnSpec {
 io::ColumnTable build(const std::vector<ColumnSpec>& specs, std::size_t n_rows,
                       const std::function<std::vector<double>(std::size_t)>& row) {
   io::ColumnTable table;
-  for (const ColumnSpec& spec : specs) table.columns.push_back({spec.name, spec.unit, spec.kind, {}});
+  for (const ColumnSpec& spec : specs) table.columns.push_back({spec.name, spec.unit, spec.kind, {}, {}});
   for (std::size_t k = 0; k < n_rows; ++k) {
     const std::vector<double> values = row(k);
     for (std::size_t c = 0; c < specs.size(); ++c) table.columns[c].values.push_back(values[c]);

@@ -5,8 +5,9 @@
 // Each column has a name (the CSV header and the HDF5 dataset name, its unit spelled into it as in every
 // Freeboard CSV: `time_s`, `centre_x_m`), an SI unit for the dataset's `unit` attribute, and a kind:
 // `integer` (ids, counts, flags; CSV as integers, HDF5 int64), `real` (CSV with 9 significant digits,
-// HDF5 float64) or `time` (17 digits, so that a time read back is the time written). All columns hold
-// the same number of rows. Deliberately not here: which tables exist (their builders, e.g.
+// HDF5 float64), `time` (17 digits, so that a time read back is the time written) or `text` (labels;
+// CSV as written, HDF5 fixed-length strings, held in `texts` instead of `values`). All columns hold the
+// same number of rows. Deliberately not here: which tables exist (their builders, e.g.
 // app/vortex_tables.hpp) and the files around them.
 #pragma once
 
@@ -18,18 +19,20 @@
 
 namespace freeboard::io {
 
-enum class ColumnKind { integer, real, time };
+enum class ColumnKind { integer, real, time, text };
 
 struct TableColumn {
   std::string name;
   std::string unit;            // SI, "1" for dimensionless numbers, ids and counts
   ColumnKind kind = ColumnKind::real;
-  std::vector<double> values;
+  std::vector<double> values;        // every kind but text
+  std::vector<std::string> texts;    // text
+  std::size_t n_rows() const { return kind == ColumnKind::text ? texts.size() : values.size(); }
 };
 
 struct ColumnTable {
   std::vector<TableColumn> columns;
-  std::size_t n_rows() const { return columns.empty() ? 0 : columns.front().values.size(); }
+  std::size_t n_rows() const { return columns.empty() ? 0 : columns.front().n_rows(); }
 };
 
 // The header line and one line per row.

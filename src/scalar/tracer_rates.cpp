@@ -31,15 +31,7 @@ void TracerRates::store_rate(int tracer, double* rate) const {
 }
 
 void TracerRates::advection(double tau, const double* state, double* rate) {
-  load_density(tau);
-  for (int tracer = 0; tracer < m_layout.n_tracers; ++tracer) {
-    load_mass_fraction(tracer, state);
-    fill_mass_fraction_ghosts(m_topology, *m_inputs.mass_flux, (*m_inputs.inflow_mass_fraction)[tracer], m_mass_fraction);
-    const BoundaryFlow boundary = add_advection_rate(m_topology, m_limiter, *m_inputs.mass_flux, m_mass_fraction, m_rate);
-    store_rate(tracer, rate);
-    rate[m_layout.injected_entry(tracer)] = boundary.inflow;
-    rate[m_layout.outflow_entry(tracer)] = boundary.outflow;
-  }
+  advection_and_maybe_diffusion(tau, state, rate, false);
 }
 
 void TracerRates::diffusion(double tau, const double* state, double* rate, DiffusionPart part) {
@@ -55,13 +47,19 @@ void TracerRates::diffusion(double tau, const double* state, double* rate, Diffu
 }
 
 void TracerRates::total(double tau, const double* state, double* rate) {
+  advection_and_maybe_diffusion(tau, state, rate, true);
+}
+
+void TracerRates::advection_and_maybe_diffusion(double tau, const double* state, double* rate, bool with_diffusion) {
   load_density(tau);
   for (int tracer = 0; tracer < m_layout.n_tracers; ++tracer) {
     load_mass_fraction(tracer, state);
     fill_mass_fraction_ghosts(m_topology, *m_inputs.mass_flux, (*m_inputs.inflow_mass_fraction)[tracer], m_mass_fraction);
     const BoundaryFlow boundary = add_advection_rate(m_topology, m_limiter, *m_inputs.mass_flux, m_mass_fraction, m_rate);
-    const double diffused_in = add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density, m_mass_fraction,
-                                                  m_fixed_sides[tracer], DiffusionPart::full, m_rate);
+    const double diffused_in =
+        with_diffusion ? add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density, m_mass_fraction,
+                                            m_fixed_sides[tracer], DiffusionPart::full, m_rate)
+                       : 0.0;
     store_rate(tracer, rate);
     rate[m_layout.injected_entry(tracer)] = boundary.inflow + diffused_in;
     rate[m_layout.outflow_entry(tracer)] = boundary.outflow;

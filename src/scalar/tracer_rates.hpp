@@ -65,6 +65,8 @@ class TracerRates {
   void mass_fraction_range(double tau, const double* state, double& smallest, double& largest);
 
  private:
+  // The advective rate and boundary flows, plus the diffusive rate when `with_diffusion`.
+  void advection_and_maybe_diffusion(double tau, const double* state, double* rate, bool with_diffusion);
   void load_density(double tau);
   void load_mass_fraction(int tracer, const double* state);
   void store_rate(int tracer, double* rate) const;

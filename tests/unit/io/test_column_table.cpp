@@ -14,9 +14,9 @@ using namespace freeboard;
 namespace {
 
 io::ColumnTable two_rows() {
-  return {{{"track", "1", io::ColumnKind::integer, {3.0, 12.0}},
-           {"time_s", "s", io::ColumnKind::time, {0.1, 0.30000000000000004}},
-           {"centre_x_m", "m", io::ColumnKind::real, {0.0123456789012, -2.5e-3}}}};
+  return {{{"track", "1", io::ColumnKind::integer, {3.0, 12.0}, {}},
+           {"time_s", "s", io::ColumnKind::time, {0.1, 0.30000000000000004}, {}},
+           {"centre_x_m", "m", io::ColumnKind::real, {0.0123456789012, -2.5e-3}, {}}}};
 }
 
 }  // namespace
@@ -46,4 +46,24 @@ TEST_CASE("a column table with columns of different lengths is refused", "[unit]
   ragged.columns[1].values.pop_back();
   std::ostringstream csv;
   CHECK_THROWS_AS(io::write_csv(csv, ragged), Error);
+}
+
+TEST_CASE("a text column is written as it is to CSV and as strings to HDF5", "[unit][io]") {
+  io::ColumnTable table = two_rows();
+  table.columns.push_back({"class", "1", io::ColumnKind::text, {}, {"P2", "unclassified-intermediate"}});
+  std::ostringstream csv;
+  io::write_csv(csv, table);
+  CHECK(csv.str() == "track,time_s,centre_x_m,class\n3,0.10000000000000001,0.0123456789,P2\n"
+                     "12,0.30000000000000004,-0.0025,unclassified-intermediate\n");
+  testing::TemporaryDirectory directory("column_table_text");
+  {
+    io::File file = io::File::create(directory / "table.h5");
+    io::write_table_group(file.root(), "eruptions", table, "eruption");
+    file.close();
+  }
+  const io::File file = io::File::open_read_only(directory / "table.h5");
+  CHECK(io::read_string_array_dataset(file.root().open_group("eruptions"), "class") ==
+        std::vector<std::string>{"P2", "unclassified-intermediate"});
+  table.columns.back().texts.pop_back();
+  CHECK_THROWS_AS(io::write_csv(csv, table), Error);
 }
