@@ -46,20 +46,27 @@ double frame_time(const std::filesystem::path& path) {
   return io::read_double_attribute(file.root().open_group("gas"), "time");
 }
 
+// Runs `first` in a fresh `directory` for 53 gas steps (to 5.3 ms, stopped with a checkpoint) and
+// returns the options that resume it.
+app::RunOptions run_and_stop(const std::filesystem::path& directory, const std::string& first) {
+  std::filesystem::remove_all(directory);
+  app::RunOptions run;
+  run.output_directory = directory;
+  run.quiet = true;
+  run.max_steps = 53;
+  REQUIRE(app::run_case(casefile::read_case_text(first, "first.toml"), run) == 0);
+  run.resume = true;
+  run.max_steps = 0;
+  return run;
+}
+
 }  // namespace
 
 TEST_CASE("gas frames come at every multiple of their interval, across a resume with a new interval",
           "[regression][io]") {
   omp_set_num_threads(1);
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_gas_frames_test";
-  std::filesystem::remove_all(directory);
-  app::RunOptions run;
-  run.output_directory = directory;
-  run.quiet = true;
-  run.max_steps = 53;   // stop at 5.3 ms with a checkpoint
-  REQUIRE(app::run_case(casefile::read_case_text(case_text(2e-3), "first.toml"), run) == 0);
-  run.resume = true;
-  run.max_steps = 0;
+  const app::RunOptions run = run_and_stop(directory, case_text(2e-3));
   REQUIRE(app::run_case(casefile::read_case_text(case_text(1e-3), "second.toml"), run) == 0);
 
   // 0, 2, 4 ms before the stop; 6, 7, ..., 12 ms after it.
@@ -81,14 +88,7 @@ TEST_CASE("gas frames come at every multiple of their interval, across a resume 
 TEST_CASE("a resume with a later averages.start_time averages afresh from it", "[regression][diagnostics]") {
   omp_set_num_threads(1);
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_resume_averages_test";
-  std::filesystem::remove_all(directory);
-  app::RunOptions run;
-  run.output_directory = directory;
-  run.quiet = true;
-  run.max_steps = 53;   // stop at 5.3 ms, 3.3 ms into the first window
-  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002), "first.toml"), run) == 0);
-  run.resume = true;
-  run.max_steps = 0;
+  const app::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002));   // 3.3 ms into the first window
   // The command line's check: the later start time is accepted, a change to the physics is refused.
   const auto checkpoint = directory / "checkpoint.h5";
   const casefile::CaseConfig later = casefile::read_case_text(case_text(0.0, 0.008), "second.toml");
