@@ -16,91 +16,146 @@ double event_step_fraction(double overlap, double normal_speed, double time_step
   return normal_speed < 0.0 ? std::max(0.0, 1.0 - overlap / (normal_speed * time_step)) : 0.5;
 }
 
-// Forces of the contacts in row i; partner forces are written directly (the colouring makes it safe).
-void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, std::span<const Wall> walls,
-                    const ContactLaws& laws, double time_step, ContactStatistics& statistics) {
-  const Vec3 xi = particles.position[i];
-  const Vec3 vi = particles.velocity[i];
-  const Vec3 wi = particles.angular_velocity[i];
-  const double ri = particles.radius[i];
-  const double mi = particles.mass[i];
-  // Damping of a pair of equal masses and of the walls, computed once per row: in a monodisperse bed
-  // this saves a division and a square root per contact.
-  const double equal_mass_damping = laws.particle_particle.normal_damping(0.5 * mi);
-  const double wall_damping = laws.particle_wall.normal_damping(mi);
-  Vec3 force_i, torque_i;
-  // Row-local tallies: updating `statistics` through the reference would force a store and reload
-  // per contact, since the compiler cannot rule out that it aliases the force arrays.
-  std::int64_t n_contacts = 0, n_wall_contacts = 0;
-  double largest_overlap = statistics.largest_overlap;
+// The contacts of one row i: its particle's state and law constants loaded once, the row's force and
+// torque and its tallies accumulated locally. Partner forces are written directly (the colouring makes
+// that safe).
+class RowForces {
+ public:
+  RowForces(std::uint32_t i, Particles& particles, std::span<const Wall> walls, const ContactLaws& laws,
+            double time_step, double largest_overlap)
+      : m_position(particles.position.data()),
+        m_velocity(particles.velocity.data()),
+        m_angular_velocity(particles.angular_velocity.data()),
+        m_radius(particles.radius.data()),
+        m_mass(particles.mass.data()),
+        m_force(particles.force.data()),
+        m_torque(particles.torque.data()),
+        m_walls(walls),
+        m_laws(laws),
+        m_time_step(time_step),
+        m_xi(m_position[i]),
+        m_vi(m_velocity[i]),
+        m_wi(m_angular_velocity[i]),
+        m_ri(m_radius[i]),
+        m_mi(m_mass[i]),
+        // Damping of a pair of equal masses and of the walls, computed once per row: in a monodisperse
+        // bed this saves a division and a square root per contact.
+        m_equal_mass_damping(laws.particle_particle.normal_damping(0.5 * m_mi)),
+        m_wall_damping(laws.particle_wall.normal_damping(m_mi)),
+        m_largest_overlap(largest_overlap) {}
 
-  for (std::uint32_t entry = list.row_begin(i); entry < list.row_end(i); ++entry) {
+  // Adds the force of one entry whose flag is `was_in_contact` (known per part of the row, so the
+  // compiler specialises the two loops). Returns whether the contact began or ended.
+  template <bool was_in_contact>
+  bool add(NeighbourList& list, std::uint32_t entry) {
     const std::uint32_t j = list.partner(entry);
-    const bool was_in_contact = list.in_contact(entry);
     const bool is_wall = is_wall_partner(j);
     Vec3 normal, relative_velocity;
     double overlap, normal_damping, partner_radius = 0.0;
     const LinearSpringDashpot* law;
     if (is_wall) {
-      const Wall& wall = walls[j - wall_partner(0)];
-      overlap = ri - dot(xi - wall.point, wall.normal);
-      if (overlap <= 0.0 && !was_in_contact) continue;
+      const Wall& wall = m_walls[j - wall_partner(0)];
+      overlap = m_ri - dot(m_xi - wall.point, wall.normal);
+      if (!was_in_contact && overlap <= 0.0) return false;
       normal = -wall.normal;
-      relative_velocity = vi + cross(ri * wi, normal);
-      normal_damping = wall_damping;
-      law = &laws.particle_wall;
+      relative_velocity = m_vi + cross(m_ri * m_wi, normal);
+      normal_damping = m_wall_damping;
+      law = &m_laws.particle_wall;
     } else {
-      const Vec3 d = particles.position[j] - xi;
-      const double rj = particles.radius[j];
+      const Vec3 d = m_position[j] - m_xi;
+      const double rj = m_radius[j];
       const double distance_squared = dot(d, d);
-      const double touching = ri + rj;
-      if (distance_squared >= touching * touching && !was_in_contact) continue;
+      const double touching = m_ri + rj;
+      if (!was_in_contact && distance_squared >= touching * touching) return false;
       const double distance = std::sqrt(distance_squared);
       normal = (1.0 / distance) * d;
       overlap = touching - distance;
       partner_radius = rj;
-      relative_velocity = vi - particles.velocity[j] + cross(ri * wi + rj * particles.angular_velocity[j], normal);
-      const double mj = particles.mass[j];
-      normal_damping = mj == mi ? equal_mass_damping : laws.particle_particle.normal_damping(mi * mj / (mi + mj));
-      law = &laws.particle_particle;
+      relative_velocity = m_vi - m_velocity[j] + cross(m_ri * m_wi + rj * m_angular_velocity[j], normal);
+      const double mj = m_mass[j];
+      normal_damping = mj == m_mi ? m_equal_mass_damping : m_laws.particle_particle.normal_damping(m_mi * mj / (m_mi + mj));
+      law = &m_laws.particle_particle;
     }
 
     Vec3 force, tangential_force;
     const double normal_speed = dot(relative_velocity, normal);  // > 0 approaching
-    if (overlap > 0.0) {
-      if (is_wall) ++n_wall_contacts;
-      else ++n_contacts;
-      largest_overlap = std::max(largest_overlap, overlap);
+    const bool touches = overlap > 0.0;
+    if (touches) {
+      if (is_wall) ++m_n_wall_contacts;
+      else ++m_n_contacts;
+      m_largest_overlap = std::max(m_largest_overlap, overlap);
       Vec3 spring = list.displacement(entry);
-      force = law->force(overlap, normal, relative_velocity, normal_damping, time_step, !was_in_contact, spring,
+      force = law->force(overlap, normal, relative_velocity, normal_damping, m_time_step, !was_in_contact, spring,
                          tangential_force);
       list.set_displacement(entry, spring);
-    } else if (was_in_contact) {
+    } else {
       list.set_displacement(entry, Vec3{});
     }
-    if ((overlap > 0.0) != was_in_contact) {
-      const double step_fraction = event_step_fraction(overlap, normal_speed, time_step);
+    if (touches != was_in_contact) {
+      const double step_fraction = event_step_fraction(overlap, normal_speed, m_time_step);
       Vec3 tangential_jump;
       const Vec3 jump = law->event_jump(normal, relative_velocity, normal_damping, tangential_jump);
       force += (step_fraction - 0.5) * jump;
       tangential_force += (step_fraction - 0.5) * tangential_jump;
-      list.set_in_contact(entry, overlap > 0.0);
+      list.set_in_contact(entry, touches);
     }
 
     const Vec3 normal_cross_tangential = cross(normal, tangential_force);
-    force_i += force;
-    torque_i += ri * normal_cross_tangential;
+    m_force_i += force;
+    m_torque_i += m_ri * normal_cross_tangential;
     if (!is_wall) {
       // Torque on j: R_j (-n) × (-F_t) = R_j n × F_t.
-      particles.force[j] -= force;
-      particles.torque[j] += partner_radius * normal_cross_tangential;
+      m_force[j] -= force;
+      m_torque[j] += partner_radius * normal_cross_tangential;
     }
+    return touches != was_in_contact;
   }
-  particles.force[i] += force_i;
-  particles.torque[i] += torque_i;
-  statistics.n_contacts += n_contacts;
-  statistics.n_wall_contacts += n_wall_contacts;
-  statistics.largest_overlap = largest_overlap;
+
+  // Adds the row's own force and torque and its tallies.
+  void finish(std::uint32_t i, ContactStatistics& statistics) const {
+    m_force[i] += m_force_i;
+    m_torque[i] += m_torque_i;
+    statistics.n_contacts += m_n_contacts;
+    statistics.n_wall_contacts += m_n_wall_contacts;
+    statistics.largest_overlap = m_largest_overlap;
+  }
+
+ private:
+  // Raw restrict pointers: the contact-flag store is a byte store, which may alias anything, so through
+  // the vectors the compiler would reload every array's address after it, once per contact.
+  const Vec3* __restrict m_position;
+  const Vec3* __restrict m_velocity;
+  const Vec3* __restrict m_angular_velocity;
+  const double* __restrict m_radius;
+  const double* __restrict m_mass;
+  Vec3* __restrict m_force;
+  Vec3* __restrict m_torque;
+  std::span<const Wall> m_walls;
+  const ContactLaws& m_laws;
+  double m_time_step;
+  Vec3 m_xi, m_vi, m_wi;
+  double m_ri, m_mi;
+  double m_equal_mass_damping, m_wall_damping;
+  Vec3 m_force_i, m_torque_i;
+  // Row-local tallies: updating `statistics` through a reference would force a store and reload per
+  // contact, since the compiler cannot rule out that it aliases the force arrays.
+  std::int64_t m_n_contacts = 0, m_n_wall_contacts = 0;
+  double m_largest_overlap;
+};
+
+// Forces of the contacts in row i: the entries in contact at the last evaluation, then the near
+// misses (see NeighbourList), after which the row is reordered if a contact began or ended.
+void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, std::span<const Wall> walls,
+                    const ContactLaws& laws, double time_step, ContactStatistics& statistics) {
+  RowForces row(i, particles, walls, laws, time_step, statistics.largest_overlap);
+  bool order_changed = false;
+  const std::uint32_t contacts_end = list.contacts_end(i);
+  for (std::uint32_t entry = list.row_begin(i); entry < contacts_end; ++entry)
+    order_changed |= row.add<true>(list, entry);
+  for (std::uint32_t entry = contacts_end; entry < list.row_end(i); ++entry)
+    order_changed |= row.add<false>(list, entry);
+  if (order_changed) list.order_row(i);
+  row.finish(i, statistics);
 }
 
 void merge(ContactStatistics& into, const ContactStatistics& part) {

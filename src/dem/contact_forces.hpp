@@ -5,6 +5,9 @@
 // updating each pair's tangential spring in the neighbour list, and the one-off impulse correction of
 // a contact that began or ended within the step (contact_law.hpp). A pair of particles is visited once
 // (half list); the force on j is minus the force on i, so linear momentum is conserved to round-off.
+// Each row is walked in its two parts (NeighbourList): the contacts of the last evaluation, which are
+// evaluated without a test, then the near misses, which are skipped unless they now touch. Mixing the
+// two in one loop cost a mispredicted branch on about every second entry (a fifth of the step time, measured).
 //
 // Threads: the slots are cut into NeighbourList::n_blocks blocks and processed in two colours (even
 // blocks, then odd blocks). When every partner of block b lies in blocks b and b + 1, blocks of one

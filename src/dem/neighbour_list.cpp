@@ -46,6 +46,9 @@ void NeighbourList::build_from_reference(const Particles& particles, std::span<c
     for (int a = 0; a < 3; ++a) reference[i][a] = double(m_reference_position[3 * i + a]);
   search(particles, reference, walls, grid);
   restore_history(particles, history);
+  m_contact_count.assign(n_rows(), 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t row = 0; row < n_rows(); ++row) order_row(row);
   cut_blocks();
   ++m_n_builds;
 }
@@ -152,6 +155,26 @@ void NeighbourList::restore_history(const Particles& particles, std::span<const 
   }
 }
 
+void NeighbourList::order_row(std::size_t row) {
+  const std::uint32_t begin = m_row_start[row], end = m_row_start[row + 1];
+  // Sort key: contacts before near misses, then the partner; rows hold a handful of entries, so an
+  // insertion sort that moves the three arrays together is the cheapest.
+  auto comes_before = [this](std::uint32_t a, std::uint32_t b) {
+    if (m_in_contact[a] != m_in_contact[b]) return m_in_contact[a] > m_in_contact[b];
+    return m_partner[a] < m_partner[b];
+  };
+  std::uint16_t n_touching = 0;
+  for (std::uint32_t e = begin; e < end; ++e) {
+    n_touching += m_in_contact[e];
+    for (std::uint32_t k = e; k > begin && comes_before(k, k - 1); --k) {
+      std::swap(m_partner[k], m_partner[k - 1]);
+      std::swap(m_displacement[k], m_displacement[k - 1]);
+      std::swap(m_in_contact[k], m_in_contact[k - 1]);
+    }
+  }
+  m_contact_count[row] = n_touching;
+}
+
 void NeighbourList::cut_blocks() {
   const std::size_t n = n_rows();
   m_block_start.resize(n_blocks + 1);
@@ -203,6 +226,7 @@ std::vector<ContactRecord> NeighbourList::export_history(const Particles& partic
 std::size_t NeighbourList::bytes() const {
   return m_row_start.capacity() * sizeof(std::uint32_t) + m_partner.capacity() * sizeof(std::uint32_t) +
          m_displacement.capacity() * sizeof(SpringStore) + m_in_contact.capacity() +
+         m_contact_count.capacity() * sizeof(std::uint16_t) +
          m_reference_position.capacity() * sizeof(float) +
          m_block_start.capacity() * sizeof(std::uint32_t);
 }

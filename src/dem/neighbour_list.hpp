@@ -7,7 +7,11 @@
 // between them), which `needs_rebuild` tests.
 //
 // Each entry also remembers whether the pair was in contact at the last force evaluation, so that the
-// force loop can tell a contact that begins or ends (see contact_forces.hpp). Contact history survives
+// force loop can tell a contact that begins or ends (see contact_forces.hpp). Within a row the entries
+// in contact come first, each part in ascending partner order (`order_row` restores this after flags
+// change): the force loop then runs over the contacts and over the near misses as two loops without
+// an unpredictable touching-or-not branch, and the order is a function of the build and the flags
+// alone, so a list restored from a checkpoint visits the entries exactly as the running one did. Contact history survives
 // rebuilds and re-sorts through ContactRecords keyed by stable ids: before a rebuild the entries in
 // contact are exported with their springs, after it they are looked up by id.
 //
@@ -67,7 +71,12 @@ class NeighbourList {
     m_displacement[entry] = {{float(spring[0]), float(spring[1]), float(spring[2])}};
   }
   bool in_contact(std::size_t entry) const { return m_in_contact[entry] != 0; }
+  // Changes an entry's flag; the row's order is restored only by order_row.
   void set_in_contact(std::size_t entry, bool touching) { m_in_contact[entry] = touching ? 1 : 0; }
+  // End of the row's leading entries in contact: [row_begin, contacts_end) touch, the rest do not.
+  std::uint32_t contacts_end(std::size_t row) const { return m_row_start[row] + m_contact_count[row]; }
+  // Puts the row's entries in contact first, each part in ascending partner order.
+  void order_row(std::size_t row);
   std::int64_t n_builds() const { return m_n_builds; }
 
   // First slot of block b (b = 0 .. n_blocks); block b is [block_start(b), block_start(b + 1)).
@@ -95,6 +104,7 @@ class NeighbourList {
   std::vector<std::uint32_t> m_partner;
   std::vector<SpringStore> m_displacement;
   std::vector<std::uint8_t> m_in_contact;
+  std::vector<std::uint16_t> m_contact_count;  // entries in contact per row
   std::vector<float> m_reference_position;  // x, y, z per slot at the build; float suffices for skin/2
   std::vector<std::uint32_t> m_block_start;
   bool m_blocks_are_independent = false;

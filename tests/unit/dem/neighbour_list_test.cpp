@@ -1,5 +1,6 @@
 // The Verlet list finds exactly the pairs of a brute-force search, before and after moves, rebuilds
-// and re-sorts, and carries every contact spring to the same pair of ids.
+// and re-sorts, carries every contact spring to the same pair of ids, and keeps each row's contacts
+// first in an order that a list restored from a checkpoint reproduces.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <utility>
 
 #include "core/random.hpp"
+#include "dem/contact_forces.hpp"
 #include "dem/neighbour_list.hpp"
 #include "support/dem_builders.hpp"
 
@@ -119,4 +121,49 @@ TEST_CASE("contact springs follow their pair of ids through a rebuild with re-so
       ++checked;
     }
   CHECK(checked == history.size());
+}
+
+TEST_CASE("rows keep their contacts first, and a restored list visits the entries in the same order",
+          "[unit][dem][neighbour]") {
+  const double box = 12.0 * testing::paper_diameter;
+  const Vec3 size{{box, box, box}};
+  const double skin = 0.2 * testing::paper_diameter;
+  const dem::CellGrid grid(size, 1.2 * testing::paper_diameter + skin);
+  const auto walls = dem::slab_walls(size, true);
+  dem::Particles p = random_cloud(7, 1500, box);
+  dem::NeighbourList list(skin);
+  list.build(p, walls, grid, {});
+  const dem::ContactParameters parameters;
+  const dem::ContactLaws laws{dem::LinearSpringDashpot(parameters), dem::LinearSpringDashpot(parameters)};
+  SplitMix64 random(3);
+  std::int64_t changed_rows = 0;
+  for (int step = 0; step < 6; ++step) {
+    std::vector<std::uint8_t> before(list.n_entries());
+    for (std::size_t e = 0; e < list.n_entries(); ++e) before[e] = list.in_contact(e);
+    std::fill(p.force.begin(), p.force.end(), Vec3{});
+    std::fill(p.torque.begin(), p.torque.end(), Vec3{});
+    dem::add_contact_forces(p, list, walls, laws, 2.5e-6);
+    for (std::size_t e = 0; e < list.n_entries(); ++e) changed_rows += before[e] != list.in_contact(e);
+    // Moves within skin/2 in total, so that contacts begin and end without a rebuild.
+    for (auto& x : p.position)
+      for (int a = 0; a < 3; ++a) x[a] += random.uniform(-0.04, 0.04) * skin;
+  }
+  REQUIRE_FALSE(list.needs_rebuild(p));
+  REQUIRE(changed_rows > 100);  // the reordering was exercised
+
+  for (std::size_t i = 0; i < list.n_rows(); ++i) {
+    for (std::uint32_t e = list.row_begin(i); e < list.row_end(i); ++e) {
+      CHECK(list.in_contact(e) == (e < list.contacts_end(i)));
+      const bool same_part = e > list.row_begin(i) && list.in_contact(e) == list.in_contact(e - 1);
+      if (same_part) CHECK(list.partner(e - 1) < list.partner(e));
+    }
+  }
+  dem::NeighbourList restored(skin);
+  restored.restore(p, walls, grid, list.export_history(p), list.reference_position());
+  REQUIRE(restored.n_entries() == list.n_entries());
+  std::size_t differing = 0;
+  for (std::size_t e = 0; e < list.n_entries(); ++e)
+    differing += restored.partner(e) != list.partner(e) || restored.in_contact(e) != list.in_contact(e) ||
+                 restored.displacement(e) != list.displacement(e);
+  CHECK(differing == 0);
 }
