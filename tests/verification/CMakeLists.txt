@@ -18,3 +18,9 @@ freeboard_add_tests(test_verification_scalar LABEL verification
 freeboard_add_tests(test_verification_diagnostics LABEL verification
   SOURCES vortex_cavity_test.cpp
   LIBS freeboard_diagnostics freeboard_flow)
+
+# The analysis scripts' own checks on synthetic frames (Debian's Python with numpy, h5py and matplotlib,
+# which scripts/install-deps.sh installs): the PLIF-like counts of analysis/plot_eruption_plif.py.
+add_test(NAME verification:analysis-eruption-plif
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/plot_eruption_plif.py --self-test)
+set_tests_properties(verification:analysis-eruption-plif PROPERTIES LABELS verification)
