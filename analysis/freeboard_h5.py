@@ -26,13 +26,16 @@ def has_gas(path):
 def read_gas(path):
     """Gas fields of a snapshot: dict with 'time' [s], 'cells' (nx, ny, nz), 'origin' and 'spacing' [m],
     the cell fields void_fraction, pressure, density as (nz, ny, nx) arrays, interstitial_velocity and
-    superficial_velocity as (nz, ny, nx, 3), velocity_x/_y/_z on their faces, and 'x', 'y' the cell-centre
-    coordinates [m] along x and y."""
+    superficial_velocity as (nz, ny, nx, 3), velocity_x/_y/_z on their faces, 'x', 'y' the cell-centre
+    coordinates [m] along x and y, and, in gas frames that have it, particle_velocity (nz, ny, nx, 3; NaN
+    where no particle lies)."""
     with h5py.File(path, "r") as f:
         group = f["gas"]
         data = {name: np.asarray(group[name]) for name in
                 ("cells", "origin", "spacing", "void_fraction", "pressure", "density", "velocity_x",
                  "velocity_y", "velocity_z", "interstitial_velocity", "superficial_velocity")}
+        if "particle_velocity" in group:
+            data["particle_velocity"] = np.asarray(group["particle_velocity"])
         data["time"] = float(group.attrs["time"])
     for axis, name in enumerate("xy"):
         data[name] = data["origin"][axis] + (np.arange(data["cells"][axis]) + 0.5) * data["spacing"][axis]

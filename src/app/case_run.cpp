@@ -15,6 +15,7 @@
 #include "app/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/wall_clock.hpp"
+#include "diagnostics/particle_cell_velocity.hpp"
 #include "io/atomic_file.hpp"
 #include "io/average_fields.hpp"
 #include "io/gas_fields.hpp"
@@ -108,14 +109,17 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
       };
     io::write_particle_snapshot(path, dem.particles(), dem.time(), dem.step_count(), provenance, gas_fields);
   };
-  // Gas frames: /gas and the tracers alone, at the multiples of their interval (the interval may change
-  // on a resume, so the next frame time follows from the time, the numbering from the checkpoint).
+  // Gas frames: /gas, the cell particle velocity (for the dome's motion in the eruption analysis) and the
+  // tracers, without the particles, at the multiples of their interval (the interval may change on a
+  // resume, so the next frame time follows from the time, the numbering from the checkpoint).
   std::int64_t& n_gas_frames = loop.counters["gas_frames"];
   const double gas_frame_interval = simulation->has_gas() ? config.output.gas_frame_interval : 0.0;
   auto write_gas_frame = [&] {
     io::write_hdf5_atomically(out / io::gas_frame_file_name(n_gas_frames++), [&](const io::File& file) {
       io::write_run_provenance(file, provenance);
-      io::write_gas_fields(file, simulation->gas().grid(), simulation->gas().state());
+      const StaggeredGrid& grid = simulation->gas().grid();
+      io::write_gas_fields(file, grid, simulation->gas().state());
+      io::write_particle_velocity(file, grid, diagnostics::cell_particle_velocity(grid, simulation->dem().particles()));
       if (simulation->has_tracers()) io::write_tracer_fields(file, simulation->tracers());
     });
   };

@@ -4,8 +4,8 @@
 // OUT/checkpoint.h5 with --resume; then step to run.end_time writing
 //   - a snapshot particles_NNNNNN.h5 every output.snapshot_interval (particles, and /gas for the
 //     coupled model) with the XDMF index particles.xmf rewritten after each;
-//   - with output.gas_frame_interval > 0 (coupled), a gas frame gas_NNNNNN.h5 (/gas and the tracers,
-//     no particles) at every multiple of it;
+//   - with output.gas_frame_interval > 0 (coupled), a gas frame gas_NNNNNN.h5 (/gas with the cell
+//     particle velocity, and the tracers; no particles) at every multiple of it;
 //   - the full-state checkpoint checkpoint.h5 every output.checkpoint_interval (app/run_checkpoint.hpp);
 //   - for the coupled model, one line per gas step in flow_steps.csv (outer iterations, residuals,
 //     Courant number, wall time of DEM, coupling and gas, and the tracer integrator's statistics);

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "core/sphere.hpp"
+#include "diagnostics/particle_cell_velocity.hpp"
 #include "flow/cell_centred_velocity.hpp"
 
 namespace freeboard::diagnostics {
@@ -32,18 +32,8 @@ void TimeAverages::add_sample(double time, double time_step, const flow::FlowSta
       m_sums.superficial_velocity[3 * k + a] += time_step * superficial[a];
     }
   });
-  // In slot order: the sums are bitwise reproducible for a given run, which is what a restart needs.
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    Index3 cell;
-    for (int a = 0; a < 3; ++a) {
-      const int found = int(std::floor((particles.position[i][a] - m_grid.origin[a]) / m_grid.spacing[a]));
-      cell[a] = std::min(std::max(found, 0), m_grid.n_cells[a] - 1);
-    }
-    const long k = m_grid.linear_index(cell);
-    const double volume = time_step * sphere_volume(particles.radius[i]);
-    m_sums.particle_volume[k] += volume;
-    for (int a = 0; a < 3; ++a) m_sums.particle_momentum[3 * k + a] += volume * particles.velocity[i][a];
-  }
+  // The deposition goes in slot order: the sums are bitwise reproducible for a given run, which a restart needs.
+  deposit_particle_momentum(m_grid, particles, time_step, m_sums.particle_volume, m_sums.particle_momentum);
   if (m_sums.n_samples == 0) m_sums.first_sample_time = time;
   m_sums.last_sample_time = time;
   m_sums.sampled_time += time_step;
@@ -74,10 +64,7 @@ TimeAverageFields TimeAverages::means() const {
   fields.void_fraction = mean(m_sums.void_fraction);
   fields.interstitial_velocity = mean(m_sums.interstitial_velocity);
   fields.superficial_velocity = mean(m_sums.superficial_velocity);
-  fields.particle_velocity.assign(m_sums.particle_momentum.size(), nan);
-  for (std::size_t k = 0; k < m_sums.particle_volume.size(); ++k)
-    if (m_sums.particle_volume[k] > 0.0)
-      for (int a = 0; a < 3; ++a) fields.particle_velocity[3 * k + a] = m_sums.particle_momentum[3 * k + a] / m_sums.particle_volume[k];
+  fields.particle_velocity = mean_particle_velocity(m_sums.particle_volume, m_sums.particle_momentum);
   return fields;
 }
 

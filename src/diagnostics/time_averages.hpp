@@ -6,7 +6,8 @@
 // interstitial and superficial gas velocity u and U at cell centres (flow/cell_centred_velocity.hpp).
 // The particle velocity is the solids-volume-weighted average of the particles whose centres lie in a
 // cell, <v_p> = sum dt sum_i V_i v_i / sum dt sum_i V_i (the mass-weighted mean velocity of the solids
-// that passed through the cell), NaN where no particle ever was. The running sums are the state; they
+// that passed through the cell), NaN where no particle ever was, deposited by the same function as the
+// instantaneous particle velocity of a gas frame (particle_cell_velocity.hpp). The running sums are the state; they
 // are saved in checkpoints as they are, so a resumed run averages on bit for bit.
 // Deliberately not here: files (io/average_fields.hpp), bubbles and other instantaneous diagnostics.
 #pragma once

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/error.hpp"
 #include "flow/cell_centred_velocity.hpp"
 #include "io/grid_datasets.hpp"
 #include "io/hdf5_attribute.hpp"
@@ -62,6 +63,14 @@ void write_gas_fields(const File& file, const StaggeredGrid& grid, const flow::F
                        interior_shape(layout, true), {.unit = "m/s", .location = "cell"});
 }
 
+void write_particle_velocity(const File& file, const StaggeredGrid& grid, const std::vector<double>& particle_velocity) {
+  FREEBOARD_CHECK(particle_velocity.size() == 3 * std::size_t(grid.n_cells_total()), IoError,
+                  "gas fields: a particle velocity of " << particle_velocity.size() << " values for "
+                                                        << grid.n_cells_total() << " cells (3 per cell)");
+  write_shaped_dataset(file.root().open_group("gas"), "particle_velocity", particle_velocity,
+                       interior_shape(FieldLayout(grid.n_cells), true), {.unit = "m/s", .location = "cell"});
+}
+
 std::string gas_frame_file_name(std::int64_t output_index) {
   char name[32];
   std::snprintf(name, sizeof(name), "gas_%06lld.h5", static_cast<long long>(output_index));
@@ -71,7 +80,7 @@ std::string gas_frame_file_name(std::int64_t output_index) {
 SnapshotGas read_gas_fields(const File& file) {
   const Group gas = file.root().open_group("gas");
   const StaggeredGrid grid = read_grid_description(gas);
-  SnapshotGas snapshot{grid, flow::FlowState(grid, 0.0, 0.0)};
+  SnapshotGas snapshot{grid, flow::FlowState(grid, 0.0, 0.0), {}};
   flow::FlowState& state = snapshot.state;
   state.time = read_double_attribute(gas, "time");
   read_interior_field(gas, "void_fraction", state.void_fraction);
@@ -79,6 +88,8 @@ SnapshotGas read_gas_fields(const File& file) {
   read_interior_field(gas, "pressure", state.pressure);
   read_interior_field(gas, "density", state.density);
   for (const Axis axis : all_axes) read_interior_field(gas, "velocity_" + std::string(name(axis)), state.velocity[axis]);
+  if (gas.has("particle_velocity"))
+    snapshot.particle_velocity = read_shaped_dataset(gas, "particle_velocity", interior_shape(FieldLayout(grid.n_cells), true));
   return snapshot;
 }
 

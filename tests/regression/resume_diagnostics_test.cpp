@@ -80,6 +80,7 @@ TEST_CASE("gas frames come at every multiple of their interval, across a resume 
     const io::File file = io::File::open_read_only(path);
     CHECK_FALSE(file.root().has("particles"));
     CHECK(file.root().open_group("gas").has("tracer_marker"));
+    CHECK(file.root().open_group("gas").has("particle_velocity"));   // the dome's motion for the eruption analysis
   }
   CHECK_FALSE(std::filesystem::exists(directory / io::gas_frame_file_name(std::int64_t(expected.size()))));
   std::filesystem::remove_all(directory);

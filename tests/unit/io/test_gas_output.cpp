@@ -1,10 +1,12 @@
 // Gas output: the checkpoint restores every gas field bit for bit, ghosts and time levels included;
-// the snapshot's /gas group has the shapes, values and annotations its header promises; the XDMF
-// index shows the gas grid beside the particles.
+// the snapshot's /gas group has the shapes, values and annotations its header promises; a gas frame's
+// cell particle velocity reads back bit for bit, and a frame without it still reads; the XDMF index
+// shows the gas grid beside the particles.
 #include <catch2/catch.hpp>
 
 #include <hdf5.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "io/gas_fields.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io/particle_snapshot.hpp"
+#include "io/provenance.hpp"
 #include "io/tracer_checkpoint.hpp"
 #include "io/tracer_fields.hpp"
 #include "io/xdmf_series.hpp"
@@ -146,6 +149,50 @@ TEST_CASE("a snapshot's gas fields have their shapes, values, units and location
   CHECK(text.find(">0 -0.1 0</DataItem>") != std::string::npos);   // origin z y x
   CHECK(text.find(">particles_000000.h5:/gas/superficial_velocity<") != std::string::npos);
   CHECK(text.find("Dimensions=\"2 4 3 3\"") != std::string::npos);
+}
+
+TEST_CASE("a gas frame's particle velocity reads back bit for bit, and an older frame without it still reads", "[unit][io]") {
+  const TemporaryDirectory directory("gas_frame_particle_velocity");
+  flow::FlowState state(grid, 101325.0, 1.2);
+  state.time = 0.125;
+  // Every value distinct and awkward: NaN (the fill of cells without particles), -0.0, denormals, ...
+  std::vector<double> written(3 * std::size_t(grid.n_cells_total()));
+  for (std::size_t k = 0; k < written.size(); ++k) written[k] = k % 5 == 0 ? std::nan("") : awkward(k);
+  const auto with_field = directory / io::gas_frame_file_name(0), without_field = directory / io::gas_frame_file_name(1);
+  io::write_hdf5_atomically(with_field, [&](const io::File& file) {
+    io::write_run_provenance(file, test_provenance);
+    io::write_gas_fields(file, grid, state);
+    io::write_particle_velocity(file, grid, written);
+  });
+  io::write_hdf5_atomically(without_field, [&](const io::File& file) {
+    io::write_run_provenance(file, test_provenance);
+    io::write_gas_fields(file, grid, state);
+  });
+  {
+    const io::File file = io::File::open_read_only(with_field);
+    CHECK(read_shaped(file, "/gas/particle_velocity").shape == std::vector<hsize_t>{2, 4, 3, 3});
+    const io::Annotation annotation = io::read_annotation(file.root().open_group("gas"), "particle_velocity");
+    CHECK(annotation.unit == "m/s");
+    CHECK(annotation.location == "cell");
+    CHECK(freeboard::testing::check_dataset_annotations(file).missing.empty());
+    const io::SnapshotGas gas = io::read_gas_fields(file);
+    CHECK(same_bits(gas.particle_velocity, written));
+    CHECK(gas.state.time == 0.125);
+  }
+  {
+    const io::File file = io::File::open_read_only(without_field);
+    const io::SnapshotGas gas = io::read_gas_fields(file);
+    CHECK(gas.particle_velocity.empty());
+    CHECK(gas.state.time == 0.125);
+  }
+  // A field that does not fit the grid is refused before anything is written.
+  written.pop_back();
+  CHECK_THROWS_AS(io::write_hdf5_atomically(directory / "short.h5",
+                                            [&](const io::File& file) {
+                                              io::write_gas_fields(file, grid, state);
+                                              io::write_particle_velocity(file, grid, written);
+                                            }),
+                  IoError);
 }
 
 TEST_CASE("tracer fields sit in /gas beside the gas fields and in the XDMF gas grid", "[unit][io]") {
