@@ -11,8 +11,10 @@
 #include "casefile/case_config.hpp"
 #include "core/error.hpp"
 #include "diagnostics/eruption_analysis.hpp"
+#include "diagnostics/particle_cell_velocity.hpp"
 #include "io/gas_fields.hpp"
 #include "io/grid_datasets.hpp"
+#include "io/particle_snapshot.hpp"
 
 namespace freeboard::app {
 
@@ -50,12 +52,17 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
                                                     << config.tracers.front().name << "'" << (config.tracers.size() > 1 ? ", ..." : "") << ")");
 
   diagnostics::EruptionAnalysis analysis(settings, config.particles.diameter);
+  std::size_t n_surface_rate_frames = 0;
   for (std::size_t k = 0; k < paths.size(); ++k) {
     const io::File file = io::File::open_read_only(paths[k]);
-    const io::SnapshotGas gas = io::read_gas_fields(file);
+    io::SnapshotGas gas = io::read_gas_fields(file);
     CellField tracer_field(gas.grid, 0.0);
     io::read_interior_field(file.root().open_group("gas"), "tracer_" + tracer, tracer_field);
-    analysis.add_frame(gas.grid, gas.state, tracer_field);
+    // A snapshot has the particles themselves; a gas frame has their cell velocity, or none if it is older.
+    if (!series.is_gas_frames)
+      gas.particle_velocity = diagnostics::cell_particle_velocity(gas.grid, io::read_particle_snapshot(paths[k]).particles);
+    if (gas.particle_velocity.empty()) ++n_surface_rate_frames;
+    analysis.add_frame(gas.grid, gas.state, tracer_field, gas.particle_velocity);
     if (!options.quiet) std::fprintf(stderr, "\ranalyse eruptions: %zu of %zu frames", k + 1, paths.size());
   }
   if (!options.quiet) std::fprintf(stderr, "\n");
@@ -68,11 +75,14 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
 
   double regime_sum = 0.0;
   for (const double regime : report.regimes) regime_sum += regime;
-  std::printf("frames=%zu\nsource=%s\ntracer=%s\nvoid_threshold=%.6g\ntracer_threshold=%.6g\n"
-              "bubble_tracks=%zu\neruptions=%zu\n",
-              paths.size(), series.is_gas_frames ? "gas-frames" : "snapshots",
-              tracer.c_str(),
-              settings.void_threshold, settings.tracer_threshold, analysis.tracker().tracks().size(), report.events.size());
+  std::size_t n_surface_rate_eruptions = 0;
+  for (const diagnostics::EruptionEvent& event : report.events)
+    if (event.apex_velocity_source == diagnostics::ApexVelocitySource::surface_rate) ++n_surface_rate_eruptions;
+  std::printf("frames=%zu\nsource=%s\nframes_without_particle_velocity=%zu\ntracer=%s\nvoid_threshold=%.6g\n"
+              "tracer_threshold=%.6g\nbubble_tracks=%zu\neruptions=%zu\neruptions_with_surface_rate_apex_velocity=%zu\n",
+              paths.size(), series.is_gas_frames ? "gas-frames" : "snapshots", n_surface_rate_frames, tracer.c_str(),
+              settings.void_threshold, settings.tracer_threshold, analysis.tracker().tracks().size(), report.events.size(),
+              n_surface_rate_eruptions);
   for (const diagnostics::ClassFrequency& frequency : report.frequencies) {
     const std::string key = "class_" + std::string(label(frequency.release_class));
     std::printf("%s=%d\n%s_fraction=%.6g\n%s_lower_95=%.6g\n%s_upper_95=%.6g\n", key.c_str(), frequency.count, key.c_str(),

@@ -3,8 +3,12 @@
 //
 // Reads DIR/gas_NNNNNN.h5 (output.gas_frame_interval) from 0 up to the first missing number or, when a
 // run wrote none, DIR/particles_NNNNNN.h5, which hold the same /gas and tracers; the case comes from the
-// first file's /run/case_text. Each frame goes to one EruptionAnalysis, the class that a run can feed on
-// the fly. The thresholds are the case's [eruptions] keys; the command line may override the bubble's
+// first file's /run/case_text. The cell particle velocity, from which the apex velocity is taken (the
+// dome shell's particles), is a gas frame's /gas/particle_velocity, or for a snapshot the same
+// deposition (diagnostics/particle_cell_velocity.hpp) of its particles; gas frames written before it
+// was stored have none, and their eruptions fall back to dy_s/dt at the apex (the table's
+// apex_velocity_source says which). Each frame goes to one EruptionAnalysis, the class that a run can
+// feed on the fly. The thresholds are the case's [eruptions] keys; the command line may override the bubble's
 // void threshold and the pocket's tracer threshold (the sensitivity scan of the reference rule), the
 // interstitial minimum-fluidisation velocity u_i of alpha = u_b/u_i, and the tracer. Writes
 // DIR/from-snapshots/eruptions.csv, release_classes.csv and eruptions.h5 (app/eruption_table.hpp) and

@@ -93,14 +93,16 @@ io::ColumnTable eruption_table(const EruptionReport& report) {
       values.values.push_back(column.value(report.events[e], report.regimes[e]));
     table.columns.push_back(std::move(values));
   }
-  io::TableColumn cause{"cause", "1", ColumnKind::text, {}, {}}, label_column{"class", "1", ColumnKind::text, {}, {}},
-      name_column{"class_name", "1", ColumnKind::text, {}, {}};
+  io::TableColumn cause{"cause", "1", ColumnKind::text, {}, {}},
+      apex_source{"apex_velocity_source", "1", ColumnKind::text, {}, {}},
+      label_column{"class", "1", ColumnKind::text, {}, {}}, name_column{"class_name", "1", ColumnKind::text, {}, {}};
   for (const EruptionEvent& event : report.events) {
     cause.texts.emplace_back(name(event.cause));
+    apex_source.texts.emplace_back(name(event.apex_velocity_source));
     label_column.texts.emplace_back(label(event.release_class));
     name_column.texts.emplace_back(name(event.release_class));
   }
-  for (io::TableColumn* column : {&cause, &label_column, &name_column}) table.columns.push_back(std::move(*column));
+  for (io::TableColumn* column : {&cause, &apex_source, &label_column, &name_column}) table.columns.push_back(std::move(*column));
   return table;
 }
 

@@ -16,7 +16,8 @@ namespace freeboard::diagnostics {
 EruptionAnalysis::EruptionAnalysis(const EruptionSettings& settings, double particle_diameter)
     : m_settings(settings), m_particle_diameter(particle_diameter) {}
 
-void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowState& gas, const CellField& tracer) {
+void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowState& gas, const CellField& tracer,
+                                 const std::vector<double>& particle_velocity) {
   const double time = gas.time;
   if (m_n_frames == 0) {
     m_grid = grid;
@@ -37,9 +38,13 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
     const double interval = time - m_history.back().time;
     for (std::size_t i = 0; i < surface.size(); ++i) surface_velocities[i] = (surface[i] - m_previous_surface[i]) / interval;
   }
-  // 2. The flux through the sampling line.
+  // 2. The flux through the sampling line, and the solids a dome shell can be made of.
+  std::optional<SolidsColumns> solids;
+  if (!particle_velocity.empty())
+    solids = solids_columns(grid, gas.void_fraction, particle_velocity, m_settings.surface_solids_fraction);
   m_history.push_back({time, surface_velocities,
-                       upward_tracer_flux(grid, gas, tracer, surface, surface_velocities, m_settings.sampling_height)});
+                       upward_tracer_flux(grid, gas, tracer, surface, surface_velocities, m_settings.sampling_height),
+                       std::move(solids)});
   m_previous_surface = surface;
   ++m_n_frames;
 
@@ -108,6 +113,7 @@ void EruptionAnalysis::open_eruption(const ClosedBubble& bubble, EruptionCause c
   event.pre_window = m_settings.pre_window * rise_time;
   event.tracer_threshold = m_settings.tracer_threshold * bubble.largest_tracer;
   eruption.apex_column = bubble.dome.apex_column;
+  eruption.shell = dome_shell(m_grid, bubble.dome, m_settings.central_band);
   eruption.cap_time = time + m_settings.post_window_cap * rise_time;
   m_open.push_back(std::move(eruption));
 }
@@ -170,8 +176,15 @@ void EruptionAnalysis::close_eruption(OpenEruption& eruption, bool is_complete) 
   event.profile.segments = std::move(segments);
   DomeKinematics kinematics;
   if (peak) {
-    event.peak_release_time = m_history[peak->frame].time;
-    kinematics.apex_velocity_at_peak_release = m_history[peak->frame].surface_velocities[std::size_t(eruption.apex_column)];
+    const FrameRecord& frame = m_history[peak->frame];
+    event.peak_release_time = frame.time;
+    if (frame.solids) {
+      kinematics.apex_velocity_at_peak_release = shell_vertical_velocity(m_grid, *frame.solids, eruption.shell);
+      event.apex_velocity_source = ApexVelocitySource::dome_particles;
+    } else {
+      kinematics.apex_velocity_at_peak_release = frame.surface_velocities[std::size_t(eruption.apex_column)];
+      event.apex_velocity_source = ApexVelocitySource::surface_rate;
+    }
   }
   for (const auto& [time, has_pocket] : eruption.pockets)
     if (time <= window_end && has_pocket) kinematics.has_pocket = true;

@@ -2,11 +2,13 @@
 // the dome (issue 7; reference 1.5, Steps A-D), fed one frame at a time so that `freeboard analyse
 // eruptions` (saved frames) and, later, the run loop (on the fly) share one code path.
 //
-// Each frame (time, grid, void fraction, interstitial velocity, gas density, tracer mass fraction):
+// Each frame (time, grid, void fraction, interstitial velocity, gas density, tracer mass fraction and,
+// when the frame has it, the cell particle velocity):
 //   1. the bed surface y_s(x), where 1 - eps first exceeds surface_solids_fraction from the top
 //      (bubbles.hpp), and its velocity dy_s/dt from the previous frame (0 at the first);
 //   2. the upward tracer flux f_i through the sampling line h_s cells above y_s (sampling_line_flux.hpp),
-//      kept for the windows below;
+//      and the solids per column and row with their vertical momentum (dome_shell.hpp), kept for the
+//      windows below;
 //   3. the pocket test (tracer_pocket.hpp) for every eruption whose window is open after t_e;
 //   4. the eruptions whose window has closed are finished: profile, features and class;
 //   5. the bubbles (closed regions with eps > eps_b, connected_regions.hpp), tracked from frame to frame
@@ -21,19 +23,27 @@
 // track's mean equivalent diameter and u_b its fitted rise velocity, floored at minimum_rise_velocity.
 // The flux is held from each frame to the next (left-endpoint rule), so t_e's own frame counts after
 // t_e. q_i before and after t_e become the segments of a ReleaseProfile in xi = (x - x_0)/w.
-// Dome kinematics: dy_s/dt at the apex column in the frame of the largest release rate; pocket: any
-// frame in (t_e, t_e + tau_2] with a pocket at c_th = tracer_threshold x max(c) in the bubble just
-// before t_e. Frames older than every window still to come are dropped. Deliberately not here: files
-// (app/eruption_table.hpp) and frequencies (release_frequencies.hpp).
+// Dome kinematics, the apex velocity in the frame of the largest release rate: when that frame came
+// with the cell particle velocity, the dome shell's mean vertical particle velocity (dome_shell.hpp: the
+// central columns above the roof of the last closed frame, solids-volume weighted), source
+// "dome-particles"; for frames without it (gas frames written before it was stored), dy_s/dt at the
+// apex column, source "surface-rate", which at and just after t_e reads the surface dropping to the
+// bubble floor as a collapse. Pocket: any frame in (t_e, t_e + tau_2] with a pocket at c_th =
+// tracer_threshold x max(c) in the bubble just before t_e. Frames older than every window still to come
+// are dropped; a frame with particle velocities keeps 2 nx ny numbers for the shell (144 kB for the
+// paper bed's 61 x 148 cells). Deliberately not here: files (app/eruption_table.hpp) and frequencies
+// (release_frequencies.hpp).
 #pragma once
 
 #include <deque>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
 
 #include "diagnostics/bubble_tracker.hpp"
 #include "diagnostics/dome.hpp"
+#include "diagnostics/dome_shell.hpp"
 #include "diagnostics/eruption_event.hpp"
 #include "diagnostics/eruption_settings.hpp"
 #include "flow/flow_state.hpp"
@@ -46,8 +56,11 @@ class EruptionAnalysis {
   EruptionAnalysis(const EruptionSettings& settings, double particle_diameter);
 
   // One frame at gas.time [s], later than the previous one: the void fraction, interstitial face
-  // velocity and density of `gas` and the tracer mass fraction `tracer` at cell centres of `grid`.
-  void add_frame(const StaggeredGrid& grid, const flow::FlowState& gas, const CellField& tracer);
+  // velocity and density of `gas` and the tracer mass fraction `tracer` at cell centres of `grid`, and
+  // the cell particle velocity `particle_velocity` (particle_cell_velocity.hpp: 3 per interior cell,
+  // x-fastest, m/s, NaN where no particle lies), empty for a frame without it.
+  void add_frame(const StaggeredGrid& grid, const flow::FlowState& gas, const CellField& tracer,
+                 const std::vector<double>& particle_velocity = {});
   // Finishes the eruptions whose window is still open with the frames seen (is_window_complete false).
   void finish();
 
@@ -61,6 +74,7 @@ class EruptionAnalysis {
     double time;
     std::vector<double> surface_velocities;   // dy_s/dt per column [m/s]
     std::vector<double> upward_fluxes;        // f_i per column [kg/(m^2 s)]
+    std::optional<SolidsColumns> solids;      // for the shell velocity; none without particle velocities
   };
   struct ClosedBubble {
     int track_id;
@@ -71,6 +85,7 @@ class EruptionAnalysis {
   struct OpenEruption {
     EruptionEvent event;
     int apex_column;
+    DomeShell shell;                                 // of the last closed frame's dome
     double cap_time;                                 // t_e + the cap of tau_2 [s]
     std::vector<std::pair<double, bool>> pockets;    // (frame time, pocket found) after t_e
   };

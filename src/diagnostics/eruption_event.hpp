@@ -17,6 +17,12 @@ enum class EruptionCause { connected, thin_dome };
 inline constexpr std::array<std::string_view, 2> eruption_cause_names = {"connected", "thin-dome"};
 constexpr std::string_view name(EruptionCause cause) { return eruption_cause_names[static_cast<int>(cause)]; }
 
+// Where the apex velocity at peak release came from: the dome shell's particles (dome_shell.hpp), or,
+// for a frame without particle velocities, dy_s/dt at the apex column; none without a release (no peak).
+enum class ApexVelocitySource { dome_particles, surface_rate, none };
+inline constexpr std::array<std::string_view, 3> apex_velocity_source_names = {"dome-particles", "surface-rate", "none"};
+constexpr std::string_view name(ApexVelocitySource source) { return apex_velocity_source_names[static_cast<int>(source)]; }
+
 struct EruptionEvent {
   int track_id = 0;                  // the bubble's track (bubble_tracker.hpp)
   double eruption_time = 0.0;        // t_e [s]
@@ -35,6 +41,7 @@ struct EruptionEvent {
   bool is_window_complete = true;    // false when the frames ended before t_e + tau_2's cap
   double tracer_threshold = 0.0;     // c_th of the pocket test [-]
   double peak_release_time = 0.0;    // the frame of the largest release rate [s]
+  ApexVelocitySource apex_velocity_source = ApexVelocitySource::none;   // of features.apex_velocity_at_peak_release
   ReleaseProfile profile;
   ReleaseFeatures features;
   ReleaseClass release_class = ReleaseClass::no_release;

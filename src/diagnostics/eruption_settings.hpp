@@ -13,7 +13,7 @@ namespace freeboard::diagnostics {
 struct EruptionSettings {
   // Step A: geometry.
   double void_threshold = 0.8;               // eps_b: a bubble is a connected region with eps > eps_b [-]
-  double surface_solids_fraction = 0.1;      // y_s: highest y where 1 - eps > this (eps < 1 - this) [-]
+  double surface_solids_fraction = 0.1;      // y_s: highest y where 1 - eps > this (eps < 1 - this); dome-shell cells too [-]
   double eruption_thickness = 2.0;           // t_e when min delta <= this x d_p [particle diameters]
   // Step B: release profile.
   int sampling_height = 2;                   // h_s: the sampling line this many cells above y_s(x) [cells]
@@ -23,7 +23,7 @@ struct EruptionSettings {
   double minimum_rise_velocity = 0.05;       // u_b floor in the rise time, for bubbles seen too briefly [m/s]
   double tracer_threshold = 0.2;             // c_th / max(c) in the bubble just before t_e [-]
   // Step C: features.
-  double central_band = 0.33;                // F_c: |xi| <= this [-]
+  double central_band = 0.33;                // F_c: |xi| <= this; the dome shell's columns too (dome_shell.hpp) [-]
   double side_band_inner = 0.67;             // F_m: up to this; F_s: margins beyond it [-]
   double side_band_outer = 1.5;              // F_s up to this; also the extent of R, A, F_pre [-]
   int entropy_bins = 12;                     // N equal xi-bins on [-1, 1] for H

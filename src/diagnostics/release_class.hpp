@@ -6,8 +6,9 @@
 //   P2 apex-biased        R < 0.4 and exactly one peak, at |xi| < 0.3
 //   P4 flank              |A| >= 0.5 and R >= 0.4, whatever H
 //   P3 homogeneous        0.4 <= R <= 0.6 and H >= 0.9
-//   P5 side on collapse   R > 0.6 and exactly two peaks, both at |xi| >= 0.6, and dy_s/dt(x_0) < 0 at
-//                         peak release
+//   P5 side on collapse   R > 0.6 and exactly two peaks, both at |xi| >= 0.6, and the apex velocity < 0
+//                         at peak release (the dome shell falling, dome_shell.hpp; NaN, no shell left,
+//                         is no collapse)
 // tried in this order, the first that holds wins; P4 comes before P3 because "whatever H" lets a
 // one-sided release with H >= 0.9 be both, and its asymmetry is the stronger signature. What none of
 // them takes (0.4 <= R <= 0.6 with H < 0.9, R > 0.6 without collapse, ...) is "unclassified-intermediate",

@@ -12,7 +12,8 @@
 //                           dome, Q(-1, 1)/2
 //   asymmetry               A = (Q(-X, 0) - Q(0, X)) / Q(-X, X)  (positive: more on the left, x < x_0)
 //   pre-eruption fraction   F_pre = Q_before(-X, X) / Q(-X, X)
-// and, passed through, the apex velocity dy_s/dt(x_0) at the time of peak release and the pocket test.
+// and, passed through, the apex velocity at the time of peak release (the dome shell's vertical particle
+// velocity, or dy_s/dt(x_0) for frames without particle velocities: eruption_analysis.hpp) and the pocket test.
 // Every number (0.33, 0.67, X, N, sigma, 1.5) comes from EruptionSettings. Without any release
 // (Q = 0) the ratios are NaN and the eruption is classed "no-release" (release_class.hpp).
 #pragma once
@@ -26,7 +27,7 @@ namespace freeboard::diagnostics {
 
 // What the field-based part of the analysis measured around the eruption.
 struct DomeKinematics {
-  double apex_velocity_at_peak_release = 0.0;   // dy_s/dt at x_0 when the release rate peaks [m/s]
+  double apex_velocity_at_peak_release = 0.0;   // the dome's vertical velocity when the release rate peaks [m/s]
   bool has_pocket = false;                      // a compact tracer blob above the apex after t_e
 };
 

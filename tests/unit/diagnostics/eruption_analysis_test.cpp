@@ -1,6 +1,8 @@
 // Eruptions on synthetic frames: a bubble of known shape under a surface of known shape. The dome's
 // apex, half-width and thickness; the eruption time and its cause; the apex velocity (lifting before
-// t_e, collapsing after); the sampling-line flux; the pocket test; and the release profile of a known
+// t_e, collapsing after; from dy_s/dt for frames without particle velocities, from the dome shell's
+// particles for frames with them, also in the frame where the surface over the opened apex drops to
+// the bubble floor); the sampling-line flux; the pocket test; and the release profile of a known
 // tracer flux recovered by the frame-fed analysis, classified as the side lobes on a collapsing dome.
 //
 // The void fraction is built so that linear interpolation between cell centres finds the surface and
@@ -16,6 +18,7 @@
 #include "diagnostics/bubbles.hpp"
 #include "diagnostics/connected_regions.hpp"
 #include "diagnostics/dome.hpp"
+#include "diagnostics/dome_shell.hpp"
 #include "diagnostics/eruption_analysis.hpp"
 #include "diagnostics/sampling_line_flux.hpp"
 #include "diagnostics/tracer_pocket.hpp"
@@ -72,11 +75,22 @@ flow::FlowState gas_of(double time, const CellField& eps) {
 // above the surface (from half a cell above it) in the columns 4-6 cells either side of the apex column
 // (|xi| in [0.8, 1.2] for w = 15 mm); the bubble holds c = 1; a 4 x 4-cell blob of c = 0.5 sits 20-30 mm
 // above the apex in frames `pocket_first` to `pocket_last`.
+//
+// With `ruptures_at_apex`, frame 4 instead keeps the frame-3 bubble under the frame-4 surface and opens
+// the apex column from the bubble's centre to the top (eps = 1): the bubble joins the freeboard there,
+// the apex column's surface drops to the bubble floor (dy_s/dt about -3.6 m/s), and the columns beside it
+// keep their 10 mm dome; the lobes then carry c_at_eruption at frame 4. With `dome_velocity`, every
+// frame comes with a cell particle velocity: that vertical velocity in the cells of the bubble's columns
+// (15-24) above the frame-3 roof, 0 in the other cells with solids (the bed, the bubble's floor), NaN
+// where eps = 1 (no particles).
 struct Scenario {
   double c_pre = 0.05, c_post = 0.1;
   double collapse_velocity = -0.2;   // [m/s]
   int pocket_first = 6, pocket_last = 7;
   bool breaks_through = true;        // frame 4: the roof above the surface (else 9 - 7 = 2 mm thick)
+  bool ruptures_at_apex = false;     // frame 4: the frame-3 bubble, opened through the apex column
+  double c_at_eruption = 0.0;        // the lobes' tracer at frame 4
+  std::optional<double> dome_velocity;   // [m/s]; none: frames without particle velocities
 };
 
 constexpr double frame_interval = 0.01, lift_velocity = 0.1, rise_per_frame = 0.008;
@@ -90,21 +104,47 @@ double lift_at(int frame, const Scenario& scenario) {
 std::optional<Disc> bubble_at(int frame, const Scenario& scenario) {
   if (frame > 4) return std::nullopt;
   Disc disc = first_bubble;
-  disc.y += rise_per_frame * frame;
-  if (frame == 4 && scenario.breaks_through) disc.y += 0.014 - rise_per_frame;
+  disc.y += rise_per_frame * std::min(frame, scenario.ruptures_at_apex ? 3 : 4);
+  if (frame == 4 && scenario.breaks_through && !scenario.ruptures_at_apex) disc.y += 0.014 - rise_per_frame;
   return disc;
+}
+
+CellField void_fraction_at(int frame, const Scenario& scenario) {
+  const std::optional<Disc> bubble = bubble_at(frame, scenario);
+  CellField eps = void_fraction_of(lift_at(frame, scenario), bubble);
+  if (frame == 4 && scenario.ruptures_at_apex)
+    for_each_interior(eps.layout, [&](const Index3& cell) {
+      if (cell[0] == 20 && grid.cell_centre(cell)[1] > bubble->y) eps(cell) = 1.0;
+    });
+  return eps;
+}
+
+// The cell particle velocity of the scenario's dome (see Scenario), 3 per cell; empty without one.
+std::vector<double> particle_velocity_of(const CellField& eps, const Scenario& scenario) {
+  if (!scenario.dome_velocity) return {};
+  const Disc last_closed = *bubble_at(3, scenario);
+  std::vector<double> velocity(3 * std::size_t(grid.n_cells_total()), std::nan(""));
+  for_each_interior(eps.layout, [&](const Index3& cell) {
+    if (!(eps(cell) < 1.0)) return;
+    const Vec3 c = grid.cell_centre(cell);
+    const bool is_dome = cell[0] >= 15 && cell[0] <= 24 && c[1] > roof_height(last_closed, c[0]);
+    const std::size_t k = std::size_t(grid.linear_index(cell));
+    velocity[3 * k] = velocity[3 * k + 2] = 0.0;
+    velocity[3 * k + 1] = is_dome ? *scenario.dome_velocity : 0.0;
+  });
+  return velocity;
 }
 
 bool is_lobe_column(int i) { return std::abs(i - 20) >= 4 && std::abs(i - 20) <= 6; }
 
 double tracer_above_surface(int frame, const Scenario& scenario) {
-  return frame == 2 || frame == 3 ? scenario.c_pre : frame == 6 ? scenario.c_post : 0.0;
+  return frame == 2 || frame == 3 ? scenario.c_pre : frame == 4 ? scenario.c_at_eruption : frame == 6 ? scenario.c_post : 0.0;
 }
 
 void feed(EruptionAnalysis& analysis, int frame, const Scenario& scenario) {
   const double lift = lift_at(frame, scenario);
   const std::optional<Disc> bubble = bubble_at(frame, scenario);
-  const CellField eps = void_fraction_of(lift, bubble);
+  const CellField eps = void_fraction_at(frame, scenario);
   CellField tracer(grid, 0.0);
   for_each_interior(tracer.layout, [&](const Index3& cell) {
     const Vec3 c = grid.cell_centre(cell);
@@ -114,7 +154,7 @@ void feed(EruptionAnalysis& analysis, int frame, const Scenario& scenario) {
     if (frame >= scenario.pocket_first && frame <= scenario.pocket_last && cell[0] >= 18 && cell[0] <= 21 && cell[1] >= 50 && cell[1] <= 53)
       tracer(cell) = 0.5;
   });
-  analysis.add_frame(grid, gas_of(frame * frame_interval, eps), tracer);
+  analysis.add_frame(grid, gas_of(frame * frame_interval, eps), tracer, particle_velocity_of(eps, scenario));
 }
 
 std::vector<EruptionEvent> run(const Scenario& scenario, double particle_diameter = 1.2e-3, int n_frames = 21) {
@@ -240,6 +280,8 @@ TEST_CASE("eruptions: the frame-fed analysis recovers a known release profile an
   // F_pre = 4.8e-4 / (4.8e-4 + 8.4e-4); the peak release is frame 6, on the collapsing dome.
   CHECK(event.features.pre_eruption_fraction == approx(4.8 / 13.2, 1e-12, 0.0));
   CHECK(event.peak_release_time == approx(0.06, 1e-15, 0.0));
+  // Frames without particle velocities (older gas frames): dy_s/dt at the apex column, said so.
+  CHECK(event.apex_velocity_source == ApexVelocitySource::surface_rate);
   CHECK(event.features.apex_velocity_at_peak_release == approx(-0.2, 1e-9, 0.0));   // 1e-9: y_s differences over 10 ms
   // Lobes over |xi| in [0.7, 1.3]: R = 1, A = 0, two peaks.
   CHECK(event.features.centroid_index == approx(1.0, 1e-12, 0.0));
@@ -269,4 +311,85 @@ TEST_CASE("eruptions: frames that end inside a window leave the eruption incompl
   REQUIRE(events.size() == 1);
   CHECK_FALSE(events[0].is_window_complete);
   CHECK(events[0].eruption_time == approx(0.04, 1e-15, 0.0));
+}
+
+TEST_CASE("eruptions: the apex velocity is the dome shell's particle velocity, also where the surface drops to the bubble floor",
+          "[unit][diagnostics]") {
+  Scenario rupture;
+  rupture.ruptures_at_apex = true;
+  rupture.c_pre = 0.01;
+  rupture.c_at_eruption = 0.3;   // the peak release: 0.3 x 1.2 x (0.5 - 0.1) at frame 4 against 0.1 x 1.2 x 0.7 at frame 6
+  rupture.dome_velocity = 0.3;
+  const std::vector<EruptionEvent> lifting = run(rupture);
+  REQUIRE(lifting.size() == 1);
+  CHECK(lifting[0].cause == EruptionCause::connected);
+  CHECK(lifting[0].eruption_time == approx(0.04, 1e-15, 0.0));
+  CHECK(lifting[0].peak_release_time == approx(0.04, 1e-15, 0.0));   // the frame of the opened apex
+  CHECK(lifting[0].apex_velocity_source == ApexVelocitySource::dome_particles);
+  // A solids-weighted mean of equal velocities (the shell's cells beside the opened apex column): round-off only.
+  CHECK(lifting[0].features.apex_velocity_at_peak_release == approx(0.3, 1e-14, 0.0));
+  CHECK(lifting[0].features.n_peaks() == 2);
+  CHECK(lifting[0].release_class == ReleaseClass::intermediate);   // side lobes on a lifting dome: no collapse
+
+  rupture.dome_velocity = -0.2;
+  const std::vector<EruptionEvent> falling = run(rupture);
+  REQUIRE(falling.size() == 1);
+  CHECK(falling[0].apex_velocity_source == ApexVelocitySource::dome_particles);
+  CHECK(falling[0].features.apex_velocity_at_peak_release == approx(-0.2, 1e-14, 0.0));   // as above
+  CHECK(falling[0].features.centroid_index > 0.6);
+  CHECK(falling[0].release_class == ReleaseClass::side_collapse);
+
+  // The same frames without particle velocities fall back to dy_s/dt at the apex column, where the
+  // surface dropped from 128 mm to the bubble floor + one cell (92 mm) in 10 ms: about -3.6 m/s, read
+  // as a collapse of the lifting dome.
+  rupture.dome_velocity.reset();
+  const std::vector<EruptionEvent> surface_rate = run(rupture);
+  REQUIRE(surface_rate.size() == 1);
+  CHECK(surface_rate[0].apex_velocity_source == ApexVelocitySource::surface_rate);
+  CHECK(surface_rate[0].features.apex_velocity_at_peak_release < -3.0);   // the drop of 36 mm, whatever its last mm
+  CHECK(surface_rate[0].release_class == ReleaseClass::side_collapse);
+}
+
+TEST_CASE("eruptions: the dome shell: the central band over the last closed roof, solids above the surface threshold",
+          "[unit][diagnostics]") {
+  const Scenario scenario;
+  const Disc bubble = *bubble_at(3, scenario);
+  const CellField eps = void_fraction_of(lift_at(3, scenario), bubble);
+  const std::vector<double> surface = bed_surface_heights(grid, eps, 0.9);
+  std::vector<CellRegion> regions = connected_regions(grid, eps, 0.8);
+  std::erase_if(regions, [](const CellRegion& region) { return region.reaches_top; });
+  REQUIRE(regions.size() == 1);
+  const Dome dome = measure_dome(grid, eps, 0.8, regions[0].cells, surface);
+  // |x - 61.5 mm| <= 0.33 x 15 mm = 4.95 mm: the centres 58.5, 61.5 and 64.5 mm.
+  const DomeShell shell = dome_shell(grid, dome, 0.33);
+  CHECK(shell.columns == std::vector<int>{19, 20, 21});
+  // With w = 1 mm no centre but x_0's own lies in the band: the apex column alone.
+  Dome narrow = dome;
+  narrow.half_width = 0.001;
+  CHECK(dome_shell(grid, narrow, 0.33).columns == std::vector<int>{20});
+
+  // Velocity 1 m/s in the shell's cells, -5 m/s in every other cell with particles: the shell alone
+  // counts, weighted by 1 - eps, and cells under the roof, beside the band or sparser than 0.1 do not.
+  std::vector<double> velocity(3 * std::size_t(grid.n_cells_total()), 0.0);
+  double weight = 0.0, weighted = 0.0;
+  for_each_interior(eps.layout, [&](const Index3& cell) {
+    const Vec3 c = grid.cell_centre(cell);
+    const double solids = 1.0 - eps(cell);
+    const bool is_central = cell[0] >= 19 && cell[0] <= 21, is_above = c[1] > roof_height(bubble, c[0]);
+    // A vertical velocity that varies over the shell, so that the weights matter: 1 + 10 (y - 120 mm).
+    const double vertical = is_central && is_above ? 1.0 + 10.0 * (c[1] - 0.12) : -5.0;
+    velocity[3 * std::size_t(grid.linear_index(cell)) + 1] = vertical;
+    if (is_central && is_above && solids > 0.1) {
+      weight += solids;
+      weighted += solids * vertical;
+    }
+  });
+  REQUIRE(weight > 0.0);
+  const SolidsColumns solids = solids_columns(grid, eps, velocity, 0.1);
+  // The same sums in another order: round-off.
+  CHECK(shell_vertical_velocity(grid, solids, shell) == approx(weighted / weight, 1e-14, 1e-13));
+  // Cells without a particle centre (NaN) leave the mean; a shell without solids has none.
+  for (std::size_t k = 0; k < velocity.size(); k += 3)
+    if (velocity[k + 1] > -5.0) velocity[k + 1] = std::nan("");
+  CHECK(std::isnan(shell_vertical_velocity(grid, solids_columns(grid, eps, velocity, 0.1), shell)));
 }
