@@ -67,4 +67,19 @@ double shell_vertical_velocity(const StaggeredGrid& grid, const SolidsColumns& s
   return total > 0.0 ? momentum / total : std::numeric_limits<double>::quiet_NaN();
 }
 
+std::vector<double> surface_solids_velocities(const StaggeredGrid& grid, const SolidsColumns& solids,
+                                              const std::vector<double>& surface_heights) {
+  std::vector<double> velocities(std::size_t(solids.n_columns), std::numeric_limits<double>::quiet_NaN());
+  for (int i = 0; i < solids.n_columns; ++i) {
+    const double top = surface_heights[std::size_t(i)] + 0.5 * grid.spacing[1];
+    for (int j = solids.n_rows - 1; j >= 0; --j) {
+      const std::size_t entry = std::size_t(i) + std::size_t(solids.n_columns) * std::size_t(j);
+      if (grid.cell_centre({i, j, 0})[1] > top || !(solids.solids[entry] > 0.0)) continue;
+      velocities[std::size_t(i)] = solids.vertical_momentum[entry] / solids.solids[entry];
+      break;
+    }
+  }
+  return velocities;
+}
+
 }  // namespace freeboard::diagnostics

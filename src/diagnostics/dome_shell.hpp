@@ -16,6 +16,11 @@
 // which would pull the apex's motion down. Why the particle velocity and not dy_s/dt at the apex: when the
 // bubble breaks through, the surface over it drops from the dome top to the bubble floor within a frame
 // (dy_s/dt of -23 m/s at the first eruption of the 5.64 m/s run), a collapse that no particle makes.
+// The same solids give the velocity of the bed surface's material in each column: the solids-volume-
+// weighted vertical particle velocity of the column's highest cell with solids above the threshold at or
+// below y_s + dy/2 (the cell the surface lies in). The sampling line of the release flux moves with it
+// (sampling_line_flux.hpp) instead of with dy_s/dt, which at a rupture is the surface jumping down to the
+// bubble floor: a line "moving" at -3.6 m/s through tracer-laden gas counts that gas as released.
 // In 3D the columns are x-columns with the cells of every z, the solids fraction averaged over z as for
 // the surface (bubbles.hpp). Deliberately not here: which frame is asked (eruption_analysis.hpp).
 #pragma once
@@ -53,5 +58,10 @@ DomeShell dome_shell(const StaggeredGrid& grid, const Dome& dome, double central
 
 // v_shell of `shell` in the frame of `solids` [m/s]; NaN when its cells hold no solids.
 double shell_vertical_velocity(const StaggeredGrid& grid, const SolidsColumns& solids, const DomeShell& shell);
+
+// The vertical velocity of the surface's solids per column (nx values) [m/s], for `surface_heights` y_s
+// [m]; NaN where the column has no cell with solids and a particle velocity at or below y_s + dy/2.
+std::vector<double> surface_solids_velocities(const StaggeredGrid& grid, const SolidsColumns& solids,
+                                              const std::vector<double>& surface_heights);
 
 }  // namespace freeboard::diagnostics

@@ -38,12 +38,19 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
     const double interval = time - m_history.back().time;
     for (std::size_t i = 0; i < surface.size(); ++i) surface_velocities[i] = (surface[i] - m_previous_surface[i]) / interval;
   }
-  // 2. The flux through the sampling line, and the solids a dome shell can be made of.
+  // 2. The solids a dome shell can be made of, and the flux through the sampling line, which moves
+  //    with the surface's solids where the frame has their velocity (dome_shell.hpp) and at dy_s/dt
+  //    elsewhere.
   std::optional<SolidsColumns> solids;
-  if (!particle_velocity.empty())
+  std::vector<double> line_velocities = surface_velocities;
+  if (!particle_velocity.empty()) {
     solids = solids_columns(grid, gas.void_fraction, particle_velocity, m_settings.surface_solids_fraction);
+    const std::vector<double> material = surface_solids_velocities(grid, *solids, surface);
+    for (std::size_t i = 0; i < line_velocities.size(); ++i)
+      if (std::isfinite(material[i])) line_velocities[i] = material[i];
+  }
   m_history.push_back({time, surface_velocities,
-                       upward_tracer_flux(grid, gas, tracer, surface, surface_velocities, m_settings.sampling_height),
+                       upward_tracer_flux(grid, gas, tracer, surface, line_velocities, m_settings.sampling_height),
                        std::move(solids)});
   m_previous_surface = surface;
   ++m_n_frames;

@@ -6,9 +6,10 @@
 // when the frame has it, the cell particle velocity):
 //   1. the bed surface y_s(x), where 1 - eps first exceeds surface_solids_fraction from the top
 //      (bubbles.hpp), and its velocity dy_s/dt from the previous frame (0 at the first);
-//   2. the upward tracer flux f_i through the sampling line h_s cells above y_s (sampling_line_flux.hpp),
-//      and the solids per column and row with their vertical momentum (dome_shell.hpp), kept for the
-//      windows below;
+//   2. the solids per column and row with their vertical momentum (dome_shell.hpp), kept for the
+//      windows below, when the frame has the cell particle velocity; the upward tracer flux f_i through
+//      the sampling line h_s cells above y_s (sampling_line_flux.hpp), the line moving with the
+//      surface's solids where they are known and at dy_s/dt elsewhere;
 //   3. the pocket test (tracer_pocket.hpp) for every eruption whose window is open after t_e;
 //   4. the eruptions whose window has closed are finished: profile, features and class;
 //   5. the bubbles (closed regions with eps > eps_b, connected_regions.hpp), tracked from frame to frame

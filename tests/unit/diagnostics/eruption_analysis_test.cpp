@@ -90,6 +90,7 @@ struct Scenario {
   bool breaks_through = true;        // frame 4: the roof above the surface (else 9 - 7 = 2 mm thick)
   bool ruptures_at_apex = false;     // frame 4: the frame-3 bubble, opened through the apex column
   double c_at_eruption = 0.0;        // the lobes' tracer at frame 4
+  double c_in_opening = 0.0;         // with ruptures_at_apex: the tracer in the opened apex column at frame 4
   std::optional<double> dome_velocity;   // [m/s]; none: frames without particle velocities
 };
 
@@ -151,6 +152,8 @@ void feed(EruptionAnalysis& analysis, int frame, const Scenario& scenario) {
     // The bubble holds tracer while it is closed (frames 0-3); broken through, it would release it at once.
     if (bubble && frame < 4 && std::hypot(c[0] - bubble->x, c[1] - bubble->y) < bubble->radius) tracer(cell) = 1.0;
     if (is_lobe_column(cell[0]) && c[1] > surface_height(c[0], lift) + 0.5 * dy) tracer(cell) = tracer_above_surface(frame, scenario);
+    if (frame == 4 && scenario.ruptures_at_apex && cell[0] == 20 && c[1] > bubble->y - bubble->radius)
+      tracer(cell) = scenario.c_in_opening;
     if (frame >= scenario.pocket_first && frame <= scenario.pocket_last && cell[0] >= 18 && cell[0] <= 21 && cell[1] >= 50 && cell[1] <= 53)
       tracer(cell) = 0.5;
   });
@@ -348,6 +351,54 @@ TEST_CASE("eruptions: the apex velocity is the dome shell's particle velocity, a
   CHECK(surface_rate[0].apex_velocity_source == ApexVelocitySource::surface_rate);
   CHECK(surface_rate[0].features.apex_velocity_at_peak_release < -3.0);   // the drop of 36 mm, whatever its last mm
   CHECK(surface_rate[0].release_class == ReleaseClass::side_collapse);
+}
+
+TEST_CASE("eruptions: the sampling line moves with the surface's solids, so a rupture does not release the gas it drops through",
+          "[unit][diagnostics]") {
+  Scenario rupture;
+  rupture.ruptures_at_apex = true;
+  rupture.c_pre = 0.01;
+  rupture.c_at_eruption = 0.3;
+  rupture.c_in_opening = 0.3;
+  rupture.dome_velocity = 0.3;
+  const std::vector<EruptionEvent> with_solids = run(rupture);
+  rupture.dome_velocity.reset();
+  const std::vector<EruptionEvent> with_surface_rate = run(rupture);
+  REQUIRE(with_solids.size() == 1);
+  REQUIRE(with_surface_rate.size() == 1);
+  // The apex column after t_e: only frame 4 has tracer at its line, held for one interval. Its surface
+  // is on the bubble floor, whose solids are at rest, so the line stands still in gas of eps = 1:
+  // eps c rho v dt = 0.3 x 1.2 x 0.5 x 0.01 kg/m^2 (eps at the line within 2 % of 1: the floor's ramp).
+  const double released = with_solids[0].profile.segments[20].after;
+  CHECK(released == approx(1.8e-3, 0.02, 0.0));
+  // The line at dy_s/dt (about -3.6 m/s, the drop to the floor) sweeps down through the opening and
+  // counts (0.5 + 3.6) / 0.5, about 8 times as much.
+  CHECK(with_surface_rate[0].profile.segments[20].after > 5.0 * released);
+}
+
+TEST_CASE("eruptions: the surface solids' velocity is the surface cell's, NaN where a column has no solids",
+          "[unit][diagnostics]") {
+  const CellField eps = void_fraction_of(0.0, std::nullopt);
+  const std::vector<double> surface = bed_surface_heights(grid, eps, 0.9);
+  // Vertical particle velocity 0.01 j in every cell with solids: the surface cell's row number tells
+  // which cell was taken.
+  std::vector<double> velocity(3 * std::size_t(grid.n_cells_total()), std::nan(""));
+  for_each_interior(eps.layout, [&](const Index3& cell) {
+    if (eps(cell) < 1.0) velocity[3 * std::size_t(grid.linear_index(cell)) + 1] = 0.01 * cell[1];
+  });
+  const SolidsColumns solids = solids_columns(grid, eps, velocity, 0.1);
+  const std::vector<double> material = surface_solids_velocities(grid, solids, surface);
+  for (int i : {0, 20, 39}) {
+    // The highest row with 1 - eps > 0.1 at or below y_s + dy/2.
+    int expected = -1;
+    for (int j = 0; j < grid.n_cells[1]; ++j)
+      if (1.0 - eps({i, j, 0}) > 0.1 && grid.cell_centre({i, j, 0})[1] <= surface[std::size_t(i)] + 0.5 * dy) expected = j;
+    REQUIRE(expected > 0);
+    CHECK(material[std::size_t(i)] == approx(0.01 * expected, 1e-14, 0.0));   // one cell's own value
+  }
+  std::vector<double> empty = velocity;
+  for (double& v : empty) v = std::nan("");
+  CHECK(std::isnan(surface_solids_velocities(grid, solids_columns(grid, eps, empty, 0.1), surface)[20]));
 }
 
 TEST_CASE("eruptions: the dome shell: the central band over the last closed roof, solids above the surface threshold",
