@@ -46,11 +46,16 @@ casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const Che
   comparable.run.end_time = stored.run.end_time;
   comparable.output.gas_frame_interval = stored.output.gas_frame_interval;
   comparable.averages.start_time = stored.averages.start_time;
+  // The skin changes only which near misses the list carries and how often it is rebuilt: the restored
+  // list is built with the new skin from the checkpoint's reference positions, complete for moves up to
+  // half of it. Near misses add no force, so the sums differ only once a re-sort (timed by rebuilds)
+  // orders the slots differently: round-off differences from there.
+  comparable.neighbour.skin = stored.neighbour.skin;
   comparable.source_path = stored.source_path;
   comparable.resolved_text = stored.resolved_text;
   FREEBOARD_CHECK(comparable == stored, CaseError,
                   given->source_path << ": differs from the case of checkpoint '" << path.string()
-                                     << "' in more than run.end_time, output.gas_frame_interval and averages.start_time; resume with 'freeboard run --resume DIR' alone, "
+                                     << "' in more than run.end_time, output.gas_frame_interval, averages.start_time and neighbour.skin; resume with 'freeboard run --resume DIR' alone, "
                                         "or start a new run in another directory");
   return *given;
 }

@@ -1,7 +1,8 @@
 // What a resume may change without touching the physics: gas frames (output.gas_frame_interval: one
 // light file with /gas and the tracers at every multiple of the interval, numbered without gaps, also
-// when the run is stopped and resumed with another interval) and the start of the time averages (a
-// resumed run with a later averages.start_time averages afresh from it).
+// when the run is stopped and resumed with another interval), the start of the time averages (a
+// resumed run with a later averages.start_time averages afresh from it) and the neighbour skin (the
+// same run to round-off).
 #include <omp.h>
 
 #include <catch2/catch.hpp>
@@ -16,6 +17,7 @@
 #include "io/hdf5_attribute.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/particle_snapshot.hpp"
 
 using namespace freeboard;
 
@@ -109,4 +111,39 @@ TEST_CASE("a resume with a later averages.start_time averages afresh from it", "
   CHECK(first <= 0.0081 + 1e-12);
   CHECK(io::read_double_attribute(averages, "sampled_time") == Approx(0.012 - first + 1e-4).margin(1e-12));
   std::filesystem::remove_all(directory);
+}
+
+TEST_CASE("a resume with another neighbour skin goes on with the same particles to round-off", "[regression][dem]") {
+  omp_set_num_threads(1);
+  const auto straight = std::filesystem::temp_directory_path() / "freeboard_resume_skin_straight";
+  const auto resumed = std::filesystem::temp_directory_path() / "freeboard_resume_skin_resumed";
+  std::filesystem::remove_all(straight);
+  app::RunOptions run;
+  run.output_directory = straight;
+  run.quiet = true;
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0), "straight.toml"), run) == 0);
+  // Stopped at 5.3 ms, resumed with twice the default skin (0.48 mm) to 12 ms.
+  const app::RunOptions resume = run_and_stop(resumed, case_text(0.0));
+  const casefile::CaseConfig wider = casefile::read_case_text(case_text(0.0) + "[neighbour]\nskin = 4.8e-4\n", "wider.toml");
+  REQUIRE(wider.neighbour.skin == 4.8e-4);
+  REQUIRE(app::run_case(wider, resume) == 0);
+
+  const io::ParticleSnapshot a = io::read_particle_snapshot(straight / "final.h5");
+  const io::ParticleSnapshot b = io::read_particle_snapshot(resumed / "final.h5");
+  REQUIRE(a.particles.size() == b.particles.size());
+  double largest_difference = 0.0;
+  for (std::size_t i = 0; i < a.particles.size(); ++i) {
+    REQUIRE(a.particles.id[i] == b.particles.id[i]);
+    largest_difference = std::max(largest_difference, norm(a.particles.position[i] - b.particles.position[i]));
+  }
+  // Near misses add no force and each row sums its contacts in ascending order, so the wider list sums
+  // the same forces in the same order until a re-sort (timed by rebuilds, binned by skin-sized cells)
+  // permutes the slots; then round-off, which 1340 DEM steps of a settling bed grow far below a
+  // nanometre, while a contact the restored list missed would move particles by micrometres.
+  CHECK(largest_difference < 1e-9);
+  const io::File file = io::File::open_read_only(resumed / "final.h5");
+  const std::string used = io::read_string_dataset(file.root().open_group("run"), "case_text");
+  CHECK(casefile::read_case_text(used, "final.h5").neighbour.skin == 4.8e-4);   // the wider list ran
+  std::filesystem::remove_all(straight);
+  std::filesystem::remove_all(resumed);
 }
