@@ -3,7 +3,7 @@
 //   freeboard run CASE.toml [--out DIR] [--threads N] [--max-steps N] [--quiet]
 //   freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
 //   freeboard analyse DIR [--threshold X] [--averages-from T]   diagnostics from a run's snapshots
-//   freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N]
+//   freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N] [--eruptions FILE]
 //   freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
 //   freeboard check CASE.toml          validate only, write nothing
 //   freeboard defaults                 print the fully commented template case
@@ -51,10 +51,13 @@ usage:
   freeboard analyse DIR [--threshold X] [--averages-from T] [--quiet]
       bubbles, bed surface, bubble tracks and time averages from the snapshots of the run in DIR, with
       the case's bubbles.threshold and averages.start_time unless given; writes DIR/from-snapshots/
-  freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N] [--quiet]
+  freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N]
+                   [--eruptions FILE] [--quiet]
       freeboard vortices (Graftieaux Gamma1/Gamma2 cores, tracks, counter-rotating pairs) in the
       snapshots of the run in DIR, gas cells where eps > X (default 0.95), a (2N+1)^2 window (N = 3),
-      cores of at least N cells (9); writes DIR/from-snapshots/vortex_*.csv and vortices.h5
+      cores of at least N cells (9); writes DIR/from-snapshots/vortex_*.csv and vortices.h5; with
+      --eruptions (an eruptions.csv of 'analyse eruptions') also whether a toroidal pair followed each
+      eruption, in eruption_vortices.csv, and the fraction of eruptions with one
   freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
                    [--tracer NAME] [--quiet]
       bubble eruptions and their tracer release patterns (classes P1-P5) from the gas frames of the run
@@ -88,6 +91,7 @@ struct Arguments {
   std::optional<long long> gamma_radius, min_core_cells;          // analyse vortices
   std::optional<double> tracer_threshold, interstitial_velocity;  // analyse eruptions
   std::string tracer;
+  std::string eruption_table;                                     // analyse vortices: an eruptions.csv to match
   bool quiet = false, log = false;
 };
 
@@ -166,6 +170,7 @@ Arguments parse(int argc, char** argv) {
     else if (word == "--tracer-threshold") arguments.tracer_threshold = fraction_option(word, value());
     else if (word == "--interstitial-velocity") arguments.interstitial_velocity = velocity_option(word, value());
     else if (word == "--tracer") arguments.tracer = value();
+    else if (word == "--eruptions") arguments.eruption_table = value();
     else if (word == "--log") arguments.log = true;
     else if (word == "--quiet" || word == "-q") arguments.quiet = true;
     else if (!word.empty() && word[0] == '-') throw CaseError("command line: unknown option '" + word + "'; see freeboard --help");
@@ -216,6 +221,9 @@ int dispatch(int argc, char** argv) {
     return 0;
   }
   const Arguments arguments = parse(argc, argv);
+  FREEBOARD_CHECK(arguments.eruption_table.empty() || (command == "analyse" && !arguments.positional.empty() &&
+                                                       arguments.positional[0] == "vortices"),
+                  CaseError, "command line: --eruptions belongs to 'analyse vortices DIR'; see freeboard --help");
   if (command == "defaults") {
     std::fputs(freeboard::casefile::defaults_template().c_str(), stdout);
     return 0;
@@ -244,7 +252,8 @@ int dispatch(int argc, char** argv) {
     FREEBOARD_CHECK(!arguments.tracer_threshold && !arguments.interstitial_velocity && arguments.tracer.empty(), CaseError,
                     "command line: --tracer-threshold, --interstitial-velocity and --tracer belong to 'analyse eruptions DIR'");
     return freeboard::app::analyse_vortices({arguments.positional[1], arguments.void_threshold, gamma_radius,
-                                             min_core_cells, arguments.quiet, joined(argc, argv)});
+                                             min_core_cells, arguments.eruption_table, arguments.quiet,
+                                             joined(argc, argv)});
   }
   if (command == "analyse" && arguments.positional.size() == 2 && arguments.positional[0] == "eruptions") {
     FREEBOARD_CHECK(!arguments.threshold && !arguments.averages_from, CaseError,

@@ -103,13 +103,54 @@ io::ColumnTable vortex_pair_table(const std::vector<diagnostics::VortexPairRecor
                records.size(), [&](std::size_t k) {
                  const diagnostics::VortexPairRecord& record = records[k];
                  const diagnostics::PlaneVector velocity = diagnostics::midpoint_velocity(record);
+                 const std::size_t last = record.n_frames() - 1;
                  return std::vector<double>{double(record.id), double(record.left_track), double(record.right_track),
                                             double(record.times.size()), record.times.front(), record.times.back(),
-                                            record.separations.front(), record.separations.back(),
-                                            record.midpoints.front()[0], record.midpoints.front()[1],
-                                            record.midpoints.back()[0], record.midpoints.back()[1],
+                                            record.separation(0), record.separation(last),
+                                            record.midpoint(0)[0], record.midpoint(0)[1],
+                                            record.midpoint(last)[0], record.midpoint(last)[1],
                                             diagnostics::separation_rate(record), velocity[0], velocity[1]};
                });
+}
+
+io::ColumnTable eruption_vortex_table(const std::vector<diagnostics::EruptionVortexMatch>& matches,
+                                      const std::vector<diagnostics::EruptionEvent>& events) {
+  io::ColumnTable table = build({{"eruption", "1", ColumnKind::integer},
+                                 {"track", "1", ColumnKind::integer},
+                                 {"eruption_time_s", "s", ColumnKind::time},
+                                 {"apex_x_m", "m", ColumnKind::real},
+                                 {"bubble_diameter_m", "m", ColumnKind::real},
+                                 {"window_start_s", "s", ColumnKind::time},
+                                 {"window_end_s", "s", ColumnKind::time},
+                                 {"window_complete", "1", ColumnKind::integer},
+                                 {"toroidal_pair", "1", ColumnKind::integer},
+                                 {"pair", "1", ColumnKind::integer},
+                                 {"delay_s", "s", ColumnKind::time},
+                                 {"axis_offset_m", "m", ColumnKind::real},
+                                 {"height_difference_m", "m", ColumnKind::real},
+                                 {"n_frames", "1", ColumnKind::integer},
+                                 {"wall_phase_duration_s", "s", ColumnKind::real},
+                                 {"separation_rate_m_per_s", "m/s", ColumnKind::real},
+                                 {"upward_phase_duration_s", "s", ColumnKind::real},
+                                 {"pair_rise_velocity_m_per_s", "m/s", ColumnKind::real},
+                                 {"left_circulation_m2_per_s", "m^2/s", ColumnKind::real},
+                                 {"right_circulation_m2_per_s", "m^2/s", ColumnKind::real}},
+                                matches.size(), [&](std::size_t k) {
+                                  const diagnostics::EruptionVortexMatch& match = matches[k];
+                                  const diagnostics::EruptionEvent& event = events[match.eruption];
+                                  return std::vector<double>{
+                                      double(match.eruption), double(event.track_id), event.eruption_time,
+                                      event.apex_x, event.bubble_diameter, match.window_start, match.window_end,
+                                      match.is_window_complete ? 1.0 : 0.0, match.has_signature() ? 1.0 : 0.0,
+                                      double(match.pair), match.delay, match.axis_offset, match.height_difference,
+                                      double(match.n_frames), match.wall_phase_duration, match.separation_rate,
+                                      match.upward_phase_duration, match.rise_velocity, match.left_circulation,
+                                      match.right_circulation};
+                                });
+  io::TableColumn status{"status", "1", ColumnKind::text, {}, {}};
+  for (const diagnostics::EruptionVortexMatch& match : matches) status.texts.emplace_back(name(match.status));
+  table.columns.push_back(std::move(status));
+  return table;
 }
 
 }  // namespace freeboard::app

@@ -9,6 +9,21 @@
 
 namespace freeboard::diagnostics {
 
+namespace {
+
+// The slope of value(k) over the record's times for frames first..last, clamped to the record.
+template <class Value>
+double fitted_rate(const VortexPairRecord& record, std::size_t first, std::size_t last, Value&& value) {
+  std::vector<double> times, values;
+  for (std::size_t k = first; k <= last && k < record.n_frames(); ++k) {
+    times.push_back(record.times[k]);
+    values.push_back(value(k));
+  }
+  return fitted_slope(times, values);
+}
+
+}  // namespace
+
 std::vector<VortexPair> find_vortex_pairs(const std::vector<VortexCore>& cores, const PairParameters& parameters) {
   std::vector<std::tuple<double, std::size_t, std::size_t>> candidates;
   for (std::size_t l = 0; l < cores.size(); ++l)
@@ -44,26 +59,25 @@ void VortexPairHistory::add_frame(double time, const std::vector<VortexCore>& co
       return candidate.left_track == left_track && candidate.right_track == right_track;
     });
     if (record == m_records.end()) {
-      m_records.push_back({int(m_records.size()), left_track, right_track, {}, {}, {}});
+      m_records.push_back({int(m_records.size()), left_track, right_track, {}, {}, {}, {}, {}});
       record = m_records.end() - 1;
     }
-    const PlaneVector& left = cores[pair.left].centre;
-    const PlaneVector& right = cores[pair.right].centre;
     record->times.push_back(time);
-    record->separations.push_back(right[0] - left[0]);
-    record->midpoints.push_back({0.5 * (left[0] + right[0]), 0.5 * (left[1] + right[1])});
+    record->left_centres.push_back(cores[pair.left].centre);
+    record->right_centres.push_back(cores[pair.right].centre);
+    record->left_circulations.push_back(cores[pair.left].circulation);
+    record->right_circulations.push_back(cores[pair.right].circulation);
   }
 }
 
-double separation_rate(const VortexPairRecord& record) { return fitted_slope(record.times, record.separations); }
+double separation_rate(const VortexPairRecord& record, std::size_t first, std::size_t last) {
+  return fitted_rate(record, first, last, [&](std::size_t k) { return record.separation(k); });
+}
 
-PlaneVector midpoint_velocity(const VortexPairRecord& record) {
+PlaneVector midpoint_velocity(const VortexPairRecord& record, std::size_t first, std::size_t last) {
   PlaneVector velocity{};
-  for (std::size_t a = 0; a < 2; ++a) {
-    std::vector<double> positions;
-    for (const PlaneVector& midpoint : record.midpoints) positions.push_back(midpoint[a]);
-    velocity[a] = fitted_slope(record.times, positions);
-  }
+  for (std::size_t a = 0; a < 2; ++a)
+    velocity[a] = fitted_rate(record, first, last, [&](std::size_t k) { return record.midpoint(k)[a]; });
   return velocity;
 }
 

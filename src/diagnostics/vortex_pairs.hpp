@@ -13,12 +13,14 @@
 // mean-flow recirculation of the freeboard, not a ring, and is no pair.
 //
 // Over the frames a pair is the same pair while the same two tracks (vortex_tracker.hpp) form it; its
-// record keeps the times, separations s = x_R - x_L and midpoints, from which the lateral motion (the
-// fitted ds/dt: each core moves ds/dt / 2 towards its wall) and the vertical motion (the fitted rise of
-// the midpoint) follow, the two phases of the Levy-Lockwood picture. Deliberately not here: matching
-// pairs to eruptions (which needs the eruption events of issue 7's other half).
+// record keeps, per frame, the time and both cores' centres and circulations, from which the lateral
+// motion (the fitted rate of the separation s = x_R - x_L: each core moves ds/dt / 2 towards its wall)
+// and the vertical motion (the fitted rise of the midpoint) follow, the two phases of the Levy-Lockwood
+// picture, over the whole record or a run of its frames. Deliberately not here: matching pairs to
+// eruptions (eruption_vortex_match.hpp).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "diagnostics/vortex_cores.hpp"
@@ -41,9 +43,19 @@ std::vector<VortexPair> find_vortex_pairs(const std::vector<VortexCore>& cores, 
 struct VortexPairRecord {
   int id = 0;
   int left_track = 0, right_track = 0;
-  std::vector<double> times;          // [s]
-  std::vector<double> separations;    // x_R - x_L [m]
-  std::vector<PlaneVector> midpoints; // [m]
+  std::vector<double> times;                 // [s]
+  std::vector<PlaneVector> left_centres;     // the counter-clockwise core [m]
+  std::vector<PlaneVector> right_centres;    // the clockwise core [m]
+  std::vector<double> left_circulations;     // [m^2/s], > 0
+  std::vector<double> right_circulations;    // [m^2/s], < 0
+
+  std::size_t n_frames() const { return times.size(); }
+  // x_R - x_L of frame k [m].
+  double separation(std::size_t k) const { return right_centres[k][0] - left_centres[k][0]; }
+  // The midpoint of the two centres in frame k [m].
+  PlaneVector midpoint(std::size_t k) const {
+    return {0.5 * (left_centres[k][0] + right_centres[k][0]), 0.5 * (left_centres[k][1] + right_centres[k][1])};
+  }
 };
 
 // Pair records over the frames, one per pair of tracks.
@@ -58,9 +70,11 @@ class VortexPairHistory {
   std::vector<VortexPairRecord> m_records;
 };
 
-// Fitted d(separation)/dt [m/s]: > 0 while the cores move apart, towards the walls.
-double separation_rate(const VortexPairRecord& record);
-// Fitted velocity of the midpoint [m/s]: (lateral, vertical).
-PlaneVector midpoint_velocity(const VortexPairRecord& record);
+// Fitted d(separation)/dt over frames first..last (inclusive; all by default) [m/s]: > 0 while the
+// cores move apart, towards the walls.
+double separation_rate(const VortexPairRecord& record, std::size_t first = 0, std::size_t last = SIZE_MAX);
+// Fitted velocity of the midpoint over frames first..last (inclusive; all by default) [m/s]: (lateral,
+// vertical).
+PlaneVector midpoint_velocity(const VortexPairRecord& record, std::size_t first = 0, std::size_t last = SIZE_MAX);
 
 }  // namespace freeboard::diagnostics

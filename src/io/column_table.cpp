@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "io/hdf5_dataset.hpp"
@@ -16,6 +18,24 @@ void check_rectangular(const ColumnTable& table) {
     FREEBOARD_CHECK(column.n_rows() == table.n_rows(), Error,
                     "column table: column '" << column.name << "' has " << column.n_rows() << " rows, not "
                                              << table.n_rows());
+}
+
+// The comma-separated fields of one line.
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+// Whether the whole of `text` is a number, and which.
+bool parses_as_number(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
 }
 
 }  // namespace
@@ -39,6 +59,45 @@ void write_csv(std::ostream& out, const ColumnTable& table) {
     }
     out << "\n";
   }
+}
+
+ColumnTable read_csv(std::istream& in, const std::string& source) {
+  std::string line;
+  FREEBOARD_CHECK(std::getline(in, line), IoError, source << ": no header line");
+  const std::vector<std::string> names = fields_of(line);
+  std::vector<std::vector<std::string>> fields(names.size());
+  for (std::size_t line_number = 2; std::getline(in, line); ++line_number) {
+    if (line.empty()) continue;
+    const std::vector<std::string> row = fields_of(line);
+    FREEBOARD_CHECK(row.size() == names.size(), IoError,
+                    source << ", line " << line_number << ": " << row.size() << " fields, the header has "
+                           << names.size());
+    for (std::size_t c = 0; c < names.size(); ++c) fields[c].push_back(row[c]);
+  }
+  ColumnTable table;
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    TableColumn column{names[c], "", ColumnKind::real, {}, {}};
+    double value = 0.0;
+    for (const std::string& field : fields[c]) {
+      if (!parses_as_number(field, value)) {
+        column.kind = ColumnKind::text;
+        break;
+      }
+      column.values.push_back(value);
+    }
+    if (column.kind == ColumnKind::text) {
+      column.values.clear();
+      column.texts = fields[c];
+    }
+    table.columns.push_back(std::move(column));
+  }
+  return table;
+}
+
+const TableColumn& find_column(const ColumnTable& table, const std::string& name, const std::string& source) {
+  for (const TableColumn& column : table.columns)
+    if (column.name == name) return column;
+  throw IoError(source + ": no column '" + name + "'");
 }
 
 void write_table_group(const Group& parent, const std::string& name, const ColumnTable& table,

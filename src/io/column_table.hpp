@@ -7,10 +7,14 @@
 // `integer` (ids, counts, flags; CSV as integers, HDF5 int64), `real` (CSV with 9 significant digits,
 // HDF5 float64), `time` (17 digits, so that a time read back is the time written) or `text` (labels;
 // CSV as written, HDF5 fixed-length strings, held in `texts` instead of `values`). All columns hold the
-// same number of rows. Deliberately not here: which tables exist (their builders, e.g.
-// app/vortex_tables.hpp) and the files around them.
+// same number of rows. A CSV reads back (`read_csv`) with the kinds it can tell from the text: a column
+// all of whose fields parse as numbers ("nan" included) is `real` (integers and times come back as the
+// same doubles, times exactly), any other is `text`; units are not in a CSV and come back empty.
+// Deliberately not here: which tables exist (their builders, e.g. app/vortex_tables.hpp) and the files
+// around them.
 #pragma once
 
+#include <istream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -37,6 +41,13 @@ struct ColumnTable {
 
 // The header line and one line per row.
 void write_csv(std::ostream& out, const ColumnTable& table);
+
+// The table of a CSV written by write_csv: a header line, then rows of as many comma-separated fields
+// (text fields hold no comma). Throws IoError naming `source` and the line for a ragged row.
+ColumnTable read_csv(std::istream& in, const std::string& source);
+
+// The column called `name`; throws IoError naming `source` and the column when there is none.
+const TableColumn& find_column(const ColumnTable& table, const std::string& name, const std::string& source);
 
 // Group `name` below `parent` with one rank-1 dataset per column, location `location` (one entry per row).
 void write_table_group(const Group& parent, const std::string& name, const ColumnTable& table,

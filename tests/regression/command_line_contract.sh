@@ -120,6 +120,26 @@ grep -q -- "--void-threshold" "$work/stderr-void.txt" || fail "analyse eruptions
 [ "$code_tracer" -eq 2 ] || fail "analyse eruptions --tracer acetone: exit code $code_tracer, expected 2"
 grep -q "acetone" "$work/stderr-tracer.txt" || fail "analyse eruptions: the message does not name the tracer"
 
+# The vortex pairs matched to those eruptions (`analyse vortices DIR --eruptions FILE`); a missing table
+# is bad input naming it, and --eruptions belongs to 'analyse vortices' only.
+"$freeboard" analyse vortices "$work/run" --eruptions "$work/run/from-snapshots/eruptions.csv" --quiet \
+  > "$work/matched.txt" || fail "analyse vortices --eruptions failed"
+for key in eruptions eruptions_with_toroidal_pair toroidal_pair_fraction toroidal_pair_lower_95 toroidal_pair_upper_95; do
+  grep -q "^$key=" "$work/matched.txt" || fail "analyse vortices --eruptions printed no $key"
+done
+head -1 "$work/run/from-snapshots/eruption_vortices.csv" | grep -q "^eruption,track,eruption_time_s," \
+  || fail "eruption_vortices.csv header"
+set +e
+"$freeboard" analyse vortices "$work/run" --eruptions "$work/no-such-eruptions.csv" 2> "$work/stderr-table.txt"
+code_table=$?
+"$freeboard" analyse eruptions "$work/run" --eruptions "$work/run/from-snapshots/eruptions.csv" 2> "$work/stderr-misplaced.txt"
+code_misplaced=$?
+set -e
+[ "$code_table" -eq 2 ] || fail "analyse vortices --eruptions MISSING: exit code $code_table, expected 2"
+grep -q "no-such-eruptions.csv" "$work/stderr-table.txt" || fail "analyse vortices: the message does not name the eruption table"
+[ "$code_misplaced" -eq 2 ] || fail "analyse eruptions --eruptions: exit code $code_misplaced, expected 2"
+grep -q -- "--eruptions" "$work/stderr-misplaced.txt" || fail "analyse eruptions: the message does not name --eruptions"
+
 # A later case starts from the saved bed of the first one.
 cat > "$work/resume_bed.toml" <<TOML
 [run]

@@ -1,13 +1,18 @@
 // ColumnTable: one description gives the CSV (header, integers as integers, times with 17 digits) and the
-// HDF5 group (int64 and float64 datasets with unit and location); a ragged table is refused.
+// HDF5 group (int64 and float64 datasets with unit and location); a ragged table is refused; a CSV reads
+// back with its numbers (times bit for bit) and texts, and a ragged CSV or a missing column is refused
+// with the source named.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "io/column_table.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io_test_support.hpp"
+#include "support/approx.hpp"
 
 using namespace freeboard;
 
@@ -66,4 +71,34 @@ TEST_CASE("a text column is written as it is to CSV and as strings to HDF5", "[u
         std::vector<std::string>{"P2", "unclassified-intermediate"});
   table.columns.back().texts.pop_back();
   CHECK_THROWS_AS(io::write_csv(csv, table), Error);
+}
+
+TEST_CASE("a CSV written from a column table reads back with its numbers and texts", "[unit][io]") {
+  io::ColumnTable table = two_rows();
+  table.columns.push_back({"alpha", "1", io::ColumnKind::real, {std::numeric_limits<double>::quiet_NaN(), 0.19}, {}});
+  table.columns.push_back({"class", "1", io::ColumnKind::text, {}, {"P2", "no-release"}});
+  std::ostringstream csv;
+  io::write_csv(csv, table);
+  std::istringstream in(csv.str());
+  const io::ColumnTable read = io::read_csv(in, "table.csv");
+  REQUIRE(read.columns.size() == 5);
+  REQUIRE(read.n_rows() == 2);
+  for (std::size_t c = 0; c < 5; ++c) CHECK(read.columns[c].name == table.columns[c].name);
+  CHECK(read.columns[0].values == std::vector<double>{3.0, 12.0});
+  // Times are written with 17 digits: bit for bit.
+  CHECK(read.columns[1].values == std::vector<double>{0.1, 0.30000000000000004});
+  // Reals are written with 9 significant digits.
+  CHECK(read.columns[2].values[0] == freeboard::testing::approx(0.0123456789012, 0.0, 1e-9));
+  CHECK(read.columns[2].values[1] == -2.5e-3);
+  CHECK(std::isnan(read.columns[3].values[0]));
+  CHECK(read.columns[3].kind == io::ColumnKind::real);
+  CHECK(read.columns[4].kind == io::ColumnKind::text);
+  CHECK(read.columns[4].texts == std::vector<std::string>{"P2", "no-release"});
+  CHECK(&io::find_column(read, "class", "table.csv") == &read.columns[4]);
+  CHECK_THROWS_WITH(io::find_column(read, "pair", "table.csv"), Catch::Contains("table.csv") && Catch::Contains("'pair'"));
+
+  std::istringstream ragged("track,time_s\n3,0.1\n4\n");
+  CHECK_THROWS_WITH(io::read_csv(ragged, "ragged.csv"), Catch::Contains("ragged.csv, line 3"));
+  std::istringstream header_only("track,time_s\n");
+  CHECK(io::read_csv(header_only, "empty.csv").n_rows() == 0);
 }

@@ -1,0 +1,23 @@
+// eruption_table_reader: the eruption events of an eruptions.csv (app/eruption_table.hpp) read back,
+// for the analyses that take a run's eruptions as given (`freeboard analyse vortices DIR --eruptions
+// FILE`, app/vortex_analysis.hpp).
+//
+// Each row gives one EruptionEvent (diagnostics/eruption_event.hpp) with what the table holds of it:
+// track, t_e and its cause, the dome (x_0, y_s(x_0), w, min delta), d_b, u_b, tau_1, tau_2 and whether
+// the window was complete; times come back exactly (17 digits), the rest to the table's 9 digits. Rows
+// stay in the table's order, so an event's index is its `eruption` number. Deliberately not here: the
+// release profile, features and class, which no reader needs yet (they stay at their defaults).
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "diagnostics/eruption_event.hpp"
+
+namespace freeboard::app {
+
+// Throws CaseError when `path` does not exist, IoError when it lacks a column of the table or holds a
+// cause that is not one of eruption_cause_names.
+std::vector<diagnostics::EruptionEvent> read_eruption_table(const std::filesystem::path& path);
+
+}  // namespace freeboard::app
