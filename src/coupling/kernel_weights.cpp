@@ -38,13 +38,17 @@ KernelWeights::KernelWeights(const StaggeredGrid& grid, const flow::BoundarySet&
 }
 
 NodeWeights KernelWeights::at(const Vec3& position) const {
+  // One named result returned on every path, so that the compiler builds it in the caller's slot: a
+  // second `return {}` made it copy the 436-byte struct on every call (a fifth of this function's time
+  // in the reference-bed run, perf).
+  NodeWeights result;
   // Per axis: up to three distinct nodes after folding, with their weights.
   int count[3] = {0, 0, 0};
   int node[3][3];
   double weight[3][3];
   for (int d = 0; d < 3; ++d) {
     const AxisNodes& nodes = m_axes[d];
-    if (nodes.highest < nodes.lowest) return {};
+    if (nodes.highest < nodes.lowest) return result;
     const double t = (position[d] - nodes.first_node) / nodes.spacing;
     const int nearest = static_cast<int>(std::floor(t + 0.5));
     const double s = t - nearest;
@@ -72,7 +76,6 @@ NodeWeights KernelWeights::at(const Vec3& position) const {
       weight[d][slot] += spline[k];
     }
   }
-  NodeWeights result;
   const long stride_y = m_layout.stride(Axis::y), stride_z = m_layout.stride(Axis::z);
   const long origin = m_layout.offset({0, 0, 0});
   for (int c = 0; c < count[2]; ++c)
