@@ -163,7 +163,7 @@ void NeighbourList::order_row(std::size_t row) {
     if (m_in_contact[a] != m_in_contact[b]) return m_in_contact[a] > m_in_contact[b];
     return m_partner[a] < m_partner[b];
   };
-  std::uint16_t n_touching = 0;
+  std::uint32_t n_touching = 0;
   for (std::uint32_t e = begin; e < end; ++e) {
     n_touching += m_in_contact[e];
     for (std::uint32_t k = e; k > begin && comes_before(k, k - 1); --k) {
@@ -226,7 +226,7 @@ std::vector<ContactRecord> NeighbourList::export_history(const Particles& partic
 std::size_t NeighbourList::bytes() const {
   return m_row_start.capacity() * sizeof(std::uint32_t) + m_partner.capacity() * sizeof(std::uint32_t) +
          m_displacement.capacity() * sizeof(SpringStore) + m_in_contact.capacity() +
-         m_contact_count.capacity() * sizeof(std::uint16_t) +
+         m_contact_count.capacity() * sizeof(std::uint32_t) +
          m_reference_position.capacity() * sizeof(float) +
          m_block_start.capacity() * sizeof(std::uint32_t);
 }

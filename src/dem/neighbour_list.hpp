@@ -104,7 +104,7 @@ class NeighbourList {
   std::vector<std::uint32_t> m_partner;
   std::vector<SpringStore> m_displacement;
   std::vector<std::uint8_t> m_in_contact;
-  std::vector<std::uint16_t> m_contact_count;  // entries in contact per row
+  std::vector<std::uint32_t> m_contact_count;  // entries in contact per row
   std::vector<float> m_reference_position;  // x, y, z per slot at the build; float suffices for skin/2
   std::vector<std::uint32_t> m_block_start;
   bool m_blocks_are_independent = false;
