@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The reference-bed jet runs of issue 5, one after another, each picked up where it stopped: a run
+# whose log last says status=finished is skipped, one with a checkpoint is resumed, the others start.
+# Meant to be started once per working session in the background; SIGTERM (or Ctrl-C) stops the
+# current run cleanly with a checkpoint and ends the queue.
+# Usage: scripts/paper-bed-runs.sh [--threads N] [VELOCITY ...]   (default: 2 threads; 5.64 3.64 8.64)
+# The binary is copied first, so that rebuilding build/ while the queue runs does not touch it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+threads=2
+velocities=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --threads) threads="$2"; shift 2 ;;
+    -*) echo "paper-bed-runs: unknown option $1" >&2; exit 2 ;;
+    *) velocities+=("$1"); shift ;;
+  esac
+done
+[ ${#velocities[@]} -eq 0 ] && velocities=(5.64 3.64 8.64)
+
+binary="$(mktemp /tmp/freeboard-queue.XXXXXX)"
+install -m 755 build/freeboard "$binary"
+child=""
+stop() {
+  [ -n "$child" ] && kill -TERM "$child" 2>/dev/null && wait "$child" || true
+  rm -f "$binary"
+  exit 0
+}
+trap stop TERM INT
+
+for velocity in "${velocities[@]}"; do
+  case_file="cases/paper-bed/jet-${velocity}.toml"
+  [ -f "$case_file" ] || { echo "paper-bed-runs: no case $case_file" >&2; exit 2; }
+  directory="output/paper-bed/jet-${velocity}"
+  log="output/paper-bed/jet-${velocity}.log"
+  if [ -f "$log" ] && [ "$(grep '^status=' "$log" | tail -1)" = "status=finished" ]; then
+    echo "run=jet-${velocity} state=finished"
+    continue
+  fi
+  if [ -f "$directory/checkpoint.h5" ]; then
+    arguments=("$case_file" --resume "$directory")
+  else
+    arguments=("$case_file")
+  fi
+  echo "run=jet-${velocity} state=$([ -f "$directory/checkpoint.h5" ] && echo resumed || echo started) threads=$threads"
+  OMP_WAIT_POLICY=passive "$binary" run "${arguments[@]}" --threads "$threads" --quiet >> "$log" 2>&1 &
+  child=$!
+  wait "$child" || { echo "paper-bed-runs: jet-${velocity} ended with an error, see $log" >&2; rm -f "$binary"; exit 1; }
+  child=""
+  # A run stopped from outside (its own SIGTERM) is not finished: the queue ends there, to resume it next time.
+  if [ "$(grep '^status=' "$log" | tail -1)" != "status=finished" ]; then
+    echo "run=jet-${velocity} state=stopped"
+    break
+  fi
+done
+rm -f "$binary"
