@@ -11,8 +11,10 @@ From RUN_DIR/averages.h5 (time-averaged interstitial gas velocity), bed_surface.
 - centre and wall values at y = 0.28 m (the paper's Fig. 5b height);
 - the mean bed surface height over the averaging window (the paper: near 0.23 m at 5.64 m/s);
 - bubble tracks (at least 4 frames) born at the orifice in the window: the median rise velocity
-  against the interstitial U_mf, and the number of eruptions: tracks whose last frame reaches within
-  three cells of the mean surface (they end by opening to the freeboard).
+  against the interstitial U_mf, and the number of eruptions in the window: from the table of
+  `freeboard analyse eruptions` (RUN_DIR/from-snapshots/eruptions.csv) when it exists
+  (eruptions_from_analysis_table = 1), else the orifice tracks whose last frame reaches within three
+  cells of the mean surface (they end by opening to the freeboard).
 Writes OUT.csv (run, quantity, value) and prints the same as key=value lines.
 Usage: validation_table.py OUT_PREFIX INTERSTITIAL_UMF LABEL=RUN_DIR [LABEL=RUN_DIR ...]"""
 import os
@@ -94,6 +96,15 @@ def run_numbers(run_dir, interstitial_minimum):
                 mine["time_s"][-1] < rows["time_s"].max():
             eruptions += 1
     numbers["orifice_bubble_tracks"] = len(rises)
+    # The eruptions of `freeboard analyse eruptions` (docs/eruption-patterns.md) when its table is
+    # there: every bubble whose dome breaks in the window, also bubbles born before it. Otherwise the
+    # estimate from the orifice tracks above.
+    table = os.path.join(run_dir, "from-snapshots", "eruptions.csv")
+    numbers["eruptions_from_analysis_table"] = int(os.path.exists(table))
+    if os.path.exists(table):
+        events = read_csv(table)
+        eruptions = int(np.sum((events["eruption_time_s"] >= start) & (events["eruption_time_s"] <= end))) \
+            if events.size and "eruption_time_s" in (events.dtype.names or ()) else 0
     numbers["eruptions"] = eruptions
     numbers["median_rise_velocity_m_per_s"] = float(np.median(rises)) if rises else float("nan")
     numbers["slow_bubble_fraction"] = float(np.mean(np.array(rises) < interstitial_minimum)) if rises else float("nan")
