@@ -103,8 +103,12 @@ def run_numbers(run_dir, interstitial_minimum):
     numbers["eruptions_from_analysis_table"] = int(os.path.exists(table))
     if os.path.exists(table):
         events = read_csv(table)
-        eruptions = int(np.sum((events["eruption_time_s"] >= start) & (events["eruption_time_s"] <= end))) \
-            if events.size and "eruption_time_s" in (events.dtype.names or ()) else 0
+        if "eruption_time_s" not in (events.dtype.names or ()):
+            print(f"validation_table: {table}: no column eruption_time_s (not a table of analyse eruptions?)",
+                  file=sys.stderr)
+            sys.exit(2)
+        times = events["eruption_time_s"][np.isfinite(events["eruption_time_s"])]
+        eruptions = int(np.sum((times >= start) & (times <= end)))
     numbers["eruptions"] = eruptions
     numbers["median_rise_velocity_m_per_s"] = float(np.median(rises)) if rises else float("nan")
     numbers["slow_bubble_fraction"] = float(np.mean(np.array(rises) < interstitial_minimum)) if rises else float("nan")
