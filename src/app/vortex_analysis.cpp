@@ -2,6 +2,7 @@
 #include "app/vortex_analysis.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -23,6 +24,8 @@ void write_parameter_attributes(const io::Group& group, const diagnostics::Vorte
                                 std::size_t n_frames) {
   io::write_int64_attribute(group, "n_frames", std::int64_t(n_frames));
   io::write_double_attribute(group, "void_threshold", parameters.void_threshold);
+  // NaN: every height took part.
+  io::write_double_attribute(group, "surface_threshold", parameters.surface_threshold.value_or(NAN));
   io::write_int64_attribute(group, "gamma_radius", parameters.criteria.gamma_radius);
   io::write_double_attribute(group, "min_window_fraction", parameters.criteria.min_window_fraction);
   io::write_double_attribute(group, "gamma2_threshold", parameters.cores.gamma2_threshold);
@@ -138,9 +141,10 @@ int analyse_vortices(const VortexAnalysisOptions& options) {
     io::write_table_group(group, "eruptions", eruption_vortices, "eruption");
     write_match_attributes(group.open_group("eruptions"), match_parameters, frequency, options.eruption_table.string());
   });
-  std::printf("snapshots=%zu\nvoid_threshold=%.6g\ngamma_radius=%d\nmin_core_cells=%d\nvortex_cores=%zu\n"
-              "vortex_tracks=%zu\nvortex_pairs=%zu\noutput=%s\n",
-              series.paths.size(), parameters.void_threshold, parameters.criteria.gamma_radius,
+  std::printf("snapshots=%zu\nvoid_threshold=%.6g\nsurface_threshold=%.6g\ngamma_radius=%d\nmin_core_cells=%d\n"
+              "vortex_cores=%zu\nvortex_tracks=%zu\nvortex_pairs=%zu\noutput=%s\n",
+              series.paths.size(), parameters.void_threshold, parameters.surface_threshold.value_or(NAN),
+              parameters.criteria.gamma_radius,
               parameters.cores.min_core_cells, cores.n_rows(), tracks.n_rows(), pairs.n_rows(), out.string().c_str());
   if (!is_matching) return 0;
   std::printf("eruption_table=%s\neruptions=%d\neruptions_with_toroidal_pair=%d\ntoroidal_pair_fraction=%.6g\n"

@@ -166,7 +166,9 @@ CaseConfig build_config(const ResolvedValues& values) {
   eruptions.void_threshold = eruption_key("void_threshold");
   eruptions.surface_solids_fraction = eruption_key("surface_solids_fraction");
   eruptions.eruption_thickness = eruption_key("eruption_thickness");
-  // The ranges of the two integer keys keep them inside int.
+  // The ranges of the integer keys keep them inside int.
+  eruptions.minimum_bubble_cells = static_cast<int>(values.integer("eruptions", "minimum_bubble_cells"));
+  eruptions.reclosing_time = eruption_key("reclosing_time");
   eruptions.sampling_height = static_cast<int>(values.integer("eruptions", "sampling_height"));
   eruptions.pre_window = eruption_key("pre_window");
   eruptions.post_window_cap = eruption_key("post_window_cap");

@@ -86,7 +86,7 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
       const int label = labels[std::size_t(grid.linear_index(cell))];
       return label >= 0 && regions[std::size_t(label)].reaches_top;
     });
-    if (is_connected) open_eruption(previous, EruptionCause::connected, time);
+    if (is_connected) consider_eruption(previous, EruptionCause::connected, time);
   }
   std::vector<ClosedBubble> current;
   for (std::size_t b = 0; b < closed.size(); ++b) {
@@ -95,11 +95,27 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
     for (const Index3& cell : bubble.cells) bubble.largest_tracer = std::max(bubble.largest_tracer, tracer(cell));
     if (bubble.dome.minimum_thickness <= m_settings.eruption_thickness * m_particle_diameter &&
         !m_erupted_tracks.count(bubble.track_id))
-      open_eruption(bubble, EruptionCause::thin_dome, time);
+      consider_eruption(bubble, EruptionCause::thin_dome, time);
     current.push_back(std::move(bubble));
   }
   m_previous_bubbles = std::move(current);
   drop_old_frames();
+}
+
+void EruptionAnalysis::consider_eruption(const ClosedBubble& bubble, EruptionCause cause, double time) {
+  // Grid-scale voids: left unmarked, so that one which grows into a bubble can still erupt.
+  if (bubble.cells.size() < std::size_t(m_settings.minimum_bubble_cells)) return;
+  auto is_reclosing = [&](const EruptionEvent& earlier) {
+    const double rise_time = earlier.bubble_diameter / std::max(earlier.rise_velocity, m_settings.minimum_rise_velocity);
+    return time - earlier.eruption_time < m_settings.reclosing_time * rise_time &&
+           std::abs(bubble.dome.apex_x - earlier.apex_x) <= earlier.half_width;
+  };
+  if (std::any_of(m_open.begin(), m_open.end(), [&](const OpenEruption& open) { return is_reclosing(open.event); }) ||
+      std::any_of(m_events.begin(), m_events.end(), is_reclosing)) {
+    m_erupted_tracks.insert(bubble.track_id);
+    return;
+  }
+  open_eruption(bubble, cause, time);
 }
 
 void EruptionAnalysis::open_eruption(const ClosedBubble& bubble, EruptionCause cause, double time) {

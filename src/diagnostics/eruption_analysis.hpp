@@ -17,7 +17,10 @@
 //      which its dome is at most eruption_thickness x d_p thick while it is closed, or in which its
 //      track ends and a cell it held in the previous frame now belongs to the region open to the
 //      freeboard (the bubble connected to it). The pre-eruption dome (x_0, w, y_s(x_0)) is the one of
-//      the last frame in which the bubble was closed.
+//      the last frame in which the bubble was closed. Not eruptions: voids of fewer than
+//      minimum_bubble_cells cells, and a bubble whose apex lies within w of the apex of an eruption
+//      less than reclosing_time x d_b/u_b old (of that eruption): in the run, an opened dome's cavity
+//      shuts for a frame or two and opens again, and the tracker then sees a new bubble.
 // Window: tau_1 = pre_window d_b/u_b before t_e; after t_e the frames are followed up to the cap
 // post_window_cap d_b/u_b, and tau_2 ends at the first frame interval after t_e by which
 // release_fraction of the window's tracer has crossed (the cap when nothing crosses). d_b is the
@@ -91,6 +94,10 @@ class EruptionAnalysis {
     std::vector<std::pair<double, bool>> pockets;    // (frame time, pocket found) after t_e
   };
 
+  // Opens the eruption of `bubble` at `time` unless it has fewer than minimum_bubble_cells cells, or
+  // lies under the dome of an eruption younger than reclosing_time of that bubble's rise times: then
+  // it is the same dome that flickered shut and open again, and its track is marked as erupted.
+  void consider_eruption(const ClosedBubble& bubble, EruptionCause cause, double time);
   void open_eruption(const ClosedBubble& bubble, EruptionCause cause, double time);
   void close_eruption(OpenEruption& eruption, bool is_complete);
   void drop_old_frames();

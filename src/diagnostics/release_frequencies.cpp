@@ -12,8 +12,9 @@ ProportionInterval wilson_interval(int k, int n, double z) {
   const double denominator = 1.0 + z2 / n;
   const double centre = (p + z2 / (2.0 * n)) / denominator;
   const double half_width = z / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  // The clamp only removes round-off at k = 0 and k = n, where a bound is exactly 0 or 1.
-  return {std::max(0.0, centre - half_width), std::min(1.0, centre + half_width)};
+  // At k = 0 the lower bound is exactly 0 and at k = n the upper exactly 1; the formula gives them
+  // only to round-off (5.6e-17 for k = 0 of 3), so they are set.
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half_width), k == n ? 1.0 : std::min(1.0, centre + half_width)};
 }
 
 std::vector<ClassFrequency> class_frequencies(const std::vector<EruptionEvent>& events) {

@@ -8,6 +8,7 @@
 // files (app/vortex_tables.hpp writes them).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "diagnostics/vortex_pairs.hpp"
@@ -20,6 +21,10 @@ struct VortexParameters {
   // PIV-like rule of the validation notes 3.3 (step 2); about six of the paper's 1.2 mm beads in one
   // of its 3.28 x 3.6 x 9.6 mm cells (one bead is 0.8 %). 0.99 would mask a cell with two beads in it.
   double void_threshold = 0.95;
+  // Only cells above the bed surface y_s(x) at this eps take part: the surface of the bubble
+  // diagnostics (bubbles.hpp, their threshold 0.8), so that a vortex "in the freeboard" means the same
+  // as an eruption's "above the surface". Unset: every height (analytic planes, the cavity).
+  std::optional<double> surface_threshold = 0.8;
   CriteriaParameters criteria;
   CoreParameters cores;
   TrackingParameters tracking;

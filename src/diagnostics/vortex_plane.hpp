@@ -7,11 +7,15 @@
 // (`is_gas`) only when eps > void_threshold in every cell of its column through the thickness: the
 // bed, dense splashes and single ejected particles are left out of every Graftieaux sum and every
 // velocity gradient, as PIV outliers are (validation notes 3.3, step 2: mask (1 - eps) > 0.05). The
-// default threshold 0.95 is that rule (VortexParameters, vortex_frame.hpp). Deliberately not here:
+// default threshold 0.95 is that rule (VortexParameters, vortex_frame.hpp). With a surface threshold,
+// a cell also counts only above the bed surface y_s of its column (bubbles.hpp, the same rule as the
+// bubbles'): the vortices sought are the freeboard's, and the eps mask alone admits the gas of bubbles
+// and of the jet channel inside the bed, whose swirl is not a freeboard vortex. Deliberately not here:
 // filtering to a PIV-like interrogation window (notes 3.3, step 1); the cells are used as they are.
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "flow/flow_state.hpp"
@@ -44,7 +48,9 @@ struct VortexPlane {
 };
 
 // The plane of `state` on `grid`: thickness-averaged interstitial velocity, gas where every cell of the
-// column has eps > void_threshold [-].
-VortexPlane gas_plane(const StaggeredGrid& grid, const flow::FlowState& state, double void_threshold);
+// column has eps > void_threshold [-] and, when `surface_threshold` [-] is given, where the cell centre
+// lies above the column's bed surface at that threshold.
+VortexPlane gas_plane(const StaggeredGrid& grid, const flow::FlowState& state, double void_threshold,
+                      std::optional<double> surface_threshold = std::nullopt);
 
 }  // namespace freeboard::diagnostics

@@ -142,7 +142,8 @@ double tracer_above_surface(int frame, const Scenario& scenario) {
   return frame == 2 || frame == 3 ? scenario.c_pre : frame == 4 ? scenario.c_at_eruption : frame == 6 ? scenario.c_post : 0.0;
 }
 
-void feed(EruptionAnalysis& analysis, int frame, const Scenario& scenario) {
+// Frame `frame` of the scenario, at the time of frame `time_frame` (itself unless given).
+void feed(EruptionAnalysis& analysis, int frame, const Scenario& scenario, int time_frame = -1) {
   const double lift = lift_at(frame, scenario);
   const std::optional<Disc> bubble = bubble_at(frame, scenario);
   const CellField eps = void_fraction_at(frame, scenario);
@@ -157,7 +158,8 @@ void feed(EruptionAnalysis& analysis, int frame, const Scenario& scenario) {
     if (frame >= scenario.pocket_first && frame <= scenario.pocket_last && cell[0] >= 18 && cell[0] <= 21 && cell[1] >= 50 && cell[1] <= 53)
       tracer(cell) = 0.5;
   });
-  analysis.add_frame(grid, gas_of(frame * frame_interval, eps), tracer, particle_velocity_of(eps, scenario));
+  analysis.add_frame(grid, gas_of((time_frame < 0 ? frame : time_frame) * frame_interval, eps), tracer,
+                     particle_velocity_of(eps, scenario));
 }
 
 std::vector<EruptionEvent> run(const Scenario& scenario, double particle_diameter = 1.2e-3, int n_frames = 21) {
@@ -314,6 +316,55 @@ TEST_CASE("eruptions: frames that end inside a window leave the eruption incompl
   REQUIRE(events.size() == 1);
   CHECK_FALSE(events[0].is_window_complete);
   CHECK(events[0].eruption_time == approx(0.04, 1e-15, 0.0));
+}
+
+TEST_CASE("eruptions: a dome that shuts for a frame and opens again is one eruption", "[unit][diagnostics]") {
+  // Frames 0-4 as in the scenario (t_e = 40 ms); at 50 ms the frame-3 bubble is back under the surface
+  // (the cavity shut: the tracker sees a new bubble), at 60 ms it has broken through again, then the
+  // scenario's frames without a bubble. 20 ms after t_e is within one rise time, d_b/u_b = 30 mm /
+  // 0.8 m/s = 37.5 ms, and the apex is the same: the same eruption.
+  auto events_with = [](double reclosing_time) {
+    EruptionSettings settings;
+    settings.reclosing_time = reclosing_time;
+    EruptionAnalysis analysis(settings, 1.2e-3);
+    const Scenario scenario;
+    for (int frame = 0; frame <= 4; ++frame) feed(analysis, frame, scenario);
+    feed(analysis, 3, scenario, 5);
+    feed(analysis, 4, scenario, 6);
+    for (int frame = 7; frame < 21; ++frame) feed(analysis, frame, scenario);
+    analysis.finish();
+    return analysis.events();
+  };
+  const std::vector<EruptionEvent> events = events_with(EruptionSettings{}.reclosing_time);
+  REQUIRE(events.size() == 1);
+  CHECK(events[0].eruption_time == approx(0.04, 1e-15, 0.0));
+  // Without the rule the re-opening at 60 ms is a second eruption: the test sees the rule at work.
+  const std::vector<EruptionEvent> unguarded = events_with(0.0);
+  REQUIRE(unguarded.size() == 2);
+  CHECK(unguarded[1].eruption_time == approx(0.06, 1e-15, 0.0));
+}
+
+TEST_CASE("eruptions: a void smaller than minimum_bubble_cells that opens to the freeboard is no eruption",
+          "[unit][diagnostics]") {
+  // One cell of eps = 1 under three rows of bed at the apex at 0 ms; at 10 ms its column is open to the top.
+  auto events_with = [](int minimum_bubble_cells) {
+    EruptionSettings settings;
+    settings.minimum_bubble_cells = minimum_bubble_cells;
+    EruptionAnalysis analysis(settings, 1.2e-3);
+    const CellField tracer(grid, 0.0);
+    CellField closed = void_fraction_of(0.0, std::nullopt);
+    closed({20, 37, 0}) = 1.0;
+    CellField open = closed;
+    for (int j = 37; j < 60; ++j) open({20, j, 0}) = 1.0;
+    analysis.add_frame(grid, gas_of(0.0, closed), tracer, {});
+    analysis.add_frame(grid, gas_of(0.01, open), tracer, {});
+    analysis.add_frame(grid, gas_of(0.02, open), tracer, {});
+    analysis.finish();
+    return analysis.events();
+  };
+  CHECK(events_with(EruptionSettings{}.minimum_bubble_cells).empty());
+  // With a floor of one cell the same void erupts.
+  REQUIRE(events_with(1).size() == 1);
 }
 
 TEST_CASE("eruptions: the apex velocity is the dome shell's particle velocity, also where the surface drops to the bubble floor",

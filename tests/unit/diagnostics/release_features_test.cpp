@@ -170,7 +170,10 @@ TEST_CASE("eruptions: without any release the features are NaN and the class is 
 TEST_CASE("eruptions: Wilson intervals and class frequencies", "[unit][diagnostics]") {
   // Closed forms: 0 of 10 gives [0, z^2/(n + z^2)] = [0, 0.27753]; 5 of 10 gives 0.5 -+ 0.26340.
   const double z2 = 1.959964 * 1.959964;
-  CHECK(wilson_interval(0, 10).lower == approx(0.0, 1e-15, 0.0));
+  // The bounds at k = 0 and k = n are exact, not round-off (the formula gives 5.6e-17 for 0 of 3).
+  CHECK(wilson_interval(0, 10).lower == 0.0);
+  CHECK(wilson_interval(0, 3).lower == 0.0);
+  CHECK(wilson_interval(3, 3).upper == 1.0);
   CHECK(wilson_interval(0, 10).upper == approx(z2 / (10 + z2), 1e-12, 0.0));
   CHECK(wilson_interval(5, 10).lower == approx(0.23659, 1e-5, 0.0));   // the tabulated value, 5 digits
   CHECK(wilson_interval(5, 10).upper == approx(0.76341, 1e-5, 0.0));

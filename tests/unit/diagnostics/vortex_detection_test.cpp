@@ -204,3 +204,18 @@ TEST_CASE("the gas plane masks a column where any cell is at or below the void t
   CHECK(plane.centre(2, 1)[0] == approx(0.0025, 1e-15, 0.0));
   CHECK(plane.centre(2, 1)[1] == approx(0.0015, 1e-15, 0.0));
 }
+
+TEST_CASE("with a surface threshold the gas plane keeps only the cells above the bed surface", "[unit][diagnostics]") {
+  // 2 x 6 cells of 1 mm: a bed (eps 0.5) in rows 0-3 with a bubble (eps 1) at row 1 of column 0, gas
+  // above. The bubble passes the eps mask but lies below the surface; the freeboard rows stay gas.
+  const StaggeredGrid grid = StaggeredGrid::box({2, 6, 1}, {{0.002, 0.006, 0.001}});
+  flow::FlowState state(grid, 101325.0, 1.2);
+  for_each_interior(state.void_fraction.layout, [&](const Index3& c) { state.void_fraction(c) = c[1] <= 3 ? 0.5 : 1.0; });
+  state.void_fraction({0, 1, 0}) = 1.0;
+  // Column 1's surface at eps 0.8 lies 0.3/0.5 of a cell above row 3's centre, at 4.1 mm: row 4's
+  // centre (4.5 mm) is above it.
+  const VortexPlane everywhere = gas_plane(grid, state, 0.95);
+  const VortexPlane freeboard = gas_plane(grid, state, 0.95, 0.8);
+  CHECK(everywhere.is_gas == std::vector<char>{0, 0, 1, 0, 0, 0, 0, 0, 1, 1, 1, 1});
+  CHECK(freeboard.is_gas == std::vector<char>{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1});
+}
