@@ -69,7 +69,7 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
   analysis.finish();
 
   const EruptionReport report = eruption_report(analysis.events(), settings.interstitial_minimum_fluidisation_velocity);
-  const auto out = options.run_directory / "from-snapshots";
+  const auto out = options.output_directory.empty() ? options.run_directory / "from-snapshots" : options.output_directory;
   std::filesystem::create_directories(out);
   write_eruption_files(out, report, {case_text, paths.front().string(), 1, options.command_line});
 

@@ -11,7 +11,8 @@
 // feed on the fly. The thresholds are the case's [eruptions] keys; the command line may override the bubble's
 // void threshold and the pocket's tracer threshold (the sensitivity scan of the reference rule), the
 // interstitial minimum-fluidisation velocity u_i of alpha = u_b/u_i, and the tracer. Writes
-// DIR/from-snapshots/eruptions.csv, release_classes.csv and eruptions.h5 (app/eruption_table.hpp) and
+// DIR/from-snapshots/ (or --out's directory, for a threshold scan) eruptions.csv, release_classes.csv
+// and eruptions.h5 (app/eruption_table.hpp) and
 // key=value lines on stdout. The frames are only read, so a run still writing them can be analysed.
 #pragma once
 
@@ -29,6 +30,7 @@ struct EruptionAnalysisOptions {
   std::string tracer;                       // empty: [eruptions] tracer, else the case's first
   bool quiet = false;
   std::string command_line;
+  std::filesystem::path output_directory;   // empty: DIR/from-snapshots
 };
 
 // Returns 0; throws CaseError for a directory without frames, a case without the tracer or an option

@@ -53,17 +53,17 @@ usage:
       bubbles, bed surface, bubble tracks and time averages from the snapshots of the run in DIR, with
       the case's bubbles.threshold and averages.start_time unless given; writes DIR/from-snapshots/
   freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N]
-                   [--eruptions FILE] [--quiet]
+                   [--eruptions FILE] [--out OUT] [--quiet]
       freeboard vortices (Graftieaux Gamma1/Gamma2 cores, tracks, counter-rotating pairs) in the
       snapshots of the run in DIR, gas cells where eps > X (default 0.95), a (2N+1)^2 window (N = 3),
-      cores of at least N cells (9); writes DIR/from-snapshots/vortex_*.csv and vortices.h5; with
+      cores of at least N cells (9); writes OUT (default DIR/from-snapshots/) vortex_*.csv and vortices.h5; with
       --eruptions (an eruptions.csv of 'analyse eruptions') also whether a toroidal pair followed each
       eruption, in eruption_vortices.csv, and the fraction of eruptions with one
   freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
-                   [--tracer NAME] [--quiet]
+                   [--tracer NAME] [--out OUT] [--quiet]
       bubble eruptions and their tracer release patterns (classes P1-P5) from the gas frames of the run
       in DIR (its snapshots if it wrote none), with the case's [eruptions] keys unless given; U is the
-      interstitial velocity at minimum fluidisation for alpha = u_b/U; writes DIR/from-snapshots/
+      interstitial velocity at minimum fluidisation for alpha = u_b/U; writes OUT (default DIR/from-snapshots/)
   freeboard check CASE.toml
       validate a case file and report every problem; writes nothing
   freeboard defaults
@@ -254,7 +254,7 @@ int dispatch(int argc, char** argv) {
                     "command line: --tracer-threshold, --interstitial-velocity and --tracer belong to 'analyse eruptions DIR'");
     return freeboard::app::analyse_vortices({arguments.positional[1], arguments.void_threshold, gamma_radius,
                                              min_core_cells, arguments.eruption_table, arguments.quiet,
-                                             joined(argc, argv)});
+                                             joined(argc, argv), arguments.out});
   }
   if (command == "analyse" && arguments.positional.size() == 2 && arguments.positional[0] == "eruptions") {
     FREEBOARD_CHECK(!arguments.threshold && !arguments.averages_from, CaseError,
@@ -263,7 +263,7 @@ int dispatch(int argc, char** argv) {
                     "command line: --gamma-radius and --min-core-cells belong to 'analyse vortices DIR'");
     return freeboard::app::analyse_eruptions({arguments.positional[1], arguments.void_threshold, arguments.tracer_threshold,
                                               arguments.interstitial_velocity, arguments.tracer, arguments.quiet,
-                                              joined(argc, argv)});
+                                              joined(argc, argv), arguments.out});
   }
   if (command == "analyse") {
     FREEBOARD_CHECK(!arguments.tracer_threshold && !arguments.interstitial_velocity && arguments.tracer.empty(),
@@ -272,6 +272,9 @@ int dispatch(int argc, char** argv) {
     FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
                     "command line: 'analyse' takes exactly one run directory (or 'vortices' or 'eruptions' and one); "
                     "see freeboard --help");
+    FREEBOARD_CHECK(arguments.out.empty(), CaseError,
+                    "command line: --out belongs to 'run', 'analyse vortices' and 'analyse eruptions'; 'analyse DIR' "
+                    "writes DIR/from-snapshots/");
     FREEBOARD_CHECK(!arguments.void_threshold && !arguments.gamma_radius && !arguments.min_core_cells, CaseError,
                     "command line: --void-threshold, --gamma-radius and --min-core-cells belong to 'analyse vortices DIR' "
                     "or 'analyse eruptions DIR'");

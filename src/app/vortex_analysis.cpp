@@ -121,7 +121,7 @@ int analyse_vortices(const VortexAnalysisOptions& options) {
       eruptions, pair_history.records(), series_extent(frames, grid), match_parameters);
   const diagnostics::SignatureFrequency frequency = diagnostics::signature_frequency(matches);
   const io::ColumnTable eruption_vortices = eruption_vortex_table(matches, eruptions);
-  const auto out = options.run_directory / "from-snapshots";
+  const auto out = options.output_directory.empty() ? options.run_directory / "from-snapshots" : options.output_directory;
   std::filesystem::create_directories(out);
   io::write_text_atomically(out / "vortex_cores.csv", [&](std::ostream& file) { io::write_csv(file, cores); });
   io::write_text_atomically(out / "vortex_tracks.csv", [&](std::ostream& file) { io::write_csv(file, tracks); });

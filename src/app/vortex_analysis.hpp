@@ -5,7 +5,7 @@
 // (app/snapshot_series.hpp, as `freeboard analyse` does), and
 // gives the gas of each to the one vortex-frame function (diagnostics/vortex_frame.hpp: the masked
 // plane, Gamma1/Gamma2/lambda_ci, cores, tracks, counter-rotating pairs), the tracker and the pair
-// history carried from frame to frame. Writes DIR/from-snapshots/vortex_cores.csv, vortex_tracks.csv,
+// history carried from frame to frame. Writes DIR/from-snapshots/ (or --out's directory) vortex_cores.csv, vortex_tracks.csv,
 // vortex_pairs.csv (app/vortex_tables.hpp) and vortices.h5 with the same tables (/vortices/cores,
 // /tracks, /pairs; the parameters as attributes of /vortices; /run), each atomically, and prints
 // key=value lines. The options override VortexParameters' defaults. Does not step anything.
@@ -35,6 +35,7 @@ struct VortexAnalysisOptions {
   std::filesystem::path eruption_table;   // an eruptions.csv to match the pairs to; empty: none
   bool quiet = false;
   std::string command_line;
+  std::filesystem::path output_directory;  // empty: DIR/from-snapshots
 };
 
 // Returns 0; throws CaseError for a directory without snapshots, an option out of range (naming the

@@ -140,6 +140,24 @@ grep -q "no-such-eruptions.csv" "$work/stderr-table.txt" || fail "analyse vortic
 [ "$code_misplaced" -eq 2 ] || fail "analyse eruptions --eruptions: exit code $code_misplaced, expected 2"
 grep -q -- "--eruptions" "$work/stderr-misplaced.txt" || fail "analyse eruptions: the message does not name --eruptions"
 
+# --out sends one threshold setting of a scan to its own directory, the same tables; 'analyse DIR'
+# refuses it (it always writes DIR/from-snapshots/).
+"$freeboard" analyse eruptions "$work/run" --void-threshold 0.7 --out "$work/scan-0.7" --quiet > "$work/scan.txt" \
+  || fail "analyse eruptions --out failed"
+grep -q "^output=$work/scan-0.7$" "$work/scan.txt" || fail "analyse eruptions --out: output= does not name the directory"
+grep -q "^void_threshold=0.7$" "$work/scan.txt" || fail "analyse eruptions --out: the threshold did not apply"
+[ -s "$work/scan-0.7/eruptions.csv" ] || fail "analyse eruptions --out wrote no eruptions.csv there"
+"$freeboard" analyse vortices "$work/run" --eruptions "$work/scan-0.7/eruptions.csv" --out "$work/scan-0.7" --quiet \
+  > /dev/null || fail "analyse vortices --out failed"
+[ -s "$work/scan-0.7/eruption_vortices.csv" ] || fail "analyse vortices --out wrote no eruption_vortices.csv there"
+set +e
+"$freeboard" analyse "$work/run" --out "$work/elsewhere" 2> "$work/stderr-out.txt"
+code_out=$?
+set -e
+[ "$code_out" -eq 2 ] || fail "analyse DIR --out: exit code $code_out, expected 2"
+grep -q -- "--out" "$work/stderr-out.txt" || fail "analyse DIR --out: the message does not name --out"
+[ ! -e "$work/elsewhere" ] || fail "analyse DIR --out wrote $work/elsewhere"
+
 # A later case starts from the saved bed of the first one.
 cat > "$work/resume_bed.toml" <<TOML
 [run]
