@@ -1,10 +1,12 @@
 """Freeboard vortices over the gas of one snapshot: the vorticity omega = du_y/dx - du_x/dy of the
 interstitial gas velocity (thickness mean, central differences) in colour, grey where the cell is not gas
-(eps <= the void threshold in some cell of its column, as the detector masks it; np.gradient here is
+(eps <= the void threshold in some cell of its column, or at or below the column's bed surface at the
+surface threshold, as the detector masks it; np.gradient here is
 for the picture only, the detector's own differences skip masked cells), the vortex cores of that
 frame from `freeboard analyse vortices` (circles of the equivalent radius at the centres: red
 counter-clockwise, blue clockwise, labelled with the track id) and the paths of all tracks up to that time.
-Usage: plot_vortices.py SNAPSHOT.h5 VORTEX_CORES.csv OUT.png [VOID_THRESHOLD, default 0.95]"""
+Usage: plot_vortices.py SNAPSHOT.h5 VORTEX_CORES.csv OUT.png [VOID_THRESHOLD, default 0.95]
+                        [SURFACE_THRESHOLD, default 0.8; 0: every height]"""
 import sys
 
 import matplotlib
@@ -26,11 +28,29 @@ def read_cores(path):
     return {name: table[:, k] for k, name in enumerate(names)}
 
 
-def main(snapshot, cores_path, out, void_threshold=0.95):
+def bed_surface(void_fraction, y, threshold):
+    """y_s per column as the detector finds it (src/diagnostics/bubbles.cpp): going down from the top,
+    where the thickness-mean eps first falls to `threshold`, linear between the cell centres; the
+    bottom of the domain (y[0] - dy/2) in a column without a dense cell."""
+    column = void_fraction.mean(axis=0)   # (ny, nx)
+    spacing = y[1] - y[0]
+    surface = np.full(column.shape[1], y[0] - 0.5 * spacing)
+    for i in range(column.shape[1]):
+        for j in range(column.shape[0] - 1, 0, -1):
+            upper, lower = column[j, i], column[j - 1, i]
+            if lower <= threshold < upper:
+                surface[i] = y[j - 1] + (threshold - lower) / (upper - lower) * spacing
+                break
+    return surface
+
+
+def main(snapshot, cores_path, out, void_threshold=0.95, surface_threshold=0.8):
     gas = read_gas(snapshot)
     dx, dy = gas["spacing"][0], gas["spacing"][1]
     velocity = gas["interstitial_velocity"].mean(axis=0)
     is_gas = (gas["void_fraction"] > void_threshold).all(axis=0)
+    if surface_threshold > 0:
+        is_gas &= gas["y"][:, None] > bed_surface(gas["void_fraction"], gas["y"], surface_threshold)[None, :]
     vorticity = np.gradient(velocity[..., 1], dx, axis=1) - np.gradient(velocity[..., 0], dy, axis=0)
     shown = np.where(is_gas, vorticity, np.nan)
     cores = read_cores(cores_path)
@@ -70,4 +90,5 @@ def main(snapshot, cores_path, out, void_threshold=0.95):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]) if len(sys.argv) > 4 else 0.95)
+    main(sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]) if len(sys.argv) > 4 else 0.95,
+         float(sys.argv[5]) if len(sys.argv) > 5 else 0.8)
