@@ -71,6 +71,14 @@ void DemSolver::maintain_neighbour_list() {
   if (m_list.n_builds() == 0 || (m_settings.sort_interval > 0 && m_steps_since_sort >= m_settings.sort_interval))
     sort_by_cell();
   m_list.build(m_particles, m_walls, m_grid, history);
+  // Particles that moved far since the last sort can leave partners beyond the next block, and the
+  // force loop then runs on one thread until the next sort (in the fluidised paper bed, after a few
+  // hundred steps: 5 of the first 11 builds of a 2000-step sort interval). Re-sorting then is
+  // cheaper than the serial loop; the test depends on the state alone, so runs stay deterministic.
+  if (!m_list.blocks_are_independent() && m_settings.sort_interval > 0 && m_steps_since_sort > 0) {
+    sort_by_cell();
+    m_list.build(m_particles, m_walls, m_grid, history);
+  }
 }
 
 void DemSolver::evaluate_forces(const ContactLaws& laws) {

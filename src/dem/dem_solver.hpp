@@ -2,7 +2,8 @@
 //
 // A step (Adams-Bashforth 3, the reference paper's scheme):
 //   1. rebuild the neighbour list if a particle moved more than skin/2 (re-sorting particles by cell
-//      first when sort_interval steps have passed), carrying the contact springs over by id;
+//      first when sort_interval steps have passed, and re-sorting and building again when the list's
+//      blocks are no longer independent, see NeighbourList), carrying the contact springs over by id;
 //   2. reset forces to the linear forcing c (u - v) + F0 of the gas coupling (zero without it), add
 //      external forces, add contact forces;
 //   3. advance x, v, ω (Heun for the first two steps, then AB3).
