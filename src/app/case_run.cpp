@@ -9,6 +9,7 @@
 
 #include "app/bubble_log.hpp"
 #include "app/case_to_dem.hpp"
+#include "app/eruption_monitor.hpp"
 #include "app/progress_line.hpp"
 #include "app/run_log.hpp"
 #include "app/run_checkpoint.hpp"
@@ -114,14 +115,27 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   // resume, so the next frame time follows from the time, the numbering from the checkpoint).
   std::int64_t& n_gas_frames = loop.counters["gas_frames"];
   const double gas_frame_interval = simulation->has_gas() ? config.output.gas_frame_interval : 0.0;
+  // The on-the-fly eruption analysis reads each frame back from its file, as `analyse eruptions` does
+  // (app/eruption_monitor.hpp); resuming, it first replays the frames written up to the checkpoint.
+  std::unique_ptr<EruptionMonitor> eruptions;
+  if (config.eruptions.on_the_fly && gas_frame_interval > 0.0) {
+    eruptions = std::make_unique<EruptionMonitor>(config.eruptions.settings, config.particles.diameter,
+                                                  eruption_tracer(config, "", "run", out));
+    for (std::int64_t k = 0; k < n_gas_frames; ++k) eruptions->add_frame(out / io::gas_frame_file_name(k));
+  }
   auto write_gas_frame = [&] {
-    io::write_hdf5_atomically(out / io::gas_frame_file_name(n_gas_frames++), [&](const io::File& file) {
+    const auto path = out / io::gas_frame_file_name(n_gas_frames++);
+    io::write_hdf5_atomically(path, [&](const io::File& file) {
       io::write_run_provenance(file, provenance);
       const StaggeredGrid& grid = simulation->gas().grid();
       io::write_gas_fields(file, grid, simulation->gas().state());
       io::write_particle_velocity(file, grid, diagnostics::cell_particle_velocity(grid, simulation->dem().particles()));
       if (simulation->has_tracers()) io::write_tracer_fields(file, simulation->tracers());
     });
+    if (eruptions) eruptions->add_frame(path);
+  };
+  auto write_eruption_tables = [&] {
+    if (eruptions) write_eruption_files(out, eruptions->report(), provenance);
   };
   auto write_checkpoint = [&]() {
     const dem::DemSolver& dem = simulation->dem();
@@ -130,6 +144,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     loop.n_steps_since_sort = dem.steps_since_sort();
     loop.counters["forces_are_current"] = dem.forces_are_current() ? 1 : 0;
     write_run_checkpoint(checkpoint_path, *simulation, loop, provenance);
+    write_eruption_tables();
   };
 
   // Resuming, every log is cut back to the checkpoint's time (app/run_log.hpp).

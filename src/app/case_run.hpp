@@ -15,6 +15,8 @@
 //     bed surface (mean, lowest, highest) in bed_surface.csv;
 //   - with averages.start_time before the end, the time averages so far in averages.h5 at every
 //     snapshot and at the end;
+//   - with [eruptions] on_the_fly, the eruption tables eruptions.csv, release_classes.csv and
+//     eruptions.h5 of the gas frames so far at every checkpoint and at the end (app/eruption_monitor.hpp);
 // and at the end, on SIGINT/SIGTERM (after the current step) or after --max-steps steps of this
 // session: final.h5 (a snapshot that later cases can start from via particles.initial_bed) and
 // checkpoint.h5. A step that fails its health checks (NaN, overlap, a diverging gas solve) stops the

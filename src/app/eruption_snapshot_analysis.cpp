@@ -6,15 +6,11 @@
 #include <cstdio>
 #include <vector>
 
+#include "app/eruption_monitor.hpp"
 #include "app/eruption_table.hpp"
 #include "app/snapshot_series.hpp"
 #include "casefile/case_config.hpp"
 #include "core/error.hpp"
-#include "diagnostics/eruption_analysis.hpp"
-#include "diagnostics/particle_cell_velocity.hpp"
-#include "io/gas_fields.hpp"
-#include "io/grid_datasets.hpp"
-#include "io/particle_snapshot.hpp"
 
 namespace freeboard::app {
 
@@ -41,34 +37,15 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
                     "analyse eruptions: --interstitial-velocity = " << velocity << ", must be a velocity >= 0 in m/s");
     settings.interstitial_minimum_fluidisation_velocity = velocity;
   }
-  std::string tracer = options.tracer.empty() ? config.eruptions.tracer : options.tracer;
-  FREEBOARD_CHECK(!config.tracers.empty(), CaseError,
-                  "analyse eruptions: the case of '" << options.run_directory.string() << "' has no [[tracer]] to follow");
-  if (tracer.empty()) tracer = config.tracers.front().name;
-  const bool is_known = std::any_of(config.tracers.begin(), config.tracers.end(),
-                                    [&](const casefile::TracerConfig& entry) { return entry.name == tracer; });
-  FREEBOARD_CHECK(is_known, CaseError,
-                  "analyse eruptions: --tracer = '" << tracer << "' is not a tracer of the case (it has '"
-                                                    << config.tracers.front().name << "'" << (config.tracers.size() > 1 ? ", ..." : "") << ")");
-
-  diagnostics::EruptionAnalysis analysis(settings, config.particles.diameter);
-  std::size_t n_surface_rate_frames = 0;
+  EruptionMonitor monitor(settings, config.particles.diameter,
+                          eruption_tracer(config, options.tracer, "analyse eruptions", options.run_directory));
   for (std::size_t k = 0; k < paths.size(); ++k) {
-    const io::File file = io::File::open_read_only(paths[k]);
-    io::SnapshotGas gas = io::read_gas_fields(file);
-    CellField tracer_field(gas.grid, 0.0);
-    io::read_interior_field(file.root().open_group("gas"), "tracer_" + tracer, tracer_field);
-    // A snapshot has the particles themselves; a gas frame has their cell velocity, or none if it is older.
-    if (!series.is_gas_frames)
-      gas.particle_velocity = diagnostics::cell_particle_velocity(gas.grid, io::read_particle_snapshot(paths[k]).particles);
-    if (gas.particle_velocity.empty()) ++n_surface_rate_frames;
-    analysis.add_frame(gas.grid, gas.state, tracer_field, gas.particle_velocity);
+    monitor.add_frame(paths[k], !series.is_gas_frames);
     if (!options.quiet) std::fprintf(stderr, "\ranalyse eruptions: %zu of %zu frames", k + 1, paths.size());
   }
   if (!options.quiet) std::fprintf(stderr, "\n");
-  analysis.finish();
 
-  const EruptionReport report = eruption_report(analysis.events(), settings.interstitial_minimum_fluidisation_velocity);
+  const EruptionReport report = monitor.report();
   const auto out = options.output_directory.empty() ? options.run_directory / "from-snapshots" : options.output_directory;
   std::filesystem::create_directories(out);
   write_eruption_files(out, report, {case_text, paths.front().string(), 1, options.command_line});
@@ -80,8 +57,9 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
     if (event.apex_velocity_source == diagnostics::ApexVelocitySource::surface_rate) ++n_surface_rate_eruptions;
   std::printf("frames=%zu\nsource=%s\nframes_without_particle_velocity=%zu\ntracer=%s\nvoid_threshold=%.6g\n"
               "tracer_threshold=%.6g\nbubble_tracks=%zu\neruptions=%zu\neruptions_with_surface_rate_apex_velocity=%zu\n",
-              paths.size(), series.is_gas_frames ? "gas-frames" : "snapshots", n_surface_rate_frames, tracer.c_str(),
-              settings.void_threshold, settings.tracer_threshold, analysis.tracker().tracks().size(), report.events.size(),
+              paths.size(), series.is_gas_frames ? "gas-frames" : "snapshots", monitor.n_frames_without_particle_velocity(),
+              monitor.tracer().c_str(), settings.void_threshold, settings.tracer_threshold,
+              monitor.analysis().tracker().tracks().size(), report.events.size(),
               n_surface_rate_eruptions);
   for (const diagnostics::ClassFrequency& frequency : report.frequencies) {
     const std::string key = "class_" + std::string(label(frequency.release_class));

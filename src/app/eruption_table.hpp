@@ -1,4 +1,4 @@
-// eruption_table: the files of `freeboard analyse eruptions` (and, later, of a run): one row per
+// eruption_table: the files of `freeboard analyse eruptions` and of a run with [eruptions] on_the_fly: one row per
 // eruption and the class frequencies of the run.
 //
 //   eruptions.csv         one row per eruption: track, t_e [s], cause, the pre-eruption dome (x_0, y_s(x_0),

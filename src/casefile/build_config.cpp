@@ -195,6 +195,7 @@ CaseConfig build_config(const ResolvedValues& values) {
   eruptions.side_peak_offset = eruption_key("side_peak_offset");
   eruptions.interstitial_minimum_fluidisation_velocity = eruption_key("interstitial_minimum_fluidisation_velocity");
   config.eruptions.tracer = values.text("eruptions", "tracer");
+  config.eruptions.on_the_fly = values.boolean("eruptions", "on_the_fly");
   return config;
 }
 

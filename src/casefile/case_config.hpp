@@ -142,6 +142,7 @@ struct BubblesConfig {
 struct EruptionsConfig {
   diagnostics::EruptionSettings settings;
   std::string tracer;
+  bool on_the_fly = false;   // analyse at every gas frame of the run (app/eruption_monitor.hpp)
   friend bool operator==(const EruptionsConfig&, const EruptionsConfig&) = default;
 };
 

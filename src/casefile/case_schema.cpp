@@ -314,6 +314,10 @@ std::vector<KeyDeclaration> declare_keys() {
        .help = "The interstitial velocity at minimum fluidisation, u_i = U_mf/eps_mf, for the bubble regime alpha = u_b/u_i reported beside the classes; 0 = unknown (alpha not reported)."},
       {.section = "eruptions", .name = "tracer", .type = ValueType::string, .default_value = std::string(),
        .help = "The [[tracer]] whose release is classified; empty means the first."},
+      {.section = "eruptions", .name = "on_the_fly", .type = ValueType::boolean, .default_value = false,
+       .help = "Analyse the eruptions during the run, at every gas frame (needs output.gas_frame_interval > 0 and a "
+               "[[tracer]]); the run writes eruptions.csv, release_classes.csv and eruptions.h5 at every checkpoint "
+               "and at the end, the tables `freeboard analyse eruptions` gives on its frames."},
 
       // [[boundary]]
       {.section = "boundary", .name = "side", .type = ValueType::choice, .default_value = std::string("y-low"),

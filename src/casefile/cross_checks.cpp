@@ -182,6 +182,14 @@ void check_eruption_thresholds(const CaseConfig& config, const ResolvedValues& v
                         std::string("[eruptions] ") + lower + " = " + format_toml_real(lower_value),
                         std::string("must not exceed eruptions.") + upper + " = " + format_shortest(upper_value)});
   }
+  if (config.eruptions.on_the_fly) {
+    std::string missing;
+    if (config.run.model != Model::cfd_dem) missing = "run.model = \"cfd-dem\"";
+    else if (!(config.output.gas_frame_interval > 0.0)) missing = "output.gas_frame_interval > 0 (the frames it analyses)";
+    else if (config.tracers.empty()) missing = "a [[tracer]] (the gas whose release it classifies)";
+    if (!missing.empty())
+      problems.push_back({values.line("eruptions", "on_the_fly"), "[eruptions] on_the_fly = true", "needs " + missing});
+  }
   const std::string& tracer = config.eruptions.tracer;
   if (tracer.empty() || std::any_of(config.tracers.begin(), config.tracers.end(),
                                     [&](const TracerConfig& entry) { return entry.name == tracer; }))

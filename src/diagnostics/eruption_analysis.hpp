@@ -1,6 +1,6 @@
 // EruptionAnalysis: eruptions of bubbles at the bed surface and how each releases its tracer along
 // the dome (issue 7; reference 1.5, Steps A-D), fed one frame at a time so that `freeboard analyse
-// eruptions` (saved frames) and, later, the run loop (on the fly) share one code path.
+// eruptions` (saved frames) and the run loop (on the fly, app/eruption_monitor.hpp) share one code path.
 //
 // Each frame (time, grid, void fraction, interstitial velocity, gas density, tracer mass fraction and,
 // when the frame has it, the cell particle velocity):

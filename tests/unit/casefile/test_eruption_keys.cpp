@@ -65,3 +65,16 @@ TEST_CASE("eruptions: a named tracer must be one of the case's", "[unit][casefil
       casefile::read_case_text("[eruptions]\ntracer = \"acetone\"\n[[tracer]]\nname = \"acetone\"\n", "case.toml");
   CHECK(config.eruptions.tracer == "acetone");
 }
+
+TEST_CASE("eruptions: the on-the-fly analysis needs gas frames and a tracer", "[unit][casefile]") {
+  CHECK_FALSE(casefile::read_case_text("", "case.toml").eruptions.on_the_fly);
+  CHECK(case_error_message("[eruptions]\non_the_fly = true\n[[tracer]]\nname = \"acetone\"\n") ==
+        "case.toml:2: [eruptions] on_the_fly = true: needs output.gas_frame_interval > 0 (the frames it analyses)");
+  CHECK(case_error_message("[eruptions]\non_the_fly = true\n[output]\ngas_frame_interval = 0.005\n") ==
+        "case.toml:2: [eruptions] on_the_fly = true: needs a [[tracer]] (the gas whose release it classifies)");
+  CHECK_THAT(case_error_message("[run]\nmodel = \"dem\"\n[eruptions]\non_the_fly = true\n"),
+             Contains("[eruptions] on_the_fly = true: needs run.model = \"cfd-dem\""));
+  const casefile::CaseConfig config = casefile::read_case_text(
+      "[eruptions]\non_the_fly = true\n[output]\ngas_frame_interval = 0.005\n[[tracer]]\nname = \"acetone\"\n", "case.toml");
+  CHECK(config.eruptions.on_the_fly);
+}

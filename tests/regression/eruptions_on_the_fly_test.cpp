@@ -1,0 +1,112 @@
+// The on-the-fly eruption analysis ([eruptions] on_the_fly, app/eruption_monitor.hpp) against
+// `freeboard analyse eruptions` on the same run's frames, and across a stop and resume. The case is a
+// shallow slice of the paper bed (9 x 40 cells, 3360 particles, a 3 cm bed): the 5.64 m/s jet opens a
+// channel over the orifice that reaches the surface and erupts at 0.135 s.
+#include <omp.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/case_run.hpp"
+#include "app/eruption_snapshot_analysis.hpp"
+#include "casefile/case_config.hpp"
+
+using namespace freeboard;
+
+namespace {
+
+const char* const case_text = R"(
+[run]
+end_time = 0.16
+time_step = 5e-6
+[domain]
+size = [0.02952, 0.144, 0.0096]
+[flow]
+cells = [9, 40, 1]
+time_step = 1e-4
+[particles]
+count = 3360
+fill_box_max = [0.02952, 0.03, 0.0096]
+fill_jitter = 0.02
+[output]
+snapshot_interval = 0.0
+checkpoint_interval = 0.05
+gas_frame_interval = 0.0025
+[eruptions]
+on_the_fly = true
+[[boundary]]
+side = "y-low"
+kind = "inflow"
+  [[boundary.segment]]
+  from = [0.0, 0.0, 0.0]
+  to = [0.02952, 0.0, 0.0096]
+  superficial_velocity = 0.794
+  [[boundary.segment]]
+  from = [0.00984, 0.0, 0.0]
+  to = [0.01968, 0.0, 0.0096]
+  superficial_velocity = 5.64
+  start_time = 0.02
+  ramp_time = 0.005
+[[tracer]]
+name = "orifice_gas"
+diffusivity = 1.1e-5
+  [[tracer.injection]]
+  from = [0.00984, 0.0, 0.0]
+  to = [0.01968, 0.0, 0.0096]
+  start_time = 0.02
+)";
+
+std::string contents(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  REQUIRE(file);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+app::RunOptions options_for(const std::filesystem::path& directory) {
+  app::RunOptions options;
+  options.output_directory = directory;
+  options.quiet = true;
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its frames, also across a resume",
+          "[regression][diagnostics]") {
+  omp_set_num_threads(1);
+  const casefile::CaseConfig config = casefile::read_case_text(case_text, "eruptions.toml");
+  const auto base = std::filesystem::temp_directory_path() / "freeboard_eruptions_on_the_fly";
+  const auto whole = base / "whole", stopped = base / "stopped", analysed = base / "analysed";
+  std::filesystem::remove_all(base);
+
+  REQUIRE(app::run_case(config, options_for(whole)) == 0);
+  const std::string table = contents(whole / "eruptions.csv");
+  // At least one eruption, or the comparisons below would compare empty tables.
+  REQUIRE(std::count(table.begin(), table.end(), '\n') >= 2);
+
+  app::EruptionAnalysisOptions analysis;
+  analysis.run_directory = whole;
+  analysis.quiet = true;
+  analysis.output_directory = analysed;
+  REQUIRE(app::analyse_eruptions(analysis) == 0);
+  CHECK(contents(analysed / "eruptions.csv") == table);
+  CHECK(contents(analysed / "release_classes.csv") == contents(whole / "release_classes.csv"));
+
+  // Stopped before the eruption, after 700 gas steps (0.07 s, inside the eruption's pre-window from
+  // 0.066 s), and resumed: the resumed run replays its frames to 0.07 s and ends with the same tables.
+  app::RunOptions first = options_for(stopped);
+  first.max_steps = 700;
+  REQUIRE(app::run_case(config, first) == 0);
+  app::RunOptions resumed = options_for(stopped);
+  resumed.resume = true;
+  REQUIRE(app::run_case(config, resumed) == 0);
+  CHECK(contents(stopped / "eruptions.csv") == table);
+  CHECK(contents(stopped / "release_classes.csv") == contents(whole / "release_classes.csv"));
+  std::filesystem::remove_all(base);
+}
