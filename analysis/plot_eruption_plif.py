@@ -107,6 +107,9 @@ def typical_eruptions(rows, path):
     chosen = []
     for name in dict.fromkeys(row["class"] for row in rows):
         members = [row for row in rows if row["class"] == name]
+        # An eruption whose window the run has not finished yet is chosen only when its class has no other.
+        complete = [row for row in members if row.get("window_complete", "1").strip() != "0"]
+        members = complete or members
         features = np.array([[number(row, feature, path) for feature in FEATURES] for row in members])
         with np.errstate(all="ignore"):
             median = np.nanmedian(features, axis=0) if np.isfinite(features).any() else features[0]
@@ -394,6 +397,22 @@ def run(options):
         chosen = typical_eruptions(rows, options.eruptions)
     domes = [eruption_dome(row, options.eruptions) for row in chosen]
     frames = gas_frames(options.run_dir)
+    if options.eruption is None:
+        # A typical eruption whose panels reach past the run's last frame (a run still going) is left
+        # out and named, rather than stopping the other classes' pictures.
+        def has_frames(dome):
+            try:
+                for k in options.offsets:
+                    frame_at(frames, dome["t_e"] + k * options.tau, options.run_dir)
+            except InputError:
+                return False
+            return True
+        for dome in domes:
+            if not has_frames(dome):
+                print(f"skipped_eruption_{dome['id']}=no frames yet for its panels ({dome['class']})")
+        domes = [dome for dome in domes if has_frames(dome)]
+        if not domes:
+            raise InputError(f"{options.run_dir}: no gas frame for every panel of any chosen eruption yet")
     groups = [(f"{options.out_prefix}-{dome['class']}", [dome]) for dome in domes] if options.per_class \
         else [(options.out_prefix, domes)]
     figures, tables, counts = [], [], {}
@@ -510,6 +529,10 @@ def self_test():
         (0, "P2", (0.1, 0.9, 0.0, 0.5, 0.0, 0.2)), (1, "P2", (0.2, 0.8, 0.1, 0.6, 0.1, 0.3)),
         (2, "P2", (0.35, 0.6, 0.2, 0.7, 0.3, 0.5)), (3, "P5", (0.9, 0.0, 0.9, 0.6, 0.0, 0.1)))]
     check("typical eruptions", [row["eruption"] for row in typical_eruptions(rows, "table")] == ["1", "3"], True, 0)
+    # The median row of P2 not finished: of the two finished ones, equally near their own median, the earlier.
+    rows[1]["window_complete"] = "0"
+    check("typical eruptions, finished windows first",
+          [row["eruption"] for row in typical_eruptions(rows, "table")] == ["0", "3"], True, 0)
     for failure in failures:
         print(f"FAIL {failure}")
     print(f"self_test={'passed' if not failures else 'failed'}\nchecks_failed={len(failures)}")

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Every table and figure of docs/validation.md from the paper-bed runs as they stand: the statement
+# table and Figs. 5a/5b (issue 5), bubble statistics per jet velocity, and for the 5.64 m/s run the
+# eruption classes, the eps_b x c_th scan, the PLIF-like picture of each class found, the vortices and
+# their statistics (issue 7). Runs that do not exist yet are skipped; each step prints its key=value
+# lines into docs/validation/*.txt so the numbers quoted in the page can be checked.
+# Usage: scripts/validation-outputs.sh [BINARY]   (default build/freeboard; run it with the runs paused
+# or beside them, it reads only finished files)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+freeboard="${1:-build/freeboard}"
+python=/usr/bin/python3
+interstitial_umf=1.86   # u_i of this bed (docs/paper-bed.md)
+out=docs/validation
+figures=docs/paper-bed
+mkdir -p "$out" "$figures"
+[ -x "$freeboard" ] || { echo "validation-outputs: no binary $freeboard (make build first)" >&2; exit 2; }
+
+runs=()
+for velocity in 3.64 5.64 8.64; do
+  [ -f "output/paper-bed/jet-$velocity/averages.h5" ] && runs+=("$velocity=output/paper-bed/jet-$velocity")
+done
+if [ ${#runs[@]} -gt 0 ]; then
+  $python analysis/validation_table.py "$out/statements" "$interstitial_umf" "${runs[@]}" > "$out/statements.txt"
+  profiles=()
+  for run in "${runs[@]}"; do
+    velocity="${run%%=*}"
+    directory="${run#*=}"
+    profiles+=("$velocity=$directory/averages.h5")
+    $python analysis/plot_average_gas.py "$directory/averages.h5" "$figures/fig5a-jet-$velocity" 0.4 \
+      > "$out/fig5a-jet-$velocity.txt"
+    $python analysis/bubble_statistics.py "$directory" "$figures/bubbles-jet-$velocity" 1.0 1e9 "$interstitial_umf" \
+      > "$out/bubbles-jet-$velocity.txt"
+  done
+  $python analysis/plot_velocity_profiles.py 0.28 "$figures/fig5b" "${profiles[@]}" > "$out/fig5b.txt"
+fi
+
+run=output/paper-bed/jet-5.64
+if [ -f "$run/gas_000000.h5" ]; then
+  "$freeboard" analyse eruptions "$run" --interstitial-velocity "$interstitial_umf" --quiet > "$out/eruptions-jet-5.64.txt"
+  $python analysis/eruption_threshold_scan.py "$freeboard" "$run" "$run/from-snapshots/scan" "$interstitial_umf" \
+    > "$out/eruption-scan-jet-5.64.txt"
+  cp "$run/from-snapshots/scan/threshold_scan.csv" "$out/eruption-scan-jet-5.64.csv"
+  cp "$run/from-snapshots/eruptions.csv" "$out/eruptions-jet-5.64.csv"
+  cp "$run/from-snapshots/release_classes.csv" "$out/release-classes-jet-5.64.csv"
+  $python analysis/plot_eruption_plif.py "$run" "$run/from-snapshots/eruptions.csv" "$figures/jet-5.64-plif" --per-class \
+    > "$out/plif-jet-5.64.txt"
+  "$freeboard" analyse vortices "$run" --eruptions "$run/from-snapshots/eruptions.csv" --quiet > "$out/vortices-jet-5.64.txt"
+  $python analysis/vortex_statistics.py "$run/from-snapshots" "$run" "$out/vortex-statistics-jet-5.64" \
+    > "$out/vortex-statistics-jet-5.64.txt"
+  cp "$run/from-snapshots/eruption_vortices.csv" "$out/eruption-vortices-jet-5.64.csv"
+fi
+echo "output=$out"
