@@ -66,7 +66,8 @@ def run_numbers(run_dir, interstitial_minimum):
 
     in_bed = row_profile(vertical, y, 0.5 * bed_height)
     numbers["in_bed_peak_x_m"] = float(x[np.argmax(in_bed)])
-    numbers["in_bed_centre_is_highest"] = int(abs(x[np.argmax(in_bed)] - 0.5 * width) <= averages["spacing"][0])
+    # The neighbour column of the centre lies exactly one cell away, to round-off: hence the 1e-9.
+    numbers["in_bed_centre_is_highest"] = int(abs(x[np.argmax(in_bed)] - 0.5 * width) <= averages["spacing"][0] * (1 + 1e-9))
     differences = []
     for above in (0.05, 0.10, 0.15, 0.20):
         centre, wall = centre_and_walls(row_profile(vertical, y, bed_height + above), x, width)
