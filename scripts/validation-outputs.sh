@@ -45,6 +45,20 @@ if [ -f "$run/gas_000000.h5" ]; then
   cp "$run/from-snapshots/release_classes.csv" "$out/release-classes-jet-5.64.csv"
   $python analysis/plot_eruption_plif.py "$run" "$run/from-snapshots/eruptions.csv" "$figures/jet-5.64-plif" --per-class \
     > "$out/plif-jet-5.64.txt"
+  # The paper's dome statement on every eruption: the gas along the dome in the last frame before t_e.
+  echo "eruption,eruption_time_s,frame_time_s,dome_cells,mean_speed_m_per_s,speed_variation,mean_angle_to_radial_deg" \
+    > "$out/dome-velocity-jet-5.64.csv"
+  frame_time() { $python -c "import h5py; print(h5py.File('$run/gas_$1.h5')['gas'].attrs['time'])"; }
+  first_frame_time=$(frame_time 000000)
+  frame_interval=$($python -c "print($(frame_time 000001) - $first_frame_time)")
+  tail -n +2 "$run/from-snapshots/eruptions.csv" | while IFS=, read -r eruption track time rest; do
+    frame=$($python -c "print(round(($time - $first_frame_time) / $frame_interval) - 1)")
+    [ "$frame" -ge 0 ] || continue
+    values=$($python analysis/dome_velocity.py "$(printf "%s/gas_%06d.h5" "$run" "$frame")" "/tmp/dome-velocity-$eruption")
+    value() { echo "$values" | grep "^$1=" | cut -d= -f2; }
+    echo "$eruption,$time,$(value time_s),$(value dome_cells),$(value mean_speed_m_per_s),$(value speed_variation),$(value mean_angle_to_radial_deg)" \
+      >> "$out/dome-velocity-jet-5.64.csv"
+  done
   "$freeboard" analyse vortices "$run" --eruptions "$run/from-snapshots/eruptions.csv" --quiet > "$out/vortices-jet-5.64.txt"
   $python analysis/vortex_statistics.py "$run/from-snapshots" "$run" "$out/vortex-statistics-jet-5.64" \
     > "$out/vortex-statistics-jet-5.64.txt"
