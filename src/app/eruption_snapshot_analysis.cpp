@@ -50,8 +50,14 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
   std::filesystem::create_directories(out);
   write_eruption_files(out, report, {case_text, paths.front().string(), 1, options.command_line});
 
+  // alpha over the eruptions that have one (u_i given, a track of enough frames).
   double regime_sum = 0.0;
-  for (const double regime : report.regimes) regime_sum += regime;
+  std::size_t n_regimes = 0;
+  for (const double regime : report.regimes)
+    if (std::isfinite(regime)) {
+      regime_sum += regime;
+      ++n_regimes;
+    }
   std::size_t n_surface_rate_eruptions = 0;
   for (const diagnostics::EruptionEvent& event : report.events)
     if (event.apex_velocity_source == diagnostics::ApexVelocitySource::surface_rate) ++n_surface_rate_eruptions;
@@ -66,9 +72,9 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
     std::printf("%s=%d\n%s_fraction=%.6g\n%s_lower_95=%.6g\n%s_upper_95=%.6g\n", key.c_str(), frequency.count, key.c_str(),
                 frequency.fraction, key.c_str(), frequency.interval.lower, key.c_str(), frequency.interval.upper);
   }
-  std::printf("interstitial_minimum_fluidisation_velocity_m_per_s=%.6g\nmean_alpha=%.6g\noutput=%s\n",
-              settings.interstitial_minimum_fluidisation_velocity,
-              report.regimes.empty() ? std::nan("") : regime_sum / double(report.regimes.size()), out.string().c_str());
+  std::printf("interstitial_minimum_fluidisation_velocity_m_per_s=%.6g\neruptions_with_alpha=%zu\nmean_alpha=%.6g\noutput=%s\n",
+              settings.interstitial_minimum_fluidisation_velocity, n_regimes,
+              n_regimes == 0 ? std::nan("") : regime_sum / double(n_regimes), out.string().c_str());
   return 0;
 }
 

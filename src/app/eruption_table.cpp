@@ -38,6 +38,7 @@ const std::vector<Column>& numeric_columns() {
       {"minimum_thickness_m", "m", ColumnKind::real, [](const EruptionEvent& e, double) { return e.minimum_thickness; }},
       {"bubble_diameter_m", "m", ColumnKind::real, [](const EruptionEvent& e, double) { return e.bubble_diameter; }},
       {"rise_velocity_m_per_s", "m/s", ColumnKind::real, [](const EruptionEvent& e, double) { return e.rise_velocity; }},
+      {"track_frames", "1", ColumnKind::integer, [](const EruptionEvent& e, double) { return double(e.track_frames); }},
       {"alpha", "1", ColumnKind::real, [](const EruptionEvent&, double regime) { return regime; }},
       {"pre_window_s", "s", ColumnKind::real, [](const EruptionEvent& e, double) { return e.pre_window; }},
       {"post_window_s", "s", ColumnKind::real, [](const EruptionEvent& e, double) { return e.post_window; }},
@@ -60,12 +61,12 @@ const std::vector<Column>& numeric_columns() {
   return columns;
 }
 
-// The mean alpha of the eruptions of one class; NaN without them or without u_i.
+// The mean alpha of the eruptions of one class that have one; NaN without them.
 double class_mean_regime(const EruptionReport& report, diagnostics::ReleaseClass release_class) {
   double sum = 0.0;
   int n = 0;
   for (std::size_t e = 0; e < report.events.size(); ++e)
-    if (report.events[e].release_class == release_class) {
+    if (report.events[e].release_class == release_class && std::isfinite(report.regimes[e])) {
       sum += report.regimes[e];
       ++n;
     }

@@ -2,7 +2,8 @@
 // eruption and the class frequencies of the run.
 //
 //   eruptions.csv         one row per eruption: track, t_e [s], cause, the pre-eruption dome (x_0, y_s(x_0),
-//                         w, min delta [m]), d_b [m], u_b [m/s], alpha = u_b/u_i, tau_1, tau_2 [s], whether
+//                         w, min delta [m]), d_b [m], u_b [m/s], the track's frames, alpha = u_b/u_i,
+//                         tau_1, tau_2 [s], whether
 //                         the window was complete, c_th, the time of peak release [s], the features (Q_tot,
 //                         R, F_c, F_m, F_s, H, peaks, A, F_pre, the apex velocity at peak release [m/s],
 //                         pocket), the cause, where the apex velocity came from (apex_velocity_source:
@@ -11,11 +12,12 @@
 //                         class label and name
 //                         (diagnostics/release_class.hpp)
 //   release_classes.csv   one row per class: count, n, fraction and its Wilson 95 % interval, and the
-//                         mean alpha of the class's eruptions
+//                         mean alpha of the class's eruptions that have one
 //   eruptions.h5          the same table as one dataset per column in /eruptions, the release profiles
 //                         q_before, q_after, xi_low, xi_high (eruptions x columns, kg/m^2 and -) and the
 //                         class table in /eruptions/classes, with /run provenance
-// NaN stands for what is unknown (alpha without u_i, the features of an eruption without release).
+// NaN stands for what is unknown (alpha without u_i or for a track of fewer than 3 frames, the
+// features of an eruption without release).
 // Every file is written atomically (io/atomic_file.hpp).
 #pragma once
 

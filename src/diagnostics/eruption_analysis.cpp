@@ -132,6 +132,7 @@ void EruptionAnalysis::open_eruption(const ClosedBubble& bubble, EruptionCause c
   event.minimum_thickness = bubble.dome.minimum_thickness;
   for (const Bubble& state : track.states) event.bubble_diameter += state.equivalent_diameter / double(track.states.size());
   event.rise_velocity = rise_velocity(track);
+  event.track_frames = int(track.states.size());
   const double rise_time = event.bubble_diameter / std::max(event.rise_velocity, m_settings.minimum_rise_velocity);
   event.pre_window = m_settings.pre_window * rise_time;
   event.tracer_threshold = m_settings.tracer_threshold * bubble.largest_tracer;

@@ -35,6 +35,7 @@ struct EruptionEvent {
   // The bubble's track up to t_e.
   double bubble_diameter = 0.0;      // d_b, the mean equivalent diameter [m]
   double rise_velocity = 0.0;        // u_b, the track's fitted slope [m/s]
+  int track_frames = 0;              // frames the track was seen in, up to t_e (its slope's points)
   // The window [t_e - tau_1, t_e + tau_2] and the release in it.
   double pre_window = 0.0;           // tau_1 [s]
   double post_window = 0.0;          // tau_2 [s]

@@ -34,7 +34,12 @@ struct ClassFrequency {
 // One entry per class (in enum order), over all `events`.
 std::vector<ClassFrequency> class_frequencies(const std::vector<EruptionEvent>& events);
 
-// alpha = u_b / u_i of each event; NaN when u_i <= 0 (unknown).
+// Fewer centroids than this give no rise velocity worth a regime: a bubble the tracker first saw just
+// before it erupted (one frame: slope 0) or a track that jumped between two bubbles (two frames).
+inline constexpr int minimum_regime_track_frames = 3;
+
+// alpha = u_b / u_i of each event; NaN when u_i <= 0 (unknown) or the track has fewer than
+// minimum_regime_track_frames frames.
 std::vector<double> bubble_regimes(const std::vector<EruptionEvent>& events, double interstitial_minimum_fluidisation_velocity);
 
 }  // namespace freeboard::diagnostics

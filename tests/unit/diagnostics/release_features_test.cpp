@@ -189,7 +189,11 @@ TEST_CASE("eruptions: Wilson intervals and class frequencies", "[unit][diagnosti
   CHECK(frequencies[int(ReleaseClass::nose_pocket)].count == 0);
   CHECK(frequencies[int(ReleaseClass::homogeneous)].interval.lower < 0.75);
   events[0].rise_velocity = 0.55;
+  events[0].track_frames = minimum_regime_track_frames;
   // The reference bed: u_b = 0.55 m/s over u_i = 1.68 m/s is alpha = 0.33 (slow bubble).
   CHECK(bubble_regimes(events, 1.68)[0] == approx(0.55 / 1.68, 1e-15, 0.0));
   CHECK(std::isnan(bubble_regimes(events, 0.0)[0]));
+  // A track of two frames has no regime, whatever its slope.
+  events[0].track_frames = minimum_regime_track_frames - 1;
+  CHECK(std::isnan(bubble_regimes(events, 1.68)[0]));
 }
