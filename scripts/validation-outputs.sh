@@ -16,25 +16,7 @@ figures=docs/paper-bed
 mkdir -p "$out" "$figures"
 [ -x "$freeboard" ] || { echo "validation-outputs: no binary $freeboard (make build first)" >&2; exit 2; }
 
-runs=()
-for velocity in 3.64 5.64 8.64; do
-  [ -f "output/paper-bed/jet-$velocity/averages.h5" ] && runs+=("$velocity=output/paper-bed/jet-$velocity")
-done
-if [ ${#runs[@]} -gt 0 ]; then
-  $python analysis/validation_table.py "$out/statements" "$interstitial_umf" "${runs[@]}" > "$out/statements.txt"
-  profiles=()
-  for run in "${runs[@]}"; do
-    velocity="${run%%=*}"
-    directory="${run#*=}"
-    profiles+=("$velocity=$directory/averages.h5")
-    $python analysis/plot_average_gas.py "$directory/averages.h5" "$figures/fig5a-jet-$velocity" 0.4 \
-      > "$out/fig5a-jet-$velocity.txt"
-    $python analysis/bubble_statistics.py "$directory" "$figures/bubbles-jet-$velocity" 1.0 1e9 "$interstitial_umf" \
-      > "$out/bubbles-jet-$velocity.txt"
-  done
-  $python analysis/plot_velocity_profiles.py 0.28 "$figures/fig5b" "${profiles[@]}" > "$out/fig5b.txt"
-fi
-
+# The eruption table first: the statement table counts the eruptions of the window from it.
 run=output/paper-bed/jet-5.64
 if [ -f "$run/gas_000000.h5" ]; then
   "$freeboard" analyse eruptions "$run" --interstitial-velocity "$interstitial_umf" --quiet > "$out/eruptions-jet-5.64.txt"
@@ -64,4 +46,24 @@ if [ -f "$run/gas_000000.h5" ]; then
     > "$out/vortex-statistics-jet-5.64.txt"
   cp "$run/from-snapshots/eruption_vortices.csv" "$out/eruption-vortices-jet-5.64.csv"
 fi
+
+runs=()
+for velocity in 3.64 5.64 8.64; do
+  [ -f "output/paper-bed/jet-$velocity/averages.h5" ] && runs+=("$velocity=output/paper-bed/jet-$velocity")
+done
+if [ ${#runs[@]} -gt 0 ]; then
+  $python analysis/validation_table.py "$out/statements" "$interstitial_umf" "${runs[@]}" > "$out/statements.txt"
+  profiles=()
+  for run in "${runs[@]}"; do
+    velocity="${run%%=*}"
+    directory="${run#*=}"
+    profiles+=("$velocity=$directory/averages.h5")
+    $python analysis/plot_average_gas.py "$directory/averages.h5" "$figures/fig5a-jet-$velocity" 0.4 \
+      > "$out/fig5a-jet-$velocity.txt"
+    $python analysis/bubble_statistics.py "$directory" "$figures/bubbles-jet-$velocity" 1.0 1e9 "$interstitial_umf" \
+      > "$out/bubbles-jet-$velocity.txt"
+  done
+  $python analysis/plot_velocity_profiles.py 0.28 "$figures/fig5b" "${profiles[@]}" > "$out/fig5b.txt"
+fi
+
 echo "output=$out"
