@@ -47,8 +47,9 @@ usage:
   freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
       continue the run in DIR from DIR/checkpoint.h5, bit for bit with the same thread count (the
       checkpoint's, unless --threads says otherwise); CASE, when given, may change run.end_time,
-      output.gas_frame_interval, averages.start_time (averages then begin afresh) and
-      neighbour.skin (round-off differences from there) only
+      output.gas_frame_interval, averages.start_time (averages then begin afresh),
+      neighbour.skin (round-off differences from there) and the [eruptions] keys (the analysis
+      replays the run's gas frames) only
   freeboard analyse DIR [--threshold X] [--averages-from T] [--quiet]
       bubbles, bed surface, bubble tracks and time averages from the snapshots of the run in DIR, with
       the case's bubbles.threshold and averages.start_time unless given; writes DIR/from-snapshots/

@@ -51,11 +51,14 @@ casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const Che
   // half of it. Near misses add no force, so the sums differ only once a re-sort (timed by rebuilds)
   // orders the slots differently: round-off differences from there.
   comparable.neighbour.skin = stored.neighbour.skin;
+  // The eruption analysis holds no state of its own in the checkpoint: a resumed run rebuilds it from
+  // its gas frames (app/eruption_monitor.hpp), so its keys, on_the_fly included, may change.
+  comparable.eruptions = stored.eruptions;
   comparable.source_path = stored.source_path;
   comparable.resolved_text = stored.resolved_text;
   FREEBOARD_CHECK(comparable == stored, CaseError,
                   given->source_path << ": differs from the case of checkpoint '" << path.string()
-                                     << "' in more than run.end_time, output.gas_frame_interval, averages.start_time and neighbour.skin; resume with 'freeboard run --resume DIR' alone, "
+                                     << "' in more than run.end_time, output.gas_frame_interval, averages.start_time, neighbour.skin and [eruptions]; resume with 'freeboard run --resume DIR' alone, "
                                         "or start a new run in another directory");
   return *given;
 }

@@ -13,6 +13,7 @@
 
 #include "app/case_run.hpp"
 #include "app/eruption_snapshot_analysis.hpp"
+#include "app/run_checkpoint.hpp"
 #include "casefile/case_config.hpp"
 
 using namespace freeboard;
@@ -100,12 +101,21 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
 
   // Stopped before the eruption, after 700 gas steps (0.07 s, inside the eruption's pre-window from
   // 0.066 s), and resumed: the resumed run replays its frames to 0.07 s and ends with the same tables.
+  // The first part runs without the analysis and the resume switches it on, which a resume may do:
+  // the replay alone must then rebuild it.
+  casefile::CaseConfig without = config;
+  without.eruptions.on_the_fly = false;
   app::RunOptions first = options_for(stopped);
   first.max_steps = 700;
-  REQUIRE(app::run_case(config, first) == 0);
+  REQUIRE(app::run_case(without, first) == 0);
+  CHECK_FALSE(std::filesystem::exists(stopped / "eruptions.csv"));
+  // The resume takes the case with the analysis on, as `run CASE --resume DIR` would check it.
+  const auto checkpoint = stopped / "checkpoint.h5";
+  const casefile::CaseConfig resumed_case = app::case_to_resume(checkpoint, app::read_checkpoint_origin(checkpoint), &config);
+  REQUIRE(resumed_case.eruptions.on_the_fly);
   app::RunOptions resumed = options_for(stopped);
   resumed.resume = true;
-  REQUIRE(app::run_case(config, resumed) == 0);
+  REQUIRE(app::run_case(resumed_case, resumed) == 0);
   CHECK(contents(stopped / "eruptions.csv") == table);
   CHECK(contents(stopped / "release_classes.csv") == contents(whole / "release_classes.csv"));
   std::filesystem::remove_all(base);
