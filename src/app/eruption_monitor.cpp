@@ -20,7 +20,8 @@ std::string eruption_tracer(const casefile::CaseConfig& config, const std::strin
   const bool is_known = std::any_of(config.tracers.begin(), config.tracers.end(),
                                     [&](const casefile::TracerConfig& entry) { return entry.name == tracer; });
   FREEBOARD_CHECK(is_known, CaseError,
-                  command << ": --tracer = '" << tracer << "' is not a tracer of the case (it has '"
+                  command << ": " << (requested.empty() ? "[eruptions] tracer" : "--tracer") << " = '" << tracer
+                          << "' is not a tracer of the case (it has '"
                           << config.tracers.front().name << "'" << (config.tracers.size() > 1 ? ", ..." : "") << ")");
   return tracer;
 }
