@@ -58,15 +58,18 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
       regime_sum += regime;
       ++n_regimes;
     }
-  std::size_t n_surface_rate_eruptions = 0;
-  for (const diagnostics::EruptionEvent& event : report.events)
+  std::size_t n_surface_rate_eruptions = 0, n_surface_particle_eruptions = 0;
+  for (const diagnostics::EruptionEvent& event : report.events) {
     if (event.apex_velocity_source == diagnostics::ApexVelocitySource::surface_rate) ++n_surface_rate_eruptions;
+    if (event.apex_velocity_source == diagnostics::ApexVelocitySource::surface_particles) ++n_surface_particle_eruptions;
+  }
   std::printf("frames=%zu\nsource=%s\nframes_without_particle_velocity=%zu\ntracer=%s\nvoid_threshold=%.6g\n"
-              "tracer_threshold=%.6g\nbubble_tracks=%zu\neruptions=%zu\neruptions_with_surface_rate_apex_velocity=%zu\n",
+              "tracer_threshold=%.6g\nbubble_tracks=%zu\neruptions=%zu\neruptions_with_surface_rate_apex_velocity=%zu\n"
+              "eruptions_with_surface_particles_apex_velocity=%zu\n",
               paths.size(), series.is_gas_frames ? "gas-frames" : "snapshots", monitor.n_frames_without_particle_velocity(),
               monitor.tracer().c_str(), settings.void_threshold, settings.tracer_threshold,
               monitor.analysis().tracker().tracks().size(), report.events.size(),
-              n_surface_rate_eruptions);
+              n_surface_rate_eruptions, n_surface_particle_eruptions);
   for (const diagnostics::ClassFrequency& frequency : report.frequencies) {
     const std::string key = "class_" + std::string(label(frequency.release_class));
     std::printf("%s=%d\n%s_fraction=%.6g\n%s_lower_95=%.6g\n%s_upper_95=%.6g\n", key.c_str(), frequency.count, key.c_str(),

@@ -7,10 +7,10 @@
 //                         the window was complete, c_th, the time of peak release [s], the features (Q_tot,
 //                         R, F_c, F_m, F_s, H, peaks, A, F_pre, the apex velocity at peak release [m/s],
 //                         pocket), the cause, where the apex velocity came from (apex_velocity_source:
-//                         `dome-particles`, the dome shell's particles, `surface-rate`, dy_s/dt(x_0)
-//                         for frames without particle velocities, or `none` without a release) and the
-//                         class label and name
-//                         (diagnostics/release_class.hpp)
+//                         `dome-particles`, the dome shell's particles, `surface-particles`, the
+//                         surface's particles in the shell's columns once the shell has dispersed,
+//                         `surface-rate`, dy_s/dt(x_0) for frames without particle velocities, or `none`
+//                         without a release) and the class label and name (diagnostics/release_class.hpp)
 //   release_classes.csv   one row per class: count, n, fraction and its Wilson 95 % interval, and the
 //                         mean alpha of the class's eruptions that have one
 //   eruptions.h5          the same table as one dataset per column in /eruptions, the release profiles

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/error.hpp"
 
@@ -67,19 +68,39 @@ double shell_vertical_velocity(const StaggeredGrid& grid, const SolidsColumns& s
   return total > 0.0 ? momentum / total : std::numeric_limits<double>::quiet_NaN();
 }
 
+namespace {
+
+// The entry of column i's surface cell: the highest cell with solids (and a particle velocity) at or
+// below y_s + dy/2, the cell the surface lies in; none when the column has no such cell.
+std::optional<std::size_t> surface_cell(const StaggeredGrid& grid, const SolidsColumns& solids, int i, double surface_height) {
+  const double top = surface_height + 0.5 * grid.spacing[1];
+  for (int j = solids.n_rows - 1; j >= 0; --j) {
+    const std::size_t entry = std::size_t(i) + std::size_t(solids.n_columns) * std::size_t(j);
+    if (grid.cell_centre({i, j, 0})[1] <= top && solids.solids[entry] > 0.0) return entry;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::vector<double> surface_solids_velocities(const StaggeredGrid& grid, const SolidsColumns& solids,
                                               const std::vector<double>& surface_heights) {
   std::vector<double> velocities(std::size_t(solids.n_columns), std::numeric_limits<double>::quiet_NaN());
-  for (int i = 0; i < solids.n_columns; ++i) {
-    const double top = surface_heights[std::size_t(i)] + 0.5 * grid.spacing[1];
-    for (int j = solids.n_rows - 1; j >= 0; --j) {
-      const std::size_t entry = std::size_t(i) + std::size_t(solids.n_columns) * std::size_t(j);
-      if (grid.cell_centre({i, j, 0})[1] > top || !(solids.solids[entry] > 0.0)) continue;
-      velocities[std::size_t(i)] = solids.vertical_momentum[entry] / solids.solids[entry];
-      break;
-    }
-  }
+  for (int i = 0; i < solids.n_columns; ++i)
+    if (const auto entry = surface_cell(grid, solids, i, surface_heights[std::size_t(i)]))
+      velocities[std::size_t(i)] = solids.vertical_momentum[*entry] / solids.solids[*entry];
   return velocities;
+}
+
+double shell_surface_velocity(const StaggeredGrid& grid, const SolidsColumns& solids, const DomeShell& shell,
+                              const std::vector<double>& surface_heights) {
+  double total = 0.0, momentum = 0.0;
+  for (const int i : shell.columns)
+    if (const auto entry = surface_cell(grid, solids, i, surface_heights[std::size_t(i)])) {
+      total += solids.solids[*entry];
+      momentum += solids.vertical_momentum[*entry];
+    }
+  return total > 0.0 ? momentum / total : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace freeboard::diagnostics

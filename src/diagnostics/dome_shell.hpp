@@ -9,6 +9,11 @@
 // solids-volume-weighted mean of the cell particle velocity (particle_cell_velocity.hpp),
 //   v_shell = sum (1 - eps) v_p,y / sum (1 - eps)   [m/s]   over the shell's cells (equal cell volumes),
 // cells without a particle centre left out; NaN when the shell holds no solids (the dome dispersed).
+// Then the apex velocity is that of the surface's solids in the shell's columns (below), solids-volume
+// weighted: what the surface over the apex is made of once the dome has gone, the particles raining
+// back or the bubble floor. On the 5.64 m/s run the shell was empty at peak release for 3 of the 4
+// eruptions whose frames had particle velocities (30-70 ms after t_e), so without this rule the
+// collapse test of P5 could not be made for most eruptions.
 // Why the central band and not the apex column with its two neighbours: at rupture the apex column is the
 // opening and holds no solids, so one needs columns beside it; a fixed number of columns would be a
 // share of the dome that changes with the grid, while the band scales with w (3 columns for a 10-cell
@@ -58,6 +63,12 @@ DomeShell dome_shell(const StaggeredGrid& grid, const Dome& dome, double central
 
 // v_shell of `shell` in the frame of `solids` [m/s]; NaN when its cells hold no solids.
 double shell_vertical_velocity(const StaggeredGrid& grid, const SolidsColumns& solids, const DomeShell& shell);
+
+// The solids-volume-weighted vertical velocity of the surface cells (see above) of the shell's columns
+// [m/s], for `surface_heights` y_s [m]: the apex velocity once the shell has dispersed. NaN when none of
+// those columns has a surface cell with solids.
+double shell_surface_velocity(const StaggeredGrid& grid, const SolidsColumns& solids, const DomeShell& shell,
+                              const std::vector<double>& surface_heights);
 
 // The vertical velocity of the surface's solids per column (nx values) [m/s], for `surface_heights` y_s
 // [m]; NaN where the column has no cell with solids and a particle velocity at or below y_s + dy/2.

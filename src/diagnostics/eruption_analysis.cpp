@@ -49,7 +49,7 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
     for (std::size_t i = 0; i < line_velocities.size(); ++i)
       if (std::isfinite(material[i])) line_velocities[i] = material[i];
   }
-  m_history.push_back({time, surface_velocities,
+  m_history.push_back({time, surface, surface_velocities,
                        upward_tracer_flux(grid, gas, tracer, surface, line_velocities, m_settings.sampling_height),
                        std::move(solids)});
   m_previous_surface = surface;
@@ -205,6 +205,11 @@ void EruptionAnalysis::close_eruption(OpenEruption& eruption, bool is_complete) 
     if (frame.solids) {
       kinematics.apex_velocity_at_peak_release = shell_vertical_velocity(m_grid, *frame.solids, eruption.shell);
       event.apex_velocity_source = ApexVelocitySource::dome_particles;
+      if (std::isnan(kinematics.apex_velocity_at_peak_release)) {
+        kinematics.apex_velocity_at_peak_release =
+            shell_surface_velocity(m_grid, *frame.solids, eruption.shell, frame.surface_heights);
+        event.apex_velocity_source = ApexVelocitySource::surface_particles;
+      }
     } else {
       kinematics.apex_velocity_at_peak_release = frame.surface_velocities[std::size_t(eruption.apex_column)];
       event.apex_velocity_source = ApexVelocitySource::surface_rate;

@@ -30,7 +30,8 @@
 // Dome kinematics, the apex velocity in the frame of the largest release rate: when that frame came
 // with the cell particle velocity, the dome shell's mean vertical particle velocity (dome_shell.hpp: the
 // central columns above the roof of the last closed frame, solids-volume weighted), source
-// "dome-particles"; for frames without it (gas frames written before it was stored), dy_s/dt at the
+// "dome-particles", or, when the shell holds no solids (the dome dispersed), the velocity of the
+// surface's solids in the shell's columns, source "surface-particles"; for frames without it (gas frames written before it was stored), dy_s/dt at the
 // apex column, source "surface-rate", which at and just after t_e reads the surface dropping to the
 // bubble floor as a collapse. Pocket: any frame in (t_e, t_e + tau_2] with a pocket at c_th =
 // tracer_threshold x max(c) in the bubble just before t_e. Frames older than every window still to come
@@ -76,6 +77,7 @@ class EruptionAnalysis {
  private:
   struct FrameRecord {
     double time;
+    std::vector<double> surface_heights;      // y_s per column [m]
     std::vector<double> surface_velocities;   // dy_s/dt per column [m/s]
     std::vector<double> upward_fluxes;        // f_i per column [kg/(m^2 s)]
     std::optional<SolidsColumns> solids;      // for the shell velocity; none without particle velocities

@@ -17,10 +17,12 @@ enum class EruptionCause { connected, thin_dome };
 inline constexpr std::array<std::string_view, 2> eruption_cause_names = {"connected", "thin-dome"};
 constexpr std::string_view name(EruptionCause cause) { return eruption_cause_names[static_cast<int>(cause)]; }
 
-// Where the apex velocity at peak release came from: the dome shell's particles (dome_shell.hpp), or,
-// for a frame without particle velocities, dy_s/dt at the apex column; none without a release (no peak).
-enum class ApexVelocitySource { dome_particles, surface_rate, none };
-inline constexpr std::array<std::string_view, 3> apex_velocity_source_names = {"dome-particles", "surface-rate", "none"};
+// Where the apex velocity at peak release came from: the dome shell's particles (dome_shell.hpp), the
+// surface's particles in the shell's columns once the shell has dispersed, or, for a frame without
+// particle velocities, dy_s/dt at the apex column; none without a release (no peak).
+enum class ApexVelocitySource { dome_particles, surface_particles, surface_rate, none };
+inline constexpr std::array<std::string_view, 4> apex_velocity_source_names = {"dome-particles", "surface-particles",
+                                                                               "surface-rate", "none"};
 constexpr std::string_view name(ApexVelocitySource source) { return apex_velocity_source_names[static_cast<int>(source)]; }
 
 struct EruptionEvent {

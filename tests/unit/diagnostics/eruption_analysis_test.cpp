@@ -82,7 +82,8 @@ flow::FlowState gas_of(double time, const CellField& eps) {
 // keep their 10 mm dome; the lobes then carry c_at_eruption at frame 4. With `dome_velocity`, every
 // frame comes with a cell particle velocity: that vertical velocity in the cells of the bubble's columns
 // (15-24) above the frame-3 roof, 0 in the other cells with solids (the bed, the bubble's floor), NaN
-// where eps = 1 (no particles).
+// where eps = 1 (no particles). With `dispersed_shell_velocity` as well, frame 4 has no particle in the
+// dome cells of the shell's columns (19-21) and its other solids move at that vertical velocity.
 struct Scenario {
   double c_pre = 0.05, c_post = 0.1;
   double collapse_velocity = -0.2;   // [m/s]
@@ -92,6 +93,7 @@ struct Scenario {
   double c_at_eruption = 0.0;        // the lobes' tracer at frame 4
   double c_in_opening = 0.0;         // with ruptures_at_apex: the tracer in the opened apex column at frame 4
   std::optional<double> dome_velocity;   // [m/s]; none: frames without particle velocities
+  std::optional<double> dispersed_shell_velocity;   // [m/s]; none: frame 4's shell keeps its particles
 };
 
 constexpr double frame_interval = 0.01, lift_velocity = 0.1, rise_per_frame = 0.008;
@@ -121,17 +123,19 @@ CellField void_fraction_at(int frame, const Scenario& scenario) {
 }
 
 // The cell particle velocity of the scenario's dome (see Scenario), 3 per cell; empty without one.
-std::vector<double> particle_velocity_of(const CellField& eps, const Scenario& scenario) {
+std::vector<double> particle_velocity_of(int frame, const CellField& eps, const Scenario& scenario) {
   if (!scenario.dome_velocity) return {};
   const Disc last_closed = *bubble_at(3, scenario);
+  const bool is_dispersed = frame == 4 && scenario.dispersed_shell_velocity;
   std::vector<double> velocity(3 * std::size_t(grid.n_cells_total()), std::nan(""));
   for_each_interior(eps.layout, [&](const Index3& cell) {
     if (!(eps(cell) < 1.0)) return;
     const Vec3 c = grid.cell_centre(cell);
     const bool is_dome = cell[0] >= 15 && cell[0] <= 24 && c[1] > roof_height(last_closed, c[0]);
+    if (is_dispersed && is_dome && cell[0] >= 19 && cell[0] <= 21) return;
     const std::size_t k = std::size_t(grid.linear_index(cell));
     velocity[3 * k] = velocity[3 * k + 2] = 0.0;
-    velocity[3 * k + 1] = is_dome ? *scenario.dome_velocity : 0.0;
+    velocity[3 * k + 1] = is_dome ? *scenario.dome_velocity : is_dispersed ? *scenario.dispersed_shell_velocity : 0.0;
   });
   return velocity;
 }
@@ -159,7 +163,7 @@ void feed(EruptionAnalysis& analysis, int frame, const Scenario& scenario, int t
       tracer(cell) = 0.5;
   });
   analysis.add_frame(grid, gas_of((time_frame < 0 ? frame : time_frame) * frame_interval, eps), tracer,
-                     particle_velocity_of(eps, scenario));
+                     particle_velocity_of(frame, eps, scenario));
 }
 
 std::vector<EruptionEvent> run(const Scenario& scenario, double particle_diameter = 1.2e-3, int n_frames = 21) {
@@ -402,6 +406,32 @@ TEST_CASE("eruptions: the apex velocity is the dome shell's particle velocity, a
   CHECK(surface_rate[0].apex_velocity_source == ApexVelocitySource::surface_rate);
   CHECK(surface_rate[0].features.apex_velocity_at_peak_release < -3.0);   // the drop of 36 mm, whatever its last mm
   CHECK(surface_rate[0].release_class == ReleaseClass::side_collapse);
+}
+
+TEST_CASE("eruptions: once the dome shell has dispersed, the apex velocity is the surface solids' in its columns",
+          "[unit][diagnostics]") {
+  Scenario rupture;
+  rupture.ruptures_at_apex = true;
+  rupture.c_pre = 0.01;
+  rupture.c_at_eruption = 0.3;   // the peak release at frame 4, t_e, as in the test above
+  rupture.dome_velocity = 0.3;   // the dome lifts up to t_e
+  rupture.dispersed_shell_velocity = -0.4;
+  const std::vector<EruptionEvent> raining = run(rupture);
+  REQUIRE(raining.size() == 1);
+  CHECK(raining[0].peak_release_time == approx(0.04, 1e-15, 0.0));
+  CHECK(raining[0].apex_velocity_source == ApexVelocitySource::surface_particles);
+  // The surface cells of columns 19-21 lie under the emptied shell, in solids all falling at -0.4 m/s:
+  // a weighted mean of equal values, round-off only.
+  CHECK(raining[0].features.apex_velocity_at_peak_release == approx(-0.4, 1e-14, 0.0));
+  CHECK(raining[0].release_class == ReleaseClass::side_collapse);   // the lifting dome's side lobes, now on a collapse
+
+  // The surface's solids at rest: no collapse, so the side lobes are left unclassified.
+  rupture.dispersed_shell_velocity = 0.0;
+  const std::vector<EruptionEvent> resting = run(rupture);
+  REQUIRE(resting.size() == 1);
+  CHECK(resting[0].apex_velocity_source == ApexVelocitySource::surface_particles);
+  CHECK(std::abs(resting[0].features.apex_velocity_at_peak_release) < 1e-14);   // zero to round-off
+  CHECK(resting[0].release_class == ReleaseClass::intermediate);
 }
 
 TEST_CASE("eruptions: the sampling line moves with the surface's solids, so a rupture does not release the gas it drops through",
