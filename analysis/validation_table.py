@@ -15,8 +15,14 @@ From RUN_DIR/averages.h5 (time-averaged interstitial gas velocity), bed_surface.
   `freeboard analyse eruptions` (RUN_DIR/from-snapshots/eruptions.csv) when it exists
   (eruptions_from_analysis_table = 1), else the orifice tracks whose last frame reaches within three
   cells of the mean surface (they end by opening to the freeboard).
+And across the runs, labelled by their jet velocity, the paper's Fig. 5b statement: for each pair of
+consecutive velocities the change of the centre and of the wall value at y = 0.28 m (run "trend",
+quantities A_to_B.centre_change_m_per_s and A_to_B.wall_change_m_per_s), and with three or more runs
+whether the first step matches the paper (centre falls and walls rise: first_step_as_paper = 1) and
+whether the next step turns both changes round (trend_reverses = 1).
 Writes OUT.csv (run, quantity, value) and prints the same as key=value lines.
-Usage: validation_table.py OUT_PREFIX INTERSTITIAL_UMF LABEL=RUN_DIR [LABEL=RUN_DIR ...]"""
+Usage: validation_table.py OUT_PREFIX INTERSTITIAL_UMF LABEL=RUN_DIR [LABEL=RUN_DIR ...]
+       validation_table.py --self-test   (the trend rows on made-up profiles)"""
 import os
 import sys
 
@@ -116,14 +122,62 @@ def run_numbers(run_dir, interstitial_minimum):
     return numbers
 
 
+def trend_numbers(numbers_by_velocity):
+    """The Fig. 5b changes between consecutive jet velocities (see the module text)."""
+    velocities = sorted(numbers_by_velocity)
+    trend, changes = {}, []
+    for low, high in zip(velocities, velocities[1:]):
+        centre = numbers_by_velocity[high]["centre_at_0.28_m_per_s"] - numbers_by_velocity[low]["centre_at_0.28_m_per_s"]
+        wall = numbers_by_velocity[high]["wall_peak_at_0.28_m_per_s"] - numbers_by_velocity[low]["wall_peak_at_0.28_m_per_s"]
+        trend[f"{low:g}_to_{high:g}.centre_change_m_per_s"] = centre
+        trend[f"{low:g}_to_{high:g}.wall_change_m_per_s"] = wall
+        changes.append((centre, wall))
+    if len(changes) >= 2:
+        (first_centre, first_wall), (next_centre, next_wall) = changes[0], changes[1]
+        trend["first_step_as_paper"] = float(first_centre < 0.0 and first_wall > 0.0)
+        trend["trend_reverses"] = float(next_centre * first_centre < 0.0 and next_wall * first_wall < 0.0)
+    return trend
+
+
 def main(out_prefix, interstitial_minimum, runs):
     lines = ["run,quantity,value"]
+    numbers_by_velocity = {}
     for label, run_dir in runs:
-        for quantity, value in run_numbers(run_dir, interstitial_minimum).items():
+        numbers = run_numbers(run_dir, interstitial_minimum)
+        numbers_by_velocity[float(label)] = numbers
+        for quantity, value in numbers.items():
             lines.append(f"{label},{quantity},{value:.6g}")
             print(f"{label}.{quantity}={value:.6g}")
+    for quantity, value in trend_numbers(numbers_by_velocity).items():
+        lines.append(f"trend,{quantity},{value:.6g}")
+        print(f"trend.{quantity}={value:.6g}")
     save_text(out_prefix + ".csv", "\n".join(lines) + "\n")
 
 
+def self_test():
+    """The trend rows on made-up centre and wall values: the paper's pattern (centre down and walls up from
+    3.64 to 5.64 m/s, both turned round at 8.64 m/s), a monotone one, and the differences themselves."""
+    def values(centre, wall):
+        return {"centre_at_0.28_m_per_s": centre, "wall_peak_at_0.28_m_per_s": wall}
+    paper = trend_numbers({3.64: values(1.0, 0.8), 5.64: values(0.7, 1.1), 8.64: values(0.9, 1.0)})
+    # Differences of numbers given to two decimals: round-off only.
+    assert abs(paper["3.64_to_5.64.centre_change_m_per_s"] + 0.3) < 1e-12, paper
+    assert abs(paper["5.64_to_8.64.wall_change_m_per_s"] + 0.1) < 1e-12, paper
+    assert paper["first_step_as_paper"] == 1.0 and paper["trend_reverses"] == 1.0, paper
+    monotone = trend_numbers({3.64: values(1.0, 0.8), 5.64: values(0.7, 1.1), 8.64: values(0.5, 1.3)})
+    assert monotone["first_step_as_paper"] == 1.0 and monotone["trend_reverses"] == 0.0, monotone
+    # The walls falling on the first step: not the paper's pattern, whatever the centre does.
+    opposite = trend_numbers({3.64: values(1.0, 1.2), 5.64: values(0.7, 1.1), 8.64: values(0.9, 1.3)})
+    assert opposite["first_step_as_paper"] == 0.0, opposite
+    # Two runs give the differences only.
+    assert "trend_reverses" not in trend_numbers({3.64: values(1.0, 0.8), 5.64: values(0.7, 1.1)})
+    print("validation_table_self_test=passed")
+
+
 if __name__ == "__main__":
-    main(sys.argv[1], float(sys.argv[2]), [tuple(argument.split("=", 1)) for argument in sys.argv[3:]])
+    if sys.argv[1:] == ["--self-test"]:
+        self_test()
+    elif len(sys.argv) < 4:
+        sys.exit(__doc__)
+    else:
+        main(sys.argv[1], float(sys.argv[2]), [tuple(argument.split("=", 1)) for argument in sys.argv[3:]])
