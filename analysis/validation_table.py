@@ -21,7 +21,8 @@ quantities A_to_B.centre_change_m_per_s and A_to_B.wall_change_m_per_s), and wit
 whether the first step matches the paper (centre falls and walls rise: first_step_as_paper = 1) and
 whether the next step turns both changes round (trend_reverses = 1).
 Writes OUT.csv (run, quantity, value) and prints the same as key=value lines.
-Usage: validation_table.py OUT_PREFIX INTERSTITIAL_UMF LABEL=RUN_DIR [LABEL=RUN_DIR ...]
+Usage: validation_table.py OUT_PREFIX INTERSTITIAL_UMF LABEL=RUN_DIR[=AVERAGES_H5] ...
+       (AVERAGES_H5 defaults to RUN_DIR/averages.h5; its sampled window is the window of every number)
        validation_table.py --self-test   (the trend rows on made-up profiles)"""
 import os
 import sys
@@ -54,8 +55,8 @@ def centre_and_walls(profile, x, width):
     return float(profile[middle].mean()), float(profile[near_wall].max())
 
 
-def run_numbers(run_dir, interstitial_minimum):
-    averages = read_averages(os.path.join(run_dir, "averages.h5"))
+def run_numbers(run_dir, averages_path, interstitial_minimum):
+    averages = read_averages(averages_path)
     x, y = averages["x"], averages["y"]
     spacing_y = float(averages["spacing"][1])
     width = float(averages["cells"][0] * averages["spacing"][0])
@@ -142,8 +143,8 @@ def trend_numbers(numbers_by_velocity):
 def main(out_prefix, interstitial_minimum, runs):
     lines = ["run,quantity,value"]
     numbers_by_velocity = {}
-    for label, run_dir in runs:
-        numbers = run_numbers(run_dir, interstitial_minimum)
+    for label, run_dir, averages_path in runs:
+        numbers = run_numbers(run_dir, averages_path, interstitial_minimum)
         numbers_by_velocity[float(label)] = numbers
         for quantity, value in numbers.items():
             lines.append(f"{label},{quantity},{value:.6g}")
@@ -180,4 +181,8 @@ if __name__ == "__main__":
     elif len(sys.argv) < 4:
         sys.exit(__doc__)
     else:
-        main(sys.argv[1], float(sys.argv[2]), [tuple(argument.split("=", 1)) for argument in sys.argv[3:]])
+        runs = []
+        for argument in sys.argv[3:]:
+            label, run_dir, *averages = argument.split("=", 2)
+            runs.append((label, run_dir, averages[0] if averages else os.path.join(run_dir, "averages.h5")))
+        main(sys.argv[1], float(sys.argv[2]), runs)

@@ -3,20 +3,22 @@
 # whose log last says status=finished is skipped, one with a checkpoint is resumed, the others start.
 # Meant to be started once per working session in the background; SIGTERM (or Ctrl-C) stops the
 # current run cleanly with a checkpoint and ends the queue.
-# Usage: scripts/paper-bed-runs.sh [--threads N] [VELOCITY ...]   (default: 2 threads; 5.64 3.64 8.64)
+# Usage: scripts/paper-bed-runs.sh [--threads N] [NAME ...]   (default: 2 threads; 5.64 3.64 8.64)
+# NAME picks cases/paper-bed/jet-NAME.toml (a velocity, or 5.64-long, which resumes the 5.64 m/s run's
+# folder); the run folder is the case's output.directory, the log output/paper-bed/jet-NAME.log.
 # The binary is copied first, so that rebuilding build/ while the queue runs does not touch it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 threads=2
-velocities=()
+names=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --threads) threads="$2"; shift 2 ;;
     -*) echo "paper-bed-runs: unknown option $1" >&2; exit 2 ;;
-    *) velocities+=("$1"); shift ;;
+    *) names+=("$1"); shift ;;
   esac
 done
-[ ${#velocities[@]} -eq 0 ] && velocities=(5.64 3.64 8.64)
+[ ${#names[@]} -eq 0 ] && names=(5.64 3.64 8.64)
 
 binary="$(mktemp /tmp/freeboard-queue.XXXXXX)"
 install -m 755 build/freeboard "$binary"
@@ -28,28 +30,34 @@ stop() {
 }
 trap stop TERM INT
 
-for velocity in "${velocities[@]}"; do
-  case_file="cases/paper-bed/jet-${velocity}.toml"
+for name in "${names[@]}"; do
+  case_file="cases/paper-bed/jet-${name}.toml"
   [ -f "$case_file" ] || { echo "paper-bed-runs: no case $case_file" >&2; exit 2; }
-  directory="output/paper-bed/jet-${velocity}"
-  log="output/paper-bed/jet-${velocity}.log"
+  directory="$(sed -n 's/^directory = "\(.*\)"$/\1/p' "$case_file")"
+  [ -n "$directory" ] || { echo "paper-bed-runs: $case_file has no output.directory" >&2; exit 2; }
+  log="output/paper-bed/jet-${name}.log"
   if [ -f "$log" ] && [ "$(grep '^status=' "$log" | tail -1)" = "status=finished" ]; then
-    echo "run=jet-${velocity} state=finished"
+    echo "run=jet-${name} state=finished"
     continue
+  fi
+  # A case that takes a finished run on (jet-5.64-long) lets its averages accumulate past the window of
+  # the three-velocity comparison: keep that window's averages first.
+  if [ "$name" = 5.64-long ] && [ -f "$directory/averages.h5" ] && [ ! -f "$directory/averages-1.0-3.0s.h5" ]; then
+    cp "$directory/averages.h5" "$directory/averages-1.0-3.0s.h5.tmp" && mv "$directory/averages-1.0-3.0s.h5.tmp" "$directory/averages-1.0-3.0s.h5"
   fi
   if [ -f "$directory/checkpoint.h5" ]; then
     arguments=("$case_file" --resume "$directory")
   else
     arguments=("$case_file")
   fi
-  echo "run=jet-${velocity} state=$([ -f "$directory/checkpoint.h5" ] && echo resumed || echo started) threads=$threads"
+  echo "run=jet-${name} state=$([ -f "$directory/checkpoint.h5" ] && echo resumed || echo started) threads=$threads"
   OMP_WAIT_POLICY=passive "$binary" run "${arguments[@]}" --threads "$threads" --quiet >> "$log" 2>&1 &
   child=$!
-  wait "$child" || { echo "paper-bed-runs: jet-${velocity} ended with an error, see $log" >&2; rm -f "$binary"; exit 1; }
+  wait "$child" || { echo "paper-bed-runs: jet-${name} ended with an error, see $log" >&2; rm -f "$binary"; exit 1; }
   child=""
   # A run stopped from outside (its own SIGTERM) is not finished: the queue ends there, to resume it next time.
   if [ "$(grep '^status=' "$log" | tail -1)" != "status=finished" ]; then
-    echo "run=jet-${velocity} state=stopped"
+    echo "run=jet-${name} state=stopped"
     break
   fi
 done

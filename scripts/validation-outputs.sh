@@ -47,20 +47,27 @@ if [ -f "$run/gas_000000.h5" ]; then
   cp "$run/from-snapshots/eruption_vortices.csv" "$out/eruption-vortices-jet-5.64.csv"
 fi
 
+# The three-velocity comparison over one window, 1.0-3.0 s: a run taken on past 3.0 s (jet-5.64-long)
+# keeps that window's averages as averages-1.0-3.0s.h5.
 runs=()
 for velocity in 3.64 5.64 8.64; do
-  [ -f "output/paper-bed/jet-$velocity/averages.h5" ] && runs+=("$velocity=output/paper-bed/jet-$velocity")
+  directory="output/paper-bed/jet-$velocity"
+  averages="$directory/averages-1.0-3.0s.h5"
+  [ -f "$averages" ] || averages="$directory/averages.h5"
+  [ -f "$averages" ] && runs+=("$velocity=$directory=$averages")
 done
 if [ ${#runs[@]} -gt 0 ]; then
   $python analysis/validation_table.py "$out/statements" "$interstitial_umf" "${runs[@]}" > "$out/statements.txt"
   profiles=()
   for run in "${runs[@]}"; do
     velocity="${run%%=*}"
+    averages="${run##*=}"
     directory="${run#*=}"
-    profiles+=("$velocity=$directory/averages.h5")
-    $python analysis/plot_average_gas.py "$directory/averages.h5" "$figures/fig5a-jet-$velocity" 0.4 \
+    directory="${directory%=*}"
+    profiles+=("$velocity=$averages")
+    $python analysis/plot_average_gas.py "$averages" "$figures/fig5a-jet-$velocity" 0.4 \
       > "$out/fig5a-jet-$velocity.txt"
-    $python analysis/bubble_statistics.py "$directory" "$figures/bubbles-jet-$velocity" 1.0 1e9 "$interstitial_umf" \
+    $python analysis/bubble_statistics.py "$directory" "$figures/bubbles-jet-$velocity" 1.0 3.0 "$interstitial_umf" \
       > "$out/bubbles-jet-$velocity.txt"
   done
   $python analysis/plot_velocity_profiles.py 0.28 "$figures/fig5b" "${profiles[@]}" > "$out/fig5b.txt"

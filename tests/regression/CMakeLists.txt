@@ -4,7 +4,7 @@ file(GLOB case_files ${PROJECT_SOURCE_DIR}/cases/*/*.toml)
 foreach(case_file IN LISTS case_files)
   get_filename_component(case_dir ${case_file} DIRECTORY)
   get_filename_component(case_folder ${case_dir} NAME)
-  get_filename_component(case_file_name ${case_file} NAME_WE)
+  get_filename_component(case_file_name ${case_file} NAME_WLE)   # jet-5.64 and jet-5.64-long: only .toml goes
   set(case_name ${case_folder}/${case_file_name})
   add_test(NAME regression:check-case-${case_name} COMMAND freeboard check ${case_file})
   set_tests_properties(regression:check-case-${case_name} PROPERTIES LABELS regression)
