@@ -71,6 +71,14 @@ if [ ${#runs[@]} -gt 0 ]; then
       > "$out/bubbles-jet-$velocity.txt"
   done
   $python analysis/plot_velocity_profiles.py 0.28 "$figures/fig5b" "${profiles[@]}" > "$out/fig5b.txt"
+  # The freeboard wall-centre difference over four half-second parts of the window, from the gas frames,
+  # for the runs that have reached the window's end.
+  for velocity in 3.64 5.64 8.64; do
+    directory="output/paper-bed/jet-$velocity"
+    grep -q '^status=finished' "output/paper-bed/jet-$velocity.log" 2>/dev/null || continue
+    $python analysis/freeboard_profile_windows.py "$directory" 1.0 3.0 4 "$out/freeboard-parts-jet-$velocity" \
+      > "$out/freeboard-parts-jet-$velocity.txt"
+  done
 fi
 
 echo "output=$out"
