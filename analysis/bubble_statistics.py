@@ -29,7 +29,10 @@ def read_csv(path):
     return np.atleast_1d(table)
 
 
-def main(run_dir, out_prefix, start=0.0, stop=1e4, interstitial_minimum=None):
+def track_statistics(run_dir, start=0.0, stop=1e4):
+    """The tracks of RUN_DIR born in [start, stop] (see the module text): a table with one row per track
+    (track, birth_s, last_s, birth_lowest_m, frames, diameter_m, rise_velocity_m_per_s), the window's
+    duration [s], the orifice frequency [Hz] and the mean bed height [m]."""
     rows = read_csv(os.path.join(run_dir, "bubbles.csv"))
     surface = read_csv(os.path.join(run_dir, "bed_surface.csv"))
     window = (surface["time_s"] >= start) & (surface["time_s"] <= stop)
@@ -43,10 +46,19 @@ def main(run_dir, out_prefix, start=0.0, stop=1e4, interstitial_minimum=None):
         tracks.append((track, mine["time_s"][0], mine["time_s"][-1], mine["lowest_m"][0], len(mine),
                        float(np.median(mine["equivalent_diameter_m"])), slope))
     table = np.array(tracks) if tracks else np.zeros((0, 7))
-    save_csv(out_prefix + ".csv", table, "track,birth_s,last_s,birth_lowest_m,frames,diameter_m,rise_velocity_m_per_s")
-    orifice = [t for t in tracks if t[3] < BIRTH_HEIGHT]
-    frequency = len(orifice) / duration if duration > 0 else float("nan")
+    n_orifice = int(np.sum(table[:, 3] < BIRTH_HEIGHT))
+    frequency = n_orifice / duration if duration > 0 else float("nan")
     bed_height = float(surface["mean_height_m"][window].mean()) if window.any() else float("nan")
+    return {"table": table, "duration": duration, "orifice_bubbles": n_orifice, "frequency": frequency,
+            "bed_height": bed_height}
+
+
+def main(run_dir, out_prefix, start=0.0, stop=1e4, interstitial_minimum=None):
+    statistics = track_statistics(run_dir, start, stop)
+    table, duration = statistics["table"], statistics["duration"]
+    tracks = len(table) > 0
+    save_csv(out_prefix + ".csv", table, "track,birth_s,last_s,birth_lowest_m,frames,diameter_m,rise_velocity_m_per_s")
+    frequency, bed_height = statistics["frequency"], statistics["bed_height"]
 
     figure, axes = plt.subplots(figsize=(6, 4))
     if tracks:
@@ -60,7 +72,7 @@ def main(run_dir, out_prefix, start=0.0, stop=1e4, interstitial_minimum=None):
     axes.legend()
     save_figure(figure, out_prefix + ".png")
 
-    print(f"window_s={duration:.4f}\ntracks={len(tracks)}\norifice_bubbles={len(orifice)}")
+    print(f"window_s={duration:.4f}\ntracks={len(table)}\norifice_bubbles={statistics['orifice_bubbles']}")
     print(f"orifice_frequency_hz={frequency:.3f}\nmean_bed_height_m={bed_height:.4f}")
     if tracks:
         print(f"median_rise_velocity_m_per_s={float(np.median(table[:, 6])):.4f}")

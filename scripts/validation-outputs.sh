@@ -71,6 +71,13 @@ if [ ${#runs[@]} -gt 0 ]; then
       > "$out/bubbles-jet-$velocity.txt"
   done
   $python analysis/plot_velocity_profiles.py 0.28 "$figures/fig5b" "${profiles[@]}" > "$out/fig5b.txt"
+  bubble_runs=()
+  for run in "${runs[@]}"; do
+    directory="${run#*=}"
+    bubble_runs+=("${run%%=*}=${directory%=*}")
+  done
+  $python analysis/bubble_summary.py "$figures/bubbles-summary" 1.0 3.0 "$interstitial_umf" "${bubble_runs[@]}" \
+    > "$out/bubbles-summary.txt"
   # The freeboard wall-centre difference over four half-second parts of the window, from the gas frames,
   # for the runs that have reached the window's end.
   for velocity in 3.64 5.64 8.64; do
