@@ -253,8 +253,8 @@ std::vector<KeyDeclaration> declare_keys() {
        .help = "A void of fewer cells is too small to be a bubble whose eruption is measured (grid-scale noise)."},
       {.section = "eruptions", .name = "reclosing_time", .type = ValueType::real, .default_value = eruptions.reclosing_time,
        .range = closed(0, 100), .unit = "d_b/u_b",
-       .help = "A bubble whose apex lies under the dome of an eruption less than this many of its rise times old is that "
-               "dome re-closing, not a new eruption."},
+       .help = "A bubble first seen less than this many rise times after an eruption, in cells of that eruption's bubble, "
+               "is that dome re-closing, not a new eruption."},
       {.section = "eruptions", .name = "sampling_height", .type = ValueType::integer,
        .default_value = std::int64_t{eruptions.sampling_height}, .range = closed(0, 100), .unit = "cells",
        .help = "h_s: the release is measured through a line this many cells above the local surface."},

@@ -78,6 +78,7 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
       bubbles.push_back(bubble_of(grid, region));
     }
   const std::vector<int> track_ids = m_tracker.add_frame(time, bubbles);
+  mark_reclosings(closed, track_ids, time);
 
   // A bubble of the previous frame whose track ended and whose cells now lie in the freeboard has connected to it.
   for (const ClosedBubble& previous : m_previous_bubbles) {
@@ -105,17 +106,22 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
 void EruptionAnalysis::consider_eruption(const ClosedBubble& bubble, EruptionCause cause, double time) {
   // Grid-scale voids: left unmarked, so that one which grows into a bubble can still erupt.
   if (bubble.cells.size() < std::size_t(m_settings.minimum_bubble_cells)) return;
-  auto is_reclosing = [&](const EruptionEvent& earlier) {
-    const double rise_time = earlier.bubble_diameter / std::max(earlier.rise_velocity, m_settings.minimum_rise_velocity);
-    return time - earlier.eruption_time < m_settings.reclosing_time * rise_time &&
-           std::abs(bubble.dome.apex_x - earlier.apex_x) <= earlier.half_width;
-  };
-  if (std::any_of(m_open.begin(), m_open.end(), [&](const OpenEruption& open) { return is_reclosing(open.event); }) ||
-      std::any_of(m_events.begin(), m_events.end(), is_reclosing)) {
-    m_erupted_tracks.insert(bubble.track_id);
-    return;
-  }
   open_eruption(bubble, cause, time);
+}
+
+void EruptionAnalysis::mark_reclosings(const std::vector<const CellRegion*>& closed, const std::vector<int>& track_ids,
+                                       double time) {
+  std::erase_if(m_recent, [&](const RecentEruption& recent) { return time >= recent.window_end; });
+  if (m_recent.empty()) return;
+  for (std::size_t b = 0; b < closed.size(); ++b) {
+    if (m_tracker.tracks()[std::size_t(track_ids[b])].times.size() != 1) continue;   // born in an earlier frame
+    const bool is_reclosing = std::any_of(m_recent.begin(), m_recent.end(), [&](const RecentEruption& recent) {
+      return std::any_of(closed[b]->cells.begin(), closed[b]->cells.end(), [&](const Index3& cell) {
+        return std::binary_search(recent.cells.begin(), recent.cells.end(), m_grid.linear_index(cell));
+      });
+    });
+    if (is_reclosing) m_erupted_tracks.insert(track_ids[b]);
+  }
 }
 
 void EruptionAnalysis::open_eruption(const ClosedBubble& bubble, EruptionCause cause, double time) {
@@ -140,6 +146,10 @@ void EruptionAnalysis::open_eruption(const ClosedBubble& bubble, EruptionCause c
   eruption.shell = dome_shell(m_grid, bubble.dome, m_settings.central_band);
   eruption.cap_time = time + m_settings.post_window_cap * rise_time;
   m_open.push_back(std::move(eruption));
+  RecentEruption recent{time + m_settings.reclosing_time * rise_time, {}};
+  for (const Index3& cell : bubble.cells) recent.cells.push_back(m_grid.linear_index(cell));
+  std::sort(recent.cells.begin(), recent.cells.end());
+  m_recent.push_back(std::move(recent));
 }
 
 void EruptionAnalysis::close_eruption(OpenEruption& eruption, bool is_complete) {

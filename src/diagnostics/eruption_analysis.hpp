@@ -18,9 +18,15 @@
 //      track ends and a cell it held in the previous frame now belongs to the region open to the
 //      freeboard (the bubble connected to it). The pre-eruption dome (x_0, w, y_s(x_0)) is the one of
 //      the last frame in which the bubble was closed. Not eruptions: voids of fewer than
-//      minimum_bubble_cells cells, and a bubble whose apex lies within w of the apex of an eruption
-//      less than reclosing_time x d_b/u_b old (of that eruption): in the run, an opened dome's cavity
-//      shuts for a frame or two and opens again, and the tracker then sees a new bubble.
+//      minimum_bubble_cells cells, and the re-closing of an earlier eruption: a bubble whose track
+//      begins after that eruption, less than reclosing_time x d_b/u_b (of that eruption) after it,
+//      holding a cell of that bubble's last closed frame. In the run an opened dome's cavity shuts
+//      for a frame or two and opens again, and the tracker then sees a new bubble in the old one's
+//      place, however long the cavity then takes to re-open. A bubble tracked before that eruption was
+//      a closed region of its own, and one born elsewhere rose into the dome's place: both erupt in
+//      their own right. When the rule instead asked when and where (apex within w) the bubble
+//      erupted, at eps_b = 0.7 a cavity whose track barely moved (u_b 0.011 m/s, floored at
+//      minimum_rise_velocity: a window of 1.55 s) hid every later eruption of the 5.64 m/s run.
 // Window: tau_1 = pre_window d_b/u_b before t_e; after t_e the frames are followed up to the cap
 // post_window_cap d_b/u_b, and tau_2 ends at the first frame interval after t_e by which
 // release_fraction of the window's tracer has crossed (the cap when nothing crosses). d_b is the
@@ -47,6 +53,7 @@
 #include <vector>
 
 #include "diagnostics/bubble_tracker.hpp"
+#include "diagnostics/connected_regions.hpp"
 #include "diagnostics/dome.hpp"
 #include "diagnostics/dome_shell.hpp"
 #include "diagnostics/eruption_event.hpp"
@@ -88,6 +95,10 @@ class EruptionAnalysis {
     Dome dome;
     double largest_tracer;    // max c over its cells [-]
   };
+  struct RecentEruption {
+    double window_end;                // t_e + reclosing_time x d_b/u_b [s]
+    std::vector<long> cells;          // linear indices of the bubble's cells in its last closed frame, sorted
+  };
   struct OpenEruption {
     EruptionEvent event;
     int apex_column;
@@ -96,10 +107,11 @@ class EruptionAnalysis {
     std::vector<std::pair<double, bool>> pockets;    // (frame time, pocket found) after t_e
   };
 
-  // Opens the eruption of `bubble` at `time` unless it has fewer than minimum_bubble_cells cells, or
-  // lies under the dome of an eruption younger than reclosing_time of that bubble's rise times: then
-  // it is the same dome that flickered shut and open again, and its track is marked as erupted.
+  // Opens the eruption of `bubble` at `time` unless it has fewer than minimum_bubble_cells cells.
   void consider_eruption(const ClosedBubble& bubble, EruptionCause cause, double time);
+  // Marks as erupted the tracks born in this frame that re-close a recent eruption (see above): the
+  // same dome that flickered shut and open again. `closed` and `track_ids` are the frame's bubbles.
+  void mark_reclosings(const std::vector<const CellRegion*>& closed, const std::vector<int>& track_ids, double time);
   void open_eruption(const ClosedBubble& bubble, EruptionCause cause, double time);
   void close_eruption(OpenEruption& eruption, bool is_complete);
   void drop_old_frames();
@@ -114,6 +126,7 @@ class EruptionAnalysis {
   std::deque<FrameRecord> m_history;
   std::vector<ClosedBubble> m_previous_bubbles;
   std::vector<OpenEruption> m_open;
+  std::vector<RecentEruption> m_recent;   // eruptions whose re-closing window is open
   std::set<int> m_erupted_tracks;
   std::vector<EruptionEvent> m_events;
 };

@@ -16,7 +16,7 @@ struct EruptionSettings {
   double surface_solids_fraction = 0.1;      // y_s: highest y where 1 - eps > this (eps < 1 - this); dome-shell cells too [-]
   double eruption_thickness = 2.0;           // t_e when min delta <= this x d_p [particle diameters]
   int minimum_bubble_cells = 9;              // a void of fewer cells is not a bubble that erupts: a 3 x 3 block, ~10 d_p in the paper bed [cells]
-  double reclosing_time = 1.0;               // a bubble under the dome of an eruption this recent is that eruption re-closing [d_b/u_b of it]
+  double reclosing_time = 1.0;               // a bubble first seen this soon after an eruption, in its bubble's cells, is that eruption re-closing [d_b/u_b of it]
   // Step B: release profile.
   int sampling_height = 2;                   // h_s: the sampling line this many cells above y_s(x) [cells]
   double pre_window = 1.0;                   // tau_1 = this x d_b/u_b [rise times]

@@ -342,10 +342,55 @@ TEST_CASE("eruptions: a dome that shuts for a frame and opens again is one erupt
   const std::vector<EruptionEvent> events = events_with(EruptionSettings{}.reclosing_time);
   REQUIRE(events.size() == 1);
   CHECK(events[0].eruption_time == approx(0.04, 1e-15, 0.0));
+  CHECK(events_with(3.0).size() == 1);   // the window of the next test
   // Without the rule the re-opening at 60 ms is a second eruption: the test sees the rule at work.
   const std::vector<EruptionEvent> unguarded = events_with(0.0);
   REQUIRE(unguarded.size() == 2);
   CHECK(unguarded[1].eruption_time == approx(0.06, 1e-15, 0.0));
+}
+
+TEST_CASE("eruptions: a bubble rising into the place of an erupted dome erupts in its own right", "[unit][diagnostics]") {
+  // The scenario's bubble erupts at t_e = 40 ms. A second disc of 12 mm radius rises under it at the same
+  // 8 mm per frame from y = 35 mm, seen from frame `first_frame` on, and breaks through the falling
+  // surface later, its apex within w of the first eruption's. With reclosing_time 3 (3 x 37.5 ms) it
+  // erupts inside the first eruption's re-closing window, but it is no re-closing: from frame 0 it was
+  // tracked while the first dome broke; from frame 5 (after t_e, within the window) it was born at
+  // 23-47 mm, below every cell of the first bubble's last closed frame (its disc spans 89-119 mm). The cavity of the
+  // test above, born after t_e in the first bubble's cells, still is one with the same window.
+  EruptionSettings settings;
+  settings.reclosing_time = 3.0;
+  const Scenario scenario;
+  const Disc second_start{0.06, 0.035, 0.012};
+  auto events_with_second_from = [&](int first_frame) {
+    EruptionAnalysis analysis(settings, 1.2e-3);
+    for (int frame = 0; frame < 21; ++frame) {
+      CellField eps = void_fraction_at(frame, scenario);
+      const Disc second{second_start.x, second_start.y + rise_per_frame * (frame - first_frame), second_start.radius};
+      if (frame >= first_frame)
+        for_each_interior(eps.layout, [&](const Index3& cell) {
+          const Vec3 c = grid.cell_centre(cell);
+          if (std::abs(c[0] - second.x) >= second.radius) return;
+          const double half_chord = std::sqrt(second.radius * second.radius - (c[0] - second.x) * (c[0] - second.x));
+          const double inside = 0.8 + slope * std::min(c[1] - (second.y - half_chord), second.y + half_chord - c[1]);
+          eps(cell) = std::clamp(std::max(eps(cell), inside), 0.4, 1.0);
+        });
+      analysis.add_frame(grid, gas_of(frame * frame_interval, eps), CellField(grid, 0.0));
+    }
+    analysis.finish();
+    return analysis.events();
+  };
+  for (const int first_frame : {0, 5}) {
+    INFO("second bubble from frame " << first_frame);
+    const std::vector<EruptionEvent> events = events_with_second_from(first_frame);
+    REQUIRE(events.size() == 2);
+    CHECK(events[0].eruption_time == approx(0.04, 1e-15, 0.0));
+    // The 12 mm disc's top (47 mm + 8 mm per frame from first_frame) meets the surface falling from
+    // 129 mm at 2 mm per frame after t_e: about 9 frames after frame 0, 8 after frame 5, to within a cell.
+    const double expected = first_frame == 0 ? 0.09 : 0.13;
+    CHECK(std::abs(events[1].eruption_time - expected) <= 0.02 + 1e-12);
+    CHECK(std::abs(events[1].apex_x - events[0].apex_x) <= events[0].half_width);
+    CHECK(events[1].eruption_time - events[0].eruption_time < 3.0 * events[0].bubble_diameter / events[0].rise_velocity);
+  }
 }
 
 TEST_CASE("eruptions: a void smaller than minimum_bubble_cells that opens to the freeboard is no eruption",
