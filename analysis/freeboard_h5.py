@@ -23,6 +23,12 @@ def has_gas(path):
         return "gas" in f
 
 
+def read_gas_time(path):
+    """The time [s] of a snapshot's or gas frame's gas fields (/gas), without reading the fields."""
+    with h5py.File(path, "r") as f:
+        return float(f["gas"].attrs["time"])
+
+
 def read_gas(path):
     """Gas fields of a snapshot: dict with 'time' [s], 'cells' (nx, ny, nz), 'origin' and 'spacing' [m],
     the cell fields void_fraction, pressure, density as (nz, ny, nx) arrays, interstitial_velocity and

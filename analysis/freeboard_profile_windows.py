@@ -17,11 +17,10 @@ import glob
 import os
 import sys
 
-import h5py
 import numpy as np
 
 from atomic_output import save_text
-from freeboard_h5 import read_averages
+from freeboard_h5 import read_averages, read_gas, read_gas_time
 from validation_table import centre_and_walls, read_csv, row_profile
 
 HEIGHTS_ABOVE_SURFACE = (0.05, 0.10, 0.15, 0.20)   # [m], the rows of validation_table.py
@@ -29,27 +28,18 @@ HEIGHTS_ABOVE_SURFACE = (0.05, 0.10, 0.15, 0.20)   # [m], the rows of validation
 
 def frame_times(run_dir):
     """(time, path) of every gas frame of the run, in time order."""
-    frames = []
-    for path in sorted(glob.glob(os.path.join(run_dir, "gas_[0-9]*.h5"))):
-        with h5py.File(path, "r") as f:
-            frames.append((float(f["gas"].attrs["time"]), path))
-    return frames
+    return sorted((read_gas_time(path), path) for path in glob.glob(os.path.join(run_dir, "gas_[0-9]*.h5")))
 
 
 def mean_vertical_velocity(paths):
-    """The mean over `paths` of the vertical interstitial velocity (ny, nx) of the mid-depth cells, and x, y."""
+    """The mean over `paths` of the depth-averaged vertical interstitial velocity (ny, nx), the cell-centre
+    x and y and the width of the domain."""
     total = None
     for path in paths:
-        with h5py.File(path, "r") as f:
-            group = f["gas"]
-            vertical = np.asarray(group["interstitial_velocity"])[..., 1].mean(axis=0)
-            if total is None:
-                cells, origin, spacing = (np.asarray(group[name]) for name in ("cells", "origin", "spacing"))
-                total = np.zeros_like(vertical)
-            total += vertical
-    x = origin[0] + (np.arange(cells[0]) + 0.5) * spacing[0]
-    y = origin[1] + (np.arange(cells[1]) + 0.5) * spacing[1]
-    return total / len(paths), x, y, float(cells[0] * spacing[0])
+        gas = read_gas(path)
+        vertical = gas["interstitial_velocity"][..., 1].mean(axis=0)
+        total = vertical if total is None else total + vertical
+    return total / len(paths), gas["x"], gas["y"], float(gas["cells"][0] * gas["spacing"][0])
 
 
 def differences(vertical, x, y, width, bed_height):

@@ -56,7 +56,7 @@ import numpy as np
 
 from atomic_output import save_figure, save_text
 from dome_velocity import regions
-from freeboard_h5 import read_gas, read_tracers
+from freeboard_h5 import read_gas, read_gas_time, read_tracers
 
 BUBBLE_VOID_FRACTION = 0.8       # the bubble threshold of the diagnostics (void_threshold)
 SURFACE_SOLIDS_FRACTION = 0.1    # surface_solids_fraction of the diagnostics
@@ -128,8 +128,7 @@ def gas_frames(run_dir):
     frames = []
     for path in paths:
         try:
-            with h5py.File(path, "r") as file:
-                frames.append((float(file["gas"].attrs["time"]), path))
+            frames.append((read_gas_time(path), path))
         except (OSError, KeyError) as error:
             raise InputError(f"{path}: not a gas frame with /gas and its time attribute ({error})") from None
     return sorted(frames)

@@ -14,10 +14,10 @@ import collections
 import os
 import sys
 
-import h5py
 import numpy as np
 
 from atomic_output import save_text
+from freeboard_h5 import read_vortices
 
 MIN_TRACK_FRAMES = 3   # a track seen in fewer frames has no lifetime or drift worth a median
 
@@ -47,8 +47,7 @@ def vortex_statistics(vortex_dir, run_dir):
     cores = read_table(os.path.join(vortex_dir, "vortex_cores.csv"))
     tracks = read_table(os.path.join(vortex_dir, "vortex_tracks.csv"))
     pairs = read_table(os.path.join(vortex_dir, "vortex_pairs.csv"))
-    with h5py.File(os.path.join(vortex_dir, "vortices.h5"), "r") as f:
-        n_frames = int(f["vortices"].attrs["n_frames"])
+    n_frames = int(read_vortices(os.path.join(vortex_dir, "vortices.h5"))["parameters"]["n_frames"])
     values = collections.OrderedDict()
     values["frames"] = n_frames
     n_cores = len(cores["time_s"])
