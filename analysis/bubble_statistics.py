@@ -56,12 +56,12 @@ def track_statistics(run_dir, start=0.0, stop=1e4):
 def main(run_dir, out_prefix, start=0.0, stop=1e4, interstitial_minimum=None):
     statistics = track_statistics(run_dir, start, stop)
     table, duration = statistics["table"], statistics["duration"]
-    tracks = len(table) > 0
+    has_tracks = len(table) > 0
     save_csv(out_prefix + ".csv", table, "track,birth_s,last_s,birth_lowest_m,frames,diameter_m,rise_velocity_m_per_s")
     frequency, bed_height = statistics["frequency"], statistics["bed_height"]
 
     figure, axes = plt.subplots(figsize=(6, 4))
-    if tracks:
+    if has_tracks:
         axes.plot(table[:, 5] * 1e3, table[:, 6], "o", label="Freeboard tracks")
         sizes = np.linspace(0.0, max(table[:, 5].max(), 0.01), 50)
         axes.plot(sizes * 1e3, 0.48 * np.sqrt(9.81 * sizes), "-", label="0.48 sqrt(g D)")
@@ -74,7 +74,7 @@ def main(run_dir, out_prefix, start=0.0, stop=1e4, interstitial_minimum=None):
 
     print(f"window_s={duration:.4f}\ntracks={len(table)}\norifice_bubbles={statistics['orifice_bubbles']}")
     print(f"orifice_frequency_hz={frequency:.3f}\nmean_bed_height_m={bed_height:.4f}")
-    if tracks:
+    if has_tracks:
         print(f"median_rise_velocity_m_per_s={float(np.median(table[:, 6])):.4f}")
         print(f"median_diameter_m={float(np.median(table[:, 5])):.4f}")
         if interstitial_minimum:

@@ -49,43 +49,37 @@ fi
 
 # The three-velocity comparison over one window, 1.0-3.0 s: a run taken on past 3.0 s (jet-5.64-long)
 # keeps that window's averages as averages-1.0-3.0s.h5.
-runs=()
+window_averages() {
+  local directory="output/paper-bed/jet-$1"
+  if [ -f "$directory/averages-1.0-3.0s.h5" ]; then echo "$directory/averages-1.0-3.0s.h5"; else echo "$directory/averages.h5"; fi
+}
+velocities=()
 for velocity in 3.64 5.64 8.64; do
-  directory="output/paper-bed/jet-$velocity"
-  averages="$directory/averages-1.0-3.0s.h5"
-  [ -f "$averages" ] || averages="$directory/averages.h5"
-  [ -f "$averages" ] && runs+=("$velocity=$directory=$averages")
+  [ -f "$(window_averages "$velocity")" ] && velocities+=("$velocity")
 done
-if [ ${#runs[@]} -gt 0 ]; then
-  $python analysis/validation_table.py "$out/statements" "$interstitial_umf" "${runs[@]}" > "$out/statements.txt"
-  profiles=()
-  for run in "${runs[@]}"; do
-    velocity="${run%%=*}"
-    averages="${run##*=}"
-    directory="${run#*=}"
-    directory="${directory%=*}"
+if [ ${#velocities[@]} -gt 0 ]; then
+  runs=() profiles=() bubble_runs=()
+  for velocity in "${velocities[@]}"; do
+    directory="output/paper-bed/jet-$velocity"
+    averages="$(window_averages "$velocity")"
+    runs+=("$velocity=$directory=$averages")
     profiles+=("$velocity=$averages")
+    bubble_runs+=("$velocity=$directory")
     $python analysis/plot_average_gas.py "$averages" "$figures/fig5a-jet-$velocity" 0.4 \
       > "$out/fig5a-jet-$velocity.txt"
     $python analysis/bubble_statistics.py "$directory" "$figures/bubbles-jet-$velocity" 1.0 3.0 "$interstitial_umf" \
       > "$out/bubbles-jet-$velocity.txt"
+    # The freeboard wall-centre difference over four half-second parts of the window, from the gas
+    # frames, once the run has reached the window's end.
+    if grep -q '^status=finished' "output/paper-bed/jet-$velocity.log" 2>/dev/null; then
+      $python analysis/freeboard_profile_windows.py "$directory" 1.0 3.0 4 "$out/freeboard-parts-jet-$velocity" \
+        > "$out/freeboard-parts-jet-$velocity.txt"
+    fi
   done
+  $python analysis/validation_table.py "$out/statements" "$interstitial_umf" "${runs[@]}" > "$out/statements.txt"
   $python analysis/plot_velocity_profiles.py 0.28 "$figures/fig5b" "${profiles[@]}" > "$out/fig5b.txt"
-  bubble_runs=()
-  for run in "${runs[@]}"; do
-    directory="${run#*=}"
-    bubble_runs+=("${run%%=*}=${directory%=*}")
-  done
   $python analysis/bubble_summary.py "$figures/bubbles-summary" 1.0 3.0 "$interstitial_umf" "${bubble_runs[@]}" \
     > "$out/bubbles-summary.txt"
-  # The freeboard wall-centre difference over four half-second parts of the window, from the gas frames,
-  # for the runs that have reached the window's end.
-  for velocity in 3.64 5.64 8.64; do
-    directory="output/paper-bed/jet-$velocity"
-    grep -q '^status=finished' "output/paper-bed/jet-$velocity.log" 2>/dev/null || continue
-    $python analysis/freeboard_profile_windows.py "$directory" 1.0 3.0 4 "$out/freeboard-parts-jet-$velocity" \
-      > "$out/freeboard-parts-jet-$velocity.txt"
-  done
 fi
 
 echo "output=$out"
