@@ -40,11 +40,6 @@ for name in "${names[@]}"; do
     echo "run=jet-${name} state=finished"
     continue
   fi
-  # A case that takes a finished run on (jet-5.64-long) lets its averages accumulate past the window of
-  # the three-velocity comparison: keep that window's averages first.
-  if [ "$name" = 5.64-long ] && [ -f "$directory/averages.h5" ] && [ ! -f "$directory/averages-1.0-3.0s.h5" ]; then
-    cp "$directory/averages.h5" "$directory/averages-1.0-3.0s.h5.tmp" && mv "$directory/averages-1.0-3.0s.h5.tmp" "$directory/averages-1.0-3.0s.h5"
-  fi
   if [ -f "$directory/checkpoint.h5" ]; then
     arguments=("$case_file" --resume "$directory")
   else

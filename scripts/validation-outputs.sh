@@ -47,8 +47,8 @@ if [ -f "$run/gas_000000.h5" ]; then
   cp "$run/from-snapshots/eruption_vortices.csv" "$out/eruption-vortices-jet-5.64.csv"
 fi
 
-# The three-velocity comparison over one window, 1.0-3.0 s: a run taken on past 3.0 s (jet-5.64-long)
-# keeps that window's averages as averages-1.0-3.0s.h5.
+# The three-velocity comparison over one window, 1.0-3.0 s: a run resumed past its end at 3.0 s
+# (jet-5.64-long) has kept that window's averages as averages-1.0-3.0s.h5.
 window_averages() {
   local directory="output/paper-bed/jet-$1"
   if [ -f "$directory/averages-1.0-3.0s.h5" ]; then echo "$directory/averages-1.0-3.0s.h5"; else echo "$directory/averages.h5"; fi

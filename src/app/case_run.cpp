@@ -10,6 +10,7 @@
 #include "app/bubble_log.hpp"
 #include "app/case_to_dem.hpp"
 #include "app/eruption_monitor.hpp"
+#include "app/finished_run_averages.hpp"
 #include "app/progress_line.hpp"
 #include "app/run_log.hpp"
 #include "app/run_checkpoint.hpp"
@@ -86,9 +87,14 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   std::unique_ptr<Simulation> simulation;
   io::TimeLoopState loop;
   if (options.resume) {
+    const casefile::CaseConfig finished =
+        casefile::read_case_text(read_checkpoint_origin(checkpoint_path).case_text, checkpoint_path.string() + ":/run/case_text");
     ResumedRun resumed = resume_from_checkpoint(checkpoint_path, config);
     simulation = std::move(resumed.simulation);
     loop = std::move(resumed.loop);
+    // Before the averages of a finished run grow past its window (app/finished_run_averages.hpp).
+    if (const auto kept = keep_finished_run_averages(out, finished, loop_steps_of(*simulation), simulation->step_length(), config))
+      std::printf("kept_averages=%s\n", kept->string().c_str());
   } else {
     simulation = std::make_unique<Simulation>(config, initial_particles(config));
   }

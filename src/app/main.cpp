@@ -46,7 +46,8 @@ usage:
       cleanly with a checkpoint after N time-loop steps (gas steps of a cfd-dem case)
   freeboard run [CASE.toml] --resume DIR [--threads N] [--max-steps N] [--quiet]
       continue the run in DIR from DIR/checkpoint.h5, bit for bit with the same thread count (the
-      checkpoint's, unless --threads says otherwise); CASE, when given, may change run.end_time,
+      checkpoint's, unless --threads says otherwise); CASE, when given, may change run.end_time (a
+      finished run taken further first keeps its averages.h5 as DIR/averages-START-ENDs.h5),
       output.gas_frame_interval, averages.start_time (averages then begin afresh),
       neighbour.skin (round-off differences from there) and the [eruptions] keys (the analysis
       replays the run's gas frames) only

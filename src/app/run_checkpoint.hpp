@@ -32,7 +32,8 @@ struct CheckpointOrigin {
 CheckpointOrigin read_checkpoint_origin(const std::filesystem::path& path);
 
 // The case a resumed run continues: the checkpoint's own, or `given` when it equals the checkpoint's
-// in everything but run.end_time (a run can be extended), output.gas_frame_interval and
+// in everything but run.end_time (a run can be extended; app/finished_run_averages.hpp keeps the averages
+// of the window it finished), output.gas_frame_interval and
 // averages.start_time (averages with a new start time begin afresh: the diagnostics of a run can be
 // changed without touching its physics); otherwise a CaseError.
 casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const CheckpointOrigin& origin,

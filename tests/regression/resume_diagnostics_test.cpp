@@ -2,7 +2,8 @@
 // light file with /gas and the tracers at every multiple of the interval, numbered without gaps, also
 // when the run is stopped and resumed with another interval), the start of the time averages (a
 // resumed run with a later averages.start_time averages afresh from it) and the neighbour skin (the
-// same run to round-off).
+// same run to round-off) and the end time (a finished run taken further keeps the averages of the
+// window it was run for).
 #include <omp.h>
 
 #include <catch2/catch.hpp>
@@ -10,6 +11,7 @@
 #include <filesystem>
 
 #include "app/case_run.hpp"
+#include "app/finished_run_averages.hpp"
 #include "app/run_checkpoint.hpp"
 #include "core/error.hpp"
 #include "casefile/case_config.hpp"
@@ -23,10 +25,10 @@ using namespace freeboard;
 
 namespace {
 
-std::string case_text(double gas_frame_interval, double averages_start = 1e4) {
+std::string case_text(double gas_frame_interval, double averages_start = 1e4, const std::string& end_time = "0.012") {
   return R"(
 [run]
-end_time = 0.012
+end_time = )" + end_time + R"(
 time_step = 5e-6
 [domain]
 size = [0.033, 0.06, 0.0096]
@@ -146,4 +148,57 @@ TEST_CASE("a resume with another neighbour skin goes on with the same particles 
   CHECK(casefile::read_case_text(used, "final.h5").neighbour.skin == 4.8e-4);   // the wider list ran
   std::filesystem::remove_all(straight);
   std::filesystem::remove_all(resumed);
+}
+
+namespace {
+
+double sampled_time(const std::filesystem::path& path) {
+  const io::File file = io::File::open_read_only(path);
+  return io::read_double_attribute(file.root().open_group("averages"), "sampled_time");
+}
+
+int window_files(const std::filesystem::path& directory) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
+    if (entry.path().filename().string().rfind("averages-", 0) == 0) ++count;
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("a finished run taken to a later end time keeps the averages of the window it was run for",
+          "[regression][diagnostics]") {
+  omp_set_num_threads(1);
+  const auto directory = std::filesystem::temp_directory_path() / "freeboard_finished_averages_test";
+  std::filesystem::remove_all(directory);
+  app::RunOptions run;
+  run.output_directory = directory;
+  run.quiet = true;
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002), "first.toml"), run) == 0);
+  const double first_window = sampled_time(directory / "averages.h5");
+  REQUIRE(first_window == Approx(0.010).margin(1.5e-4));   // 2-12 ms, give or take the step at 2 ms
+
+  run.resume = true;
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.015"), "longer.toml"), run) == 0);
+  const auto kept = directory / "averages-0.002-0.012s.h5";
+  REQUIRE(std::filesystem::exists(kept));
+  CHECK(sampled_time(kept) == first_window);
+  // The averages go on over the whole longer window, the 3 ms after 12 ms added to the first 10.
+  CHECK(sampled_time(directory / "averages.h5") == Approx(first_window + 0.003).margin(1e-12));
+
+  // Taken further once more: the second window is kept beside the first, which stays as it was.
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.016"), "longest.toml"), run) == 0);
+  CHECK(sampled_time(directory / "averages-0.002-0.015s.h5") == Approx(first_window + 0.003).margin(1e-12));
+  CHECK(sampled_time(kept) == first_window);
+  CHECK(window_files(directory) == 2);
+  std::filesystem::remove_all(directory);
+}
+
+TEST_CASE("a run stopped before its end keeps no window when it is resumed", "[regression][diagnostics]") {
+  omp_set_num_threads(1);
+  const auto directory = std::filesystem::temp_directory_path() / "freeboard_stopped_averages_test";
+  const app::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002));
+  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.015"), "longer.toml"), run) == 0);
+  CHECK(window_files(directory) == 0);
+  std::filesystem::remove_all(directory);
 }
