@@ -2,8 +2,9 @@
 # Every table and figure of docs/validation.md from the paper-bed runs as they stand: the statement
 # table and Figs. 5a/5b (issue 5), bubble statistics per jet velocity, and for the 5.64 m/s run the
 # eruption classes, the eps_b x c_th scan, the PLIF-like picture of each class found, the vortices and
-# their statistics (issue 7). Runs that do not exist yet are skipped; each step prints its key=value
-# lines into docs/validation/*.txt so the numbers quoted in the page can be checked.
+# their statistics (issue 7). Runs that have not reached their end (3.0 s) are skipped, so that no
+# partial window gets into the page; each step prints its key=value lines into docs/validation/*.txt
+# so the numbers quoted in the page can be checked.
 # Usage: scripts/validation-outputs.sh [BINARY]   (default build/freeboard; run it with the runs paused
 # or beside them, it reads only finished files)
 set -euo pipefail
@@ -16,15 +17,29 @@ figures=docs/paper-bed
 mkdir -p "$out" "$figures"
 [ -x "$freeboard" ] || { echo "validation-outputs: no binary $freeboard (make build first)" >&2; exit 2; }
 
-# The eruption table first: the statement table counts the eruptions of the window from it.
+# A run's log says status=finished once it reached its end time (a run taken further by jet-5.64-long
+# keeps its own log, jet-5.64-long.log).
+finished() { grep -q '^status=finished' "output/paper-bed/jet-$1.log" 2>/dev/null; }
+velocities=()
+for velocity in 3.64 5.64 8.64; do
+  finished "$velocity" && velocities+=("$velocity")
+done
+
+# The eruption tables first: the statement table counts the eruptions of the window from them, all
+# three velocities by the same analysis.
+for velocity in "${velocities[@]}"; do
+  run=output/paper-bed/jet-$velocity
+  "$freeboard" analyse eruptions "$run" --interstitial-velocity "$interstitial_umf" --quiet > "$out/eruptions-jet-$velocity.txt"
+  cp "$run/from-snapshots/eruptions.csv" "$out/eruptions-jet-$velocity.csv"
+  cp "$run/from-snapshots/release_classes.csv" "$out/release-classes-jet-$velocity.csv"
+done
+
+# Issue 7 on the 5.64 m/s run.
 run=output/paper-bed/jet-5.64
-if [ -f "$run/gas_000000.h5" ]; then
-  "$freeboard" analyse eruptions "$run" --interstitial-velocity "$interstitial_umf" --quiet > "$out/eruptions-jet-5.64.txt"
+if finished 5.64; then
   $python analysis/eruption_threshold_scan.py "$freeboard" "$run" "$run/from-snapshots/scan" "$interstitial_umf" \
     > "$out/eruption-scan-jet-5.64.txt"
   cp "$run/from-snapshots/scan/threshold_scan.csv" "$out/eruption-scan-jet-5.64.csv"
-  cp "$run/from-snapshots/eruptions.csv" "$out/eruptions-jet-5.64.csv"
-  cp "$run/from-snapshots/release_classes.csv" "$out/release-classes-jet-5.64.csv"
   $python analysis/plot_eruption_plif.py "$run" "$run/from-snapshots/eruptions.csv" "$figures/jet-5.64-plif" --per-class \
     > "$out/plif-jet-5.64.txt"
   # The paper's dome statement on every eruption: the gas along the dome in the last frame before t_e.
@@ -53,10 +68,6 @@ window_averages() {
   local directory="output/paper-bed/jet-$1"
   if [ -f "$directory/averages-1.0-3.0s.h5" ]; then echo "$directory/averages-1.0-3.0s.h5"; else echo "$directory/averages.h5"; fi
 }
-velocities=()
-for velocity in 3.64 5.64 8.64; do
-  [ -f "$(window_averages "$velocity")" ] && velocities+=("$velocity")
-done
 if [ ${#velocities[@]} -gt 0 ]; then
   runs=() profiles=() bubble_runs=()
   for velocity in "${velocities[@]}"; do
@@ -69,12 +80,9 @@ if [ ${#velocities[@]} -gt 0 ]; then
       > "$out/fig5a-jet-$velocity.txt"
     $python analysis/bubble_statistics.py "$directory" "$figures/bubbles-jet-$velocity" 1.0 3.0 "$interstitial_umf" \
       > "$out/bubbles-jet-$velocity.txt"
-    # The freeboard wall-centre difference over four half-second parts of the window, from the gas
-    # frames, once the run has reached the window's end.
-    if grep -q '^status=finished' "output/paper-bed/jet-$velocity.log" 2>/dev/null; then
-      $python analysis/freeboard_profile_windows.py "$directory" 1.0 3.0 4 "$out/freeboard-parts-jet-$velocity" \
-        > "$out/freeboard-parts-jet-$velocity.txt"
-    fi
+    # The freeboard wall-centre difference over four half-second parts of the window, from the gas frames.
+    $python analysis/freeboard_profile_windows.py "$directory" 1.0 3.0 4 "$out/freeboard-parts-jet-$velocity" \
+      > "$out/freeboard-parts-jet-$velocity.txt"
   done
   $python analysis/validation_table.py "$out/statements" "$interstitial_umf" "${runs[@]}" > "$out/statements.txt"
   $python analysis/plot_velocity_profiles.py 0.28 "$figures/fig5b" "${profiles[@]}" > "$out/fig5b.txt"
