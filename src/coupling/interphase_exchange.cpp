@@ -84,6 +84,8 @@ void InterphaseExchange::gas_to_particles(const flow::FlowState& gas, const flow
     const double density = interpolate(cell_weights, gas.density.values);
     Vec3 gas_velocity, gradient;
     for (Axis axis : all_axes) {
+      // No unknown faces along this axis (the slab's z): no gas velocity or gradient along it.
+      if (m_faces[index(axis)].is_empty()) continue;
       const NodeWeights face_weights = m_faces[index(axis)].at(position);
       gas_velocity[index(axis)] = interpolate(face_weights, gas.velocity[axis].values);
       gradient[index(axis)] = interpolate(face_weights, pressure_gradient[index(axis)].values);
@@ -104,7 +106,7 @@ void InterphaseExchange::particles_to_gas(const dem::Particles& particles, flow:
     FaceField& source = interphase.explicit_source[axis];
     std::fill(coefficient.values.begin(), coefficient.values.end(), 0.0);
     std::fill(source.values.begin(), source.values.end(), 0.0);
-    if (particles.forcing.coefficient.empty()) continue;
+    if (particles.forcing.coefficient.empty() || m_faces[index(axis)].is_empty()) continue;
     // Coefficient and source interleaved in one buffer, so one pass computes the weights once.
     std::vector<double> both(2 * coefficient.values.size(), 0.0);
     deposit_in_parallel(particles.size(), both, [&](std::size_t i, std::vector<double>& field) {

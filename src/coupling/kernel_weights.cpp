@@ -34,6 +34,7 @@ KernelWeights::KernelWeights(const StaggeredGrid& grid, const flow::BoundarySet&
       nodes.lowest = 0;
       nodes.highest = n - 1;
     }
+    m_is_empty = m_is_empty || nodes.highest < nodes.lowest;
   }
 }
 
@@ -43,16 +44,24 @@ NodeWeights KernelWeights::at(const Vec3& position) const {
   // in the reference-bed run, perf).
   NodeWeights result;
   // Per axis: up to three distinct nodes after folding, with their weights.
+  if (m_is_empty) return result;
   int count[3] = {0, 0, 0};
   int node[3][3];
   double weight[3][3];
   for (int d = 0; d < 3; ++d) {
     const AxisNodes& nodes = m_axes[d];
-    if (nodes.highest < nodes.lowest) return result;
     const double t = (position[d] - nodes.first_node) / nodes.spacing;
     const int nearest = static_cast<int>(std::floor(t + 0.5));
     const double s = t - nearest;
     const double spline[3] = {0.5 * (0.5 - s) * (0.5 - s), 0.75 - s * s, 0.5 * (0.5 + s) * (0.5 + s)};
+    // One unknown node (the slab's single cell across its depth): everything folds onto it, summed in
+    // the order of the general path below, so the weight is the same to the last bit.
+    if (nodes.period == 0 && nodes.lowest == nodes.highest) {
+      node[d][0] = nodes.lowest;
+      weight[d][0] = 0.0 + spline[0] + spline[1] + spline[2];
+      count[d] = 1;
+      continue;
+    }
     // Inside, the three nodes are distinct and need no folding (the common case).
     if (nodes.period == 0 && nearest - 1 >= nodes.lowest && nearest + 1 <= nodes.highest) {
       for (int k = 0; k < 3; ++k) {

@@ -37,6 +37,10 @@ class KernelWeights {
   // The weights of a particle at `position` [m].
   NodeWeights at(const Vec3& position) const;
 
+  // Whether some axis has no unknown nodes (the z faces of the one-cell slab): `at` then gives no
+  // weights anywhere, and the exchange skips the location.
+  bool is_empty() const { return m_is_empty; }
+
  private:
   struct AxisNodes {
     double first_node = 0.0;   // position of node 0 [m]
@@ -49,6 +53,7 @@ class KernelWeights {
 
   FieldLayout m_layout;
   std::array<AxisNodes, 3> m_axes;
+  bool m_is_empty = false;
 };
 
 }  // namespace freeboard::coupling

@@ -40,6 +40,9 @@ TEST_CASE("kernel weights sum to one everywhere, walls and corners included", "[
     }
   // The z faces of a one-cell slab between walls are not unknowns: no weights at all.
   CHECK(KernelWeights::for_faces(grid, boundaries, Axis::z).at({{0.03, 0.04, 0.005}}).n_nodes == 0);
+  CHECK(KernelWeights::for_faces(grid, boundaries, Axis::z).is_empty());   // so the exchange skips them
+  CHECK_FALSE(cells.is_empty());
+  CHECK_FALSE(x_faces.is_empty());
   // Inside, a particle spreads over three by three cells.
   CHECK(cells.at({{0.03, 0.04, 0.005}}).n_nodes == 9);
 }
