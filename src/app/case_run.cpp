@@ -199,11 +199,17 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     next_gas_frame_time = gas_frame_time_after(simulation->time());
   }
 
+  // A run may end once the on-the-fly analysis has counted enough eruptions, checked after each frame
+  // and before the first step (a resume whose replayed frames already hold them).
+  auto has_enough_eruptions = [&] {
+    return eruptions && config.eruptions.stop_after > 0 &&
+           std::int64_t(eruptions->analysis().n_events()) >= config.eruptions.stop_after;
+  };
   ProgressLine progress(options.quiet, config.run.end_time, simulation->dem().particles().size());
   const auto wall_start = std::chrono::steady_clock::now();
   std::int64_t session_steps = 0;
   bool stopped_by_signal = false, paused = false;
-  while (loop_steps_of(*simulation) < n_steps) {
+  while (loop_steps_of(*simulation) < n_steps && !has_enough_eruptions()) {
     if (stop_was_requested()) {
       stopped_by_signal = true;
       break;
@@ -261,6 +267,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   const dem::DemSolver& dem = simulation->dem();
   const auto& statistics = dem.contact_statistics();
   const char* status = stopped_by_signal ? "stopped" : paused ? "paused" : "finished";
+  const bool ended_by_eruptions = !stopped_by_signal && !paused && loop_steps_of(*simulation) < n_steps;
   std::printf("status=%s\nmodel=%s\nsimulated_time_s=%.9g\nsteps=%lld\nsession_steps=%lld\nparticles=%zu\nthreads=%d\nwall_s=%.3f\n",
               status, std::string(casefile::name(config.run.model)).c_str(), dem.time(),
               static_cast<long long>(dem.step_count()), static_cast<long long>(session_steps), dem.particles().size(),
@@ -278,6 +285,10 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     std::printf("share_dem=%.3f\nshare_coupling=%.3f\nshare_gas=%.3f\nshare_tracers=%.3f\nshare_output=%.3f\n",
                 seconds.dem / total, seconds.coupling / total, seconds.gas / total, seconds.tracers / total,
                 seconds.output / total);
+  }
+  if (eruptions) {
+    std::printf("eruptions_with_closed_windows=%zu\n", eruptions->analysis().n_events());
+    if (ended_by_eruptions) std::printf("finished_by=eruptions.stop_after\n");
   }
   std::printf("output=%s\n", out.string().c_str());
   return stopped_by_signal ? 130 : 0;

@@ -1,7 +1,8 @@
 // case_run: `freeboard run`, the time loop of a case with its outputs, checkpoints and resumption.
 //
 // Sequence: build the Simulation of the case (app/simulation.hpp) from the initial particles, or from
-// OUT/checkpoint.h5 with --resume; then step to run.end_time writing
+// OUT/checkpoint.h5 with --resume; then step to run.end_time (or until the on-the-fly eruption analysis
+// has [eruptions] stop_after eruptions) writing
 //   - a snapshot particles_NNNNNN.h5 every output.snapshot_interval (particles, and /gas for the
 //     coupled model) with the XDMF index particles.xmf rewritten after each;
 //   - with output.gas_frame_interval > 0 (coupled), a gas frame gas_NNNNNN.h5 (/gas with the cell

@@ -196,6 +196,7 @@ CaseConfig build_config(const ResolvedValues& values) {
   eruptions.interstitial_minimum_fluidisation_velocity = eruption_key("interstitial_minimum_fluidisation_velocity");
   config.eruptions.tracer = values.text("eruptions", "tracer");
   config.eruptions.on_the_fly = values.boolean("eruptions", "on_the_fly");
+  config.eruptions.stop_after = values.integer("eruptions", "stop_after");
   return config;
 }
 

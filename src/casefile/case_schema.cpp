@@ -318,6 +318,10 @@ std::vector<KeyDeclaration> declare_keys() {
        .help = "Analyse the eruptions during the run, at every gas frame (needs output.gas_frame_interval > 0 and a "
                "[[tracer]]); the run writes eruptions.csv, release_classes.csv and eruptions.h5 at every checkpoint "
                "and at the end, the tables `freeboard analyse eruptions` gives on its frames."},
+      {.section = "eruptions", .name = "stop_after", .type = ValueType::integer, .default_value = std::int64_t{0},
+       .range = closed(0, 1000000), .unit = "eruptions",
+       .help = "End the run, as finished, once the on-the-fly analysis has this many eruptions whose release windows "
+               "have closed (needs on_the_fly = true); 0 means run to run.end_time, which ends the run in any case."},
 
       // [[boundary]]
       {.section = "boundary", .name = "side", .type = ValueType::choice, .default_value = std::string("y-low"),

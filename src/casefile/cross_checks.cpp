@@ -190,6 +190,10 @@ void check_eruption_thresholds(const CaseConfig& config, const ResolvedValues& v
     if (!missing.empty())
       problems.push_back({values.line("eruptions", "on_the_fly"), "[eruptions] on_the_fly = true", "needs " + missing});
   }
+  if (config.eruptions.stop_after > 0 && !config.eruptions.on_the_fly)
+    problems.push_back({values.line("eruptions", "stop_after"),
+                        "[eruptions] stop_after = " + std::to_string(config.eruptions.stop_after),
+                        "needs eruptions.on_the_fly = true (the analysis that counts the eruptions)"});
   const std::string& tracer = config.eruptions.tracer;
   if (tracer.empty() || std::any_of(config.tracers.begin(), config.tracers.end(),
                                     [&](const TracerConfig& entry) { return entry.name == tracer; }))

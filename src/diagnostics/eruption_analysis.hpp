@@ -78,6 +78,7 @@ class EruptionAnalysis {
 
   // The finished eruptions, in order of t_e.
   std::vector<EruptionEvent> events() const;
+  std::size_t n_events() const { return m_events.size(); }
   const BubbleTracker& tracker() const { return m_tracker; }
   int n_frames() const { return m_n_frames; }
 

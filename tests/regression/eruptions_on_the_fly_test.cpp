@@ -1,7 +1,8 @@
 // The on-the-fly eruption analysis ([eruptions] on_the_fly, app/eruption_monitor.hpp) against
 // `freeboard analyse eruptions` on the same run's frames, and across a stop and resume. The case is a
 // shallow slice of the paper bed (9 x 40 cells, 3360 particles, a 3 cm bed): the 5.64 m/s jet opens a
-// channel over the orifice that reaches the surface and erupts at 0.135 s.
+// channel over the orifice that reaches the surface and erupts at 0.135 s. Also [eruptions] stop_after,
+// which ends a run on the analysis's count.
 #include <omp.h>
 
 #include <catch2/catch.hpp>
@@ -15,6 +16,7 @@
 #include "app/eruption_snapshot_analysis.hpp"
 #include "app/run_checkpoint.hpp"
 #include "casefile/case_config.hpp"
+#include "io/dem_checkpoint.hpp"
 
 using namespace freeboard;
 
@@ -69,6 +71,8 @@ std::string contents(const std::filesystem::path& path) {
   return text.str();
 }
 
+double checkpoint_time(const std::filesystem::path& path) { return io::read_dem_checkpoint_file(path).loop.time; }
+
 app::RunOptions options_for(const std::filesystem::path& directory) {
   app::RunOptions options;
   options.output_directory = directory;
@@ -118,5 +122,31 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   REQUIRE(app::run_case(resumed_case, resumed) == 0);
   CHECK(contents(stopped / "eruptions.csv") == table);
   CHECK(contents(stopped / "release_classes.csv") == contents(whole / "release_classes.csv"));
+
+  // [eruptions] stop_after = 1 ends the run as finished once the first eruption's window has closed (cut
+  // to one rise time, to keep the test short), before a run.end_time of 0.4 s; a resume with the same
+  // key ends at once.
+  casefile::CaseConfig stop_early = config;
+  stop_early.run.end_time = 0.4;
+  stop_early.eruptions.stop_after = 1;
+  stop_early.eruptions.settings.post_window_cap = 1.0;
+  const auto early = base / "early";
+  REQUIRE(app::run_case(stop_early, options_for(early)) == 0);
+  const double stop_time = checkpoint_time(early / "checkpoint.h5");
+  CHECK(stop_time < 0.3);
+  // The same first eruption (number, track, t_e), now with its window closed.
+  auto first_fields = [](const std::string& text) {
+    const std::size_t row = text.find('\n') + 1;
+    std::size_t end = row;
+    for (int comma = 0; comma < 3; ++comma) end = text.find(',', end) + 1;
+    return text.substr(row, end - row);
+  };
+  const std::string early_table = contents(early / "eruptions.csv");
+  CHECK(first_fields(early_table) == first_fields(table));
+  app::RunOptions again = options_for(early);
+  again.resume = true;
+  REQUIRE(app::run_case(stop_early, again) == 0);
+  CHECK(checkpoint_time(early / "checkpoint.h5") == stop_time);   // not one step more
+  CHECK(contents(early / "eruptions.csv") == early_table);
   std::filesystem::remove_all(base);
 }

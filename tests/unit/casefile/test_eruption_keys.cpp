@@ -78,3 +78,14 @@ TEST_CASE("eruptions: the on-the-fly analysis needs gas frames and a tracer", "[
       "[eruptions]\non_the_fly = true\n[output]\ngas_frame_interval = 0.005\n[[tracer]]\nname = \"acetone\"\n", "case.toml");
   CHECK(config.eruptions.on_the_fly);
 }
+
+TEST_CASE("eruptions: stop_after counts eruptions of the on-the-fly analysis only", "[unit][casefile]") {
+  CHECK(casefile::read_case_text("", "case.toml").eruptions.stop_after == 0);
+  CHECK(case_error_message("[eruptions]\nstop_after = 20\n") ==
+        "case.toml:2: [eruptions] stop_after = 20: needs eruptions.on_the_fly = true (the analysis that counts the eruptions)");
+  CHECK_THAT(case_error_message("[eruptions]\nstop_after = -1\n"), Contains("stop_after"));
+  const casefile::CaseConfig config = casefile::read_case_text(
+      "[eruptions]\non_the_fly = true\nstop_after = 20\n[output]\ngas_frame_interval = 0.005\n[[tracer]]\nname = \"acetone\"\n",
+      "case.toml");
+  CHECK(config.eruptions.stop_after == 20);
+}

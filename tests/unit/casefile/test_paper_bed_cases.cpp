@@ -35,12 +35,16 @@ TEST_CASE("the paper-bed jet cases differ in the orifice velocity and output fol
   CHECK(orifice_velocity(paper_case("jet-8.64.toml")) == 8.64);
 }
 
-TEST_CASE("the long 5.64 m/s case is the 5.64 m/s case run to 10 s, so it can resume that run", "[unit][casefile]") {
+TEST_CASE("the long 5.64 m/s case is the 5.64 m/s case run to 21 eruptions or 10 s, so it can resume that run",
+          "[unit][casefile]") {
   const CaseConfig base = paper_case("jet-5.64.toml");
   CaseConfig longer = paper_case("jet-5.64-long.toml");
   CHECK(base.run.end_time == 3.0);
   CHECK(longer.run.end_time == 10.0);
+  CHECK(base.eruptions.stop_after == 0);
+  CHECK(longer.eruptions.stop_after == 21);
   longer.run.end_time = base.run.end_time;
+  longer.eruptions.stop_after = base.eruptions.stop_after;
   longer.source_path = base.source_path;
   longer.resolved_text = base.resolved_text;
   CHECK(longer == base);
