@@ -7,8 +7,9 @@
 // 10 s for eruption statistics), so before the run goes on its averages.h5 is copied to
 // averages-<start>-<end>s.h5, named by that window in seconds ("averages-1.0-3.0s.h5").
 //
-// Deliberately not here: runs stopped or paused before their end. Their averages are partial windows
-// that the resumed run completes, so there is nothing to keep.
+// Deliberately not here: runs stopped or paused before their end time. Their averages are partial
+// windows that the resumed run completes, so there is nothing to keep. A run ended early by
+// [eruptions] stop_after counts among them: its end was set by a count, not by a planned window.
 #pragma once
 
 #include <cstdint>
