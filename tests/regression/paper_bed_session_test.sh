@@ -41,7 +41,7 @@ fresh() { rm -f "$root/events" "$root/output/paper-bed/"*; }
 # 1. Both velocity runs from the start: 3.64 ends first (1 s), the long run takes its core, then runs
 #    on two threads once 8.64 ends (2 s). (The stand-in's long run sleeps its whole duration again.)
 fresh
-DURATION_3_64=1 DURATION_8_64=2 DURATION_5_64_long=1.5 bash "$root/scripts/paper-bed-session.sh" > /dev/null
+DURATION_3_64=1 DURATION_8_64=2 DURATION_5_64_long=3 bash "$root/scripts/paper-bed-session.sh" > /dev/null
 expect "the long run fills the free core, then both" \
   "$(printf 'start 3.64 1\nstart 8.64 1\nfinish 3.64\nstart 5.64-long 1\nfinish 8.64\nstop 5.64-long\nstart 5.64-long 2\nfinish 5.64-long')" \
   "$(sed -n '1,2p' "$root/events" | sort; sed -n '3,$p' "$root/events")"
@@ -49,7 +49,7 @@ expect "the long run fills the free core, then both" \
 # 2. One velocity run left: the long run starts beside it at once.
 fresh
 echo status=finished > "$root/output/paper-bed/jet-8.64.log"
-DURATION_3_64=0.5 DURATION_5_64_long=1 bash "$root/scripts/paper-bed-session.sh" > /dev/null
+DURATION_3_64=0.5 DURATION_5_64_long=2 bash "$root/scripts/paper-bed-session.sh" > /dev/null
 expect "one velocity run left" \
   "$(printf 'start 3.64 1\nstart 5.64-long 1\nfinish 3.64\nstop 5.64-long\nstart 5.64-long 2\nfinish 5.64-long')" \
   "$(sed -n '1,2p' "$root/events" | sort; sed -n '3,$p' "$root/events")"
