@@ -43,8 +43,8 @@ NodeWeights KernelWeights::at(const Vec3& position) const {
   // second `return {}` made it copy the 436-byte struct on every call (a fifth of this function's time
   // in the reference-bed run, perf).
   NodeWeights result;
-  // Per axis: up to three distinct nodes after folding, with their weights.
   if (m_is_empty) return result;
+  // Per axis: up to three distinct nodes after folding, with their weights.
   int count[3] = {0, 0, 0};
   int node[3][3];
   double weight[3][3];
