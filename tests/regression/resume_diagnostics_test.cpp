@@ -50,18 +50,30 @@ double frame_time(const std::filesystem::path& path) {
   return io::read_double_attribute(file.root().open_group("gas"), "time");
 }
 
-// Runs `first` in a fresh `directory` for 53 gas steps (to 5.3 ms, stopped with a checkpoint) and
-// returns the options that resume it.
-app::RunOptions run_and_stop(const std::filesystem::path& directory, const std::string& first) {
+// Runs `first` in a fresh `directory` for `max_steps` gas steps (53: to 5.3 ms, stopped with a
+// checkpoint; 0: to its end) and returns the options that resume it.
+app::RunOptions run_and_stop(const std::filesystem::path& directory, const std::string& first, int max_steps = 53) {
   std::filesystem::remove_all(directory);
   app::RunOptions run;
   run.output_directory = directory;
   run.quiet = true;
-  run.max_steps = 53;
+  run.max_steps = max_steps;
   REQUIRE(app::run_case(casefile::read_case_text(first, "first.toml"), run) == 0);
   run.resume = true;
   run.max_steps = 0;
   return run;
+}
+
+double sampled_time(const std::filesystem::path& path) {
+  const io::File file = io::File::open_read_only(path);
+  return io::read_double_attribute(file.root().open_group("averages"), "sampled_time");
+}
+
+int window_files(const std::filesystem::path& directory) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
+    if (entry.path().filename().string().rfind("averages-", 0) == 0) ++count;
+  return count;
 }
 
 }  // namespace
@@ -119,11 +131,7 @@ TEST_CASE("a resume with another neighbour skin goes on with the same particles 
   omp_set_num_threads(1);
   const auto straight = std::filesystem::temp_directory_path() / "freeboard_resume_skin_straight";
   const auto resumed = std::filesystem::temp_directory_path() / "freeboard_resume_skin_resumed";
-  std::filesystem::remove_all(straight);
-  app::RunOptions run;
-  run.output_directory = straight;
-  run.quiet = true;
-  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0), "straight.toml"), run) == 0);
+  run_and_stop(straight, case_text(0.0), 0);
   // Stopped at 5.3 ms, resumed with twice the default skin (0.48 mm) to 12 ms.
   const app::RunOptions resume = run_and_stop(resumed, case_text(0.0));
   const casefile::CaseConfig wider = casefile::read_case_text(case_text(0.0) + "[neighbour]\nskin = 4.8e-4\n", "wider.toml");
@@ -150,35 +158,14 @@ TEST_CASE("a resume with another neighbour skin goes on with the same particles 
   std::filesystem::remove_all(resumed);
 }
 
-namespace {
-
-double sampled_time(const std::filesystem::path& path) {
-  const io::File file = io::File::open_read_only(path);
-  return io::read_double_attribute(file.root().open_group("averages"), "sampled_time");
-}
-
-int window_files(const std::filesystem::path& directory) {
-  int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(directory))
-    if (entry.path().filename().string().rfind("averages-", 0) == 0) ++count;
-  return count;
-}
-
-}  // namespace
-
 TEST_CASE("a finished run taken to a later end time keeps the averages of the window it was run for",
           "[regression][diagnostics]") {
   omp_set_num_threads(1);
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_finished_averages_test";
-  std::filesystem::remove_all(directory);
-  app::RunOptions run;
-  run.output_directory = directory;
-  run.quiet = true;
-  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002), "first.toml"), run) == 0);
+  const app::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002), 0);
   const double first_window = sampled_time(directory / "averages.h5");
   REQUIRE(first_window == Approx(0.010).margin(1.5e-4));   // 2-12 ms, give or take the step at 2 ms
 
-  run.resume = true;
   REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.015"), "longer.toml"), run) == 0);
   const auto kept = directory / "averages-0.002-0.012s.h5";
   REQUIRE(std::filesystem::exists(kept));
