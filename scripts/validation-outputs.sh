@@ -24,10 +24,22 @@ velocities=()
 for velocity in 3.64 5.64 8.64; do
   finished "$velocity" && velocities+=("$velocity")
 done
+# While jet-5.64-long takes the 5.64 m/s run on, its directory holds gas frames past 3.0 s that are
+# still being written: its eruption tables and the issue 7 outputs then stay as the finished 3.0 s run
+# left them, until the long run has finished too.
+long_run_in_progress() { [ -f output/paper-bed/jet-5.64-long.log ] && ! finished 5.64-long; }
+eruption_velocities=()
+for velocity in "${velocities[@]}"; do
+  if [ "$velocity" = 5.64 ] && long_run_in_progress; then
+    echo "eruptions_jet_5.64=kept: jet-5.64-long in progress"
+  else
+    eruption_velocities+=("$velocity")
+  fi
+done
 
 # The eruption tables first: the statement table counts the eruptions of the window from them, all
 # three velocities by the same analysis.
-for velocity in "${velocities[@]}"; do
+for velocity in "${eruption_velocities[@]}"; do
   run=output/paper-bed/jet-$velocity
   "$freeboard" analyse eruptions "$run" --interstitial-velocity "$interstitial_umf" --quiet > "$out/eruptions-jet-$velocity.txt"
   cp "$run/from-snapshots/eruptions.csv" "$out/eruptions-jet-$velocity.csv"
@@ -36,7 +48,7 @@ done
 
 # Issue 7 on the 5.64 m/s run.
 run=output/paper-bed/jet-5.64
-if finished 5.64; then
+if finished 5.64 && ! long_run_in_progress; then
   $python analysis/eruption_threshold_scan.py "$freeboard" "$run" "$run/from-snapshots/scan" "$interstitial_umf" \
     > "$out/eruption-scan-jet-5.64.txt"
   cp "$run/from-snapshots/scan/threshold_scan.csv" "$out/eruption-scan-jet-5.64.csv"
