@@ -155,14 +155,15 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
 
   // Resuming, every log is cut back to the checkpoint's time (app/run_log.hpp).
   std::ofstream flow_log, budget_log, bubbles_log, surface_log;
-  const std::optional<double> resume_time = options.resume ? std::optional<double>(loop.time) : std::nullopt;
+  const std::optional<LogResume> log_resume =
+      options.resume ? std::optional<LogResume>(LogResume{loop.time, simulation->step_length()}) : std::nullopt;
   if (simulation->has_bubble_tracker()) {
-    bubbles_log = open_run_log(out / "bubbles.csv", bubbles_log_header, 0, resume_time);
-    surface_log = open_run_log(out / "bed_surface.csv", bed_surface_log_header, 0, resume_time);
+    bubbles_log = open_run_log(out / "bubbles.csv", bubbles_log_header, 0, log_resume);
+    surface_log = open_run_log(out / "bed_surface.csv", bed_surface_log_header, 0, log_resume);
   }
-  if (simulation->has_gas()) flow_log = open_run_log(out / "flow_steps.csv", flow_log_header, 1, resume_time);
+  if (simulation->has_gas()) flow_log = open_run_log(out / "flow_steps.csv", flow_log_header, 1, log_resume);
   if (simulation->has_tracers())
-    budget_log = open_run_log(out / "tracer_budget.csv", "time_s,tracer,in_domain_kg,injected_kg,outflow_kg\n", 0, resume_time);
+    budget_log = open_run_log(out / "tracer_budget.csv", "time_s,tracer,in_domain_kg,injected_kg,outflow_kg\n", 0, log_resume);
   auto flush_logs = [&] {
     for (std::ofstream* log : {&flow_log, &budget_log, &bubbles_log, &surface_log})
       if (log->is_open()) log->flush();

@@ -27,8 +27,9 @@ std::optional<double> row_time(const std::string& row, int time_column) {
   return time;
 }
 
-// The header and the complete rows of `path` up to `resume_time`, rewritten in place.
-void cut_back(const std::filesystem::path& path, const std::string& header, int time_column, double resume_time) {
+// The header and the complete rows of `path` of the steps up to `resume`'s, rewritten in place.
+void cut_back(const std::filesystem::path& path, const std::string& header, int time_column, LogResume resume) {
+  const double last_row_time = resume.time + 0.5 * resume.step_length;
   std::ifstream in(path, std::ios::binary);
   FREEBOARD_CHECK(in.good(), IoError, "cannot read the log '" << path.string() << "' to resume it");
   std::string first;
@@ -40,7 +41,7 @@ void cut_back(const std::filesystem::path& path, const std::string& header, int 
   // A row is complete when a newline ends it: getline at the end of a cut-off file sets eof.
   while (std::getline(in, row) && !in.eof()) {
     const std::optional<double> time = row_time(row, time_column);
-    if (time && *time <= resume_time) kept.push_back(row);
+    if (time && *time < last_row_time) kept.push_back(row);
   }
   in.close();
   io::write_text_atomically(path, [&](std::ostream& out) {
@@ -52,9 +53,9 @@ void cut_back(const std::filesystem::path& path, const std::string& header, int 
 }  // namespace
 
 std::ofstream open_run_log(const std::filesystem::path& path, const char* header, int time_column,
-                           std::optional<double> resume_time) {
-  const bool continues = resume_time && std::filesystem::exists(path);
-  if (continues) cut_back(path, header, time_column, *resume_time);
+                           std::optional<LogResume> resume) {
+  const bool continues = resume && std::filesystem::exists(path);
+  if (continues) cut_back(path, header, time_column, *resume);
   std::ofstream log(path, continues ? std::ios::app : std::ios::trunc);
   FREEBOARD_CHECK(log.good(), IoError, "cannot open the log '" << path.string() << "'");
   if (!continues) log << header;
