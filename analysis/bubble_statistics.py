@@ -8,9 +8,11 @@ frequency. The bed height is the time mean of the mean surface height. Reference
 velocity 0.48 sqrt(g D) (Pyle & Harrison, physics.md 8.2, unverified) and, if given, the interstitial
 U_mf (bubbles slower than it are "slow", the gas uses them as a short cut).
 Writes OUT.csv (one row per track) and OUT.png, prints key=value lines.
-Usage: bubble_statistics.py RUN_DIR OUT_PREFIX [FROM_S] [TO_S] [INTERSTITIAL_UMF]"""
+Usage: bubble_statistics.py RUN_DIR OUT_PREFIX [FROM_S] [TO_S] [INTERSTITIAL_UMF]
+       bubble_statistics.py --self-test   (the window's frames and tracks on a made-up run)"""
 import os
 import sys
+import tempfile
 
 import matplotlib
 
@@ -30,17 +32,22 @@ def read_csv(path):
 
 
 def track_statistics(run_dir, start=0.0, stop=1e4):
-    """The tracks of RUN_DIR born in [start, stop] (see the module text): a table with one row per track
-    (track, birth_s, last_s, birth_lowest_m, frames, diameter_m, rise_velocity_m_per_s), the window's
-    duration [s], the orifice frequency [Hz] and the mean bed height [m]."""
-    rows = read_csv(os.path.join(run_dir, "bubbles.csv"))
+    """The tracks of RUN_DIR born in [start, stop] (see the module text), cut at stop: a table with one row
+    per track (track, birth_s, last_s, birth_lowest_m, frames, diameter_m, rise_velocity_m_per_s), the
+    window's duration [s], the orifice frequency [Hz] and the mean bed height [m]. A frame belongs to the
+    window when its time is within half a frame interval of it: frame times carry the gas clock's
+    round-off (3.0000000000019 s for the frame at 3 s). Cutting the tracks at stop keeps a run that went
+    on past the window (jet-5.64-long) from lengthening the window's tracks."""
     surface = read_csv(os.path.join(run_dir, "bed_surface.csv"))
-    window = (surface["time_s"] >= start) & (surface["time_s"] <= stop)
+    half_frame = 0.5 * float(np.median(np.diff(surface["time_s"]))) if len(surface) > 1 else 0.0
+    window = (surface["time_s"] >= start - half_frame) & (surface["time_s"] <= stop + half_frame)
+    rows = read_csv(os.path.join(run_dir, "bubbles.csv"))
+    rows = rows[rows["time_s"] <= stop + half_frame]
     duration = surface["time_s"][window].max() - surface["time_s"][window].min() if window.any() else 0.0
     tracks = []
     for track in np.unique(rows["track"]).astype(int):
         mine = rows[rows["track"] == track]
-        if not (start <= mine["time_s"][0] <= stop) or len(mine) < MIN_FRAMES:
+        if not (start - half_frame <= mine["time_s"][0] <= stop + half_frame) or len(mine) < MIN_FRAMES:
             continue
         slope = np.polyfit(mine["time_s"], mine["centroid_y_m"], 1)[0]
         tracks.append((track, mine["time_s"][0], mine["time_s"][-1], mine["lowest_m"][0], len(mine),
@@ -81,7 +88,38 @@ def main(run_dir, out_prefix, start=0.0, stop=1e4, interstitial_minimum=None):
             print(f"slow_bubbles={int(np.sum(table[:, 6] < interstitial_minimum))}")
 
 
+def self_test():
+    """A made-up run of 5 ms frames to 3.2 s with the gas clock's round-off on its frame times. One orifice
+    bubble rises at 0.5 m/s from 2.9 s and, past the window's end at 3.0 s, at 2 m/s (as when a run is
+    taken on): over 1.0-3.0 s its rise velocity must be 0.5 m/s, its last frame the one at 3.0 s, and the
+    bed height the mean over the window's 401 frames, those at 1.0 and 3.0 s included."""
+    times = np.arange(0, 641) * 0.005 + 1.9e-12
+    heights = np.where((times > 0.9995) & (times < 3.0005), 0.25, 0.40)
+    with tempfile.TemporaryDirectory() as run_dir:
+        with open(os.path.join(run_dir, "bed_surface.csv"), "w") as surface:
+            surface.write("time_s,n_bubbles,mean_height_m,lowest_m,highest_m\n")
+            for time, height in zip(times, heights):
+                surface.write(f"{time:.17g},1,{height},{height},{height}\n")
+        with open(os.path.join(run_dir, "bubbles.csv"), "w") as bubbles:
+            bubbles.write("time_s,track,n_cells,area,equivalent_diameter_m,centroid_x_m,centroid_y_m,centroid_z_m,"
+                          "lowest_m,highest_m\n")
+            for time in times[times > 2.8995]:
+                y = 0.01 + 0.5 * (min(time, 3.0) - 2.9) + 2.0 * max(time - 3.0, 0.0)
+                bubbles.write(f"{time:.17g},7,10,1e-4,0.01,0.1,{y},0.0048,0.0018,{y + 0.005}\n")
+        statistics = track_statistics(run_dir, 1.0, 3.0)
+    table = statistics["table"]
+    assert len(table) == 1, table
+    assert abs(table[0, 6] - 0.5) < 1e-9, table          # the slope of the window's 21 frames alone
+    assert abs(table[0, 2] - 3.0) < 1e-9, table          # cut at the frame of 3.0 s, not at 3.2 s
+    assert abs(statistics["bed_height"] - 0.25) < 1e-12, statistics
+    assert abs(statistics["duration"] - 2.0) < 1e-9, statistics
+    print("bubble_statistics_self_test=passed")
+
+
 if __name__ == "__main__":
+    if sys.argv[1:] == ["--self-test"]:
+        self_test()
+        sys.exit(0)
     a = sys.argv[1:]
     main(a[0], a[1], float(a[2]) if len(a) > 2 else 0.0, float(a[3]) if len(a) > 3 else 1e4,
          float(a[4]) if len(a) > 4 else None)

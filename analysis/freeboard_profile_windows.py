@@ -8,7 +8,8 @@ one that a few events decide.
 
 The frames sample the gas every 5 ms, the run's averages.h5 at every gas step (0.1 ms); over the whole
 window the two agree to the sampling noise, which the script prints (whole_vs_averages_max_difference)
-when RUN_DIR/averages.h5 covers the same window. The mean surface is the window's (bed_surface.csv),
+when RUN_DIR/averages.h5, or an averages-START-ENDs.h5 kept there by a resume past the run's end,
+covers the same window. The mean surface is the window's (bed_surface.csv),
 the same height for every part, so the parts are compared at the same heights.
 Writes OUT.csv (part, from, to, frames, height above the surface, centre, wall, difference) and prints
 key=value lines.
@@ -79,14 +80,16 @@ def main(run_dir, start, end, n_parts, out_prefix):
         print(f"part_{label}.centre_lowest_near_surface={int(rows[0][3] > 0.0)}\npart_{label}.difference_shrinks_with_height={int(shrinks)}")
         if label == "whole":
             whole = rows
-    averages_path = os.path.join(run_dir, "averages.h5")
-    if os.path.exists(averages_path):
+    for averages_path in [os.path.join(run_dir, "averages.h5")] + sorted(glob.glob(os.path.join(run_dir, "averages-*s.h5"))):
+        if not os.path.exists(averages_path):
+            continue
         averages = read_averages(averages_path)
         if abs(averages["first_sample_time"] - start) < 0.01 and abs(averages["last_sample_time"] - end) < 0.01:
             every_step = differences(averages["interstitial_velocity"][0][..., 1], averages["x"], averages["y"],
                                      float(averages["cells"][0] * averages["spacing"][0]), bed_height)
             largest = max(abs(a[3] - b[3]) for a, b in zip(whole, every_step))
             print(f"whole_vs_averages_max_difference_m_per_s={largest:.3g}")
+            break
     save_text(out_prefix + ".csv", "\n".join(lines) + "\n")
 
 

@@ -20,10 +20,13 @@ freeboard_add_tests(test_verification_diagnostics LABEL verification
   LIBS freeboard_diagnostics freeboard_flow)
 
 # The analysis scripts' own checks on synthetic frames (Debian's Python with numpy, h5py and matplotlib,
-# which scripts/install-deps.sh installs): the PLIF-like counts of analysis/plot_eruption_plif.py and the
-# Fig. 5b trend rows of analysis/validation_table.py.
+# which scripts/install-deps.sh installs): the PLIF-like counts of analysis/plot_eruption_plif.py, the
+# Fig. 5b trend rows of analysis/validation_table.py and the window of analysis/bubble_statistics.py.
 add_test(NAME verification:analysis-eruption-plif
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/plot_eruption_plif.py --self-test)
 add_test(NAME verification:analysis-validation-trend
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/validation_table.py --self-test)
-set_tests_properties(verification:analysis-eruption-plif verification:analysis-validation-trend PROPERTIES LABELS verification)
+add_test(NAME verification:analysis-bubble-window
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/bubble_statistics.py --self-test)
+set_tests_properties(verification:analysis-eruption-plif verification:analysis-validation-trend
+                     verification:analysis-bubble-window PROPERTIES LABELS verification)
