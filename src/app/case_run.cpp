@@ -153,7 +153,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     write_eruption_tables();
   };
 
-  // Resuming, every log is cut back to the checkpoint's time (app/run_log.hpp).
+  // Resuming, every log is cut back to the checkpoint's step (app/run_log.hpp).
   std::ofstream flow_log, budget_log, bubbles_log, surface_log;
   const std::optional<LogResume> log_resume =
       options.resume ? std::optional<LogResume>(LogResume{loop.time, simulation->step_length()}) : std::nullopt;

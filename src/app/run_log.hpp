@@ -8,7 +8,7 @@
 // and then opened for appending. A row belongs to those steps when its time is below the checkpoint's
 // time plus half a step: rows carry the clock of the solver that wrote them (the gas clock for the
 // bubble rows, the DEM clock for the checkpoint), and the two clocks sum the same steps in different
-// increments, so at the checkpoint's own step they differ by round-off (2e-12 s at 3 s) either way.
+// increments, so at the checkpoint's own step they differ by round-off (3e-11 s at 3 s) either way.
 // Knows files and rows, not what the columns mean.
 #pragma once
 
