@@ -23,7 +23,7 @@ import numpy as np
 from atomic_output import save_csv, save_figure
 
 MIN_FRAMES = 4
-BIRTH_HEIGHT = 0.02  # [m]
+BIRTH_HEIGHT = 0.02  # [m] tracks born this close to the distributor are orifice bubbles
 
 
 def read_csv(path):
@@ -31,23 +31,30 @@ def read_csv(path):
     return np.atleast_1d(table)
 
 
+def frame_window(frame_times, start, stop):
+    """The bounds (low, high) of the bubble frames that belong to [start, stop]: within half a frame
+    interval of it, since frame times carry the gas clock's round-off (3.0000000000019 s for the frame at
+    3 s) and a window's ends may carry the DEM clock's (2.9999999999710 s)."""
+    half_frame = 0.5 * float(np.median(np.diff(frame_times))) if len(frame_times) > 1 else 0.0
+    return start - half_frame, stop + half_frame
+
+
 def track_statistics(run_dir, start=0.0, stop=1e4):
     """The tracks of RUN_DIR born in [start, stop] (see the module text), cut at stop: a table with one row
     per track (track, birth_s, last_s, birth_lowest_m, frames, diameter_m, rise_velocity_m_per_s), the
-    window's duration [s], the orifice frequency [Hz] and the mean bed height [m]. A frame belongs to the
-    window when its time is within half a frame interval of it: frame times carry the gas clock's
-    round-off (3.0000000000019 s for the frame at 3 s). Cutting the tracks at stop keeps a run that went
-    on past the window (jet-5.64-long) from lengthening the window's tracks."""
+    window's duration [s], the orifice frequency [Hz] and the mean bed height [m], over the frames of
+    frame_window. Cutting the tracks at stop keeps a run that went on past the window (jet-5.64-long)
+    from lengthening the window's tracks."""
     surface = read_csv(os.path.join(run_dir, "bed_surface.csv"))
-    half_frame = 0.5 * float(np.median(np.diff(surface["time_s"]))) if len(surface) > 1 else 0.0
-    window = (surface["time_s"] >= start - half_frame) & (surface["time_s"] <= stop + half_frame)
+    low, high = frame_window(surface["time_s"], start, stop)
+    window = (surface["time_s"] >= low) & (surface["time_s"] <= high)
     rows = read_csv(os.path.join(run_dir, "bubbles.csv"))
-    rows = rows[rows["time_s"] <= stop + half_frame]
+    rows = rows[rows["time_s"] <= high]
     duration = surface["time_s"][window].max() - surface["time_s"][window].min() if window.any() else 0.0
     tracks = []
     for track in np.unique(rows["track"]).astype(int):
         mine = rows[rows["track"] == track]
-        if not (start - half_frame <= mine["time_s"][0] <= stop + half_frame) or len(mine) < MIN_FRAMES:
+        if not (low <= mine["time_s"][0] <= high) or len(mine) < MIN_FRAMES:
             continue
         slope = np.polyfit(mine["time_s"], mine["centroid_y_m"], 1)[0]
         tracks.append((track, mine["time_s"][0], mine["time_s"][-1], mine["lowest_m"][0], len(mine),

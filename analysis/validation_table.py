@@ -30,11 +30,10 @@ import sys
 import numpy as np
 
 from atomic_output import save_text
+from bubble_statistics import BIRTH_HEIGHT, MIN_FRAMES, frame_window
 from freeboard_h5 import read_averages
 
 WALL_BAND = 0.03       # [m] "near the walls"
-MIN_FRAMES = 4
-BIRTH_HEIGHT = 0.02    # [m] tracks born this close to the distributor are orifice bubbles
 ERUPTION_CELLS = 3     # a track ending this many cells below the surface or closer erupted
 
 
@@ -65,12 +64,9 @@ def run_numbers(run_dir, averages_path, interstitial_minimum):
     start, end = averages["first_sample_time"], averages["last_sample_time"]
     numbers = {"averaging_from_s": start, "averaging_to_s": end, "averaged_s": averages["sampled_time"]}
 
-    # The bubble frames of the window: those within half a frame interval of it, since frame times carry
-    # the gas clock's round-off and the averages' times the DEM clock's (3.0000000000019 against
-    # 2.9999999999710 s at 3 s).
     surface = read_csv(os.path.join(run_dir, "bed_surface.csv"))
-    half_frame = 0.5 * float(np.median(np.diff(surface["time_s"]))) if len(surface) > 1 else 0.0
-    window = (surface["time_s"] >= start - half_frame) & (surface["time_s"] <= end + half_frame)
+    low, high = frame_window(surface["time_s"], start, end)
+    window = (surface["time_s"] >= low) & (surface["time_s"] <= high)
     bed_height = float(surface["mean_height_m"][window].mean())
     numbers["mean_bed_height_m"] = bed_height
     numbers["bed_height_std_m"] = float(surface["mean_height_m"][window].std())
@@ -99,12 +95,11 @@ def run_numbers(run_dir, averages_path, interstitial_minimum):
     # The tracks are cut at the window's end, so that a run taken on past it (jet-5.64-long) does not
     # lengthen them.
     rows = read_csv(os.path.join(run_dir, "bubbles.csv"))
-    rows = rows[rows["time_s"] <= end + half_frame]
+    rows = rows[rows["time_s"] <= high]
     rises, eruptions = [], 0
     for track in np.unique(rows["track"]).astype(int):
         mine = rows[rows["track"] == track]
-        if not (start - half_frame <= mine["time_s"][0] <= end + half_frame) or len(mine) < MIN_FRAMES or \
-                mine["lowest_m"][0] > BIRTH_HEIGHT:
+        if not (low <= mine["time_s"][0] <= high) or len(mine) < MIN_FRAMES or mine["lowest_m"][0] > BIRTH_HEIGHT:
             continue
         rises.append(np.polyfit(mine["time_s"], mine["centroid_y_m"], 1)[0])
         last = np.argmin(np.abs(surface["time_s"] - mine["time_s"][-1]))
