@@ -4,8 +4,10 @@
 # Meant to be started once per working session in the background; SIGTERM (or Ctrl-C) stops the
 # current run cleanly with a checkpoint and ends the queue.
 # Usage: scripts/paper-bed-runs.sh [--threads N] [NAME ...]   (default: 2 threads; 5.64 3.64 8.64)
-# NAME picks cases/paper-bed/jet-NAME.toml (a velocity, or 5.64-long, which resumes the 5.64 m/s run's
-# folder); the run folder is the case's output.directory, the log output/paper-bed/jet-NAME.log.
+# NAME picks cases/paper-bed/jet-NAME.toml (a velocity, or 5.64-long, which takes on the 5.64 m/s run's
+# folder) with the log output/paper-bed/jet-NAME.log, or is settle: cases/paper-bed/settle.toml, the bed
+# every jet case starts from, with the log output/paper-bed/settle.log. The run folder is the case's
+# output.directory.
 # The binary is copied first, so that rebuilding build/ while the queue runs does not touch it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,6 +22,7 @@ while [ $# -gt 0 ]; do
 done
 [ ${#names[@]} -eq 0 ] && names=(5.64 3.64 8.64)
 
+[ -x build/freeboard ] || { echo "paper-bed-runs: no build/freeboard (make build first)" >&2; exit 2; }
 binary="$(mktemp /tmp/freeboard-queue.XXXXXX)"
 install -m 755 build/freeboard "$binary"
 child=""
@@ -31,13 +34,17 @@ stop() {
 trap stop TERM INT
 
 for name in "${names[@]}"; do
-  case_file="cases/paper-bed/jet-${name}.toml"
+  if [ "$name" = settle ]; then
+    case_file=cases/paper-bed/settle.toml log=output/paper-bed/settle.log
+  else
+    case_file="cases/paper-bed/jet-${name}.toml" log="output/paper-bed/jet-${name}.log"
+  fi
   [ -f "$case_file" ] || { echo "paper-bed-runs: no case $case_file" >&2; exit 2; }
   directory="$(sed -n 's/^directory = "\(.*\)"$/\1/p' "$case_file")"
   [ -n "$directory" ] || { echo "paper-bed-runs: $case_file has no output.directory" >&2; exit 2; }
-  log="output/paper-bed/jet-${name}.log"
+  mkdir -p output/paper-bed
   if [ -f "$log" ] && [ "$(grep '^status=' "$log" | tail -1)" = "status=finished" ]; then
-    echo "run=jet-${name} state=finished"
+    echo "run=${name} state=finished"
     continue
   fi
   if [ -f "$directory/checkpoint.h5" ]; then
@@ -45,14 +52,14 @@ for name in "${names[@]}"; do
   else
     arguments=("$case_file")
   fi
-  echo "run=jet-${name} state=$([ -f "$directory/checkpoint.h5" ] && echo resumed || echo started) threads=$threads"
+  echo "run=${name} state=$([ -f "$directory/checkpoint.h5" ] && echo resumed || echo started) threads=$threads"
   OMP_WAIT_POLICY=passive "$binary" run "${arguments[@]}" --threads "$threads" --quiet >> "$log" 2>&1 &
   child=$!
-  wait "$child" || { echo "paper-bed-runs: jet-${name} ended with an error, see $log" >&2; rm -f "$binary"; exit 1; }
+  wait "$child" || { echo "paper-bed-runs: ${name} ended with an error, see $log" >&2; rm -f "$binary"; exit 1; }
   child=""
   # A run stopped from outside (its own SIGTERM) is not finished: the queue ends there, to resume it next time.
   if [ "$(grep '^status=' "$log" | tail -1)" != "status=finished" ]; then
-    echo "run=jet-${name} state=stopped"
+    echo "run=${name} state=stopped"
     break
   fi
 done

@@ -24,16 +24,21 @@ velocities=()
 for velocity in 3.64 5.64 8.64; do
   finished "$velocity" && velocities+=("$velocity")
 done
-# While jet-5.64-long takes the 5.64 m/s run on, its directory holds gas frames past 3.0 s that are
-# still being written: its eruption tables and the issue 7 outputs then stay as the finished 3.0 s run
-# left them, until the long run has finished too.
-long_run_in_progress() { [ -f output/paper-bed/jet-5.64-long.log ] && ! finished 5.64-long; }
+# The 5.64 m/s eruption tables and the issue 7 outputs come from the run in output/paper-bed/jet-5.64
+# once it is complete: taken on by jet-5.64-long (resumed past 3.0 s, or started afresh on a machine
+# without the first run's files), they wait until that run has finished too, since its directory holds
+# gas frames that are still being written.
+eruptions_ready() {
+  if [ "$1" != 5.64 ]; then finished "$1"
+  elif [ -f output/paper-bed/jet-5.64-long.log ]; then finished 5.64-long
+  else finished 5.64; fi
+}
 eruption_velocities=()
-for velocity in "${velocities[@]}"; do
-  if [ "$velocity" = 5.64 ] && long_run_in_progress; then
-    echo "eruptions_jet_5.64=kept: jet-5.64-long in progress"
-  else
+for velocity in 3.64 5.64 8.64; do
+  if eruptions_ready "$velocity"; then
     eruption_velocities+=("$velocity")
+  elif [ "$velocity" = 5.64 ] && [ -f output/paper-bed/jet-5.64-long.log ]; then
+    echo "eruptions_jet_5.64=kept: jet-5.64-long in progress"
   fi
 done
 
@@ -48,7 +53,7 @@ done
 
 # Issue 7 on the 5.64 m/s run.
 run=output/paper-bed/jet-5.64
-if finished 5.64 && ! long_run_in_progress; then
+if eruptions_ready 5.64; then
   $python analysis/eruption_threshold_scan.py "$freeboard" "$run" "$run/from-snapshots/scan" "$interstitial_umf" \
     > "$out/eruption-scan-jet-5.64.txt"
   cp "$run/from-snapshots/scan/threshold_scan.csv" "$out/eruption-scan-jet-5.64.csv"

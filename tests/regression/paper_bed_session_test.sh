@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The order in which scripts/paper-bed-session.sh runs the reference-bed runs, with a stand-in for
-# scripts/paper-bed-runs.sh that sleeps instead of simulating: both cores stay busy (the long run
-# starts on the free core when the first velocity run ends, and on both when the second does), a
-# SIGTERM stops every run, and a failed run stops the session with exit code 1.
+# scripts/paper-bed-runs.sh that sleeps instead of simulating: the bed is settled first where it is
+# missing, both cores stay busy (the long run starts on the free core when the first velocity run
+# ends, and on both when the second does), a SIGTERM stops every run, and a failed run stops the
+# session with exit code 1.
 # Usage: paper_bed_session_test.sh SESSION_SCRIPT
 set -euo pipefail
 session_script="$1"
@@ -11,12 +12,14 @@ trap 'rm -rf "$root"' EXIT
 mkdir -p "$root/scripts" "$root/output/paper-bed"
 cp "$session_script" "$root/scripts/paper-bed-session.sh"
 # The stand-in: `--threads N NAME` sleeps DURATION_<NAME> seconds and logs status=finished, or
-# status=stopped on SIGTERM; with FAIL=NAME it exits 1 instead. Events go to $root/events.
+# status=stopped on SIGTERM; with FAIL=NAME it exits 1 instead. A finished settle leaves its bed.
+# Events go to $root/events.
 cat > "$root/scripts/paper-bed-runs.sh" <<'STANDIN'
 #!/usr/bin/env bash
 cd "$(dirname "$0")/.."
 threads="$2" name="$3"
 log="output/paper-bed/jet-$name.log"
+[ "$name" = settle ] && log=output/paper-bed/settle.log
 if grep -q '^status=finished' "$log" 2>/dev/null; then exit 0; fi
 duration_name="DURATION_${name//[.-]/_}"
 echo "start $name $threads" >> events
@@ -26,6 +29,7 @@ trap 'kill $child; echo status=stopped >> "$log"; echo "stop $name" >> events; e
 wait $child
 [ "${FAIL:-}" = "$name" ] && exit 1
 echo status=finished >> "$log"
+[ "$name" = settle ] && mkdir -p output/paper-bed/settle && touch output/paper-bed/settle/final.h5
 echo "finish $name" >> events
 STANDIN
 chmod +x "$root/scripts/"*.sh
@@ -36,12 +40,16 @@ expect() {   # expect WHAT EXPECTED ACTUAL
     failures=$((failures + 1))
   fi
 }
-fresh() { rm -f "$root/events" "$root/output/paper-bed/"*; }
+# A fresh state with the settled bed in place (the velocity cases of 1-4), or without it (5).
+fresh() {
+  rm -rf "$root/events" "$root/output/paper-bed/"*
+  mkdir -p "$root/output/paper-bed/settle" && touch "$root/output/paper-bed/settle/final.h5"
+}
 
 # 1. Both velocity runs from the start: 3.64 ends first (1 s), the long run takes its core, then runs
 #    on two threads once 8.64 ends (2 s). (The stand-in's long run sleeps its whole duration again.)
 fresh
-DURATION_3_64=1 DURATION_8_64=2 DURATION_5_64_long=3 bash "$root/scripts/paper-bed-session.sh" > /dev/null
+DURATION_3_64=1 DURATION_8_64=2 DURATION_5_64_long=3 bash "$root/scripts/paper-bed-session.sh" 3.64 8.64 > /dev/null
 expect "the long run fills the free core, then both" \
   "$(printf 'start 3.64 1\nstart 8.64 1\nfinish 3.64\nstart 5.64-long 1\nfinish 8.64\nstop 5.64-long\nstart 5.64-long 2\nfinish 5.64-long')" \
   "$(sed -n '1,2p' "$root/events" | sort; sed -n '3,$p' "$root/events")"
@@ -49,14 +57,14 @@ expect "the long run fills the free core, then both" \
 # 2. One velocity run left: the long run starts beside it at once.
 fresh
 echo status=finished > "$root/output/paper-bed/jet-8.64.log"
-DURATION_3_64=0.5 DURATION_5_64_long=2 bash "$root/scripts/paper-bed-session.sh" > /dev/null
+DURATION_3_64=0.5 DURATION_5_64_long=2 bash "$root/scripts/paper-bed-session.sh" 3.64 8.64 > /dev/null
 expect "one velocity run left" \
   "$(printf 'start 3.64 1\nstart 5.64-long 1\nfinish 3.64\nstop 5.64-long\nstart 5.64-long 2\nfinish 5.64-long')" \
   "$(sed -n '1,2p' "$root/events" | sort; sed -n '3,$p' "$root/events")"
 
 # 3. SIGTERM stops every run and the session ends with 0.
 fresh
-DURATION_3_64=5 DURATION_8_64=5 DURATION_5_64_long=5 bash "$root/scripts/paper-bed-session.sh" > "$root/out" &
+DURATION_3_64=5 DURATION_8_64=5 DURATION_5_64_long=5 bash "$root/scripts/paper-bed-session.sh" 3.64 8.64 > "$root/out" &
 session=$!
 sleep 1
 kill -TERM "$session"
@@ -68,10 +76,25 @@ expect "SIGTERM: reported" "session=stopped" "$(tail -1 "$root/out")"
 # 4. A run that fails stops the others and the session ends with 1.
 fresh
 code=0
-FAIL=3.64 DURATION_3_64=0.5 DURATION_8_64=5 DURATION_5_64_long=5 bash "$root/scripts/paper-bed-session.sh" > /dev/null 2>&1 || code=$?
+FAIL=3.64 DURATION_3_64=0.5 DURATION_8_64=5 DURATION_5_64_long=5 bash "$root/scripts/paper-bed-session.sh" 3.64 8.64 > /dev/null 2>&1 || code=$?
 expect "failure: exit code" 1 "$code"
 expect "failure: the other run stopped, no long run" "$(printf 'start 3.64 1\nstart 8.64 1\nstop 8.64')" \
   "$(sed -n '1,2p' "$root/events" | sort; sed -n '3,$p' "$root/events")"
+
+# 5. A fresh checkout with no velocity run named: the bed is settled on two threads, then the long run
+#    runs on two.
+fresh
+rm -rf "$root/output/paper-bed/settle"
+DURATION_settle=0.5 DURATION_5_64_long=0.5 bash "$root/scripts/paper-bed-session.sh" > /dev/null
+expect "settle first, then the long run alone" \
+  "$(printf 'start settle 2\nfinish settle\nstart 5.64-long 2\nfinish 5.64-long')" "$(cat "$root/events")"
+
+# 6. A velocity that is not one of the runs: exit code 2, nothing started.
+fresh
+code=0
+bash "$root/scripts/paper-bed-session.sh" 4.2 > /dev/null 2>&1 || code=$?
+expect "unknown velocity: exit code" 2 "$code"
+expect "unknown velocity: nothing started" "" "$(cat "$root/events" 2>/dev/null)"
 
 if [ "$failures" -gt 0 ]; then echo "paper-bed session: $failures check(s) failed"; exit 1; fi
 echo "paper-bed session: all checks passed"
