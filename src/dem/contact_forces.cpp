@@ -2,7 +2,6 @@
 #include "dem/contact_forces.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace freeboard::dem {
 
@@ -57,7 +56,7 @@ class RowForces {
     if (is_wall) {
       const Wall& wall = m_walls[j - wall_partner(0)];
       overlap = m_ri - dot(m_xi - wall.point, wall.normal);
-      if (!was_in_contact && overlap <= 0.0) return stays_apart(list, entry, -overlap);
+      if (!was_in_contact && overlap <= 0.0) return false;
       normal = -wall.normal;
       relative_velocity = m_vi + cross(m_ri * m_wi, normal);
       normal_damping = m_wall_damping;
@@ -67,8 +66,7 @@ class RowForces {
       const double rj = m_radius[j];
       const double distance_squared = dot(d, d);
       const double touching = m_ri + rj;
-      if (!was_in_contact && distance_squared >= touching * touching)
-        return stays_apart(list, entry, std::sqrt(distance_squared) - touching);
+      if (!was_in_contact && distance_squared >= touching * touching) return false;
       const double distance = std::sqrt(distance_squared);
       normal = (1.0 / distance) * d;
       overlap = touching - distance;
@@ -86,8 +84,7 @@ class RowForces {
       if (is_wall) ++m_n_wall_contacts;
       else ++m_n_contacts;
       m_largest_overlap = std::max(m_largest_overlap, overlap);
-      // A contact that begins starts its spring at zero (the slot of a near miss may hold its next test).
-      Vec3 spring = was_in_contact ? list.displacement(entry) : Vec3{};
+      Vec3 spring = list.displacement(entry);
       force = law->force(overlap, normal, relative_velocity, normal_damping, m_time_step, !was_in_contact, spring,
                          tangential_force);
       list.set_displacement(entry, spring);
@@ -112,13 +109,6 @@ class RowForces {
       m_torque[j] += partner_radius * normal_cross_tangential;
     }
     return touches != was_in_contact;
-  }
-
-  // A near miss that does not touch: its next test, if the list keeps a travel bound. Returns false (no
-  // contact began).
-  static bool stays_apart(NeighbourList& list, std::uint32_t entry, double gap) {
-    if (list.skips_by_travel()) list.set_untouchable_gap(entry, std::max(gap, 0.0));
-    return false;
   }
 
   // Adds the row's own force and torque and its tallies.
@@ -154,7 +144,7 @@ class RowForces {
 };
 
 // Forces of the contacts in row i: the entries in contact at the last evaluation, then the near
-// misses whose gap may have closed (see NeighbourList), after which the row is reordered if a contact began or ended.
+// misses (see NeighbourList), after which the row is reordered if a contact began or ended.
 void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, std::span<const Wall> walls,
                     const ContactLaws& laws, double time_step, ContactStatistics& statistics) {
   RowForces row(i, particles, walls, laws, time_step, statistics.largest_overlap);
@@ -163,7 +153,7 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
   for (std::uint32_t entry = list.row_begin(i); entry < contacts_end; ++entry)
     order_changed |= row.add<true>(list, entry);
   for (std::uint32_t entry = contacts_end; entry < list.row_end(i); ++entry)
-    if (list.may_touch(entry)) order_changed |= row.add<false>(list, entry);
+    order_changed |= row.add<false>(list, entry);
   if (order_changed) list.order_row(i);
   row.finish(i, statistics);
 }

@@ -13,8 +13,7 @@ DemSolver::DemSolver(const DemSettings& settings, Particles particles)
     : m_settings(settings),
       m_particles(std::move(particles)),
       m_walls(slab_walls(settings.domain_size, settings.lid)),
-      // The solver is the only code that moves its particles, and it reports every move to the list.
-      m_list(settings.skin, NearMisses::skip_by_travel),
+      m_list(settings.skin),
       m_laws{LinearSpringDashpot(settings.particle_contact), LinearSpringDashpot(settings.wall_contact)} {
   FREEBOARD_CHECK(m_particles.size() > 0, SolverError, "DEM: no particles");
   double largest_radius = 0.0, smallest_radius = INFINITY;
@@ -117,19 +116,19 @@ void DemSolver::step() {
       first.particle_particle.spring_lag = first.particle_wall.spring_lag = 1.0;
       second.particle_particle.spring_lag = second.particle_wall.spring_lag = 0.0;
       evaluate_forces(first);
-      m_list.add_travel(heun_predict(m_particles, g, h));
+      heun_predict(m_particles, g, h);
       evaluate_forces(second);
-      m_list.add_travel(heun_correct(m_particles, g, h));
+      heun_correct(m_particles, g, h);
     } else {
       evaluate_forces(m_laws);
-      m_list.add_travel(advance_adams_bashforth(m_particles, g, h));
+      advance_adams_bashforth(m_particles, g, h);
     }
   } else {
     if (!m_forces_are_current) {
       maintain_neighbour_list();
       evaluate_forces(m_laws);
     }
-    m_list.add_travel(velocity_verlet_kick_drift(m_particles, g, h));
+    velocity_verlet_kick_drift(m_particles, g, h);
     maintain_neighbour_list();
     evaluate_forces(m_laws);
     velocity_verlet_kick(m_particles, g, h);

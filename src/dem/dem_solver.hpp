@@ -47,8 +47,6 @@ class DemSolver {
   // Forces other than contacts (N, N m), added after the arrays are zeroed at every evaluation.
   void set_external_forces(std::function<void(Particles&)> add_forces) { m_external_forces = std::move(add_forces); }
 
-  // Mutable for forcing, drag and snapshots. Positions are moved only by step(): the neighbour list's
-  // travel bound counts the integrator's moves alone (neighbour_list.hpp).
   Particles& particles() { return m_particles; }
   const Particles& particles() const { return m_particles; }
   const DemSettings& settings() const { return m_settings; }

@@ -1,9 +1,6 @@
 // Particle integrators: one loop per scheme over all particles, threaded (each particle independent).
 #include "dem/integrators.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 namespace freeboard::dem {
 
 namespace {
@@ -17,18 +14,9 @@ Vec3 acceleration(const Particles& particles, std::size_t i, const Vec3& gravity
   return (1.0 / particles.mass[i]) * particles.force[i] + gravity;
 }
 
-// Moves particle i by `step` and returns the squared length of the move as the position changed, so that
-// it includes the rounding of the new position (the bound of NeighbourList::add_travel must hold).
-double displace(Particles& particles, std::size_t i, const Vec3& step) {
-  const Vec3 old_position = particles.position[i];
-  particles.position[i] += step;
-  const Vec3 moved = particles.position[i] - old_position;
-  return dot(moved, moved);
-}
-
 }  // namespace
 
-double advance_adams_bashforth(Particles& particles, const Vec3& gravity, double time_step) {
+void advance_adams_bashforth(Particles& particles, const Vec3& gravity, double time_step) {
   if (particles.history.velocity[0].size() != particles.size()) particles.allocate_history();
   // Weights of f^n, f^{n-1}, f^{n-2} for the available history (Euler, AB2, AB3).
   double w0 = 1.0, w1 = 0.0, w2 = 0.0;
@@ -45,14 +33,12 @@ double advance_adams_bashforth(Particles& particles, const Vec3& gravity, double
   const std::size_t n = particles.size();
   // The newest rates overwrite the oldest level in place and the two levels then swap roles, which
   // halves the history writes of this memory-bound loop compared with shifting every level.
-  double largest_squared = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest_squared)
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 v = particles.velocity[i];
     const Vec3 a = acceleration(particles, i, gravity);
     const Vec3 alpha = angular_acceleration(particles, i);
-    largest_squared =
-        std::max(largest_squared, displace(particles, i, h0 * v + h1 * history.velocity[0][i] + h2 * history.velocity[1][i]));
+    particles.position[i] += h0 * v + h1 * history.velocity[0][i] + h2 * history.velocity[1][i];
     particles.velocity[i] += h0 * a + h1 * history.acceleration[0][i] + h2 * history.acceleration[1][i];
     particles.angular_velocity[i] +=
         h0 * alpha + h1 * history.angular_acceleration[0][i] + h2 * history.angular_acceleration[1][i];
@@ -64,15 +50,13 @@ double advance_adams_bashforth(Particles& particles, const Vec3& gravity, double
   history.acceleration[0].swap(history.acceleration[1]);
   history.angular_acceleration[0].swap(history.angular_acceleration[1]);
   if (particles.n_history_levels < 2) ++particles.n_history_levels;
-  return std::sqrt(largest_squared);
 }
 
-double heun_predict(Particles& particles, const Vec3& gravity, double time_step) {
+void heun_predict(Particles& particles, const Vec3& gravity, double time_step) {
   if (particles.history.velocity[0].size() != particles.size()) particles.allocate_history();
   auto& history = particles.history;
   const std::size_t n = particles.size();
-  double largest_squared = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest_squared)
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     history.velocity[1][i] = history.velocity[0][i];
     history.velocity[0][i] = particles.velocity[i];
@@ -80,41 +64,36 @@ double heun_predict(Particles& particles, const Vec3& gravity, double time_step)
     history.acceleration[0][i] = acceleration(particles, i, gravity);
     history.angular_acceleration[1][i] = history.angular_acceleration[0][i];
     history.angular_acceleration[0][i] = angular_acceleration(particles, i);
-    largest_squared = std::max(largest_squared, displace(particles, i, time_step * history.velocity[0][i]));
+    particles.position[i] += time_step * history.velocity[0][i];
     particles.velocity[i] += time_step * history.acceleration[0][i];
     particles.angular_velocity[i] += time_step * history.angular_acceleration[0][i];
   }
-  return std::sqrt(largest_squared);
 }
 
-double heun_correct(Particles& particles, const Vec3& gravity, double time_step) {
+void heun_correct(Particles& particles, const Vec3& gravity, double time_step) {
   const double half = 0.5 * time_step;
   const auto& history = particles.history;
   const std::size_t n = particles.size();
-  double largest_squared = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest_squared)
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     // y* = y^n + h f^n, so y^{n+1} = y* + (h/2) (f* - f^n).
     const Vec3 predicted_velocity = particles.velocity[i];
-    largest_squared = std::max(largest_squared, displace(particles, i, half * (predicted_velocity - history.velocity[0][i])));
+    particles.position[i] += half * (predicted_velocity - history.velocity[0][i]);
     particles.velocity[i] = history.velocity[0][i] + half * (history.acceleration[0][i] + acceleration(particles, i, gravity));
     particles.angular_velocity[i] += half * (angular_acceleration(particles, i) - history.angular_acceleration[0][i]);
   }
   if (particles.n_history_levels < 2) ++particles.n_history_levels;
-  return std::sqrt(largest_squared);
 }
 
-double velocity_verlet_kick_drift(Particles& particles, const Vec3& gravity, double time_step) {
+void velocity_verlet_kick_drift(Particles& particles, const Vec3& gravity, double time_step) {
   const double half = 0.5 * time_step;
   const std::size_t n = particles.size();
-  double largest_squared = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest_squared)
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     particles.velocity[i] += half * acceleration(particles, i, gravity);
     particles.angular_velocity[i] += half * angular_acceleration(particles, i);
-    largest_squared = std::max(largest_squared, displace(particles, i, time_step * particles.velocity[i]));
+    particles.position[i] += time_step * particles.velocity[i];
   }
-  return std::sqrt(largest_squared);
 }
 
 void velocity_verlet_kick(Particles& particles, const Vec3& gravity, double time_step) {

@@ -50,7 +50,6 @@ void NeighbourList::build_from_reference(const Particles& particles, std::span<c
 #pragma omp parallel for schedule(static)
   for (std::size_t row = 0; row < n_rows(); ++row) order_row(row);
   cut_blocks();
-  m_travel = 0.0;
   ++m_n_builds;
 }
 

@@ -15,22 +15,11 @@
 // rebuilds and re-sorts through ContactRecords keyed by stable ids: before a rebuild the entries in
 // contact are exported with their springs, after it they are looked up by id.
 //
-// Near misses far from touching are not tested at every evaluation when the list keeps a travel bound
-// (NearMisses::skip_by_travel): the owner that moves the particles adds, after every move, the largest
-// distance a particle moved (add_travel). Two partners then cannot have come closer since the last
-// build by more than twice the sum, m_travel. At each near miss it tests, the force loop records the
-// travel at which the entry's gap could first have closed (travel now + gap) in the spring slot, which
-// a pair that is not in contact does not use, and skips the entry while the travel stays below it. The
-// skipped entries are exactly entries that would have tested "apart", so the forces are bitwise those
-// of testing every entry; in the fluidised bed a near miss is tested every few steps instead of every
-// step. A rebuild starts the travel at zero with every slot at zero (test at once).
-//
 // For the coloured parallel force loop the slots are cut into a fixed number of equal blocks that does
 // not depend on the thread count; `blocks_are_independent` says whether every partner of block b lies
 // in block b or b + 1, in which case blocks of one colour (even or odd) can run concurrently.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -42,15 +31,12 @@
 
 namespace freeboard::dem {
 
-enum class NearMisses { test_always, skip_by_travel };
-
 class NeighbourList {
  public:
   // Number of slot blocks of the coloured force loop; fixed so that results do not depend on threads.
   static constexpr int n_blocks = 64;
 
-  explicit NeighbourList(double skin = 0.0, NearMisses near_misses = NearMisses::test_always)
-      : m_skin(skin), m_skips_by_travel(near_misses == NearMisses::skip_by_travel) {}
+  explicit NeighbourList(double skin = 0.0) : m_skin(skin) {}
 
   // Rebuilds the rows for the current positions and restores the given springs (ids, any order).
   void build(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
@@ -74,8 +60,7 @@ class NeighbourList {
   std::uint32_t row_begin(std::size_t row) const { return m_row_start[row]; }
   std::uint32_t row_end(std::size_t row) const { return m_row_start[row + 1]; }
   std::uint32_t partner(std::size_t entry) const { return m_partner[entry]; }
-  // The tangential spring ξ of an entry in contact [m] (a near miss's slot may hold its next test, see
-  // set_untouchable_gap). Stored in single precision: |ξ| is at most μ F_n / k_t
+  // The tangential spring ξ of an entry [m]. Stored in single precision: |ξ| is at most μ F_n / k_t
   // (micrometres), so the float's 6e-8 relative rounding is far below anything the contact law
   // resolves, and it saves 12 bytes per entry (the memory target of the 250k-particle bed).
   Vec3 displacement(std::size_t entry) const {
@@ -86,22 +71,6 @@ class NeighbourList {
     m_displacement[entry] = {{float(spring[0]), float(spring[1]), float(spring[2])}};
   }
   bool in_contact(std::size_t entry) const { return m_in_contact[entry] != 0; }
-
-  // The travel bound (see the top of this file). add_travel takes the largest distance [m] any particle
-  // moved in one move of the integrator.
-  bool skips_by_travel() const { return m_skips_by_travel; }
-  void add_travel(double largest_move) { m_travel += 2.0 * largest_move; }
-  double travel() const { return m_travel; }
-  // A near miss (not in contact): whether its gap may have closed since it was last tested.
-  bool may_touch(std::size_t entry) const { return double(m_displacement[entry].c[0]) <= m_travel; }
-  // A near miss tested apart with this gap [m] (>= 0): test it again once the travel reaches m_travel +
-  // gap, less a picometre for the rounding of the distance, stored rounded down.
-  void set_untouchable_gap(std::size_t entry, double gap) {
-    const double next_test = m_travel + gap - 1e-12;
-    float stored = float(next_test);
-    if (double(stored) > next_test) stored = std::nextafter(stored, -INFINITY);
-    m_displacement[entry] = {{stored, 0.0f, 0.0f}};
-  }
   // Changes an entry's flag; the row's order is restored only by order_row.
   void set_in_contact(std::size_t entry, bool touching) { m_in_contact[entry] = touching ? 1 : 0; }
   // End of the row's leading entries in contact: [row_begin, contacts_end) touch, the rest do not.
@@ -131,8 +100,6 @@ class NeighbourList {
   };
 
   double m_skin;
-  bool m_skips_by_travel;
-  double m_travel = 0.0;  // bound on how much closer two partners have come since the build [m]
   std::vector<std::uint32_t> m_row_start;
   std::vector<std::uint32_t> m_partner;
   std::vector<SpringStore> m_displacement;
