@@ -7,15 +7,76 @@
 # so the numbers quoted in the page can be checked.
 # Usage: scripts/validation-outputs.sh [BINARY]   (default build/freeboard; run it with the runs paused
 # or beside them, it reads only finished files)
+#        scripts/validation-outputs.sh [BINARY] --progress
+# The issue 7 outputs of the long 5.64 m/s run as it stands, stopped at a session's end (so that its
+# gas frames are complete up to its checkpoint), into docs/validation/progress/ and
+# docs/paper-bed/progress/: the state of the run that a session commits, which survives the loss of
+# the machine's output/ (docs/validation.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-freeboard="${1:-build/freeboard}"
+progress=0
+arguments=()
+for argument in "$@"; do
+  if [ "$argument" = --progress ]; then progress=1; else arguments+=("$argument"); fi
+done
+freeboard="${arguments[0]:-build/freeboard}"
 python=/usr/bin/python3
 interstitial_umf=1.86   # u_i of this bed (docs/paper-bed.md)
 out=docs/validation
 figures=docs/paper-bed
-mkdir -p "$out" "$figures"
 [ -x "$freeboard" ] || { echo "validation-outputs: no binary $freeboard (make build first)" >&2; exit 2; }
+
+# The eruption table and release classes of one jet velocity's run (analyse eruptions).
+eruption_table() {
+  local run=output/paper-bed/jet-$1
+  "$freeboard" analyse eruptions "$run" --interstitial-velocity "$interstitial_umf" --quiet > "$out/eruptions-jet-$1.txt"
+  cp "$run/from-snapshots/eruptions.csv" "$out/eruptions-jet-$1.csv"
+  cp "$run/from-snapshots/release_classes.csv" "$out/release-classes-jet-$1.csv"
+}
+
+# Issue 7 on the 5.64 m/s run, after its eruption table: the threshold scan, the PLIF picture of each
+# class, the dome velocity before each eruption, the vortices and their statistics.
+issue_7_outputs() {
+  local run=output/paper-bed/jet-5.64
+  $python analysis/eruption_threshold_scan.py "$freeboard" "$run" "$run/from-snapshots/scan" "$interstitial_umf" \
+    > "$out/eruption-scan-jet-5.64.txt"
+  cp "$run/from-snapshots/scan/threshold_scan.csv" "$out/eruption-scan-jet-5.64.csv"
+  $python analysis/plot_eruption_plif.py "$run" "$run/from-snapshots/eruptions.csv" "$figures/jet-5.64-plif" --per-class \
+    > "$out/plif-jet-5.64.txt"
+  # The paper's dome statement on every eruption: the gas along the dome in the last frame before t_e.
+  echo "eruption,eruption_time_s,frame_time_s,dome_cells,mean_speed_m_per_s,speed_variation,mean_angle_to_radial_deg" \
+    > "$out/dome-velocity-jet-5.64.csv"
+  frame_time() { $python -c "import h5py; print(h5py.File('$run/gas_$1.h5')['gas'].attrs['time'])"; }
+  first_frame_time=$(frame_time 000000)
+  frame_interval=$($python -c "print($(frame_time 000001) - $first_frame_time)")
+  tail -n +2 "$run/from-snapshots/eruptions.csv" | while IFS=, read -r eruption track time rest; do
+    frame=$($python -c "print(round(($time - $first_frame_time) / $frame_interval) - 1)")
+    [ "$frame" -ge 0 ] || continue
+    values=$($python analysis/dome_velocity.py "$(printf "%s/gas_%06d.h5" "$run" "$frame")" "/tmp/dome-velocity-$eruption")
+    value() { echo "$values" | grep "^$1=" | cut -d= -f2; }
+    echo "$eruption,$time,$(value time_s),$(value dome_cells),$(value mean_speed_m_per_s),$(value speed_variation),$(value mean_angle_to_radial_deg)" \
+      >> "$out/dome-velocity-jet-5.64.csv"
+  done
+  "$freeboard" analyse vortices "$run" --eruptions "$run/from-snapshots/eruptions.csv" --quiet > "$out/vortices-jet-5.64.txt"
+  $python analysis/vortex_statistics.py "$run/from-snapshots" "$run" "$out/vortex-statistics-jet-5.64" \
+    > "$out/vortex-statistics-jet-5.64.txt"
+  cp "$run/from-snapshots/eruption_vortices.csv" "$out/eruption-vortices-jet-5.64.csv"
+}
+
+if [ "$progress" = 1 ]; then
+  if pgrep -f "jet-5.64-long.toml" > /dev/null; then
+    echo "validation-outputs: jet-5.64-long is running; stop it first (kill -TERM the session)" >&2
+    exit 2
+  fi
+  [ -f output/paper-bed/jet-5.64/checkpoint.h5 ] || { echo "validation-outputs: no long run in output/paper-bed/jet-5.64" >&2; exit 2; }
+  out=docs/validation/progress figures=docs/paper-bed/progress
+  mkdir -p "$out" "$figures"
+  eruption_table 5.64
+  issue_7_outputs
+  echo "output=$out"
+  exit 0
+fi
+mkdir -p "$out" "$figures"
 
 # A run's log says status=finished once it reached its end time (a run taken further by jet-5.64-long
 # keeps its own log, jet-5.64-long.log).
@@ -44,40 +105,9 @@ done
 
 # The eruption tables first: the statement table counts the eruptions of the window from them, all
 # three velocities by the same analysis.
-for velocity in "${eruption_velocities[@]}"; do
-  run=output/paper-bed/jet-$velocity
-  "$freeboard" analyse eruptions "$run" --interstitial-velocity "$interstitial_umf" --quiet > "$out/eruptions-jet-$velocity.txt"
-  cp "$run/from-snapshots/eruptions.csv" "$out/eruptions-jet-$velocity.csv"
-  cp "$run/from-snapshots/release_classes.csv" "$out/release-classes-jet-$velocity.csv"
-done
+for velocity in "${eruption_velocities[@]}"; do eruption_table "$velocity"; done
 
-# Issue 7 on the 5.64 m/s run.
-run=output/paper-bed/jet-5.64
-if eruptions_ready 5.64; then
-  $python analysis/eruption_threshold_scan.py "$freeboard" "$run" "$run/from-snapshots/scan" "$interstitial_umf" \
-    > "$out/eruption-scan-jet-5.64.txt"
-  cp "$run/from-snapshots/scan/threshold_scan.csv" "$out/eruption-scan-jet-5.64.csv"
-  $python analysis/plot_eruption_plif.py "$run" "$run/from-snapshots/eruptions.csv" "$figures/jet-5.64-plif" --per-class \
-    > "$out/plif-jet-5.64.txt"
-  # The paper's dome statement on every eruption: the gas along the dome in the last frame before t_e.
-  echo "eruption,eruption_time_s,frame_time_s,dome_cells,mean_speed_m_per_s,speed_variation,mean_angle_to_radial_deg" \
-    > "$out/dome-velocity-jet-5.64.csv"
-  frame_time() { $python -c "import h5py; print(h5py.File('$run/gas_$1.h5')['gas'].attrs['time'])"; }
-  first_frame_time=$(frame_time 000000)
-  frame_interval=$($python -c "print($(frame_time 000001) - $first_frame_time)")
-  tail -n +2 "$run/from-snapshots/eruptions.csv" | while IFS=, read -r eruption track time rest; do
-    frame=$($python -c "print(round(($time - $first_frame_time) / $frame_interval) - 1)")
-    [ "$frame" -ge 0 ] || continue
-    values=$($python analysis/dome_velocity.py "$(printf "%s/gas_%06d.h5" "$run" "$frame")" "/tmp/dome-velocity-$eruption")
-    value() { echo "$values" | grep "^$1=" | cut -d= -f2; }
-    echo "$eruption,$time,$(value time_s),$(value dome_cells),$(value mean_speed_m_per_s),$(value speed_variation),$(value mean_angle_to_radial_deg)" \
-      >> "$out/dome-velocity-jet-5.64.csv"
-  done
-  "$freeboard" analyse vortices "$run" --eruptions "$run/from-snapshots/eruptions.csv" --quiet > "$out/vortices-jet-5.64.txt"
-  $python analysis/vortex_statistics.py "$run/from-snapshots" "$run" "$out/vortex-statistics-jet-5.64" \
-    > "$out/vortex-statistics-jet-5.64.txt"
-  cp "$run/from-snapshots/eruption_vortices.csv" "$out/eruption-vortices-jet-5.64.csv"
-fi
+if eruptions_ready 5.64; then issue_7_outputs; fi
 
 # The three-velocity comparison over one window, 1.0-3.0 s: a run resumed past its end at 3.0 s
 # (jet-5.64-long) has kept that window's averages as averages-1.0-3.0s.h5.
