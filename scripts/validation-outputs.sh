@@ -38,6 +38,11 @@ eruption_table() {
 # class, the dome velocity before each eruption, the vortices and their statistics.
 issue_7_outputs() {
   local run=output/paper-bed/jet-5.64
+  # A run still in its start-up (the --progress outputs of an early session) has no eruption yet.
+  if [ "$(tail -n +2 "$run/from-snapshots/eruptions.csv" | wc -l)" -eq 0 ]; then
+    echo "eruptions_jet_5.64=0: no eruption yet, nothing more to analyse"
+    return
+  fi
   $python analysis/eruption_threshold_scan.py "$freeboard" "$run" "$run/from-snapshots/scan" "$interstitial_umf" \
     > "$out/eruption-scan-jet-5.64.txt"
   cp "$run/from-snapshots/scan/threshold_scan.csv" "$out/eruption-scan-jet-5.64.csv"
