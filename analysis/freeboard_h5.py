@@ -29,6 +29,14 @@ def read_gas_time(path):
         return float(f["gas"].attrs["time"])
 
 
+def read_checkpoint_counters(path):
+    """The named counters of a run's checkpoint (/checkpoint/counters: gas_frames, snapshots, ...), as a
+    dict of ints."""
+    with h5py.File(path, "r") as f:
+        counters = f["checkpoint/counters"]
+        return {name.decode(): int(value) for name, value in zip(counters["name"][()], counters["value"][()])}
+
+
 def read_gas(path):
     """Gas fields of a snapshot: dict with 'time' [s], 'cells' (nx, ny, nz), 'origin' and 'spacing' [m],
     the cell fields void_fraction, pressure, density as (nz, ny, nx) arrays, interstitial_velocity and

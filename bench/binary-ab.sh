@@ -26,10 +26,10 @@ for extra in eruptions.h5 averages.h5; do if [ -f "$run/$extra" ]; then cp "$run
 # Only the frames the checkpoint knows: a later frame of a run still going would be written again by
 # the resumed copies (atomically, so over the link, but the link is better not there at all).
 n_frames="$(/usr/bin/python3 -c "
-import h5py, sys
-counters = h5py.File(sys.argv[1], 'r')['checkpoint/counters']
-names = [n.decode() for n in counters['name'][()]]
-print(int(counters['value'][()][names.index('gas_frames')]) if 'gas_frames' in names else 0)" "$run/checkpoint.h5")"
+import sys
+sys.path.insert(0, sys.argv[1])
+from freeboard_h5 import read_checkpoint_counters
+print(read_checkpoint_counters(sys.argv[2]).get('gas_frames', 0))" "$here/../analysis" "$run/checkpoint.h5")"
 run_path="$(cd "$run" && pwd)"
 for ((k = 0; k < n_frames; ++k)); do ln -s "$(printf '%s/gas_%06d.h5' "$run_path" "$k")" "$work/start/"; done
 

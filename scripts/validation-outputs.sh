@@ -51,7 +51,7 @@ issue_7_outputs() {
   # The paper's dome statement on every eruption: the gas along the dome in the last frame before t_e.
   echo "eruption,eruption_time_s,frame_time_s,dome_cells,mean_speed_m_per_s,speed_variation,mean_angle_to_radial_deg" \
     > "$out/dome-velocity-jet-5.64.csv"
-  frame_time() { $python -c "import h5py; print(h5py.File('$run/gas_$1.h5')['gas'].attrs['time'])"; }
+  frame_time() { $python -c "import sys; sys.path.insert(0, 'analysis'); from freeboard_h5 import read_gas_time; print(read_gas_time('$run/gas_$1.h5'))"; }
   first_frame_time=$(frame_time 000000)
   frame_interval=$($python -c "print($(frame_time 000001) - $first_frame_time)")
   tail -n +2 "$run/from-snapshots/eruptions.csv" | while IFS=, read -r eruption track time rest; do
