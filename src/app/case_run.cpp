@@ -92,6 +92,9 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
     ResumedRun resumed = resume_from_checkpoint(checkpoint_path, config);
     simulation = std::move(resumed.simulation);
     loop = std::move(resumed.loop);
+    if (resumed.is_from_compact_checkpoint)
+      std::fprintf(stderr, "note: resuming from a compact checkpoint (io/compact_checkpoint.hpp): the run continues "
+                           "its state rounded to single precision, not bit for bit\n");
     // Before the averages of a finished run grow past its window (app/finished_run_averages.hpp).
     if (const auto kept = keep_finished_run_averages(out, finished, loop_steps_of(*simulation), simulation->step_length(), config))
       std::printf("kept_averages=%s\n", kept->string().c_str());
@@ -127,7 +130,11 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   if (config.eruptions.on_the_fly && gas_frame_interval > 0.0) {
     eruptions = std::make_unique<EruptionMonitor>(config.eruptions.settings, config.particles.diameter,
                                                   eruption_tracer(config, "", "run", out));
-    for (std::int64_t k = 0; k < n_gas_frames; ++k) eruptions->add_frame(out / io::gas_frame_file_name(k));
+    // After a resume from a compact checkpoint the earlier frames stayed on another machine: the
+    // analysis starts at the first frame written after it (io/compact_checkpoint.hpp).
+    const auto first = loop.counters.find("first_gas_frame");
+    for (std::int64_t k = first == loop.counters.end() ? 0 : first->second; k < n_gas_frames; ++k)
+      eruptions->add_frame(out / io::gas_frame_file_name(k));
   }
   auto write_gas_frame = [&] {
     const auto path = out / io::gas_frame_file_name(n_gas_frames++);

@@ -27,6 +27,10 @@ void CoupledSolver::initialise(const CellField& pressure) {
   m_exchange.gas_to_particles(m_gas.state(), m_gas.gas(), m_dem.particles());
 }
 
+void CoupledSolver::refresh_particle_forcing() {
+  m_exchange.gas_to_particles(m_gas.state(), m_gas.gas(), m_dem.particles());
+}
+
 CoupledStepReport CoupledSolver::step() {
   CoupledStepReport report;
   // 1. The DEM sub-steps under the forcing of the gas at t^n.

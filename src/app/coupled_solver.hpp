@@ -42,6 +42,10 @@ class CoupledSolver {
 
   CoupledStepReport step();
 
+  // Sets the particle forcing from the current gas state, as step 4 does: for a resume whose
+  // checkpoint did not keep the forcing (io/compact_checkpoint.hpp).
+  void refresh_particle_forcing();
+
   dem::DemSolver& dem() { return m_dem; }
   const dem::DemSolver& dem() const { return m_dem; }
   flow::GasSolver& gas() { return m_gas; }

@@ -5,6 +5,7 @@
 //   freeboard analyse DIR [--threshold X] [--averages-from T]   diagnostics from a run's snapshots
 //   freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N] [--eruptions FILE]
 //   freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
+//   freeboard checkpoint compact DIR OUT.h5   DIR's checkpoint cut to a file to carry to another machine
 //   freeboard check CASE.toml          validate only, write nothing
 //   freeboard defaults                 print the fully commented template case
 //   freeboard bench dem --particles N --steps S --threads T [--bed FILE]
@@ -33,6 +34,7 @@
 #include "casefile/case_config.hpp"
 #include "core/build_info.hpp"
 #include "core/error.hpp"
+#include "io/compact_checkpoint.hpp"
 
 namespace {
 
@@ -66,6 +68,11 @@ usage:
       bubble eruptions and their tracer release patterns (classes P1-P5) from the gas frames of the run
       in DIR (its snapshots if it wrote none), with the case's [eruptions] keys unless given; U is the
       interstitial velocity at minimum fluidisation for alpha = u_b/U; writes OUT (default DIR/from-snapshots/)
+  freeboard checkpoint compact DIR OUT.h5
+      write OUT.h5, the checkpoint of the run in DIR in compact form (particle kinematics in single
+      precision, no contact list or integrator history; a tenth of the size): copied to
+      NEWDIR/checkpoint.h5 on another machine, 'run --resume NEWDIR' continues the run from it, not
+      bit for bit, its eruption analysis starting afresh
   freeboard check CASE.toml
       validate a case file and report every problem; writes nothing
   freeboard defaults
@@ -212,6 +219,22 @@ int resume_run(const Arguments& arguments, const std::string& command_line) {
   return freeboard::app::run_case(config, options);
 }
 
+// `freeboard checkpoint compact DIR OUT.h5` (io/compact_checkpoint.hpp); prints key=value lines.
+int compact_checkpoint(const Arguments& arguments) {
+  FREEBOARD_CHECK(arguments.positional.size() == 3 && arguments.positional[0] == "compact", CaseError,
+                  "command line: 'checkpoint' takes 'compact DIR OUT.h5'; see freeboard --help");
+  const std::filesystem::path checkpoint = std::filesystem::path(arguments.positional[1]) / "checkpoint.h5";
+  const std::filesystem::path compact = arguments.positional[2];
+  FREEBOARD_CHECK(std::filesystem::exists(checkpoint), CaseError,
+                  "checkpoint compact: no checkpoint '" << checkpoint.string()
+                                                         << "' (a run writes it at output.checkpoint_interval, at its end and when stopped)");
+  freeboard::io::write_compact_checkpoint(checkpoint, compact);
+  std::printf("checkpoint=%s\ncompact=%s\ncheckpoint_bytes=%lld\ncompact_bytes=%lld\n", checkpoint.string().c_str(),
+              compact.string().c_str(), static_cast<long long>(std::filesystem::file_size(checkpoint)),
+              static_cast<long long>(std::filesystem::file_size(compact)));
+  return 0;
+}
+
 int dispatch(int argc, char** argv) {
   const std::string command = argc > 1 ? argv[1] : "--help";
   if (command == "--help" || command == "-h" || command == "help") {
@@ -232,6 +255,7 @@ int dispatch(int argc, char** argv) {
     return 0;
   }
   if (command == "run" && !arguments.resume.empty()) return resume_run(arguments, joined(argc, argv));
+  if (command == "checkpoint") return compact_checkpoint(arguments);
   if (command == "check" || command == "run") {
     FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
                     "command line: '" << command << "' takes exactly one case file; see freeboard --help");

@@ -79,6 +79,7 @@ ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casef
                                         saved.loop.counters.at("forces_are_current") != 0);
   if (has_gas)
     resumed.simulation->restore_gas(io::read_gas_checkpoint(file.root().open_group("checkpoint"), gas_grid_from(config)));
+  if (has_gas && saved.is_compact) resumed.simulation->refresh_particle_forcing();
   if (resumed.simulation->has_bubble_tracker())
     resumed.simulation->restore_bubble_tracks(io::read_bubble_checkpoint(file.root().open_group("checkpoint")));
   // Averages with another start time begin afresh (case_to_resume lets the start time change).
@@ -90,6 +91,7 @@ ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casef
     resumed.simulation->restore_tracers(
         io::read_tracer_checkpoint(file.root().open_group("checkpoint"), resumed.simulation->tracers().names()));
   resumed.loop = saved.loop;
+  resumed.is_from_compact_checkpoint = saved.is_compact;
   return resumed;
 }
 

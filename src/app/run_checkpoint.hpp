@@ -40,11 +40,13 @@ casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const Che
                                     const casefile::CaseConfig* given);
 
 // Rebuilds the Simulation of `config` from the checkpoint file `path` and returns it with the time
-// loop's state. `config` must be the case the checkpoint was written with (up to what case_to_resume
+// loop's state. A compact checkpoint (io/compact_checkpoint.hpp) gives the same state up to its
+// rounding, with the particle forcing recomputed from the restored gas. `config` must be the case the checkpoint was written with (up to what case_to_resume
 // lets change).
 struct ResumedRun {
   std::unique_ptr<Simulation> simulation;
   io::TimeLoopState loop;
+  bool is_from_compact_checkpoint = false;
 };
 ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casefile::CaseConfig& config);
 

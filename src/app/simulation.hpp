@@ -62,6 +62,9 @@ class Simulation {
   // Replace the gas or tracer state by a checkpointed one.
   void restore_gas(flow::FlowState state) { m_coupled->gas().state() = std::move(state); }
   void restore_tracers(const scalar::TracerCheckpoint& checkpoint) { m_tracers->restore(checkpoint); }
+  // The particle forcing from the current gas state (only when has_gas()): after restore_gas from a
+  // checkpoint that kept no forcing.
+  void refresh_particle_forcing() { m_coupled->refresh_particle_forcing(); }
   // Simulated time of one time-loop step [s].
   double step_length() const { return m_step_length; }
   double time() const { return dem().time(); }

@@ -1,10 +1,11 @@
 // snapshot_series: the saved snapshots of a run, in order, and the case that wrote them; what every
 // `freeboard analyse` form reads first.
 //
-// The snapshots are DIR/particles_NNNNNN.h5 from 0 up to the first missing number, or, for the analyses
+// The snapshots are DIR/particles_NNNNNN.h5 from the lowest number present (0, unless the run was
+// resumed from a compact checkpoint on another machine) up to the first missing number, or, for the analyses
 // that need the gas alone, the gas frames DIR/gas_NNNNNN.h5 when the run wrote any (output.
 // gas_frame_interval: denser in time, a twentieth of the size); the case is the one stored in the first
-// of them (/run/case_text). A directory without snapshot 0, or a particle-only run
+// of them (/run/case_text). A directory without snapshots, or a particle-only run
 // (run.model = "dem", no /gas), is bad input (CaseError naming the directory). Deliberately not here:
 // reading the fields of each snapshot (io/gas_fields.hpp, io/particle_snapshot.hpp).
 #pragma once

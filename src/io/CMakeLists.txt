@@ -8,6 +8,7 @@ add_library(freeboard_io STATIC
   provenance.cpp
   particle_snapshot.cpp
   dem_checkpoint.cpp
+  compact_checkpoint.cpp
   gas_checkpoint.cpp
   grid_datasets.cpp
   average_fields.cpp

@@ -135,6 +135,42 @@ dem::Particles read_particles(const Group& checkpoint) {
   return particles;
 }
 
+void write_compact_particles(const Group& checkpoint, const dem::Particles& particles) {
+  const Group group = checkpoint.create_group("particles");
+  write_int64_attribute(group, "count", std::int64_t(particles.size()));
+  write_int64_attribute(group, "n_history_levels", 0);
+  write_compressed_dataset(group, "id", particles.id, per_particle("1"));
+  write_compressed_dataset(group, "species", particles.species, per_particle("1"));
+  write_compressed_dataset(group, "radius", particles.radius, per_particle("m"));
+  write_compressed_dataset(group, "mass", particles.mass, per_particle("kg"));
+  write_single_precision_dataset(group, "position", particles.position, per_particle("m"));
+  write_single_precision_dataset(group, "velocity", particles.velocity, per_particle("m/s"));
+  write_single_precision_dataset(group, "angular_velocity", particles.angular_velocity, per_particle("rad/s"));
+}
+
+dem::Particles read_compact_particles(const Group& checkpoint) {
+  const Group group = checkpoint.open_group("particles");
+  const std::size_t count = read_count(group);
+  dem::Particles particles;
+  particles.id = read_uint32_dataset(group, "id");
+  check_rows(particles.id.size(), count, group, "id");
+  particles.species = read_uint16_dataset(group, "species");
+  check_rows(particles.species.size(), count, group, "species");
+  particles.radius = read_double_dataset(group, "radius");
+  check_rows(particles.radius.size(), count, group, "radius");
+  particles.mass = read_double_dataset(group, "mass");
+  check_rows(particles.mass.size(), count, group, "mass");
+  particles.position = read_single_precision_vec3_dataset(group, "position");
+  check_rows(particles.position.size(), count, group, "position");
+  particles.velocity = read_single_precision_vec3_dataset(group, "velocity");
+  check_rows(particles.velocity.size(), count, group, "velocity");
+  particles.angular_velocity = read_single_precision_vec3_dataset(group, "angular_velocity");
+  check_rows(particles.angular_velocity.size(), count, group, "angular_velocity");
+  particles.force.assign(count, Vec3{});
+  particles.torque.assign(count, Vec3{});
+  return particles;
+}
+
 void write_contacts(const Group& checkpoint, std::span<const dem::ContactRecord> contacts) {
   const Group group = checkpoint.create_group("contacts");
   std::vector<dem::ParticleId> first;
@@ -227,6 +263,16 @@ void write_dem_checkpoint(const File& file, const dem::Particles& particles,
   if (!neighbour_reference_position.empty()) write_neighbour_reference(checkpoint, neighbour_reference_position);
 }
 
+void write_compact_dem_checkpoint(const File& file, const dem::Particles& particles, const TimeLoopState& loop) {
+  const Group checkpoint = file.root().create_group("checkpoint");
+  write_int64_attribute(checkpoint, "compact", 1);
+  write_double_attribute(checkpoint, "time", loop.time);
+  write_int64_attribute(checkpoint, "step", loop.step);
+  write_int64_attribute(checkpoint, "n_steps_since_sort", loop.n_steps_since_sort);
+  write_counters(checkpoint, loop.counters);
+  write_compact_particles(checkpoint, particles);
+}
+
 DemCheckpoint read_dem_checkpoint(const File& file) {
   const Group checkpoint = file.root().open_group("checkpoint");
   DemCheckpoint state;
@@ -234,6 +280,16 @@ DemCheckpoint read_dem_checkpoint(const File& file) {
   state.loop.step = read_int64_attribute(checkpoint, "step");
   state.loop.n_steps_since_sort = read_int64_attribute(checkpoint, "n_steps_since_sort");
   state.loop.counters = read_counters(checkpoint);
+  state.is_compact = has_attribute(checkpoint.id(), checkpoint.describe(), "compact") &&
+                     read_int64_attribute(checkpoint, "compact") == 1;
+  if (state.is_compact) {
+    state.particles = read_compact_particles(checkpoint);
+    // The neighbour list is built afresh around the stored positions (floats already: exact).
+    state.neighbour_reference_position.reserve(3 * state.particles.size());
+    for (const Vec3& position : state.particles.position)
+      for (int a = 0; a < 3; ++a) state.neighbour_reference_position.push_back(float(position[a]));
+    return state;
+  }
   state.particles = read_particles(checkpoint);
   state.contacts = read_contacts(checkpoint);
   state.neighbour_reference_position = read_neighbour_reference(checkpoint);

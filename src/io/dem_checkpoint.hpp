@@ -10,6 +10,15 @@
 // The gas forcing held over the DEM sub-steps (dem::LinearForcing) is stored with the particles.
 // Everything lives below /checkpoint (layout in src/io/README.md), beside /checkpoint/gas.
 //
+// A compact DEM checkpoint (io/compact_checkpoint.hpp) keeps of the particles only what a run cannot
+// do without: id, species, radius and mass (compressed) and the position, velocity and angular velocity
+// rounded to single precision (their relative change at most 6e-8; at the reference bed's 0.5 m a
+// position moves by at most 0.03 um, 1 % of its deepest contact overlap of 3 um). No forces, histories,
+// gas forcing, contacts or neighbour reference: the run resumed from it recomputes the forces, starts
+// the Adams-Bashforth history afresh (as at t = 0) and its tangential springs at zero, and builds its
+// neighbour list around the stored positions (the reader returns them as the reference). /checkpoint
+// then carries the attribute `compact` = 1.
+//
 // Deliberately not here: the gas state (io/gas_checkpoint.hpp), the decision when to checkpoint, and
 // the check that a restart uses the same case (src/app compares /run/case_text).
 #pragma once
@@ -43,6 +52,7 @@ struct DemCheckpoint {
   // The neighbour list's reference positions (x, y, z per slot, float): restoring them makes the
   // restarted run rebuild its list at the same steps as the uninterrupted one (dem/neighbour_list.hpp).
   std::vector<float> neighbour_reference_position;
+  bool is_compact = false;   // read from a compact checkpoint: forces, histories and contacts are empty
 };
 
 // Writes group /checkpoint (particles, contacts, loop state) into an open file.
@@ -50,7 +60,11 @@ void write_dem_checkpoint(const File& file, const dem::Particles& particles,
                           std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop,
                           std::span<const float> neighbour_reference_position = {});
 
-// Reads group /checkpoint of an open file; throws IoError on missing or inconsistent data.
+// Writes group /checkpoint of a compact checkpoint (particles and loop state only) into an open file.
+void write_compact_dem_checkpoint(const File& file, const dem::Particles& particles, const TimeLoopState& loop);
+
+// Reads group /checkpoint of an open file, compact or not (force and torque of a compact one are zero);
+// throws IoError on missing or inconsistent data.
 DemCheckpoint read_dem_checkpoint(const File& file);
 
 // Writes the checkpoint file `path` atomically: /run plus /checkpoint.

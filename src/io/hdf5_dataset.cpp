@@ -23,22 +23,39 @@ void write_annotation(hid_t dataset, const std::string& where, const Annotation&
   write_string_attribute(dataset, where, "location", annotation.location);
 }
 
-// Creates dataset `name` of the given shape (rank 0 = scalar) and fills it from `data` in memory type `type`.
+// How a dataset is laid out in the file: contiguous, or in deflated chunks (compact checkpoints).
+enum class Layout { contiguous, compressed };
+
+// Rows per chunk of a compressed dataset: 2^16 rows (0.8 MB of N x 3 doubles) keeps the deflate
+// window busy without holding a whole particle array twice.
+constexpr hsize_t rows_per_chunk = 65536;
+
+// Creates dataset `name` of the given shape (rank 0 = scalar) in file type `file_type` and fills it from
+// `data` in memory type `type` (HDF5 converts, e.g. double to float).
 void write_array(const Group& group, const std::string& name, hid_t type, const void* data, int rank,
-                 std::array<hsize_t, 4> dims, const Annotation& annotation) {
+                 std::array<hsize_t, 4> dims, const Annotation& annotation, Layout layout = Layout::contiguous,
+                 hid_t file_type = H5I_INVALID_HID) {
   const std::string where = group.describe(name);
   const Handle properties(checked_id(H5Pcreate(H5P_DATASET_CREATE), "create dataset properties for", where),
                           H5Pclose);
   check_hdf5(H5Pset_obj_track_times(properties.get(), false), "disable time tracking for", where);
+  // An empty selection needs no buffer, and an empty std::vector may not have one.
+  const bool is_empty = rank > 0 && std::find(dims.begin(), dims.begin() + rank, hsize_t(0)) != dims.begin() + rank;
+  if (layout == Layout::compressed && rank > 0 && !is_empty) {
+    std::array<hsize_t, 4> chunk = dims;
+    chunk[0] = std::min(dims[0], rows_per_chunk);
+    check_hdf5(H5Pset_chunk(properties.get(), rank, chunk.data()), "set the chunks of", where);
+    check_hdf5(H5Pset_shuffle(properties.get()), "set the byte shuffle of", where);
+    check_hdf5(H5Pset_deflate(properties.get(), 6), "set the deflate filter of", where);
+  }
   const Handle space(checked_id(rank == 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(rank, dims.data(), nullptr),
                                 "create the dataspace of", where),
                      H5Sclose);
-  const Handle dataset(checked_id(H5Dcreate2(group.id(), name.c_str(), type, space.get(), H5P_DEFAULT,
+  const hid_t stored_type = file_type == H5I_INVALID_HID ? type : file_type;
+  const Handle dataset(checked_id(H5Dcreate2(group.id(), name.c_str(), stored_type, space.get(), H5P_DEFAULT,
                                              properties.get(), H5P_DEFAULT),
                                   "create dataset", where),
                        H5Dclose);
-  // An empty selection needs no buffer, and an empty std::vector may not have one.
-  const bool is_empty = rank > 0 && std::find(dims.begin(), dims.begin() + rank, hsize_t(0)) != dims.begin() + rank;
   if (!is_empty) {
     check_hdf5(H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write dataset", where);
   }
@@ -46,8 +63,8 @@ void write_array(const Group& group, const std::string& name, hid_t type, const 
 }
 
 void write_rows(const Group& group, const std::string& name, hid_t type, const void* data, std::size_t n_rows,
-                const Annotation& annotation) {
-  write_array(group, name, type, data, 1, {hsize_t(n_rows), 0, 0, 0}, annotation);
+                const Annotation& annotation, Layout layout = Layout::contiguous) {
+  write_array(group, name, type, data, 1, {hsize_t(n_rows), 0, 0, 0}, annotation, layout);
 }
 
 struct OpenDataset {
@@ -127,6 +144,27 @@ void write_dataset(const Group& group, const std::string& name, std::span<const 
   write_array(group, name, H5T_NATIVE_DOUBLE, values.data(), 2, {hsize_t(values.size()), 3, 0, 0}, annotation);
 }
 
+void write_compressed_dataset(const Group& group, const std::string& name, std::span<const double> values,
+                              const Annotation& annotation) {
+  write_rows(group, name, H5T_NATIVE_DOUBLE, values.data(), values.size(), annotation, Layout::compressed);
+}
+
+void write_compressed_dataset(const Group& group, const std::string& name, std::span<const std::uint32_t> values,
+                              const Annotation& annotation) {
+  write_rows(group, name, H5T_NATIVE_UINT32, values.data(), values.size(), annotation, Layout::compressed);
+}
+
+void write_compressed_dataset(const Group& group, const std::string& name, std::span<const std::uint16_t> values,
+                              const Annotation& annotation) {
+  write_rows(group, name, H5T_NATIVE_UINT16, values.data(), values.size(), annotation, Layout::compressed);
+}
+
+void write_single_precision_dataset(const Group& group, const std::string& name, std::span<const Vec3> values,
+                                    const Annotation& annotation) {
+  write_array(group, name, H5T_NATIVE_DOUBLE, values.data(), 2, {hsize_t(values.size()), 3, 0, 0}, annotation,
+              Layout::compressed, H5T_NATIVE_FLOAT);
+}
+
 void write_shaped_dataset(const Group& group, const std::string& name, std::span<const double> values,
                           std::span<const std::size_t> shape, const Annotation& annotation) {
   FREEBOARD_ASSERT(shape.size() >= 1 && shape.size() <= 4);
@@ -188,6 +226,14 @@ std::vector<double> read_shaped_dataset(const Group& group, const std::string& n
   std::vector<double> values(n_values);
   if (n_values > 0)
     check_hdf5(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "read dataset", where);
+  return values;
+}
+
+std::vector<Vec3> read_single_precision_vec3_dataset(const Group& group, const std::string& name) {
+  const OpenDataset opened = open_dataset(group, name, 2, 3);
+  check_stored_type(opened.type.get(), H5T_NATIVE_FLOAT, "dataset " + group.describe(name));
+  std::vector<Vec3> values(opened.n_rows);
+  read_all(opened, H5T_NATIVE_DOUBLE, values.data(), group.describe(name));
   return values;
 }
 

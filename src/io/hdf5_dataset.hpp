@@ -11,9 +11,15 @@
 // Readers check the stored type class, size and signedness and the rank against what they are asked
 // for and throw IoError (naming file and dataset) on any mismatch: no silent conversions.
 //
+// The one exception to native storage is the compact checkpoint (io/compact_checkpoint.hpp), which
+// carries a run to another machine in a file small enough to keep with the code: its writers store
+// datasets chunked, byte-shuffled and deflated, and its particle kinematics as single-precision floats
+// (each value rounded to the nearest float, a relative change of at most 2^-24 = 6e-8), read back
+// into doubles by read_single_precision_vec3_dataset alone, so that no other reader converts silently.
+//
 // Deliberately not here: reading shaped datasets back (only Python's analysis/ reads them), partial
-// (hyperslab) reads and writes, chunking and compression; datasets
-// are small enough (one value per particle or cell) to be written contiguously in one call.
+// (hyperslab) reads and writes; datasets are small enough (one value per particle or cell) to be
+// written in one call.
 #pragma once
 
 #include <cstdint>
@@ -57,6 +63,17 @@ void write_dataset(const Group& group, const std::string& name, std::span<const 
 void write_string_dataset(const Group& group, const std::string& name, const std::string& text,
                           const Annotation& annotation);
 
+// Compressed rank-1 datasets (chunked, shuffled, deflated), read back by the ordinary readers.
+void write_compressed_dataset(const Group& group, const std::string& name, std::span<const double> values,
+                              const Annotation& annotation);
+void write_compressed_dataset(const Group& group, const std::string& name, std::span<const std::uint32_t> values,
+                              const Annotation& annotation);
+void write_compressed_dataset(const Group& group, const std::string& name, std::span<const std::uint16_t> values,
+                              const Annotation& annotation);
+// Writes an N x 3 dataset of single-precision floats (each value rounded to the nearest float), compressed.
+void write_single_precision_dataset(const Group& group, const std::string& name, std::span<const Vec3> values,
+                                    const Annotation& annotation);
+
 std::vector<double> read_double_dataset(const Group& group, const std::string& name);
 // Reads a dataset written by write_shaped_dataset; throws IoError unless its shape is `shape`.
 std::vector<double> read_shaped_dataset(const Group& group, const std::string& name, std::span<const std::size_t> shape);
@@ -65,6 +82,8 @@ std::vector<std::uint32_t> read_uint32_dataset(const Group& group, const std::st
 std::vector<std::uint16_t> read_uint16_dataset(const Group& group, const std::string& name);
 std::vector<std::int64_t> read_int64_dataset(const Group& group, const std::string& name);
 std::vector<Vec3> read_vec3_dataset(const Group& group, const std::string& name);
+// Reads an N x 3 dataset of single-precision floats (write_single_precision_dataset) into doubles.
+std::vector<Vec3> read_single_precision_vec3_dataset(const Group& group, const std::string& name);
 std::vector<std::string> read_string_array_dataset(const Group& group, const std::string& name);
 std::string read_string_dataset(const Group& group, const std::string& name);
 

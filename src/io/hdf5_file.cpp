@@ -111,6 +111,12 @@ bool Group::has(const std::string& name) const {
   return exists > 0;
 }
 
+void copy_object(const Group& source, const std::string& name, const Group& destination) {
+  FREEBOARD_CHECK(source.has(name), IoError, "HDF5 object " << source.describe(name) << " does not exist");
+  check_hdf5(H5Ocopy(source.id(), name.c_str(), destination.id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+             "copy " + source.describe(name) + " to", destination.describe(name));
+}
+
 File::File(Handle file, std::filesystem::path path) : m_file(std::move(file)), m_path(std::move(path)) {
   Handle root(checked_id(H5Gopen2(m_file.get(), "/", H5P_DEFAULT), "open the root group of",
                          file_description(m_path)),

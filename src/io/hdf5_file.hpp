@@ -83,6 +83,10 @@ class Group {
   std::string m_object_path;
 };
 
+// Copies object `name` below `source` (a group with everything in it, or a dataset) to the same name
+// below `destination`, which may be in another file; the copy keeps the stored types and layout.
+void copy_object(const Group& source, const std::string& name, const Group& destination);
+
 // An open HDF5 file and its root group.
 class File {
  public:

@@ -209,6 +209,26 @@ set +e
 code=$?
 set -e
 [ "$code" -eq 2 ] || fail "resume without a checkpoint: exit code $code, expected 2"
+# checkpoint compact: the run's checkpoint in compact form, which a run in another folder resumes from
+# to the same end; a folder without a checkpoint, or a wrong form, is bad input with nothing written.
+"$freeboard" checkpoint compact "$work/long" "$work/compact.h5" > "$work/compact.txt" || fail "checkpoint compact failed"
+grep -q "^compact_bytes=" "$work/compact.txt" || fail "checkpoint compact: no compact_bytes= line"
+mkdir "$work/carried" && cp "$work/compact.h5" "$work/carried/checkpoint.h5"
+"$freeboard" run "$work/shorter.toml" --resume "$work/carried" --quiet > "$work/carried.txt" 2> "$work/stderr.txt" ||
+  fail "resume from a compact checkpoint failed"
+grep -q "compact checkpoint" "$work/stderr.txt" || fail "resume from a compact checkpoint: no note that it is not bit for bit"
+carried_to=$(sed -n 's/^simulated_time_s=//p' "$work/carried.txt")
+[ "$carried_to" = "$resumed_to" ] || fail "carried run ended at $carried_to s, the resumed one at $resumed_to s"
+for form in "compact $work/nothing-here $work/x.h5" "compact $work/long" "expand $work/long $work/x.h5"; do
+  set +e
+  # shellcheck disable=SC2086
+  "$freeboard" checkpoint $form 2> "$work/stderr.txt" > /dev/null
+  code=$?
+  set -e
+  [ "$code" -eq 2 ] || fail "checkpoint $form: exit code $code, expected 2"
+  [ ! -e "$work/x.h5" ] || fail "checkpoint $form: wrote a file"
+done
+grep -q "checkpoint' takes 'compact DIR OUT.h5'" "$work/stderr.txt" || fail "checkpoint with a wrong form: no usage in the message"
 # A failing health check (here the Courant limit, crossed as the jet ramps up) stops the run with
 # exit code 1 and a message naming the limit, and keeps the last good checkpoint.
 cat > "$work/failing.toml" <<'TOML'

@@ -5,6 +5,7 @@ freeboard_add_tests(test_unit_io LABEL unit
     test_provenance.cpp
     test_particle_snapshot.cpp
     test_dem_checkpoint.cpp
+    test_compact_checkpoint.cpp
     test_xdmf_series.cpp
     test_dem_restart.cpp
     test_gas_output.cpp
