@@ -8,6 +8,9 @@
 # folder) with the log output/paper-bed/jet-NAME.log, or is settle: cases/paper-bed/settle.toml, the bed
 # every jet case starts from, with the log output/paper-bed/settle.log. The run folder is the case's
 # output.directory.
+# A run whose folder has no checkpoint but whose compact checkpoint was committed in carry/ (a new
+# machine: output/ is never committed; scripts/carry-runs.sh, src/io/compact_checkpoint.hpp) is
+# resumed from that: it continues the same state, not bit for bit, its gas frames numbered on.
 # The binary is copied first, so that rebuilding build/ while the queue runs does not touch it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -47,12 +50,21 @@ for name in "${names[@]}"; do
     echo "run=${name} state=finished"
     continue
   fi
-  if [ -f "$directory/checkpoint.h5" ]; then
-    arguments=("$case_file" --resume "$directory")
-  else
-    arguments=("$case_file")
+  state=started
+  carried="carry/${directory#output/}.h5"
+  if [ ! -f "$directory/checkpoint.h5" ] && [ -f "$carried" ]; then
+    mkdir -p "$directory"
+    cp "$carried" "$directory/checkpoint.h5"
+    state=carried
+  elif [ -f "$directory/checkpoint.h5" ]; then
+    state=resumed
   fi
-  echo "run=${name} state=$([ -f "$directory/checkpoint.h5" ] && echo resumed || echo started) threads=$threads"
+  if [ "$state" = started ]; then
+    arguments=("$case_file")
+  else
+    arguments=("$case_file" --resume "$directory")
+  fi
+  echo "run=${name} state=$state threads=$threads"
   OMP_WAIT_POLICY=passive "$binary" run "${arguments[@]}" --threads "$threads" --quiet >> "$log" 2>&1 &
   child=$!
   wait "$child" || { echo "paper-bed-runs: ${name} ended with an error, see $log" >&2; rm -f "$binary"; exit 1; }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One working session of the reference-bed runs (issues 5 and 7) on the project's 2-core machine,
 # keeping both cores busy. On a machine without the settled bed (a fresh checkout: output/ is never
-# committed) it first settles it (cases/paper-bed/settle.toml, two threads). The velocity runs named
+# committed) it first settles it (cases/paper-bed/settle.toml, two threads), unless the long run alone
+# is to run and continues from a checkpoint (its own, or the compact one committed in carry/). The velocity runs named
 # on the command line then run side by side on one core each (two single-thread runs go about 1.2
 # times as fast as one after the other on two threads, cases/paper-bed/README.md); when the first of
 # them reaches its end, the long 5.64 m/s run takes the free core; when all have, the long run runs on
@@ -53,8 +54,11 @@ wait_for_one() {   # wait_for_one: waits for a queue to end, stops the session i
   unset "queue_of[$ended]"
 }
 
-# Every jet case starts from the settled bed (particles.initial_bed).
-if [ ! -f output/paper-bed/settle/final.h5 ]; then
+# Every jet case starts from the settled bed (particles.initial_bed), unless it continues: the long
+# run alone, carried over from its committed compact checkpoint (carry/, scripts/carry-runs.sh) or
+# resumed from its own, needs none.
+long_run_continues() { [ -f carry/paper-bed/jet-5.64.h5 ] || [ -f output/paper-bed/jet-5.64/checkpoint.h5 ]; }
+if [ ! -f output/paper-bed/settle/final.h5 ] && { [ $# -gt 0 ] || ! long_run_continues; }; then
   start 2 settle
   wait_for_one
   finished settle || { echo "session=stopping: settle stopped before its end"; stop_all; }

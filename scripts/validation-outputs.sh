@@ -9,9 +9,11 @@
 # or beside them, it reads only finished files)
 #        scripts/validation-outputs.sh [BINARY] --progress
 # The issue 7 outputs of the long 5.64 m/s run as it stands, stopped at a session's end (so that its
-# gas frames are complete up to its checkpoint), into docs/validation/progress/ and
-# docs/paper-bed/progress/: the state of the run that a session commits, which survives the loss of
-# the machine's output/ (docs/validation.md).
+# gas frames are complete up to its checkpoint), into docs/validation/progress/from-T/ and
+# docs/paper-bed/progress/from-T/, T the time of the run folder's first gas frame: the state of the
+# run that a session commits, which survives the loss of the machine's output/ (docs/validation.md).
+# A run carried to a new machine by its compact checkpoint (scripts/carry-runs.sh) has only the frames
+# written since, so each machine's stretch of the run, a segment, keeps its own folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 progress=0
@@ -25,6 +27,19 @@ interstitial_umf=1.86   # u_i of this bed (docs/paper-bed.md)
 out=docs/validation
 figures=docs/paper-bed
 [ -x "$freeboard" ] || { echo "validation-outputs: no binary $freeboard (make build first)" >&2; exit 2; }
+
+# The number of a run folder's first gas frame: 0, unless the run was carried over to this machine.
+first_gas_frame() {
+  local name
+  name=$(cd "$1" && ls gas_[0-9]*.h5 | sort | head -1)
+  name=${name#gas_}
+  echo $((10#${name%.h5}))
+}
+# The time of gas frame NUMBER of run folder RUN [s]: gas_frame_time RUN NUMBER.
+gas_frame_time() {
+  $python -c "import sys; sys.path.insert(0, 'analysis'); from freeboard_h5 import read_gas_time; print(read_gas_time(sys.argv[1]))" \
+    "$(printf "%s/gas_%06d.h5" "$1" "$2")"
+}
 
 # The eruption table and release classes of one jet velocity's run (analyse eruptions).
 eruption_table() {
@@ -51,12 +66,13 @@ issue_7_outputs() {
   # The paper's dome statement on every eruption: the gas along the dome in the last frame before t_e.
   echo "eruption,eruption_time_s,frame_time_s,dome_cells,mean_speed_m_per_s,speed_variation,mean_angle_to_radial_deg" \
     > "$out/dome-velocity-jet-5.64.csv"
-  frame_time() { $python -c "import sys; sys.path.insert(0, 'analysis'); from freeboard_h5 import read_gas_time; print(read_gas_time('$run/gas_$1.h5'))"; }
-  first_frame_time=$(frame_time 000000)
-  frame_interval=$($python -c "print($(frame_time 000001) - $first_frame_time)")
+  local first_frame
+  first_frame=$(first_gas_frame "$run")
+  first_frame_time=$(gas_frame_time "$run" "$first_frame")
+  frame_interval=$($python -c "print($(gas_frame_time "$run" $((first_frame + 1))) - $first_frame_time)")
   tail -n +2 "$run/from-snapshots/eruptions.csv" | while IFS=, read -r eruption track time rest; do
-    frame=$($python -c "print(round(($time - $first_frame_time) / $frame_interval) - 1)")
-    [ "$frame" -ge 0 ] || continue
+    frame=$($python -c "print($first_frame + round(($time - $first_frame_time) / $frame_interval) - 1)")
+    [ "$frame" -ge "$first_frame" ] || continue
     values=$($python analysis/dome_velocity.py "$(printf "%s/gas_%06d.h5" "$run" "$frame")" "/tmp/dome-velocity-$eruption")
     value() { echo "$values" | grep "^$1=" | cut -d= -f2; }
     echo "$eruption,$time,$(value time_s),$(value dome_cells),$(value mean_speed_m_per_s),$(value speed_variation),$(value mean_angle_to_radial_deg)" \
@@ -74,7 +90,9 @@ if [ "$progress" = 1 ]; then
     exit 2
   fi
   [ -f output/paper-bed/jet-5.64/checkpoint.h5 ] || { echo "validation-outputs: no long run in output/paper-bed/jet-5.64" >&2; exit 2; }
-  out=docs/validation/progress figures=docs/paper-bed/progress
+  run=output/paper-bed/jet-5.64
+  segment=from-$(printf %.3f "$(gas_frame_time "$run" "$(first_gas_frame "$run")")")s
+  out=docs/validation/progress/$segment figures=docs/paper-bed/progress/$segment
   mkdir -p "$out" "$figures"
   eruption_table 5.64
   issue_7_outputs

@@ -22,3 +22,7 @@ freeboard_add_tests(test_regression_paper_bed LABEL regression
 add_test(NAME regression:paper-bed-session
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bed_session_test.sh ${PROJECT_SOURCE_DIR}/scripts/paper-bed-session.sh)
 set_tests_properties(regression:paper-bed-session PROPERTIES LABELS regression)
+# How a run is picked up: its own checkpoint, else the compact one carried in carry/, else a fresh start.
+add_test(NAME regression:paper-bed-runs-carry
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bed_runs_carry_test.sh ${PROJECT_SOURCE_DIR}/scripts/paper-bed-runs.sh)
+set_tests_properties(regression:paper-bed-runs-carry PROPERTIES LABELS regression)

@@ -3,7 +3,7 @@
 # scripts/paper-bed-runs.sh that sleeps instead of simulating: the bed is settled first where it is
 # missing, both cores stay busy (the long run starts on the free core when the first velocity run
 # ends, and on both when the second does), a SIGTERM stops every run, and a failed run stops the
-# session with exit code 1.
+# session with exit code 1; a long run carried over in carry/ needs no settled bed.
 # Usage: paper_bed_session_test.sh SESSION_SCRIPT
 set -euo pipefail
 session_script="$1"
@@ -89,7 +89,16 @@ DURATION_settle=0.5 DURATION_5_64_long=0.5 bash "$root/scripts/paper-bed-session
 expect "settle first, then the long run alone" \
   "$(printf 'start settle 2\nfinish settle\nstart 5.64-long 2\nfinish 5.64-long')" "$(cat "$root/events")"
 
-# 6. A velocity that is not one of the runs: exit code 2, nothing started.
+# 6. A fresh checkout whose long run was carried over (its compact checkpoint in carry/): no settle,
+#    the long run continues on two threads at once.
+fresh
+rm -rf "$root/output/paper-bed/settle"
+mkdir -p "$root/carry/paper-bed" && touch "$root/carry/paper-bed/jet-5.64.h5"
+DURATION_5_64_long=0.5 bash "$root/scripts/paper-bed-session.sh" > /dev/null
+expect "carried long run: no settle" "$(printf 'start 5.64-long 2\nfinish 5.64-long')" "$(cat "$root/events")"
+rm -rf "$root/carry"
+
+# 7. A velocity that is not one of the runs: exit code 2, nothing started.
 fresh
 code=0
 bash "$root/scripts/paper-bed-session.sh" 4.2 > /dev/null 2>&1 || code=$?
