@@ -69,8 +69,8 @@ usage:
       in DIR (its snapshots if it wrote none), with the case's [eruptions] keys unless given; U is the
       interstitial velocity at minimum fluidisation for alpha = u_b/U; writes OUT (default DIR/from-snapshots/)
   freeboard checkpoint compact DIR OUT.h5
-      write OUT.h5, the checkpoint of the run in DIR in compact form (particle kinematics in single
-      precision, no contact list or integrator history; a tenth of the size): copied to
+      write OUT.h5, the checkpoint of the run in DIR in compact form (particle kinematics and springs
+      in single precision, no forces or integrator history; a seventh of the size): copied to
       NEWDIR/checkpoint.h5 on another machine, 'run --resume NEWDIR' continues the run from it, not
       bit for bit, its eruption analysis starting afresh
   freeboard check CASE.toml

@@ -3,6 +3,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/dem_checkpoint.hpp"
+#include "io/hdf5_dataset.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace freeboard::io {
@@ -16,11 +17,12 @@ void write_compact_checkpoint(const std::filesystem::path& checkpoint, const std
   const Group source_checkpoint = source.root().open_group("checkpoint");
   write_hdf5_atomically(compact, [&](const File& file) {
     copy_object(source.root(), "run", file.root());
-    write_compact_dem_checkpoint(file, saved.particles, saved.loop);
+    write_compact_dem_checkpoint(file, saved.particles, saved.contacts, saved.loop);
     const Group compact_checkpoint = file.root().open_group("checkpoint");
-    // The solver states beside the particles' (app/run_checkpoint.cpp), each present or not.
+    // The solver states beside the particles' (app/run_checkpoint.cpp), each present or not: exact,
+    // compressed (the 2D bed's z velocities and the tracer's empty cells are zeros).
     for (const char* state : {"gas", "bubbles", "averages", "tracers"})
-      if (source_checkpoint.has(state)) copy_object(source_checkpoint, state, compact_checkpoint);
+      if (source_checkpoint.has(state)) copy_compressed(source_checkpoint, state, compact_checkpoint);
   });
 }
 

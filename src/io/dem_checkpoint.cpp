@@ -190,14 +190,32 @@ void write_contacts(const Group& checkpoint, std::span<const dem::ContactRecord>
   write_dataset(group, "tangential_displacement", tangential_displacement, per_contact("m"));
 }
 
-std::vector<dem::ContactRecord> read_contacts(const Group& checkpoint) {
+// The contact records of a compact checkpoint: ids compressed, springs in single precision.
+void write_compact_contacts(const Group& checkpoint, std::span<const dem::ContactRecord> contacts) {
+  const Group group = checkpoint.create_group("contacts");
+  std::vector<dem::ParticleId> first, second;
+  std::vector<Vec3> tangential_displacement;
+  for (const dem::ContactRecord& contact : contacts) {
+    first.push_back(contact.first);
+    second.push_back(contact.second);
+    tangential_displacement.push_back(contact.tangential_displacement);
+  }
+  write_int64_attribute(group, "count", std::int64_t(contacts.size()));
+  write_compressed_dataset(group, "first", first, per_contact("1"));
+  write_compressed_dataset(group, "second", second, per_contact("1"));
+  write_single_precision_dataset(group, "tangential_displacement", tangential_displacement, per_contact("m"));
+}
+
+std::vector<dem::ContactRecord> read_contacts(const Group& checkpoint, bool is_compact) {
   const Group group = checkpoint.open_group("contacts");
   const std::size_t count = read_count(group);
   const std::vector<dem::ParticleId> first = read_uint32_dataset(group, "first");
   check_rows(first.size(), count, group, "first");
   const std::vector<dem::ParticleId> second = read_uint32_dataset(group, "second");
   check_rows(second.size(), count, group, "second");
-  const std::vector<Vec3> tangential_displacement = read_vec3_dataset(group, "tangential_displacement");
+  const std::vector<Vec3> tangential_displacement = is_compact
+                                                        ? read_single_precision_vec3_dataset(group, "tangential_displacement")
+                                                        : read_vec3_dataset(group, "tangential_displacement");
   check_rows(tangential_displacement.size(), count, group, "tangential_displacement");
   std::vector<dem::ContactRecord> contacts(count);
   for (std::size_t k = 0; k < count; ++k) {
@@ -263,7 +281,8 @@ void write_dem_checkpoint(const File& file, const dem::Particles& particles,
   if (!neighbour_reference_position.empty()) write_neighbour_reference(checkpoint, neighbour_reference_position);
 }
 
-void write_compact_dem_checkpoint(const File& file, const dem::Particles& particles, const TimeLoopState& loop) {
+void write_compact_dem_checkpoint(const File& file, const dem::Particles& particles,
+                                  std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop) {
   const Group checkpoint = file.root().create_group("checkpoint");
   write_int64_attribute(checkpoint, "compact", 1);
   write_double_attribute(checkpoint, "time", loop.time);
@@ -271,6 +290,7 @@ void write_compact_dem_checkpoint(const File& file, const dem::Particles& partic
   write_int64_attribute(checkpoint, "n_steps_since_sort", loop.n_steps_since_sort);
   write_counters(checkpoint, loop.counters);
   write_compact_particles(checkpoint, particles);
+  write_compact_contacts(checkpoint, contacts);
 }
 
 DemCheckpoint read_dem_checkpoint(const File& file) {
@@ -284,6 +304,7 @@ DemCheckpoint read_dem_checkpoint(const File& file) {
                      read_int64_attribute(checkpoint, "compact") == 1;
   if (state.is_compact) {
     state.particles = read_compact_particles(checkpoint);
+    state.contacts = read_contacts(checkpoint, true);
     // The neighbour list is built afresh around the stored positions (floats already: exact).
     state.neighbour_reference_position.reserve(3 * state.particles.size());
     for (const Vec3& position : state.particles.position)
@@ -291,7 +312,7 @@ DemCheckpoint read_dem_checkpoint(const File& file) {
     return state;
   }
   state.particles = read_particles(checkpoint);
-  state.contacts = read_contacts(checkpoint);
+  state.contacts = read_contacts(checkpoint, false);
   state.neighbour_reference_position = read_neighbour_reference(checkpoint);
   return state;
 }

@@ -13,10 +13,13 @@
 // A compact DEM checkpoint (io/compact_checkpoint.hpp) keeps of the particles only what a run cannot
 // do without: id, species, radius and mass (compressed) and the position, velocity and angular velocity
 // rounded to single precision (their relative change at most 6e-8; at the reference bed's 0.5 m a
-// position moves by at most 0.03 um, 1 % of its deepest contact overlap of 3 um). No forces, histories,
-// gas forcing, contacts or neighbour reference: the run resumed from it recomputes the forces, starts
-// the Adams-Bashforth history afresh (as at t = 0) and its tangential springs at zero, and builds its
-// neighbour list around the stored positions (the reader returns them as the reference). /checkpoint
+// position moves by at most 0.03 um, 1 % of its deepest contact overlap of 3 um), and the contact
+// records with their tangential springs in single precision: a settled bed's springs carry its
+// friction, and resetting them set it moving (the kinetic energy of the bed at rest changed by 93 %
+// in 10 gas steps against 0.01 % for the rounding, bench/compact-resume.sh). No forces, histories,
+// gas forcing or neighbour reference: the run resumed from it recomputes the forces, starts the
+// Adams-Bashforth history afresh (as at t = 0; 5e-6 of kinetic energy in the same test), and builds
+// its neighbour list around the stored positions (the reader returns them as the reference). /checkpoint
 // then carries the attribute `compact` = 1.
 //
 // Deliberately not here: the gas state (io/gas_checkpoint.hpp), the decision when to checkpoint, and
@@ -52,7 +55,7 @@ struct DemCheckpoint {
   // The neighbour list's reference positions (x, y, z per slot, float): restoring them makes the
   // restarted run rebuild its list at the same steps as the uninterrupted one (dem/neighbour_list.hpp).
   std::vector<float> neighbour_reference_position;
-  bool is_compact = false;   // read from a compact checkpoint: forces, histories and contacts are empty
+  bool is_compact = false;   // read from a compact checkpoint: forces and histories are empty
 };
 
 // Writes group /checkpoint (particles, contacts, loop state) into an open file.
@@ -60,10 +63,12 @@ void write_dem_checkpoint(const File& file, const dem::Particles& particles,
                           std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop,
                           std::span<const float> neighbour_reference_position = {});
 
-// Writes group /checkpoint of a compact checkpoint (particles and loop state only) into an open file.
-void write_compact_dem_checkpoint(const File& file, const dem::Particles& particles, const TimeLoopState& loop);
+// Writes group /checkpoint of a compact checkpoint (particles, contacts and loop state) into an open file.
+void write_compact_dem_checkpoint(const File& file, const dem::Particles& particles,
+                                  std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop);
 
-// Reads group /checkpoint of an open file, compact or not (force and torque of a compact one are zero);
+// Reads group /checkpoint of an open file, compact or not (force and torque of a compact one are zero,
+// its springs widened from floats);
 // throws IoError on missing or inconsistent data.
 DemCheckpoint read_dem_checkpoint(const File& file);
 

@@ -31,10 +31,9 @@ enum class Layout { contiguous, compressed };
 constexpr hsize_t rows_per_chunk = 65536;
 
 // Creates dataset `name` of the given shape (rank 0 = scalar) in file type `file_type` and fills it from
-// `data` in memory type `type` (HDF5 converts, e.g. double to float).
-void write_array(const Group& group, const std::string& name, hid_t type, const void* data, int rank,
-                 std::array<hsize_t, 4> dims, const Annotation& annotation, Layout layout = Layout::contiguous,
-                 hid_t file_type = H5I_INVALID_HID) {
+// `data` in memory type `type` (HDF5 converts, e.g. double to float); returns the open dataset.
+Handle create_array(const Group& group, const std::string& name, hid_t type, const void* data, int rank,
+                    std::array<hsize_t, 4> dims, Layout layout, hid_t file_type = H5I_INVALID_HID) {
   const std::string where = group.describe(name);
   const Handle properties(checked_id(H5Pcreate(H5P_DATASET_CREATE), "create dataset properties for", where),
                           H5Pclose);
@@ -52,14 +51,49 @@ void write_array(const Group& group, const std::string& name, hid_t type, const 
                                 "create the dataspace of", where),
                      H5Sclose);
   const hid_t stored_type = file_type == H5I_INVALID_HID ? type : file_type;
-  const Handle dataset(checked_id(H5Dcreate2(group.id(), name.c_str(), stored_type, space.get(), H5P_DEFAULT,
+  Handle dataset(checked_id(H5Dcreate2(group.id(), name.c_str(), stored_type, space.get(), H5P_DEFAULT,
                                              properties.get(), H5P_DEFAULT),
                                   "create dataset", where),
                        H5Dclose);
   if (!is_empty) {
     check_hdf5(H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write dataset", where);
   }
-  write_annotation(dataset.get(), where, annotation);
+  return dataset;
+}
+
+void write_array(const Group& group, const std::string& name, hid_t type, const void* data, int rank,
+                 std::array<hsize_t, 4> dims, const Annotation& annotation, Layout layout = Layout::contiguous,
+                 hid_t file_type = H5I_INVALID_HID) {
+  const Handle dataset = create_array(group, name, type, data, rank, dims, layout, file_type);
+  write_annotation(dataset.get(), group.describe(name), annotation);
+}
+
+// Copies every attribute of `from` to `to` as raw bytes of its own type (Freeboard's are numbers and
+// fixed-length strings). A C callback of H5Aiterate2: it reports failure by a negative return.
+herr_t copy_attribute(hid_t from, const char* name, const H5A_info_t*, void* to) {
+  const Handle attribute(H5Aopen(from, name, H5P_DEFAULT), H5Aclose);
+  if (!attribute.is_open()) return -1;
+  const Handle type(H5Aget_type(attribute.get()), H5Tclose);
+  const Handle space(H5Aget_space(attribute.get()), H5Sclose);
+  const hssize_t n_values = H5Sget_simple_extent_npoints(space.get());
+  if (!type.is_open() || !space.is_open() || n_values < 0) return -1;
+  std::vector<unsigned char> bytes(std::max<std::size_t>(std::size_t(n_values), 1) * H5Tget_size(type.get()));
+  const Handle copy(H5Acreate2(*static_cast<hid_t*>(to), name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                    H5Aclose);
+  if (!copy.is_open() || H5Aread(attribute.get(), type.get(), bytes.data()) < 0 ||
+      H5Awrite(copy.get(), type.get(), bytes.data()) < 0)
+    return -1;
+  return 0;
+}
+
+void copy_attributes(hid_t from, hid_t to, const std::string& where) {
+  check_hdf5(H5Aiterate2(from, H5_INDEX_NAME, H5_ITER_INC, nullptr, copy_attribute, &to), "copy the attributes of", where);
+}
+
+// The names of the links directly below a group, in name order.
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* names) {
+  static_cast<std::vector<std::string>*>(names)->push_back(name);
+  return 0;
 }
 
 void write_rows(const Group& group, const std::string& name, hid_t type, const void* data, std::size_t n_rows,
@@ -163,6 +197,34 @@ void write_single_precision_dataset(const Group& group, const std::string& name,
                                     const Annotation& annotation) {
   write_array(group, name, H5T_NATIVE_DOUBLE, values.data(), 2, {hsize_t(values.size()), 3, 0, 0}, annotation,
               Layout::compressed, H5T_NATIVE_FLOAT);
+}
+
+void copy_compressed(const Group& source, const std::string& name, const Group& destination) {
+  const std::string where = source.describe(name);
+  FREEBOARD_CHECK(source.has(name), IoError, "HDF5 object " << where << " does not exist");
+  const Handle object(checked_id(H5Oopen(source.id(), name.c_str(), H5P_DEFAULT), "open", where), H5Oclose);
+  if (H5Iget_type(object.get()) == H5I_GROUP) {
+    const Group from = source.open_group(name);
+    const Group to = destination.create_group(name);
+    copy_attributes(from.id(), to.id(), where);
+    std::vector<std::string> names;
+    check_hdf5(H5Literate(from.id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &names), "list", where);
+    for (const std::string& child : names) copy_compressed(from, child, to);
+    return;
+  }
+  const Handle type(checked_id(H5Dget_type(object.get()), "get the type of", where), H5Tclose);
+  const Handle space(checked_id(H5Dget_space(object.get()), "get the dataspace of", where), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  FREEBOARD_CHECK(rank >= 0 && rank <= 4, IoError, "HDF5 dataset " << where << " has rank " << rank << ", expected 0 to 4");
+  std::array<hsize_t, 4> dims = {0, 0, 0, 0};
+  if (rank > 0) check_hdf5(H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr), "get the shape of", where);
+  const hssize_t n_values = H5Sget_simple_extent_npoints(space.get());
+  std::vector<unsigned char> bytes(std::max<std::size_t>(std::size_t(std::max<hssize_t>(n_values, 0)), 1) *
+                                   H5Tget_size(type.get()));
+  if (n_values > 0)
+    check_hdf5(H5Dread(object.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "read dataset", where);
+  const Handle copy = create_array(destination, name, type.get(), bytes.data(), rank, dims, Layout::compressed);
+  copy_attributes(object.get(), copy.get(), where);
 }
 
 void write_shaped_dataset(const Group& group, const std::string& name, std::span<const double> values,

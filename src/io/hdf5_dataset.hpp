@@ -74,6 +74,11 @@ void write_compressed_dataset(const Group& group, const std::string& name, std::
 void write_single_precision_dataset(const Group& group, const std::string& name, std::span<const Vec3> values,
                                     const Annotation& annotation);
 
+// Copies object `name` below `source` (a dataset, or a group with everything below it) to the same name
+// below `destination`, with every dataset compressed as above and every attribute kept; values keep
+// their stored type, so they read back bit for bit.
+void copy_compressed(const Group& source, const std::string& name, const Group& destination);
+
 std::vector<double> read_double_dataset(const Group& group, const std::string& name);
 // Reads a dataset written by write_shaped_dataset; throws IoError unless its shape is `shape`.
 std::vector<double> read_shaped_dataset(const Group& group, const std::string& name, std::span<const std::size_t> shape);

@@ -1,6 +1,6 @@
 // A run carried to another machine by its compact checkpoint (io/compact_checkpoint.hpp) continues the
-// same physical state: the resumed solver holds the rounded particles, the exact gas, tracers, averages
-// and bubble tracks, and a gas forcing recomputed from that gas; its outputs continue the numbering, and
+// same physical state: the resumed solver holds the rounded particles and springs, the exact gas,
+// tracers, averages and bubble tracks, and a gas forcing recomputed from that gas; its outputs continue the numbering, and
 // the snapshot analyses read them from where they start.
 //
 // The slab of coupled_restart_test.cpp (800 particles, jet, two tracers) runs 200 gas steps in one go,
@@ -132,18 +132,17 @@ TEST_CASE("a run resumed from its compact checkpoint continues the same state", 
     CHECK(carried.loop.step == whole.loop.step);
     CHECK(carried.loop.counters.at("gas_frames") == whole.loop.counters.at("gas_frames"));
     CHECK(carried.loop.counters.at("first_gas_frame") == 11);   // frames 0..10, to t = 10 ms, stayed behind
-    // The two runs are the same bed 10 ms after the perturbation of the resume (floats, fresh springs
-    // and a first-order integrator start): measured, the mean heights differ by 0.26 um and the kinetic
-    // energies by 0.35 %. Without the recomputed forcing (one gas step of free fall) the heights differ
-    // by 0.94 um: 0.5 um, about 4e-4 particle diameters, separates the two; 1 % of kinetic energy
-    // bounds the start-up of the springs and the integrator (the velocities themselves are checked
-    // exactly above).
+    // The two runs are the same bed 10 ms after the perturbation of the resume (floats and a
+    // first-order start of the integrator): measured, the mean heights differ by 0.02 um and the
+    // kinetic energies by 4e-5. Resetting the tangential springs instead of keeping them gave 0.26 um
+    // and 3.5e-3, and dropping the forcing as well 0.94 um: 0.1 um and 1e-3 separate a faithful
+    // resume from those (the velocities themselves are checked exactly above).
     const double height_difference = std::abs(mean_height(carried.particles) - mean_height(whole.particles));
     const double energy_whole = kinetic_energy(whole.particles);
     UNSCOPED_INFO("mean height difference " << height_difference << " m, kinetic energy " << energy_whole << " J vs "
                                              << kinetic_energy(carried.particles) << " J");
-    CHECK(height_difference < 0.5e-6);
-    CHECK(std::abs(kinetic_energy(carried.particles) - energy_whole) < 0.01 * energy_whole);
+    CHECK(height_difference < 0.1e-6);
+    CHECK(std::abs(kinetic_energy(carried.particles) - energy_whole) < 1e-3 * energy_whole);
 
     // The analyses of the carried directory start at its first frame and first snapshot.
     const app::SnapshotSeries frames = app::read_snapshot_series(base / "carried", "test", app::SeriesSource::gas_frames_if_any);

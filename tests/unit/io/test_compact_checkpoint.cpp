@@ -1,5 +1,6 @@
-// Compact checkpoints (io/compact_checkpoint.hpp): what they keep exactly, what they round to the
-// nearest float, what they drop, and that no reader converts a float dataset silently.
+// Compact checkpoints (io/compact_checkpoint.hpp): what they keep exactly (the solver groups copied
+// compressed included), what they round to the nearest float, what they drop, and that no reader
+// converts a float dataset silently.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/compact_checkpoint.hpp"
 #include "io/dem_checkpoint.hpp"
+#include "io/hdf5_attribute.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io/provenance.hpp"
 #include "io_test_support.hpp"
@@ -59,15 +61,25 @@ io::TimeLoopState loop_state() {
   return loop;
 }
 
+// Two contacts, one with a wall; 1.1e-6 m has no exact float.
+std::vector<dem::ContactRecord> test_contacts() {
+  return {{0, 1, {{1.1e-6, 0.0, -2e-6}}}, {1, dem::wall_partner(3), {{0.0, 3e-7, 0.0}}}};
+}
+
 // A full checkpoint file with contacts, histories, forcing, the neighbour reference and a gas group.
 void write_full_checkpoint(const std::filesystem::path& path, const dem::Particles& particles) {
-  const std::vector<dem::ContactRecord> contacts = {{0, 1, {{1e-6, 0.0, -2e-6}}}, {1, 2, {{0.0, 3e-7, 0.0}}}};
+  const std::vector<dem::ContactRecord> contacts = test_contacts();
   const std::vector<float> reference(3 * particles.size(), 0.125f);
   io::write_hdf5_atomically(path, [&](const io::File& file) {
     io::write_run_provenance(file, test_provenance);
     io::write_dem_checkpoint(file, particles, contacts, loop_state(), reference);
+    // A stand-in for the gas group: a dataset, an attribute, and a shaped dataset in a subgroup.
     const io::Group gas = file.root().open_group("checkpoint").create_group("gas");
     io::write_dataset(gas, "pressure", std::vector<double>{101325.0, 0.1, -0.0}, {.unit = "Pa", .location = "cell"});
+    io::write_int64_attribute(gas, "n_steps", 42);
+    io::write_shaped_dataset(gas.create_group("levels"), "void_fraction",
+                             std::vector<double>{0.4, 0.45, 1.0, -0.0, 1e-300, 0.999}, std::vector<std::size_t>{2, 3},
+                             {.unit = "1", .location = "cell"});
   });
 }
 
@@ -100,14 +112,23 @@ TEST_CASE("a compact checkpoint keeps ids, radii and masses exactly and rounds t
   CHECK(largest_relative_change > 0.0);
   CHECK(largest_relative_change <= std::ldexp(1.0, -24));
 
-  // Dropped: forces (zero, and not current), histories, forcing, contacts.
+  // Dropped: forces (zero, and not current), histories, forcing.
   CHECK(read.force == std::vector<Vec3>(particles.size(), Vec3{}));
   CHECK(read.torque == std::vector<Vec3>(particles.size(), Vec3{}));
   CHECK(read.n_history_levels == 0);
   CHECK(read.history.velocity[0].empty());
   CHECK(read.history.acceleration[1].empty());
   CHECK(read.forcing.coefficient.empty());
-  CHECK(compact.contacts.empty());
+  // Kept: the contacts, their springs rounded like the kinematics.
+  const std::vector<dem::ContactRecord> contacts = test_contacts();
+  REQUIRE(compact.contacts.size() == contacts.size());
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    CHECK(compact.contacts[k].first == contacts[k].first);
+    CHECK(compact.contacts[k].second == contacts[k].second);
+    CHECK(same_bits(std::vector<Vec3>{compact.contacts[k].tangential_displacement},
+                    rounded_to_float(std::vector<Vec3>{contacts[k].tangential_displacement})));
+  }
+  CHECK(compact.contacts[0].tangential_displacement[0] != contacts[0].tangential_displacement[0]);
   // The neighbour list is built around the stored (rounded) positions.
   REQUIRE(compact.neighbour_reference_position.size() == 3 * particles.size());
   CHECK(double(compact.neighbour_reference_position[3 * 7 + 1]) == read.position[7][1]);
@@ -127,12 +148,15 @@ TEST_CASE("a compact checkpoint keeps the loop state, marks the forces stale and
   CHECK(compact.loop.counters.at("first_gas_frame") == 61);   // the frames written so far stay behind
   CHECK(compact.loop.counters.at("forces_are_current") == 0);
 
-  // /run and the solver groups beside the particles are copied unchanged.
+  // /run and the solver groups beside the particles are copied unchanged, attributes included.
   const io::File file = io::File::open_read_only(directory / "compact.h5");
   CHECK(io::read_string_dataset(file.root().open_group("run"), "case_text") == test_provenance.case_text);
-  const std::vector<double> pressure =
-      io::read_double_dataset(file.root().open_group("checkpoint").open_group("gas"), "pressure");
-  CHECK(same_bits(pressure, std::vector<double>{101325.0, 0.1, -0.0}));
+  const io::Group gas = file.root().open_group("checkpoint").open_group("gas");
+  CHECK(same_bits(io::read_double_dataset(gas, "pressure"), std::vector<double>{101325.0, 0.1, -0.0}));
+  CHECK(io::read_annotation(gas, "pressure").unit == "Pa");
+  CHECK(io::read_int64_attribute(gas, "n_steps") == 42);
+  CHECK(same_bits(io::read_shaped_dataset(gas.open_group("levels"), "void_fraction", std::vector<std::size_t>{2, 3}),
+                  std::vector<double>{0.4, 0.45, 1.0, -0.0, 1e-300, 0.999}));
 }
 
 TEST_CASE("a compact checkpoint is a fraction of the full one, and compacting it again changes nothing", "[unit][io]") {
@@ -141,7 +165,7 @@ TEST_CASE("a compact checkpoint is a fraction of the full one, and compacting it
   io::write_compact_checkpoint(directory / "checkpoint.h5", directory / "compact.h5");
   io::write_compact_checkpoint(directory / "compact.h5", directory / "compact_again.h5");
   // 47 doubles per particle in the full file; 9 floats (most of them incompressible mantissas) and
-  // four nearly constant arrays in the compact one: a quarter is a loose upper bound.
+  // four nearly constant arrays in the compact one (two contacts only): a quarter is a loose bound.
   const auto full_bytes = std::filesystem::file_size(directory / "checkpoint.h5");
   const auto compact_bytes = std::filesystem::file_size(directory / "compact.h5");
   UNSCOPED_INFO("full " << full_bytes << " B, compact " << compact_bytes << " B");
