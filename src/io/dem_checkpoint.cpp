@@ -86,24 +86,49 @@ dem::LinearForcing read_forcing(const Group& particles_group, std::size_t count)
   return forcing;
 }
 
-void write_particles(const Group& checkpoint, const dem::Particles& particles) {
+// How the particle kinematics and the springs are stored: exactly (a checkpoint), or compressed with
+// the kinematics and springs in single precision and without forces and histories (a compact one).
+enum class Storage { exact, compact };
+
+void write_vec3s(const Group& group, const std::string& name, std::span<const Vec3> values, Storage storage,
+                 const Annotation& annotation) {
+  if (storage == Storage::exact) write_dataset(group, name, values, annotation);
+  else write_single_precision_dataset(group, name, values, annotation);
+}
+
+std::vector<Vec3> read_vec3s(const Group& group, const std::string& name, Storage storage, std::size_t count) {
+  std::vector<Vec3> values = storage == Storage::exact ? read_vec3_dataset(group, name)
+                                                       : read_single_precision_vec3_dataset(group, name);
+  check_rows(values.size(), count, group, name);
+  return values;
+}
+
+template <class Value>
+void write_values(const Group& group, const std::string& name, const std::vector<Value>& values, Storage storage,
+                  const Annotation& annotation) {
+  if (storage == Storage::exact) write_dataset(group, name, values, annotation);
+  else write_compressed_dataset(group, name, values, annotation);
+}
+
+void write_particles(const Group& checkpoint, const dem::Particles& particles, Storage storage) {
   const Group group = checkpoint.create_group("particles");
   write_int64_attribute(group, "count", std::int64_t(particles.size()));
-  write_int64_attribute(group, "n_history_levels", particles.n_history_levels);
-  write_dataset(group, "id", particles.id, per_particle("1"));
-  write_dataset(group, "species", particles.species, per_particle("1"));
-  write_dataset(group, "radius", particles.radius, per_particle("m"));
-  write_dataset(group, "mass", particles.mass, per_particle("kg"));
-  write_dataset(group, "position", particles.position, per_particle("m"));
-  write_dataset(group, "velocity", particles.velocity, per_particle("m/s"));
-  write_dataset(group, "angular_velocity", particles.angular_velocity, per_particle("rad/s"));
+  write_int64_attribute(group, "n_history_levels", storage == Storage::exact ? particles.n_history_levels : 0);
+  write_values(group, "id", particles.id, storage, per_particle("1"));
+  write_values(group, "species", particles.species, storage, per_particle("1"));
+  write_values(group, "radius", particles.radius, storage, per_particle("m"));
+  write_values(group, "mass", particles.mass, storage, per_particle("kg"));
+  write_vec3s(group, "position", particles.position, storage, per_particle("m"));
+  write_vec3s(group, "velocity", particles.velocity, storage, per_particle("m/s"));
+  write_vec3s(group, "angular_velocity", particles.angular_velocity, storage, per_particle("rad/s"));
+  if (storage == Storage::compact) return;
   write_dataset(group, "force", particles.force, per_particle("N"));
   write_dataset(group, "torque", particles.torque, per_particle("N m"));
   write_history(group, particles.history);
   write_forcing(group, particles.forcing);
 }
 
-dem::Particles read_particles(const Group& checkpoint) {
+dem::Particles read_particles(const Group& checkpoint, Storage storage) {
   const Group group = checkpoint.open_group("particles");
   const std::size_t count = read_count(group);
   dem::Particles particles;
@@ -120,58 +145,23 @@ dem::Particles read_particles(const Group& checkpoint) {
   check_rows(particles.radius.size(), count, group, "radius");
   particles.mass = read_double_dataset(group, "mass");
   check_rows(particles.mass.size(), count, group, "mass");
-  particles.position = read_vec3_dataset(group, "position");
-  check_rows(particles.position.size(), count, group, "position");
-  particles.velocity = read_vec3_dataset(group, "velocity");
-  check_rows(particles.velocity.size(), count, group, "velocity");
-  particles.angular_velocity = read_vec3_dataset(group, "angular_velocity");
-  check_rows(particles.angular_velocity.size(), count, group, "angular_velocity");
-  particles.force = read_vec3_dataset(group, "force");
-  check_rows(particles.force.size(), count, group, "force");
-  particles.torque = read_vec3_dataset(group, "torque");
-  check_rows(particles.torque.size(), count, group, "torque");
+  particles.position = read_vec3s(group, "position", storage, count);
+  particles.velocity = read_vec3s(group, "velocity", storage, count);
+  particles.angular_velocity = read_vec3s(group, "angular_velocity", storage, count);
+  if (storage == Storage::compact) {
+    // Not kept: the forces are recomputed before the first step (forces_are_current = 0).
+    particles.force.assign(count, Vec3{});
+    particles.torque.assign(count, Vec3{});
+    return particles;
+  }
+  particles.force = read_vec3s(group, "force", storage, count);
+  particles.torque = read_vec3s(group, "torque", storage, count);
   particles.history = read_history(group, count);
   particles.forcing = read_forcing(group, count);
   return particles;
 }
 
-void write_compact_particles(const Group& checkpoint, const dem::Particles& particles) {
-  const Group group = checkpoint.create_group("particles");
-  write_int64_attribute(group, "count", std::int64_t(particles.size()));
-  write_int64_attribute(group, "n_history_levels", 0);
-  write_compressed_dataset(group, "id", particles.id, per_particle("1"));
-  write_compressed_dataset(group, "species", particles.species, per_particle("1"));
-  write_compressed_dataset(group, "radius", particles.radius, per_particle("m"));
-  write_compressed_dataset(group, "mass", particles.mass, per_particle("kg"));
-  write_single_precision_dataset(group, "position", particles.position, per_particle("m"));
-  write_single_precision_dataset(group, "velocity", particles.velocity, per_particle("m/s"));
-  write_single_precision_dataset(group, "angular_velocity", particles.angular_velocity, per_particle("rad/s"));
-}
-
-dem::Particles read_compact_particles(const Group& checkpoint) {
-  const Group group = checkpoint.open_group("particles");
-  const std::size_t count = read_count(group);
-  dem::Particles particles;
-  particles.id = read_uint32_dataset(group, "id");
-  check_rows(particles.id.size(), count, group, "id");
-  particles.species = read_uint16_dataset(group, "species");
-  check_rows(particles.species.size(), count, group, "species");
-  particles.radius = read_double_dataset(group, "radius");
-  check_rows(particles.radius.size(), count, group, "radius");
-  particles.mass = read_double_dataset(group, "mass");
-  check_rows(particles.mass.size(), count, group, "mass");
-  particles.position = read_single_precision_vec3_dataset(group, "position");
-  check_rows(particles.position.size(), count, group, "position");
-  particles.velocity = read_single_precision_vec3_dataset(group, "velocity");
-  check_rows(particles.velocity.size(), count, group, "velocity");
-  particles.angular_velocity = read_single_precision_vec3_dataset(group, "angular_velocity");
-  check_rows(particles.angular_velocity.size(), count, group, "angular_velocity");
-  particles.force.assign(count, Vec3{});
-  particles.torque.assign(count, Vec3{});
-  return particles;
-}
-
-void write_contacts(const Group& checkpoint, std::span<const dem::ContactRecord> contacts) {
+void write_contacts(const Group& checkpoint, std::span<const dem::ContactRecord> contacts, Storage storage) {
   const Group group = checkpoint.create_group("contacts");
   std::vector<dem::ParticleId> first;
   std::vector<dem::ParticleId> second;
@@ -185,38 +175,19 @@ void write_contacts(const Group& checkpoint, std::span<const dem::ContactRecord>
     tangential_displacement.push_back(contact.tangential_displacement);
   }
   write_int64_attribute(group, "count", std::int64_t(contacts.size()));
-  write_dataset(group, "first", first, per_contact("1"));
-  write_dataset(group, "second", second, per_contact("1"));
-  write_dataset(group, "tangential_displacement", tangential_displacement, per_contact("m"));
+  write_values(group, "first", first, storage, per_contact("1"));
+  write_values(group, "second", second, storage, per_contact("1"));
+  write_vec3s(group, "tangential_displacement", tangential_displacement, storage, per_contact("m"));
 }
 
-// The contact records of a compact checkpoint: ids compressed, springs in single precision.
-void write_compact_contacts(const Group& checkpoint, std::span<const dem::ContactRecord> contacts) {
-  const Group group = checkpoint.create_group("contacts");
-  std::vector<dem::ParticleId> first, second;
-  std::vector<Vec3> tangential_displacement;
-  for (const dem::ContactRecord& contact : contacts) {
-    first.push_back(contact.first);
-    second.push_back(contact.second);
-    tangential_displacement.push_back(contact.tangential_displacement);
-  }
-  write_int64_attribute(group, "count", std::int64_t(contacts.size()));
-  write_compressed_dataset(group, "first", first, per_contact("1"));
-  write_compressed_dataset(group, "second", second, per_contact("1"));
-  write_single_precision_dataset(group, "tangential_displacement", tangential_displacement, per_contact("m"));
-}
-
-std::vector<dem::ContactRecord> read_contacts(const Group& checkpoint, bool is_compact) {
+std::vector<dem::ContactRecord> read_contacts(const Group& checkpoint, Storage storage) {
   const Group group = checkpoint.open_group("contacts");
   const std::size_t count = read_count(group);
   const std::vector<dem::ParticleId> first = read_uint32_dataset(group, "first");
   check_rows(first.size(), count, group, "first");
   const std::vector<dem::ParticleId> second = read_uint32_dataset(group, "second");
   check_rows(second.size(), count, group, "second");
-  const std::vector<Vec3> tangential_displacement = is_compact
-                                                        ? read_single_precision_vec3_dataset(group, "tangential_displacement")
-                                                        : read_vec3_dataset(group, "tangential_displacement");
-  check_rows(tangential_displacement.size(), count, group, "tangential_displacement");
+  const std::vector<Vec3> tangential_displacement = read_vec3s(group, "tangential_displacement", storage, count);
   std::vector<dem::ContactRecord> contacts(count);
   for (std::size_t k = 0; k < count; ++k) {
     contacts[k] = {first[k], second[k], tangential_displacement[k]};
@@ -266,31 +237,32 @@ std::vector<float> read_neighbour_reference(const Group& checkpoint) {
   return reference;
 }
 
+// /checkpoint: the loop state, the particles and the contacts; a compact one says so in `compact` = 1.
+Group write_checkpoint_group(const File& file, const dem::Particles& particles,
+                             std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop, Storage storage) {
+  Group checkpoint = file.root().create_group("checkpoint");
+  if (storage == Storage::compact) write_int64_attribute(checkpoint, "compact", 1);
+  write_double_attribute(checkpoint, "time", loop.time);
+  write_int64_attribute(checkpoint, "step", loop.step);
+  write_int64_attribute(checkpoint, "n_steps_since_sort", loop.n_steps_since_sort);
+  write_counters(checkpoint, loop.counters);
+  write_particles(checkpoint, particles, storage);
+  write_contacts(checkpoint, contacts, storage);
+  return checkpoint;
+}
+
 }  // namespace
 
 void write_dem_checkpoint(const File& file, const dem::Particles& particles,
                           std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop,
                           std::span<const float> neighbour_reference_position) {
-  const Group checkpoint = file.root().create_group("checkpoint");
-  write_double_attribute(checkpoint, "time", loop.time);
-  write_int64_attribute(checkpoint, "step", loop.step);
-  write_int64_attribute(checkpoint, "n_steps_since_sort", loop.n_steps_since_sort);
-  write_counters(checkpoint, loop.counters);
-  write_particles(checkpoint, particles);
-  write_contacts(checkpoint, contacts);
+  const Group checkpoint = write_checkpoint_group(file, particles, contacts, loop, Storage::exact);
   if (!neighbour_reference_position.empty()) write_neighbour_reference(checkpoint, neighbour_reference_position);
 }
 
 void write_compact_dem_checkpoint(const File& file, const dem::Particles& particles,
                                   std::span<const dem::ContactRecord> contacts, const TimeLoopState& loop) {
-  const Group checkpoint = file.root().create_group("checkpoint");
-  write_int64_attribute(checkpoint, "compact", 1);
-  write_double_attribute(checkpoint, "time", loop.time);
-  write_int64_attribute(checkpoint, "step", loop.step);
-  write_int64_attribute(checkpoint, "n_steps_since_sort", loop.n_steps_since_sort);
-  write_counters(checkpoint, loop.counters);
-  write_compact_particles(checkpoint, particles);
-  write_compact_contacts(checkpoint, contacts);
+  write_checkpoint_group(file, particles, contacts, loop, Storage::compact);
 }
 
 DemCheckpoint read_dem_checkpoint(const File& file) {
@@ -302,17 +274,16 @@ DemCheckpoint read_dem_checkpoint(const File& file) {
   state.loop.counters = read_counters(checkpoint);
   state.is_compact = has_attribute(checkpoint.id(), checkpoint.describe(), "compact") &&
                      read_int64_attribute(checkpoint, "compact") == 1;
+  const Storage storage = state.is_compact ? Storage::compact : Storage::exact;
+  state.particles = read_particles(checkpoint, storage);
+  state.contacts = read_contacts(checkpoint, storage);
   if (state.is_compact) {
-    state.particles = read_compact_particles(checkpoint);
-    state.contacts = read_contacts(checkpoint, true);
     // The neighbour list is built afresh around the stored positions (floats already: exact).
     state.neighbour_reference_position.reserve(3 * state.particles.size());
     for (const Vec3& position : state.particles.position)
       for (int a = 0; a < 3; ++a) state.neighbour_reference_position.push_back(float(position[a]));
     return state;
   }
-  state.particles = read_particles(checkpoint);
-  state.contacts = read_contacts(checkpoint, false);
   state.neighbour_reference_position = read_neighbour_reference(checkpoint);
   return state;
 }
