@@ -50,14 +50,6 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
   std::filesystem::create_directories(out);
   write_eruption_files(out, report, {case_text, paths.front().string(), 1, options.command_line});
 
-  // alpha over the eruptions that have one (u_i given, a track of enough frames).
-  double regime_sum = 0.0;
-  std::size_t n_regimes = 0;
-  for (const double regime : report.regimes)
-    if (std::isfinite(regime)) {
-      regime_sum += regime;
-      ++n_regimes;
-    }
   std::size_t n_surface_rate_eruptions = 0, n_surface_particle_eruptions = 0;
   for (const diagnostics::EruptionEvent& event : report.events) {
     if (event.apex_velocity_source == diagnostics::ApexVelocitySource::surface_rate) ++n_surface_rate_eruptions;
@@ -70,14 +62,9 @@ int analyse_eruptions(const EruptionAnalysisOptions& options) {
               monitor.tracer().c_str(), settings.void_threshold, settings.tracer_threshold,
               monitor.analysis().tracker().tracks().size(), report.events.size(),
               n_surface_rate_eruptions, n_surface_particle_eruptions);
-  for (const diagnostics::ClassFrequency& frequency : report.frequencies) {
-    const std::string key = "class_" + std::string(label(frequency.release_class));
-    std::printf("%s=%d\n%s_fraction=%.6g\n%s_lower_95=%.6g\n%s_upper_95=%.6g\n", key.c_str(), frequency.count, key.c_str(),
-                frequency.fraction, key.c_str(), frequency.interval.lower, key.c_str(), frequency.interval.upper);
-  }
-  std::printf("interstitial_minimum_fluidisation_velocity_m_per_s=%.6g\neruptions_with_alpha=%zu\nmean_alpha=%.6g\noutput=%s\n",
-              settings.interstitial_minimum_fluidisation_velocity, n_regimes,
-              n_regimes == 0 ? std::nan("") : regime_sum / double(n_regimes), out.string().c_str());
+  std::printf("interstitial_minimum_fluidisation_velocity_m_per_s=%.6g\n", settings.interstitial_minimum_fluidisation_velocity);
+  print_class_lines(report);   // and alpha over the eruptions that have one (u_i given, a track of enough frames)
+  std::printf("output=%s\n", out.string().c_str());
   return 0;
 }
 

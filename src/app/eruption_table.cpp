@@ -2,6 +2,7 @@
 #include "app/eruption_table.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <string>
@@ -122,6 +123,23 @@ io::ColumnTable class_table(const EruptionReport& report) {
     for (std::size_t c = 0; c < 6; ++c) table.columns[2 + c].values.push_back(numbers[c]);
   }
   return table;
+}
+
+void print_class_lines(const EruptionReport& report) {
+  for (const diagnostics::ClassFrequency& frequency : report.frequencies) {
+    const std::string key = "class_" + std::string(label(frequency.release_class));
+    std::printf("%s=%d\n%s_fraction=%.6g\n%s_lower_95=%.6g\n%s_upper_95=%.6g\n", key.c_str(), frequency.count, key.c_str(),
+                frequency.fraction, key.c_str(), frequency.interval.lower, key.c_str(), frequency.interval.upper);
+  }
+  double regime_sum = 0.0;
+  std::size_t n_regimes = 0;
+  for (const double regime : report.regimes)
+    if (std::isfinite(regime)) {
+      regime_sum += regime;
+      ++n_regimes;
+    }
+  std::printf("eruptions_with_alpha=%zu\nmean_alpha=%.6g\n", n_regimes,
+              n_regimes == 0 ? std::nan("") : regime_sum / double(n_regimes));
 }
 
 void write_eruption_files(const std::filesystem::path& directory, const EruptionReport& report, const io::RunProvenance& provenance) {

@@ -45,6 +45,11 @@ EruptionReport eruption_report(std::vector<diagnostics::EruptionEvent> events, d
 io::ColumnTable eruption_table(const EruptionReport& report);
 io::ColumnTable class_table(const EruptionReport& report);
 
+// The key=value lines of the class frequencies on stdout (class_P1=, class_P1_fraction=, _lower_95=,
+// _upper_95=, ... for every class), then eruptions_with_alpha= and mean_alpha= (over the eruptions
+// that have an alpha).
+void print_class_lines(const EruptionReport& report);
+
 // eruptions.csv, release_classes.csv and eruptions.h5 into `directory`.
 void write_eruption_files(const std::filesystem::path& directory, const EruptionReport& report, const io::RunProvenance& provenance);
 

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "diagnostics/release_class.hpp"
 #include "io/column_table.hpp"
 
 namespace freeboard::app {
@@ -32,13 +33,23 @@ std::vector<diagnostics::EruptionEvent> read_eruption_table(const std::filesyste
     for (std::size_t e = 0; e < events.size(); ++e) events[e].*member = column.values[e];
   }
   const io::TableColumn& track = io::find_column(table, "track", source);
+  const io::TableColumn& track_frames = io::find_column(table, "track_frames", source);
   const io::TableColumn& complete = io::find_column(table, "window_complete", source);
   const io::TableColumn& cause = io::find_column(table, "cause", source);
-  FREEBOARD_CHECK(track.kind != io::ColumnKind::text && complete.kind != io::ColumnKind::text, IoError,
-                  source << ": columns 'track' and 'window_complete' must be numeric");
+  const io::TableColumn& release_class = io::find_column(table, "class", source);
+  FREEBOARD_CHECK(track.kind != io::ColumnKind::text && track_frames.kind != io::ColumnKind::text &&
+                      complete.kind != io::ColumnKind::text,
+                  IoError, source << ": columns 'track', 'track_frames' and 'window_complete' must be numeric");
   for (std::size_t e = 0; e < events.size(); ++e) {
     events[e].track_id = int(track.values[e]);
+    events[e].track_frames = int(track_frames.values[e]);
     events[e].is_window_complete = complete.values[e] != 0.0;
+    const std::string label = release_class.kind == io::ColumnKind::text ? release_class.texts[e] : std::string();
+    const auto labelled = std::find(diagnostics::release_class_labels.begin(), diagnostics::release_class_labels.end(), label);
+    FREEBOARD_CHECK(labelled != diagnostics::release_class_labels.end(), IoError,
+                    source << ", eruption " << e << ": class '" << label << "' is not one of P1-P5, "
+                           << "unclassified-intermediate or no-release");
+    events[e].release_class = static_cast<diagnostics::ReleaseClass>(labelled - diagnostics::release_class_labels.begin());
     const std::string text = cause.kind == io::ColumnKind::text ? cause.texts[e] : std::string();
     const auto known = std::find(diagnostics::eruption_cause_names.begin(), diagnostics::eruption_cause_names.end(), text);
     FREEBOARD_CHECK(known != diagnostics::eruption_cause_names.end(), IoError,

@@ -1,12 +1,13 @@
 // eruption_table_reader: the eruption events of an eruptions.csv (app/eruption_table.hpp) read back,
 // for the analyses that take a run's eruptions as given (`freeboard analyse vortices DIR --eruptions
-// FILE`, app/vortex_analysis.hpp).
+// FILE`, app/vortex_analysis.hpp; `freeboard pool eruptions`, app/eruption_pooling.hpp).
 //
 // Each row gives one EruptionEvent (diagnostics/eruption_event.hpp) with what the table holds of it:
-// track, t_e and its cause, the dome (x_0, y_s(x_0), w, min delta), d_b, u_b, tau_1, tau_2 and whether
-// the window was complete; times come back exactly (17 digits), the rest to the table's 9 digits. Rows
-// stay in the table's order, so an event's index is its `eruption` number. Deliberately not here: the
-// release profile, features and class, which no reader needs yet (they stay at their defaults).
+// track and its frames, t_e and its cause, the dome (x_0, y_s(x_0), w, min delta), d_b, u_b, tau_1,
+// tau_2, whether the window was complete, and the class; times come back exactly (17 digits), the rest
+// to the table's 9 digits. Rows stay in the table's order, so an event's index is its `eruption`
+// number. Deliberately not here: the release profile and features, which no reader needs yet (they
+// stay at their defaults).
 #pragma once
 
 #include <filesystem>
@@ -17,7 +18,7 @@
 namespace freeboard::app {
 
 // Throws CaseError when `path` does not exist, IoError when it lacks a column of the table or holds a
-// cause that is not one of eruption_cause_names.
+// cause or class that is not one of eruption_cause_names or release_class_labels.
 std::vector<diagnostics::EruptionEvent> read_eruption_table(const std::filesystem::path& path);
 
 }  // namespace freeboard::app

@@ -5,6 +5,7 @@
 //   freeboard analyse DIR [--threshold X] [--averages-from T]   diagnostics from a run's snapshots
 //   freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N] [--eruptions FILE]
 //   freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
+//   freeboard pool eruptions OUT TABLE... [--from T] [--interstitial-velocity U]   several eruption tables as one sample
 //   freeboard checkpoint compact DIR OUT.h5   DIR's checkpoint cut to a file to carry to another machine
 //   freeboard check CASE.toml          validate only, write nothing
 //   freeboard defaults                 print the fully commented template case
@@ -26,6 +27,7 @@
 #include "app/coupled_benchmark.hpp"
 #include "app/dem_benchmark.hpp"
 #include "app/case_run.hpp"
+#include "app/eruption_pooling.hpp"
 #include "app/eruption_snapshot_analysis.hpp"
 #include "app/snapshot_analysis.hpp"
 #include "app/vortex_analysis.hpp"
@@ -68,6 +70,11 @@ usage:
       bubble eruptions and their tracer release patterns (classes P1-P5) from the gas frames of the run
       in DIR (its snapshots if it wrote none), with the case's [eruptions] keys unless given; U is the
       interstitial velocity at minimum fluidisation for alpha = u_b/U; writes OUT (default DIR/from-snapshots/)
+  freeboard pool eruptions OUT TABLE... [--from T] [--interstitial-velocity U]
+      the eruptions of several eruptions.csv (segments of a carried run, or realizations) as one
+      sample: the rows whose window was complete and t_e >= T (default 0), their class frequencies
+      with Wilson 95 % intervals and mean alpha (U: interstitial velocity at minimum fluidisation,
+      default 0 = unknown); writes OUT/eruptions.csv and OUT/release_classes.csv
   freeboard checkpoint compact DIR OUT.h5
       write OUT.h5, the checkpoint of the run in DIR in compact form (particle kinematics and springs
       in single precision, no forces or integrator history; a seventh of the size): copied to
@@ -97,6 +104,7 @@ struct Arguments {
   long long threads = 0, particles = 20000, steps = 0, max_steps = 0;   // steps 0: the benchmark's own default
   double velocity_relaxation = 0.0, pressure_relaxation = 0.0;   // 0: the solver's defaults
   std::optional<double> threshold, averages_from;                 // analyse: the case's unless given
+  std::optional<double> from_time;                                // pool eruptions
   std::optional<double> void_threshold;                           // analyse vortices and eruptions: theirs unless given
   std::optional<long long> gamma_radius, min_core_cells;          // analyse vortices
   std::optional<double> tracer_threshold, interstitial_velocity;  // analyse eruptions
@@ -174,6 +182,7 @@ Arguments parse(int argc, char** argv) {
     else if (word == "--freeze-pressure-matrix") arguments.freeze_pressure_matrix = value();
     else if (word == "--threshold") arguments.threshold = fraction_option(word, value());
     else if (word == "--averages-from") arguments.averages_from = time_option(word, value());
+    else if (word == "--from") arguments.from_time = time_option(word, value());
     else if (word == "--void-threshold") arguments.void_threshold = number_option(word, value());
     else if (word == "--gamma-radius") arguments.gamma_radius = integer_option(word, value(), 1, 50);
     else if (word == "--min-core-cells") arguments.min_core_cells = integer_option(word, value(), 1, 100000000);
@@ -235,6 +244,18 @@ int compact_checkpoint(const Arguments& arguments) {
   return 0;
 }
 
+// `freeboard pool eruptions OUT TABLE...` (app/eruption_pooling.hpp).
+int pool_eruptions(const Arguments& arguments) {
+  FREEBOARD_CHECK(arguments.positional.size() >= 3 && arguments.positional[0] == "eruptions", CaseError,
+                  "command line: 'pool' takes 'eruptions OUT TABLE...' (at least one eruptions.csv); see freeboard --help");
+  freeboard::app::EruptionPoolOptions options;
+  options.output_directory = arguments.positional[1];
+  options.tables.assign(arguments.positional.begin() + 2, arguments.positional.end());
+  options.from_time = arguments.from_time.value_or(0.0);
+  options.interstitial_minimum_fluidisation_velocity = arguments.interstitial_velocity.value_or(0.0);
+  return freeboard::app::pool_eruptions(options);
+}
+
 int dispatch(int argc, char** argv) {
   const std::string command = argc > 1 ? argv[1] : "--help";
   if (command == "--help" || command == "-h" || command == "help") {
@@ -256,6 +277,9 @@ int dispatch(int argc, char** argv) {
   }
   if (command == "run" && !arguments.resume.empty()) return resume_run(arguments, joined(argc, argv));
   if (command == "checkpoint") return compact_checkpoint(arguments);
+  FREEBOARD_CHECK(!arguments.from_time || command == "pool", CaseError,
+                  "command line: --from belongs to 'pool eruptions'; see freeboard --help");
+  if (command == "pool") return pool_eruptions(arguments);
   if (command == "check" || command == "run") {
     FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
                     "command line: '" << command << "' takes exactly one case file; see freeboard --help");

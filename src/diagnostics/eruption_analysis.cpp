@@ -49,6 +49,7 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
     for (std::size_t i = 0; i < line_velocities.size(); ++i)
       if (std::isfinite(material[i])) line_velocities[i] = material[i];
   }
+  if (m_n_frames == 0) m_first_frame_time = time;
   m_history.push_back({time, surface, surface_velocities,
                        upward_tracer_flux(grid, gas, tracer, surface, line_velocities, m_settings.sampling_height),
                        std::move(solids)});
@@ -192,7 +193,10 @@ void EruptionAnalysis::close_eruption(OpenEruption& eruption, bool is_complete) 
     }
   }
   event.post_window = window_end - eruption_time;
-  event.is_window_complete = is_complete;
+  // Complete only when the frames cover the whole window: not when they ended inside it, nor when
+  // they began inside tau_1 (a run resumed on another machine without its earlier frames,
+  // io/compact_checkpoint.hpp), which would leave F_pre and the profile before t_e short.
+  event.is_window_complete = is_complete && start >= m_first_frame_time;
 
   // q before and after t_e per column, and the frame of the largest release rate.
   std::vector<ReleaseSegment> segments(n_columns);

@@ -122,6 +122,7 @@ class EruptionAnalysis {
   BubbleTracker m_tracker;
   int m_n_frames = 0;
   StaggeredGrid m_grid;                // the first frame's; every frame must have its cells
+  double m_first_frame_time = 0.0;     // of the first frame fed [s]
   double m_longest_pre_window = 0.0;   // tau_1 of the largest bubble the domain holds at the slowest rise [s]
   std::vector<double> m_previous_surface;
   std::deque<FrameRecord> m_history;

@@ -41,7 +41,7 @@ struct EruptionEvent {
   // The window [t_e - tau_1, t_e + tau_2] and the release in it.
   double pre_window = 0.0;           // tau_1 [s]
   double post_window = 0.0;          // tau_2 [s]
-  bool is_window_complete = true;    // false when the frames ended before t_e + tau_2's cap
+  bool is_window_complete = true;    // false when the frames ended before t_e + tau_2's cap or began after t_e - tau_1
   double tracer_threshold = 0.0;     // c_th of the pocket test [-]
   double peak_release_time = 0.0;    // the frame of the largest release rate [s]
   ApexVelocitySource apex_velocity_source = ApexVelocitySource::none;   // of features.apex_velocity_at_peak_release

@@ -8,7 +8,8 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
 
 "$freeboard" --version | grep -q "freeboard" || fail "--version"
-"$freeboard" --help | grep -q "freeboard run CASE.toml" || fail "--help"
+"$freeboard" --help > "$work/help.txt"   # to a file: grep -q on a pipe could close it early (SIGPIPE)
+grep -q "freeboard run CASE.toml" "$work/help.txt" || fail "--help"
 "$freeboard" defaults > "$work/defaults.toml"
 "$freeboard" check "$work/defaults.toml" > /dev/null || fail "the defaults template does not validate"
 
@@ -229,6 +230,16 @@ for form in "compact $work/nothing-here $work/x.h5" "compact $work/long" "expand
   [ ! -e "$work/x.h5" ] || fail "checkpoint $form: wrote a file"
 done
 grep -q "checkpoint' takes 'compact DIR OUT.h5'" "$work/stderr.txt" || fail "checkpoint with a wrong form: no usage in the message"
+# pool eruptions without a table, or --from elsewhere: bad input.
+for form in "pool eruptions $work/pooled" "pool $work/pooled $work/table.csv" "run --from 1.0 $work/short.toml"; do
+  set +e
+  # shellcheck disable=SC2086
+  "$freeboard" $form 2> /dev/null > /dev/null
+  code=$?
+  set -e
+  [ "$code" -eq 2 ] || fail "$form: exit code $code, expected 2"
+done
+[ ! -e "$work/pooled" ] || fail "pool with a wrong form wrote its output folder"
 # A failing health check (here the Courant limit, crossed as the jet ramps up) stops the run with
 # exit code 1 and a message naming the limit, and keeps the last good checkpoint.
 cat > "$work/failing.toml" <<'TOML'

@@ -1,6 +1,6 @@
 // The eruption table reads back: the events written by eruption_table (app/eruption_table.hpp) to
-// eruptions.csv come back from read_eruption_table with their t_e bit for bit and the dome, bubble and
-// window to the table's 9 digits; a missing file is bad input naming it, a missing column names it.
+// eruptions.csv come back from read_eruption_table with their t_e bit for bit, track frames and class
+// exactly, and the dome, bubble and window to the table's 9 digits; a missing file is bad input naming it, a missing column names it.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -39,7 +39,11 @@ TEST_CASE("eruptions.csv reads back into the events it was written from", "[unit
   events[0].pre_window = 0.449088638;
   events[0].post_window = 0.465;
   events[0].is_window_complete = false;
+  events[0].track_frames = 130;
+  events[0].release_class = diagnostics::ReleaseClass::flank;
   events[1].track_id = 7;
+  events[1].track_frames = 2;
+  events[1].release_class = diagnostics::ReleaseClass::no_release;
   events[1].eruption_time = 1.0050000000000001;
   events[1].cause = diagnostics::EruptionCause::thin_dome;
   events[1].apex_x = 0.1;
@@ -62,6 +66,8 @@ TEST_CASE("eruptions.csv reads back into the events it was written from", "[unit
   for (std::size_t e = 0; e < 2; ++e) {
     INFO("eruption " << e);
     CHECK(read[e].track_id == events[e].track_id);
+    CHECK(read[e].track_frames == events[e].track_frames);
+    CHECK(read[e].release_class == events[e].release_class);
     CHECK(read[e].cause == events[e].cause);
     CHECK(read[e].is_window_complete == events[e].is_window_complete);
     CHECK(read[e].eruption_time == events[e].eruption_time);   // a time column: 17 digits

@@ -166,9 +166,10 @@ void feed(EruptionAnalysis& analysis, int frame, const Scenario& scenario, int t
                      particle_velocity_of(frame, eps, scenario));
 }
 
-std::vector<EruptionEvent> run(const Scenario& scenario, double particle_diameter = 1.2e-3, int n_frames = 21) {
+std::vector<EruptionEvent> run(const Scenario& scenario, double particle_diameter = 1.2e-3, int n_frames = 21,
+                               int first_frame = 0) {
   EruptionAnalysis analysis(EruptionSettings{}, particle_diameter);
-  for (int frame = 0; frame < n_frames; ++frame) feed(analysis, frame, scenario);
+  for (int frame = first_frame; frame < n_frames; ++frame) feed(analysis, frame, scenario);
   analysis.finish();
   return analysis.events();
 }
@@ -320,6 +321,20 @@ TEST_CASE("eruptions: frames that end inside a window leave the eruption incompl
   REQUIRE(events.size() == 1);
   CHECK_FALSE(events[0].is_window_complete);
   CHECK(events[0].eruption_time == approx(0.04, 1e-15, 0.0));
+}
+
+TEST_CASE("eruptions: frames that begin inside a window leave the eruption incomplete", "[unit][diagnostics]") {
+  // tau_1 = 0.0375 s before t_e = 0.04 s: the window opens at 2.5 ms, so frames from 10 ms miss its start
+  // (a run resumed from a compact checkpoint without its earlier frames), while frames from 0 do not.
+  const std::vector<EruptionEvent> late = run(Scenario{}, 1.2e-3, 21, 1);
+  REQUIRE(late.size() == 1);
+  CHECK(late[0].eruption_time == approx(0.04, 1e-15, 0.0));
+  CHECK(late[0].eruption_time - late[0].pre_window < 0.01);
+  CHECK_FALSE(late[0].is_window_complete);
+  const std::vector<EruptionEvent> whole = run(Scenario{});
+  REQUIRE(whole.size() == 1);
+  CHECK(whole[0].eruption_time - whole[0].pre_window >= 0.0);
+  CHECK(whole[0].is_window_complete);
 }
 
 TEST_CASE("eruptions: a dome that shuts for a frame and opens again is one eruption", "[unit][diagnostics]") {
