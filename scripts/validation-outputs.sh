@@ -13,7 +13,8 @@
 # docs/paper-bed/progress/from-T/, T the time of the run folder's first gas frame: the state of the
 # run that a session commits, which survives the loss of the machine's output/ (docs/validation.md).
 # A run carried to a new machine by its compact checkpoint (scripts/carry-runs.sh) has only the frames
-# written since, so each machine's stretch of the run, a segment, keeps its own folder.
+# written since, so each machine's stretch of the run, a segment, keeps its own folder; the segments'
+# eruptions are then pooled (`freeboard pool eruptions`) into docs/validation/progress/pooled/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 progress=0
@@ -96,6 +97,11 @@ if [ "$progress" = 1 ]; then
   mkdir -p "$out" "$figures"
   eruption_table 5.64
   issue_7_outputs
+  # Every segment so far as one sample: the eruptions with a complete window after the start-up
+  # (t_e >= 1.0 s), the count that issue 7 needs to reach 20.
+  "$freeboard" pool eruptions docs/validation/progress/pooled docs/validation/progress/from-*/eruptions-jet-5.64.csv \
+    --from 1.0 --interstitial-velocity "$interstitial_umf" > docs/validation/progress/pooled.txt
+  echo "pooled_eruptions=$(sed -n 's/^eruptions=//p' docs/validation/progress/pooled.txt)"
   echo "output=$out"
   exit 0
 fi
