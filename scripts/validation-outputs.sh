@@ -62,6 +62,11 @@ issue_7_outputs() {
   $python analysis/eruption_threshold_scan.py "$freeboard" "$run" "$run/from-snapshots/scan" "$interstitial_umf" \
     > "$out/eruption-scan-jet-5.64.txt"
   cp "$run/from-snapshots/scan/threshold_scan.csv" "$out/eruption-scan-jet-5.64.csv"
+  # Each pair's eruption table too, so that segments can be pooled pair by pair (freeboard pool eruptions).
+  mkdir -p "$out/eruption-scan-jet-5.64"
+  for pair in "$run/from-snapshots/scan"/*/; do
+    cp "$pair/eruptions.csv" "$out/eruption-scan-jet-5.64/$(basename "$pair")-eruptions.csv"
+  done
   $python analysis/plot_eruption_plif.py "$run" "$run/from-snapshots/eruptions.csv" "$figures/jet-5.64-plif" --per-class \
     > "$out/plif-jet-5.64.txt"
   # The paper's dome statement on every eruption: the gas along the dome in the last frame before t_e.
