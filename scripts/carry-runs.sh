@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Writes the compact checkpoint (src/io/compact_checkpoint.hpp) of each run folder given into
-# carry/<folder below output/>.h5, to be committed at the end of a working session: a new machine has
+# carry/<folder below output/>.h5 at the end of a working session (too large to commit: keep it on
+# storage that outlives the machine and bring it back into carry/; carry/README.md): a new machine has
 # no output/ (it is never committed), and scripts/paper-bed-runs.sh then resumes the run from its
 # carried checkpoint instead of starting it again. About 14-16 MB for the reference bed's 250,000 particles.
 # Refuses while any `freeboard run` is going (a checkpoint may be mid-replacement: stop the session first).
