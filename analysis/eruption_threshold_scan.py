@@ -8,8 +8,14 @@ and collects its key=value lines: the number of eruptions, the count of each cla
 95 % interval, and the mean bubble regime alpha = u_b/u_i. Writes OUT/threshold_scan.csv, one row per
 pair (the per-eruption tables stay in the pair's directory), and prints the same rows as key=value
 lines. The class names are the binary's own, so a new class needs no change here.
+
+With --pool, the scan of a run carried across machines: each segment's scan left its pairs' tables
+as DIR/eps_b-c_th-eruptions.csv (scripts/validation-outputs.sh --progress), and every pair is
+  freeboard pool eruptions OUT/eps_b-c_th DIR1/eps_b-c_th-eruptions.csv DIR2/... --from T
+instead: the complete windows after T of all segments as one sample.
 Usage: eruption_threshold_scan.py FREEBOARD RUN_DIR OUT U_I [--void-thresholds 0.7,0.8,0.85]
-                                  [--tracer-thresholds 0.1,0.2,0.3]"""
+                                  [--tracer-thresholds 0.1,0.2,0.3]
+       eruption_threshold_scan.py FREEBOARD --pool DIR[,DIR...] OUT U_I --from T [the same options]"""
 import os
 import subprocess
 import sys
@@ -52,28 +58,43 @@ def parse_list(text, option):
 
 
 def main(arguments):
+    # The pooling form names segment folders where the other names a run folder.
+    pool_directories = None
+    if len(arguments) >= 3 and arguments[1] == "--pool":
+        pool_directories = arguments[2].split(",")
+        arguments = arguments[:1] + ["(pooled)"] + arguments[3:]
     if len(arguments) < 4:
         sys.exit(__doc__)
     freeboard, run_directory, out, interstitial_velocity = arguments[:4]
-    void_thresholds, tracer_thresholds = [0.7, 0.8, 0.85], [0.1, 0.2, 0.3]
     rest = arguments[4:]
+    void_thresholds, tracer_thresholds, from_time = [0.7, 0.8, 0.85], [0.1, 0.2, 0.3], None
     while rest:
-        if len(rest) < 2 or rest[0] not in ("--void-thresholds", "--tracer-thresholds"):
+        if len(rest) < 2 or rest[0] not in ("--void-thresholds", "--tracer-thresholds", "--from"):
             sys.exit(f"eruption_threshold_scan: unknown option '{rest[0]}'\n{__doc__}")
         numbers = parse_list(rest[1], rest[0])
         if rest[0] == "--void-thresholds":
             void_thresholds = numbers
-        else:
+        elif rest[0] == "--tracer-thresholds":
             tracer_thresholds = numbers
+        else:
+            from_time = numbers[0]
         rest = rest[2:]
+    if (from_time is None) != (pool_directories is None):
+        sys.exit(f"eruption_threshold_scan: --from goes with --pool, and only with it\n{__doc__}")
     os.makedirs(out, exist_ok=True)
     rows = []
     for void_threshold in void_thresholds:
         for tracer_threshold in tracer_thresholds:
-            directory = os.path.join(out, f"{void_threshold:g}-{tracer_threshold:g}")
-            command = [freeboard, "analyse", "eruptions", run_directory, "--void-threshold", f"{void_threshold:g}",
-                       "--tracer-threshold", f"{tracer_threshold:g}", "--interstitial-velocity",
-                       interstitial_velocity, "--out", directory, "--quiet"]
+            pair = f"{void_threshold:g}-{tracer_threshold:g}"
+            directory = os.path.join(out, pair)
+            if pool_directories is None:
+                command = [freeboard, "analyse", "eruptions", run_directory, "--void-threshold", f"{void_threshold:g}",
+                           "--tracer-threshold", f"{tracer_threshold:g}", "--interstitial-velocity",
+                           interstitial_velocity, "--out", directory, "--quiet"]
+            else:
+                command = ([freeboard, "pool", "eruptions", directory] +
+                           [os.path.join(segment, f"{pair}-eruptions.csv") for segment in pool_directories] +
+                           ["--from", f"{from_time:g}", "--interstitial-velocity", interstitial_velocity])
             result = subprocess.run(command, capture_output=True, text=True)
             if result.returncode != 0:
                 sys.exit(f"eruption_threshold_scan: {' '.join(command)} failed ({result.returncode}):\n{result.stderr}")

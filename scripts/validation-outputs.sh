@@ -14,7 +14,8 @@
 # run that a session commits, which survives the loss of the machine's output/ (docs/validation.md).
 # A run carried to a new machine by its compact checkpoint (scripts/carry-runs.sh) has only the frames
 # written since, so each machine's stretch of the run, a segment, keeps its own folder; the segments'
-# eruptions are then pooled (`freeboard pool eruptions`) into docs/validation/progress/pooled/.
+# eruptions are then pooled (`freeboard pool eruptions`, the threshold scan pair by pair, and `freeboard
+# pool vortices`) into docs/validation/progress/pooled/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 progress=0
@@ -103,9 +104,19 @@ if [ "$progress" = 1 ]; then
   eruption_table 5.64
   issue_7_outputs
   # Every segment so far as one sample: the eruptions with a complete window after the start-up
-  # (t_e >= 1.0 s), the count that issue 7 needs to reach 20.
-  "$freeboard" pool eruptions docs/validation/progress/pooled docs/validation/progress/from-*/eruptions-jet-5.64.csv \
+  # (t_e >= 1.0 s), the count that issue 7 needs to reach 20; the same for the threshold scan, pair
+  # by pair, and for the toroidal-vortex signature. A segment still in its start-up has no eruption
+  # and so no scan or vortex table.
+  pooled=docs/validation/progress/pooled
+  "$freeboard" pool eruptions "$pooled" docs/validation/progress/from-*/eruptions-jet-5.64.csv \
     --from 1.0 --interstitial-velocity "$interstitial_umf" > docs/validation/progress/pooled.txt
+  scans=$(ls -d docs/validation/progress/from-*/eruption-scan-jet-5.64 2>/dev/null | paste -sd, -)
+  if [ -n "$scans" ]; then
+    $python analysis/eruption_threshold_scan.py "$freeboard" --pool "$scans" "$pooled/scan" "$interstitial_umf" --from 1.0 \
+      > docs/validation/progress/pooled-scan.txt
+    "$freeboard" pool vortices "$pooled" docs/validation/progress/from-*/eruption-vortices-jet-5.64.csv --from 1.0 \
+      > docs/validation/progress/pooled-vortices.txt
+  fi
   echo "pooled_eruptions=$(sed -n 's/^eruptions=//p' docs/validation/progress/pooled.txt)"
   echo "output=$out"
   exit 0

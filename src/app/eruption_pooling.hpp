@@ -3,7 +3,7 @@
 // sample: the segments of a run carried across machines (io/compact_checkpoint.hpp), whose gas frames
 // no longer exist together, or independent realizations of one case.
 //
-// A row is kept when its window was complete (the frames covered the whole of [t_e - tau_1,
+// A row is kept by the rule of table_pooling.hpp: its window was complete (the frames covered [t_e - tau_1,
 // t_e + tau_2], diagnostics/eruption_analysis.hpp: an eruption cut by a segment's start or end is
 // not) and t_e >= T (the statistics' window, after the start-up bubble). The class frequencies, their
 // Wilson 95 % intervals and the mean alpha come from the kept rows by the code of a run's own tables

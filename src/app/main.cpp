@@ -6,6 +6,7 @@
 //   freeboard analyse vortices DIR [--void-threshold X] [--gamma-radius N] [--min-core-cells N] [--eruptions FILE]
 //   freeboard analyse eruptions DIR [--void-threshold X] [--tracer-threshold X] [--interstitial-velocity U]
 //   freeboard pool eruptions OUT TABLE... [--from T] [--interstitial-velocity U]   several eruption tables as one sample
+//   freeboard pool vortices OUT TABLE... [--from T]                               several eruption-vortex tables as one sample
 //   freeboard checkpoint compact DIR OUT.h5   DIR's checkpoint cut to a file to carry to another machine
 //   freeboard check CASE.toml          validate only, write nothing
 //   freeboard defaults                 print the fully commented template case
@@ -28,6 +29,7 @@
 #include "app/dem_benchmark.hpp"
 #include "app/case_run.hpp"
 #include "app/eruption_pooling.hpp"
+#include "app/vortex_pooling.hpp"
 #include "app/eruption_snapshot_analysis.hpp"
 #include "app/snapshot_analysis.hpp"
 #include "app/vortex_analysis.hpp"
@@ -75,6 +77,10 @@ usage:
       sample: the rows whose window was complete and t_e >= T (default 0), their class frequencies
       with Wilson 95 % intervals and mean alpha (U: interstitial velocity at minimum fluidisation,
       default 0 = unknown); writes OUT/eruptions.csv and OUT/release_classes.csv
+  freeboard pool vortices OUT TABLE... [--from T]
+      the eruptions of several eruption_vortices.csv (of 'analyse vortices --eruptions') as one
+      sample, the same rows: the fraction with a toroidal pair, its Wilson 95 % interval, the mean
+      delay and the count of each status; writes OUT/eruption_vortices.csv
   freeboard checkpoint compact DIR OUT.h5
       write OUT.h5, the checkpoint of the run in DIR in compact form (particle kinematics and springs
       in single precision, no forces or integrator history; a seventh of the size): copied to
@@ -104,7 +110,7 @@ struct Arguments {
   long long threads = 0, particles = 20000, steps = 0, max_steps = 0;   // steps 0: the benchmark's own default
   double velocity_relaxation = 0.0, pressure_relaxation = 0.0;   // 0: the solver's defaults
   std::optional<double> threshold, averages_from;                 // analyse: the case's unless given
-  std::optional<double> from_time;                                // pool eruptions
+  std::optional<double> from_time;                                // pool eruptions and vortices
   std::optional<double> void_threshold;                           // analyse vortices and eruptions: theirs unless given
   std::optional<long long> gamma_radius, min_core_cells;          // analyse vortices
   std::optional<double> tracer_threshold, interstitial_velocity;  // analyse eruptions
@@ -244,16 +250,22 @@ int compact_checkpoint(const Arguments& arguments) {
   return 0;
 }
 
-// `freeboard pool eruptions OUT TABLE...` (app/eruption_pooling.hpp).
-int pool_eruptions(const Arguments& arguments) {
-  FREEBOARD_CHECK(arguments.positional.size() >= 3 && arguments.positional[0] == "eruptions", CaseError,
-                  "command line: 'pool' takes 'eruptions OUT TABLE...' (at least one eruptions.csv); see freeboard --help");
-  freeboard::app::EruptionPoolOptions options;
-  options.output_directory = arguments.positional[1];
-  options.tables.assign(arguments.positional.begin() + 2, arguments.positional.end());
-  options.from_time = arguments.from_time.value_or(0.0);
-  options.interstitial_minimum_fluidisation_velocity = arguments.interstitial_velocity.value_or(0.0);
-  return freeboard::app::pool_eruptions(options);
+// `freeboard pool eruptions|vortices OUT TABLE...` (app/eruption_pooling.hpp, app/vortex_pooling.hpp).
+int pool_tables(const Arguments& arguments) {
+  const bool is_known = !arguments.positional.empty() &&
+                        (arguments.positional[0] == "eruptions" || arguments.positional[0] == "vortices");
+  FREEBOARD_CHECK(is_known && arguments.positional.size() >= 3, CaseError,
+                  "command line: 'pool' takes 'eruptions OUT TABLE...' (eruptions.csv files) or 'vortices OUT TABLE...' "
+                  "(eruption_vortices.csv files), with at least one table; see freeboard --help");
+  const std::vector<std::filesystem::path> tables(arguments.positional.begin() + 2, arguments.positional.end());
+  const double from_time = arguments.from_time.value_or(0.0);
+  if (arguments.positional[0] == "vortices") {
+    FREEBOARD_CHECK(!arguments.interstitial_velocity, CaseError,
+                    "command line: --interstitial-velocity belongs to 'pool eruptions', not 'pool vortices'");
+    return freeboard::app::pool_vortices({arguments.positional[1], tables, from_time});
+  }
+  return freeboard::app::pool_eruptions(
+      {arguments.positional[1], tables, from_time, arguments.interstitial_velocity.value_or(0.0)});
 }
 
 int dispatch(int argc, char** argv) {
@@ -278,8 +290,8 @@ int dispatch(int argc, char** argv) {
   if (command == "run" && !arguments.resume.empty()) return resume_run(arguments, joined(argc, argv));
   if (command == "checkpoint") return compact_checkpoint(arguments);
   FREEBOARD_CHECK(!arguments.from_time || command == "pool", CaseError,
-                  "command line: --from belongs to 'pool eruptions'; see freeboard --help");
-  if (command == "pool") return pool_eruptions(arguments);
+                  "command line: --from belongs to 'pool eruptions' and 'pool vortices'; see freeboard --help");
+  if (command == "pool") return pool_tables(arguments);
   if (command == "check" || command == "run") {
     FREEBOARD_CHECK(arguments.positional.size() == 1, CaseError,
                     "command line: '" << command << "' takes exactly one case file; see freeboard --help");

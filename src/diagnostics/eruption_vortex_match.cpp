@@ -176,16 +176,22 @@ std::vector<EruptionVortexMatch> match_eruptions_to_vortex_pairs(const std::vect
 }
 
 SignatureFrequency signature_frequency(const std::vector<EruptionVortexMatch>& matches) {
+  int n_with_signature = 0;
+  for (const EruptionVortexMatch& match : matches) n_with_signature += match.has_signature();
+  return signature_frequency(n_with_signature, int(matches.size()));
+}
+
+SignatureFrequency signature_frequency(int n_with_signature, int n_eruptions) {
   SignatureFrequency frequency;
-  frequency.n_eruptions = int(matches.size());
-  for (const EruptionVortexMatch& match : matches) frequency.n_with_signature += match.has_signature();
-  if (frequency.n_eruptions == 0) {
+  frequency.n_eruptions = n_eruptions;
+  frequency.n_with_signature = n_with_signature;
+  if (n_eruptions == 0) {
     frequency.fraction = nan;
     frequency.interval = {nan, nan};
     return frequency;
   }
-  frequency.fraction = double(frequency.n_with_signature) / frequency.n_eruptions;
-  frequency.interval = wilson_interval(frequency.n_with_signature, frequency.n_eruptions);
+  frequency.fraction = double(n_with_signature) / n_eruptions;
+  frequency.interval = wilson_interval(n_with_signature, n_eruptions);
   return frequency;
 }
 

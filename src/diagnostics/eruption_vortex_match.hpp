@@ -111,5 +111,6 @@ struct SignatureFrequency {
   ProportionInterval interval;
 };
 SignatureFrequency signature_frequency(const std::vector<EruptionVortexMatch>& matches);
+SignatureFrequency signature_frequency(int n_with_signature, int n_eruptions);   // of counts (pooled tables)
 
 }  // namespace freeboard::diagnostics

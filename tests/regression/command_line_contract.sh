@@ -230,8 +230,11 @@ for form in "compact $work/nothing-here $work/x.h5" "compact $work/long" "expand
   [ ! -e "$work/x.h5" ] || fail "checkpoint $form: wrote a file"
 done
 grep -q "checkpoint' takes 'compact DIR OUT.h5'" "$work/stderr.txt" || fail "checkpoint with a wrong form: no usage in the message"
-# pool eruptions without a table, or --from elsewhere: bad input.
-for form in "pool eruptions $work/pooled" "pool $work/pooled $work/table.csv" "run --from 1.0 $work/short.toml"; do
+# pool eruptions or vortices without a table, an unknown kind, a velocity for vortices, or --from
+# elsewhere: bad input.
+for form in "pool eruptions $work/pooled" "pool vortices $work/pooled" "pool $work/pooled $work/table.csv" \
+  "pool bubbles $work/pooled $work/table.csv" "pool vortices $work/pooled $work/table.csv --interstitial-velocity 1" \
+  "run --from 1.0 $work/short.toml"; do
   set +e
   # shellcheck disable=SC2086
   "$freeboard" $form 2> /dev/null > /dev/null
