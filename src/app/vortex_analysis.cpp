@@ -68,6 +68,7 @@ diagnostics::VortexSeriesExtent series_extent(const std::vector<diagnostics::Vor
   std::nth_element(spacings.begin(), spacings.begin() + spacings.size() / 2, spacings.end());
   diagnostics::VortexSeriesExtent extent;
   extent.frame_interval = spacings.empty() ? 0.0 : spacings[spacings.size() / 2];
+  extent.first_frame_time = frames.front().time;
   extent.last_frame_time = frames.back().time;
   extent.left_wall = grid.origin[0];
   extent.right_wall = grid.origin[0] + grid.length_along(Axis::x);

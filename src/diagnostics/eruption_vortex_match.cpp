@@ -53,7 +53,12 @@ EruptionVortexMatch unmatched(const EruptionEvent& event, std::size_t index, con
   const double bubble_time = event.bubble_diameter / std::max(event.rise_velocity, parameters.minimum_rise_velocity);
   match.window_start = event.eruption_time - parameters.frames_before_eruption * extent.frame_interval;
   match.window_end = event.eruption_time + parameters.window_ratio * bubble_time;
-  match.is_window_complete = extent.last_frame_time >= match.window_end - 0.5 * extent.frame_interval;
+  // Half a frame of slack either side, as for the pairs: frame times carry round-off. A window the
+  // frames began inside (a carried run's segment, io/compact_checkpoint.hpp) might have missed a pair
+  // born before them, so it is as incomplete as one they ended inside.
+  const double slack = 0.5 * extent.frame_interval;
+  match.is_window_complete = extent.first_frame_time <= match.window_start + slack &&
+                             extent.last_frame_time >= match.window_end - slack;
   for (double* unknown : {&match.delay, &match.axis_offset, &match.height_difference, &match.wall_phase_duration,
                           &match.separation_rate, &match.upward_phase_duration, &match.rise_velocity,
                           &match.left_circulation, &match.right_circulation})

@@ -64,6 +64,7 @@ struct MatchParameters {
 // The frames the pairs were found in.
 struct VortexSeriesExtent {
   double frame_interval = 0.0;    // dt_frame [s]
+  double first_frame_time = 0.0;  // [s]; after 0 in a segment of a carried run
   double last_frame_time = 0.0;   // [s]
   double left_wall = 0.0;         // x of the walls [m]
   double right_wall = 0.0;
@@ -82,7 +83,7 @@ struct EruptionVortexMatch {
   SignatureStatus status = SignatureStatus::no_pair_in_window;
   int pair = -1;                    // the pair record's id, -1 without one
   double window_start = 0.0, window_end = 0.0;   // [s]
-  bool is_window_complete = true;   // false when the frames ended before window_end
+  bool is_window_complete = true;   // false when the frames began after window_start or ended before window_end
   double delay = 0.0;               // t_0 - t_e [s]
   double axis_offset = 0.0;         // (x_L + x_R)/2 - x_0 at t_0 [m]
   double height_difference = 0.0;   // max |y_L - y_R| over the frames used [m]

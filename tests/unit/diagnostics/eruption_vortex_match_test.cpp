@@ -4,7 +4,7 @@
 // separating, only rising, stopping short of the walls or rising by less than a cell is not, and
 // neither is a co-rotating pair;
 // a pair is the signature of one eruption at most; the fraction of eruptions with one and its Wilson
-// interval.
+// interval; a window the frames began or ended inside is incomplete.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -23,10 +23,11 @@ using freeboard::testing::LambOseen;
 namespace {
 
 // 80 x 64 cells of 1 mm, walls at x = 0 and 80 mm: the wall band 0.2 W is 16 mm. Frames 5 ms apart from
-// t = 20 ms, 11 of them: frames 0-5 the first phase, 5-10 the second.
+// t = 20 ms, 11 of them: frames 0-5 the first phase, 5-10 the second. The series itself begins at 0:
+// its frames before 20 ms hold no pair, so windows from 0 on are covered.
 constexpr double cell = 1e-3, frame_interval = 0.005, first_time = 0.02, axis = 0.0403;
 constexpr int n_frames = 11, split_frame = 5;
-const VortexSeriesExtent extent{frame_interval, first_time + (n_frames - 1) * frame_interval, 0.0, 0.08, {cell, cell}};
+const VortexSeriesExtent extent{frame_interval, 0.0, first_time + (n_frames - 1) * frame_interval, 0.0, 0.08, {cell, cell}};
 
 // Where the pair is in one frame: separation x_R - x_L and the heights of the two cores [m].
 struct PairPlace {
@@ -102,6 +103,16 @@ TEST_CASE("a pair that spreads to the walls and then rises after t_e over the ap
   CHECK(match.window_start == approx(0.005, 1e-12, 0.0));
   CHECK(match.window_end == approx(0.06, 1e-12, 0.0));
   CHECK(match.is_window_complete);
+  // The same frames as a segment that began at 20 ms (a carried run) did not cover the window from 5 ms:
+  // the pair is still found, but the eruption is not to be pooled. A 15 mm bubble at 25 ms has the
+  // window [20, 50] ms, which the segment covers.
+  VortexSeriesExtent segment = extent;
+  segment.first_frame_time = first_time;
+  const EruptionVortexMatch cut = match_eruptions_to_vortex_pairs({eruption(0.01)}, pairs, segment)[0];
+  CHECK(cut.has_signature());
+  CHECK_FALSE(cut.is_window_complete);
+  const EruptionEvent covered = eruption(first_time + frame_interval, axis, 0.015);
+  CHECK(match_eruptions_to_vortex_pairs({covered}, pairs, segment)[0].is_window_complete);
   // The best two-segment fit splits at the kink, frame 5: both durations are exact frame spacings.
   CHECK(match.wall_phase_duration == approx(split_frame * frame_interval, 1e-12, 0.0));
   CHECK(match.upward_phase_duration == approx((n_frames - 1 - split_frame) * frame_interval, 1e-12, 0.0));
