@@ -116,6 +116,8 @@ if [ "$progress" = 1 ]; then
       > docs/validation/progress/pooled-scan.txt
     "$freeboard" pool vortices "$pooled" docs/validation/progress/from-*/eruption-vortices-jet-5.64.csv --from 1.0 \
       > docs/validation/progress/pooled-vortices.txt
+    $python analysis/eruption_rows.py "$pooled/eruptions.csv" "$pooled/eruption_vortices.csv" "$pooled/eruptions.md" \
+      > /dev/null
   fi
   echo "pooled_eruptions=$(sed -n 's/^eruptions=//p' docs/validation/progress/pooled.txt)"
   echo "output=$out"
