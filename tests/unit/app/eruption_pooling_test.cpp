@@ -12,8 +12,10 @@
 #include "core/error.hpp"
 #include "diagnostics/release_frequencies.hpp"
 #include "support/approx.hpp"
+#include "support/text_lines.hpp"
 
 using namespace freeboard;
+using freeboard::testing::lines_of;
 using freeboard::testing::approx;
 
 namespace {
@@ -38,14 +40,6 @@ std::filesystem::path write_table(const std::string& name, std::vector<diagnosti
   io::write_csv(out, app::eruption_table(app::eruption_report(std::move(events), 2.0)));
   return path;
 }
-
-std::vector<std::string> lines_of(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 }  // namespace
 
 TEST_CASE("pooled eruptions: complete windows after T from every table, classed together", "[unit][app]") {

@@ -12,8 +12,10 @@
 #include "app/vortex_tables.hpp"
 #include "core/error.hpp"
 #include "diagnostics/release_frequencies.hpp"
+#include "support/text_lines.hpp"
 
 using namespace freeboard;
+using freeboard::testing::lines_of;
 
 namespace {
 
@@ -46,14 +48,6 @@ std::filesystem::path write_table(const std::string& name, const std::vector<Row
   io::write_csv(out, app::eruption_vortex_table(matches, events));
   return path;
 }
-
-std::vector<std::string> lines_of(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 }  // namespace
 
 TEST_CASE("pooled vortices: complete windows after T from every table, the pair fraction of those", "[unit][app]") {
