@@ -14,8 +14,9 @@
 # run that a session commits, which survives the loss of the machine's output/ (docs/validation.md).
 # A run carried to a new machine by its compact checkpoint (scripts/carry-runs.sh) has only the frames
 # written since, so each machine's stretch of the run, a segment, keeps its own folder; the segments'
-# eruptions are then pooled (`freeboard pool eruptions`, the threshold scan pair by pair, and `freeboard
-# pool vortices`) into docs/validation/progress/pooled/.
+# eruptions, with the frozen ones of an earlier realization (progress/realization-1/), are then pooled
+# (`freeboard pool eruptions`, the threshold scan pair by pair, and `freeboard pool vortices`) into
+# docs/validation/progress/pooled/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 progress=0
@@ -103,21 +104,31 @@ if [ "$progress" = 1 ]; then
   mkdir -p "$out" "$figures"
   eruption_table 5.64
   issue_7_outputs
-  # Every segment so far as one sample: the eruptions with a complete window after the start-up
-  # (t_e >= 1.0 s), the count that issue 7 needs to reach 20; the same for the threshold scan, pair
-  # by pair, and for the toroidal-vortex signature. A segment still in its start-up has no eruption
-  # and so no scan or vortex table.
+  # Every sample so far as one: the eruptions with a complete window after the start-up (t_e >= 1.0 s),
+  # the count that issue 7 needs to reach 20; the same for the threshold scan, pair by pair, and for
+  # the toroidal-vortex signature. The samples are the frozen tables of realization 1 (a run of the
+  # same case lost with its machine, progress/realization-1/README.md) and every segment of the
+  # current run that has reached its first eruption (a segment still in its start-up has no eruption,
+  # and so no scan or vortex table). Both pools get the samples in one order, so that their table
+  # numbers name the same sample (listed in pooled/tables.csv) and eruption_rows.py can join them.
   pooled=docs/validation/progress/pooled
-  "$freeboard" pool eruptions "$pooled" docs/validation/progress/from-*/eruptions-jet-5.64.csv \
+  samples=(docs/validation/progress/realization-1)
+  for segment in docs/validation/progress/from-*; do
+    if [ -f "$segment/eruption-vortices-jet-5.64.csv" ]; then samples+=("$segment"); fi
+  done
+  mkdir -p "$pooled"
+  { echo "table,sample"; for k in "${!samples[@]}"; do echo "$k,${samples[$k]}"; done; } > "$pooled/tables.csv"
+  "$freeboard" pool eruptions "$pooled" "${samples[@]/%//eruptions-jet-5.64.csv}" \
     --from 1.0 --interstitial-velocity "$interstitial_umf" > docs/validation/progress/pooled.txt
+  "$freeboard" pool vortices "$pooled" "${samples[@]/%//eruption-vortices-jet-5.64.csv}" --from 1.0 \
+    > docs/validation/progress/pooled-vortices.txt
+  $python analysis/eruption_rows.py "$pooled/eruptions.csv" "$pooled/eruption_vortices.csv" "$pooled/eruptions.md" \
+    > /dev/null
+  # Realization 1's per-pair scan tables were not kept: the pooled scan is the current run's alone.
   scans=$(ls -d docs/validation/progress/from-*/eruption-scan-jet-5.64 2>/dev/null | paste -sd, -)
   if [ -n "$scans" ]; then
     $python analysis/eruption_threshold_scan.py "$freeboard" --pool "$scans" "$pooled/scan" "$interstitial_umf" --from 1.0 \
       > docs/validation/progress/pooled-scan.txt
-    "$freeboard" pool vortices "$pooled" docs/validation/progress/from-*/eruption-vortices-jet-5.64.csv --from 1.0 \
-      > docs/validation/progress/pooled-vortices.txt
-    $python analysis/eruption_rows.py "$pooled/eruptions.csv" "$pooled/eruption_vortices.csv" "$pooled/eruptions.md" \
-      > /dev/null
   fi
   echo "pooled_eruptions=$(sed -n 's/^eruptions=//p' docs/validation/progress/pooled.txt)"
   echo "output=$out"
