@@ -27,6 +27,7 @@ done
 freeboard="${arguments[0]:-build/freeboard}"
 python=/usr/bin/python3
 interstitial_umf=1.86   # u_i of this bed (docs/paper-bed.md)
+jet_x=0.10005 orifice_width=0.00984   # the central orifice of cases/paper-bed/jet-5.64.toml [m]
 out=docs/validation
 figures=docs/paper-bed
 [ -x "$freeboard" ] || { echo "validation-outputs: no binary $freeboard (make build first)" >&2; exit 2; }
@@ -124,6 +125,9 @@ if [ "$progress" = 1 ]; then
     > docs/validation/progress/pooled-vortices.txt
   $python analysis/eruption_rows.py "$pooled/eruptions.csv" "$pooled/eruption_vortices.csv" "$pooled/eruptions.md" \
     > /dev/null
+  # Whether the pooled releases lean toward the jet's axis (the explanation of docs/validation.md).
+  $python analysis/release_jet_axis.py "$pooled/eruptions.csv" "$jet_x" "$orifice_width" "$pooled/jet_axis.csv" \
+    > docs/validation/progress/pooled-jet-axis.txt
   # Realization 1's per-pair scan tables were not kept: the pooled scan is the current run's alone.
   scans=$(ls -d docs/validation/progress/from-*/eruption-scan-jet-5.64 2>/dev/null | paste -sd, -)
   if [ -n "$scans" ]; then
