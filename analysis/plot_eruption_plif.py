@@ -37,7 +37,6 @@ Usage: plot_eruption_plif.py RUN_DIR ERUPTIONS_CSV OUT_PREFIX [--eruption N] [--
        [--offsets K ...] [--per-class] [--depth-average] [--region freeboard|window] [--tracer NAME]
        plot_eruption_plif.py --self-test"""
 import argparse
-import csv
 import glob
 import io
 import math
@@ -55,6 +54,7 @@ from matplotlib.lines import Line2D
 import numpy as np
 
 from atomic_output import save_figure, save_text
+from eruption_table import InputError, number, read_eruption_table
 from dome_velocity import regions
 from freeboard_h5 import read_gas, read_gas_time, read_tracers
 
@@ -71,34 +71,10 @@ CSV_HEADER = ("eruption,class,offset_tau,target_time_s,frame_time_s,frame,tracer
               "n_cells,area_m2,mean_mass_fraction,xi_c,eta_c,m_xixi,m_etaeta,m_xieta")
 
 
-class InputError(Exception):
-    """Bad input: a missing file, column, eruption or frame; the message names it."""
-
-
 def read_table(path, need_features, need_threshold):
     """Rows of an eruption table as dicts of strings; checks the columns this script reads."""
-    if not os.path.isfile(path):
-        raise InputError(f"{path}: no such eruption table")
-    with open(path, newline="") as file:
-        reader = csv.DictReader(file)
-        header = reader.fieldnames or []
-        rows = list(reader)
     needed = list(BASE_COLUMNS) + (list(FEATURES) if need_features else []) + (["tracer_threshold"] if need_threshold else [])
-    missing = [name for name in needed if name not in header]
-    if missing:
-        raise InputError(f"{path}: missing column(s) {', '.join(missing)} (the table has {', '.join(header) or 'none'})")
-    if not rows:
-        raise InputError(f"{path}: no eruptions in the table")
-    return rows
-
-
-def number(row, name, path):
-    """The value of column `name` of `row` as a float (NaN for an empty cell)."""
-    text = row[name].strip()
-    try:
-        return float(text) if text else math.nan
-    except ValueError:
-        raise InputError(f"{path}: column {name} of eruption {row['eruption']}: '{text}' is not a number") from None
+    return read_eruption_table(path, needed)
 
 
 def typical_eruptions(rows, path):

@@ -18,29 +18,15 @@ Writes OUT.csv (eruption, t_e, class, apex offset x_apex - x_jet, xi_jet, A, off
 and prints key=value lines. Bad input (missing file or column) exits with 2 and names it.
 Usage: release_jet_axis.py ERUPTIONS_CSV X_JET_M ORIFICE_WIDTH_M OUT.csv
        release_jet_axis.py --self-test"""
-import csv
 import math
 import os
 import sys
 import tempfile
 
 from atomic_output import save_text
+from eruption_table import InputError, number, read_eruption_table
 
-COLUMNS = ("eruption_time_s", "apex_x_m", "half_width_m", "A", "class")
-
-
-def read_eruptions(path):
-    try:
-        with open(path, newline="") as file:
-            rows = list(csv.DictReader(file))
-    except OSError as error:
-        sys.stderr.write(f"release_jet_axis: cannot read {path}: {error.strerror}\n")
-        sys.exit(2)
-    for column in COLUMNS:
-        if rows and column not in rows[0]:
-            sys.stderr.write(f"release_jet_axis: {path} has no column '{column}'\n")
-            sys.exit(2)
-    return rows
+COLUMNS = ("eruption", "eruption_time_s", "apex_x_m", "half_width_m", "A", "class")
 
 
 def sign_test_probability(agreements, n):
@@ -60,17 +46,17 @@ def pearson(xs, ys):
     return covariance / spread if spread > 0 else math.nan
 
 
-def jet_axis_rows(eruptions, jet_x, orifice_width):
+def jet_axis_rows(eruptions, jet_x, orifice_width, path):
     """Per eruption with a finite A: its offset from the axis, xi_jet, and whether it leans toward it."""
     rows = []
-    for number, eruption in enumerate(eruptions):
-        asymmetry = float(eruption["A"])
+    for eruption in eruptions:
+        asymmetry = number(eruption, "A", path)
         if not math.isfinite(asymmetry):
             continue
-        offset = float(eruption["apex_x_m"]) - jet_x
-        xi_jet = -offset / float(eruption["half_width_m"])
+        offset = number(eruption, "apex_x_m", path) - jet_x
+        xi_jet = -offset / number(eruption, "half_width_m", path)
         off_axis = abs(offset) > orifice_width / 2
-        rows.append({"eruption": eruption.get("eruption", str(number)), "table": eruption.get("table", ""),
+        rows.append({"eruption": eruption["eruption"], "table": eruption.get("table", ""),
                      "eruption_time_s": eruption["eruption_time_s"], "class": eruption["class"],
                      "apex_offset_m": offset, "xi_jet": xi_jet, "A": asymmetry,
                      "off_axis": int(off_axis), "toward_axis": int(off_axis and asymmetry * xi_jet < 0)})
@@ -108,7 +94,7 @@ def self_test():
             file.write("eruption,eruption_time_s,apex_x_m,half_width_m,A,class\n")
             file.write("0,1.0,0.05,0.05,-0.8,P4\n1,1.2,0.08,0.04,-0.4,P2\n2,1.4,0.12,0.08,0.3,P2\n")
             file.write("3,1.6,0.14,0.08,-0.5,P4\n4,1.8,0.102,0.08,0.1,P2\n5,2.0,0.1,0.08,nan,no-release\n")
-        rows = jet_axis_rows(read_eruptions(path), 0.1, 0.01)
+        rows = jet_axis_rows(read_eruption_table(path, COLUMNS, require_rows=False), 0.1, 0.01, path)
     values = summary(rows)
     assert values["eruptions"] == 5 and values["off_axis"] == 4 and values["toward_axis"] == 3, values
     # 3 of 4 agreeing: P(>= 3 heads or >= 3 tails of 4) = 2 * 5/16.
@@ -138,7 +124,12 @@ def main(arguments):
     if not orifice_width > 0:
         sys.stderr.write(f"release_jet_axis: ORIFICE_WIDTH_M = {arguments[2]}: must be > 0 [m]\n")
         sys.exit(2)
-    rows = jet_axis_rows(read_eruptions(arguments[0]), jet_x, orifice_width)
+    try:
+        rows = jet_axis_rows(read_eruption_table(arguments[0], COLUMNS, require_rows=False), jet_x, orifice_width,
+                             arguments[0])
+    except InputError as error:
+        sys.stderr.write(f"release_jet_axis: {error}\n")
+        sys.exit(2)
     save_text(arguments[3], csv_text(rows))
     for key, value in summary(rows).items():
         print(f"{key}={value:.6g}" if isinstance(value, float) else f"{key}={value}")
