@@ -14,9 +14,10 @@
 # run that a session commits, which survives the loss of the machine's output/ (docs/validation.md).
 # A run carried to a new machine by its compact checkpoint (scripts/carry-runs.sh) has only the frames
 # written since, so each machine's stretch of the run, a segment, keeps its own folder; the segments'
-# eruptions, with the frozen ones of an earlier realization (progress/realization-1/), are then pooled
+# eruptions, with the frozen ones of earlier realizations (progress/realization-N/), are then pooled
 # (`freeboard pool eruptions`, the threshold scan pair by pair, and `freeboard pool vortices`) into
-# docs/validation/progress/pooled/.
+# docs/validation/progress/pooled/. On a machine without the long run (a new one, or one still settling
+# its bed) only the pooling is redone, from what is committed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 progress=0
@@ -98,22 +99,25 @@ if [ "$progress" = 1 ]; then
     echo "validation-outputs: jet-5.64-long is running; stop it first (kill -TERM the session)" >&2
     exit 2
   fi
-  [ -f output/paper-bed/jet-5.64/checkpoint.h5 ] || { echo "validation-outputs: no long run in output/paper-bed/jet-5.64" >&2; exit 2; }
   run=output/paper-bed/jet-5.64
-  segment=from-$(printf %.3f "$(gas_frame_time "$run" "$(first_gas_frame "$run")")")s
-  out=docs/validation/progress/$segment figures=docs/paper-bed/progress/$segment
-  mkdir -p "$out" "$figures"
-  eruption_table 5.64
-  issue_7_outputs
+  if [ -f "$run/checkpoint.h5" ]; then
+    segment=from-$(printf %.3f "$(gas_frame_time "$run" "$(first_gas_frame "$run")")")s
+    out=docs/validation/progress/$segment figures=docs/paper-bed/progress/$segment
+    mkdir -p "$out" "$figures"
+    eruption_table 5.64
+    issue_7_outputs
+  else
+    echo "segment=none: no long run in $run, pooling what is committed"
+  fi
   # Every sample so far as one: the eruptions with a complete window after the start-up (t_e >= 1.0 s),
   # the count that issue 7 needs to reach 20; the same for the threshold scan, pair by pair, and for
-  # the toroidal-vortex signature. The samples are the frozen tables of realization 1 (a run of the
-  # same case lost with its machine, progress/realization-1/README.md) and every segment of the
-  # current run that has reached its first eruption (a segment still in its start-up has no eruption,
-  # and so no scan or vortex table). Both pools get the samples in one order, so that their table
+  # the toroidal-vortex signature. The samples are the frozen tables of the earlier realizations (runs
+  # of the same case, each from its own settled bed, lost with their machines:
+  # progress/realization-N/README.md) and every segment of the current run that has reached its first
+  # eruption (a segment still in its start-up has no eruption, and so no scan or vortex table). Both pools get the samples in one order, so that their table
   # numbers name the same sample (listed in pooled/tables.csv) and eruption_rows.py can join them.
   pooled=docs/validation/progress/pooled
-  samples=(docs/validation/progress/realization-1)
+  samples=(docs/validation/progress/realization-*)
   for segment in docs/validation/progress/from-*; do
     if [ -f "$segment/eruption-vortices-jet-5.64.csv" ]; then samples+=("$segment"); fi
   done
@@ -128,14 +132,17 @@ if [ "$progress" = 1 ]; then
   # Whether the pooled releases lean toward the jet's axis (the explanation of docs/validation.md).
   $python analysis/release_jet_axis.py "$pooled/eruptions.csv" "$jet_x" "$orifice_width" "$pooled/jet_axis.csv" \
     > docs/validation/progress/pooled-jet-axis.txt
-  # Realization 1's per-pair scan tables were not kept: the pooled scan is the current run's alone.
-  scans=$(ls -d docs/validation/progress/from-*/eruption-scan-jet-5.64 2>/dev/null | paste -sd, -)
+  # Realization 1's per-pair scan tables were not kept: the pooled scan holds the samples that kept theirs.
+  scans=""
+  for sample in "${samples[@]}"; do
+    if [ -d "$sample/eruption-scan-jet-5.64" ]; then scans="${scans:+$scans,}$sample/eruption-scan-jet-5.64"; fi
+  done
   if [ -n "$scans" ]; then
     $python analysis/eruption_threshold_scan.py "$freeboard" --pool "$scans" "$pooled/scan" "$interstitial_umf" --from 1.0 \
       > docs/validation/progress/pooled-scan.txt
   fi
   echo "pooled_eruptions=$(sed -n 's/^eruptions=//p' docs/validation/progress/pooled.txt)"
-  echo "output=$out"
+  [ ! -f "$run/checkpoint.h5" ] || echo "output=$out"
   exit 0
 fi
 mkdir -p "$out" "$figures"
