@@ -24,9 +24,9 @@ Chosen eruptions: with --eruption N that one; otherwise for each class present t
 eruption on a tie). c_th is the table's tracer_threshold (0.2 x the largest c in the bubble before t_e)
 unless --threshold sets it. Frames are RUN_DIR/gas_NNNNNN.h5, or the snapshots particles_NNNNNN.h5 when
 there are none (as analyse eruptions reads them); a frame counts when it lies within half a frame interval
-of the wanted time. Not done here: the "thin acetone layer" flag of the reference, vectors, any
-re-detection of the dome (the table's x_0, w and t_e are used as they are); analysis/plot_plif.py draws one
-whole snapshot instead.
+of the wanted time. Not done here: vectors, any re-detection of the dome (the table's x_0, w and t_e are
+used as they are); the reference's "thin acetone layer" flag is analysis/surface_layer.py, and
+analysis/plot_plif.py draws one whole snapshot.
 
 Writes OUT_PREFIX.png and OUT_PREFIX.csv (one row per component: eruption, class, offset_tau,
 target_time_s, frame_time_s, frame, tracer_threshold, n_components, component (0 = the largest sum of c;
@@ -38,7 +38,6 @@ Usage: plot_eruption_plif.py RUN_DIR ERUPTIONS_CSV OUT_PREFIX [--eruption N] [--
        plot_eruption_plif.py --self-test"""
 import argparse
 import glob
-import io
 import math
 import os
 import sys
@@ -54,9 +53,11 @@ from matplotlib.lines import Line2D
 import numpy as np
 
 from atomic_output import save_figure, save_text
+from command_line import script_main
 from eruption_table import InputError, number, read_eruption_table
 from dome_velocity import regions
 from freeboard_h5 import read_gas, read_gas_time, read_tracers
+from self_test_checks import Checks, exit_and_error, quietly
 
 BUBBLE_VOID_FRACTION = 0.8       # the bubble threshold of the diagnostics (void_threshold)
 SURFACE_SOLIDS_FRACTION = 0.1    # surface_solids_fraction of the diagnostics
@@ -436,13 +437,10 @@ def self_test():
     x0, w, y_apex = 0.0615, 0.015, 0.1
     x = (np.arange(nx) + 0.5) * h
     y = (np.arange(ny) + 0.5) * h
-    failures = []
-
-    # 1e-8 relative: the CSV holds 9 significant digits; the sums themselves are exact to round-off.
-    def check(name, value, expected, tolerance=1e-8):
-        tolerance *= max(1.0, abs(expected))
-        if not abs(value - expected) <= tolerance:
-            failures.append(f"{name} = {value!r}, expected {expected!r}")
+    # 1e-8 relative (Checks.near's default): the CSV holds 9 significant digits; the sums themselves are
+    # exact to round-off.
+    checks = Checks()
+    check = checks.near
 
     with tempfile.TemporaryDirectory() as directory:
         for nz, layer in ((1, 0), (3, 1)):
@@ -463,12 +461,7 @@ def self_test():
             for depth_average in ((False, True) if nz > 1 else (False,)):
                 prefix = os.path.join(run_dir, "plif-average" if depth_average else "plif")
                 arguments = [run_dir, table, prefix] + (["--depth-average"] if depth_average else [])
-                with open(os.devnull, "w") as quiet:
-                    stdout, sys.stdout = sys.stdout, quiet
-                    try:
-                        run(parse(arguments))
-                    finally:
-                        sys.stdout = stdout
+                quietly(run, parse(arguments))
                 result = np.genfromtxt(prefix + ".csv", delimiter=",", names=True, dtype=None, encoding=None)
                 case = f"nz={nz}{' depth-averaged' if depth_average else ''}"
                 check(f"{case}: panels", len(set(result["offset_tau"])), 4, 0)
@@ -492,14 +485,9 @@ def self_test():
         for name, arguments, needle in (
                 ("missing column", [run_dir, broken, os.path.join(directory, "x"), "--eruption", "0", "--threshold", "0.2"], "half_width_m"),
                 ("missing frame", [run_dir, os.path.join(run_dir, "eruptions.csv"), os.path.join(directory, "y"), "--tau", "0.5"], "no gas frame")):
-            stderr, sys.stderr = sys.stderr, io.StringIO()
-            try:
-                code = main(arguments)
-                message = sys.stderr.getvalue()
-            finally:
-                sys.stderr = stderr
+            code, message = exit_and_error(main, arguments)
             if code != 2 or needle not in message:
-                failures.append(f"{name}: exit {code}, stderr {message.strip()!r}")
+                checks.fail(f"{name}: exit {code}, stderr {message.strip()!r}")
     rows = [{"eruption": str(n), "class": c, **dict(zip(FEATURES, map(str, f)))} for n, c, f in (
         (0, "P2", (0.1, 0.9, 0.0, 0.5, 0.0, 0.2)), (1, "P2", (0.2, 0.8, 0.1, 0.6, 0.1, 0.3)),
         (2, "P2", (0.35, 0.6, 0.2, 0.7, 0.3, 0.5)), (3, "P5", (0.9, 0.0, 0.9, 0.6, 0.0, 0.1)))]
@@ -508,22 +496,11 @@ def self_test():
     rows[1]["window_complete"] = "0"
     check("typical eruptions, finished windows first",
           [row["eruption"] for row in typical_eruptions(rows, "table")] == ["0", "3"], True, 0)
-    for failure in failures:
-        print(f"FAIL {failure}")
-    print(f"self_test={'passed' if not failures else 'failed'}\nchecks_failed={len(failures)}")
-    return 0 if not failures else 1
+    return checks.report()
 
 
 def main(argv):
-    options = parse(argv)
-    if options.self_test:
-        return self_test()
-    try:
-        run(options)
-    except InputError as error:
-        print(f"plot_eruption_plif.py: error: {error}", file=sys.stderr)
-        return 2
-    return 0
+    return script_main("plot_eruption_plif.py", parse, run, self_test, argv)
 
 
 if __name__ == "__main__":

@@ -29,6 +29,7 @@ freeboard="${arguments[0]:-build/freeboard}"
 python=/usr/bin/python3
 interstitial_umf=1.86   # u_i of this bed (docs/paper-bed.md)
 jet_x=0.10005 orifice_width=0.00984   # the central orifice of cases/paper-bed/jet-5.64.toml [m]
+particle_diameter=1.2e-3   # d_p of cases/paper-bed/jet-5.64.toml [m]
 out=docs/validation
 figures=docs/paper-bed
 [ -x "$freeboard" ] || { echo "validation-outputs: no binary $freeboard (make build first)" >&2; exit 2; }
@@ -55,7 +56,7 @@ eruption_table() {
 }
 
 # Issue 7 on the 5.64 m/s run, after its eruption table: the threshold scan, the PLIF picture of each
-# class, the dome velocity before each eruption, the vortices and their statistics.
+# class, the dome velocity before each eruption, the surface layer after it, the vortices and their statistics.
 issue_7_outputs() {
   local run=output/paper-bed/jet-5.64
   # A run still in its start-up (the --progress outputs of an early session) has no eruption yet.
@@ -88,6 +89,9 @@ issue_7_outputs() {
     echo "$eruption,$time,$(value time_s),$(value dome_cells),$(value mean_speed_m_per_s),$(value speed_variation),$(value mean_angle_to_radial_deg)" \
       >> "$out/dome-velocity-jet-5.64.csv"
   done
+  # The reference's "thin acetone layer": the tracer lying on the surface beside the dome after each eruption.
+  $python analysis/surface_layer.py "$run" "$run/from-snapshots/eruptions.csv" "$particle_diameter" \
+    "$out/surface-layer-jet-5.64.csv" > "$out/surface-layer-jet-5.64.txt"
   "$freeboard" analyse vortices "$run" --eruptions "$run/from-snapshots/eruptions.csv" --quiet > "$out/vortices-jet-5.64.txt"
   $python analysis/vortex_statistics.py "$run/from-snapshots" "$run" "$out/vortex-statistics-jet-5.64" \
     > "$out/vortex-statistics-jet-5.64.txt"

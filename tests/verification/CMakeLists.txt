@@ -23,8 +23,8 @@ freeboard_add_tests(test_verification_diagnostics LABEL verification
 # The analysis scripts' own checks on synthetic frames (Debian's Python with numpy, h5py and matplotlib,
 # which scripts/install-deps.sh installs): the PLIF-like counts of analysis/plot_eruption_plif.py, the
 # Fig. 5b trend rows of analysis/validation_table.py, the window of analysis/bubble_statistics.py and
-# the joined per-eruption rows of analysis/eruption_rows.py and the jet-axis sign test of
-# analysis/release_jet_axis.py.
+# the joined per-eruption rows of analysis/eruption_rows.py, the jet-axis sign test of
+# analysis/release_jet_axis.py and the surface-layer measures of analysis/surface_layer.py.
 add_test(NAME verification:analysis-eruption-plif
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/plot_eruption_plif.py --self-test)
 add_test(NAME verification:analysis-validation-trend
@@ -35,7 +35,9 @@ add_test(NAME verification:analysis-eruption-rows
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/eruption_rows.py --self-test)
 add_test(NAME verification:analysis-release-jet-axis
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/release_jet_axis.py --self-test)
+add_test(NAME verification:analysis-surface-layer
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/surface_layer.py --self-test)
 set_tests_properties(verification:analysis-eruption-plif verification:analysis-validation-trend
                      verification:analysis-bubble-window verification:analysis-eruption-rows
-                     verification:analysis-release-jet-axis
+                     verification:analysis-release-jet-axis verification:analysis-surface-layer
                      PROPERTIES LABELS verification)
