@@ -53,9 +53,11 @@ def markdown_row(number, eruption, vortices):
     pocket = "; pocket found" if eruption["pocket"] == "1" else ""
     window = "" if eruption["window_complete"] == "1" else " (window not complete)"
     label = f"{number}" if "table" not in eruption else f"{number} (table {eruption['table']})"
+    # The classes without a P number are named by their name alone (unclassified-intermediate, no-release).
+    name = eruption["class"] if eruption["class"] == eruption["class_name"] else f"{eruption['class']} {eruption['class_name']}"
     return (f"| {label} | {value('eruption_time_s', 3)} | {value('bubble_diameter_m', 3)} "
             f"| {value('rise_velocity_m_per_s')} ({value('alpha')}) "
-            f"| {eruption['class']} {eruption['class_name']}{window} | {value('R')} "
+            f"| {name}{window} | {value('R')} "
             f"| {value('F_c')} / {value('F_m')} / {value('F_s')} | {value('H')} | {value('A')} | {value('F_pre')} "
             f"| {float(eruption['apex_velocity_at_peak_release_m_per_s']):.2g} ({source}{pocket}) "
             f"| {vortex_answer(vortices.get(eruption_key(eruption)))} |")
