@@ -199,7 +199,7 @@ def eruption_dome(row, path):
 
 
 def read_frame(path, tracer, depth_average):
-    """The camera's view of one frame: time, x, y, spacing, c and eps planes, and the bed surface."""
+    """The camera's view of one frame: time, x, y, spacing, c, eps and gas density planes, and the bed surface."""
     try:
         gas = read_gas(path)
         tracers = read_tracers(path)
@@ -213,7 +213,7 @@ def read_frame(path, tracer, depth_average):
     void_fraction = plane(gas["void_fraction"], depth_average)
     return {"path": path, "time": gas["time"], "x": gas["x"], "y": gas["y"], "spacing": gas["spacing"],
             "origin": gas["origin"], "cells": gas["cells"], "tracer": name,
-            "c": plane(tracers[name], depth_average), "eps": void_fraction,
+            "c": plane(tracers[name], depth_average), "eps": void_fraction, "density": plane(gas["density"], depth_average),
             "surface": bed_surface(void_fraction, gas["y"])}
 
 

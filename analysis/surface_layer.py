@@ -40,7 +40,6 @@ import numpy as np
 from atomic_output import save_text
 from command_line import script_main
 from eruption_table import InputError, number, read_eruption_table
-from freeboard_h5 import read_gas
 from plot_eruption_plif import WINDOW_HALF_WIDTHS, frame_at, gas_frames, read_frame, write_frame
 from self_test_checks import Checks, exit_and_error, quietly
 
@@ -50,24 +49,25 @@ CSV_HEADER = ("eruption,class,eruption_time_s,layer_time_s,frame_time_s,band_hei
               "enrichment,coverage,layer,reason")
 
 
-def layer_measures(frame, density, x0, w, band_height, threshold):
-    """(band columns, f_L, E, C) of one frame (read_frame's planes; density the (ny, nx) gas density)."""
+def layer_measures(frame, x0, w, band_height, threshold):
+    """(band columns, f_L, E, C) of one frame (read_frame's planes)."""
     x, y, surface = frame["x"], frame["y"], frame["surface"]
     xi = (x - x0) / w
     in_window = (np.abs(xi) <= WINDOW_HALF_WIDTHS) & np.isfinite(surface)
     beside = in_window & (np.abs(xi) > 1.0)
     height = y[:, None] - np.where(np.isfinite(surface), surface, np.inf)[None, :]
     # Cell volumes are equal on the uniform grid, so they drop out of every ratio.
-    gas = density * frame["eps"]
+    gas = frame["density"] * frame["eps"]
     tracer = gas * frame["c"]
     freeboard = (height > 0.0) & in_window[None, :]
     band = (height > 0.0) & (height <= band_height) & beside[None, :]
     band_gas, band_tracer = (gas * band).sum(axis=0), (tracer * band).sum(axis=0)
     columns = np.nonzero(band_gas > 0.0)[0]
-    if len(columns) == 0 or tracer[freeboard].sum() <= 0.0:
+    freeboard_tracer = tracer[freeboard].sum()
+    if len(columns) == 0 or freeboard_tracer <= 0.0:
         return len(columns), math.nan, math.nan, math.nan
-    fraction = tracer[band].sum() / tracer[freeboard].sum()
-    enrichment = (tracer[band].sum() / gas[band].sum()) / (tracer[freeboard].sum() / gas[freeboard].sum())
+    fraction = band_tracer.sum() / freeboard_tracer
+    enrichment = (band_tracer.sum() / band_gas.sum()) / (freeboard_tracer / gas[freeboard].sum())
     coverage = float(np.mean(band_tracer[columns] / band_gas[columns] > threshold))
     return len(columns), fraction, enrichment, coverage
 
@@ -97,10 +97,8 @@ def analyse(options):
             lines.append(",".join(start + [f"{layer_time:.9g}"] + [""] * 7 + ["no frame at t_L yet"]))
             continue
         frame = read_frame(frame_path, options.tracer, False)
-        density = read_gas(frame_path)["density"]
-        density = density[density.shape[0] // 2]
         band_height = max(3.0 * options.particle_diameter, frame["spacing"][1])
-        columns, fraction, enrichment, coverage = layer_measures(frame, density, x0, w, band_height, threshold)
+        columns, fraction, enrichment, coverage = layer_measures(frame, x0, w, band_height, threshold)
         layer = int(coverage >= options.coverage and enrichment > options.enrichment) if math.isfinite(coverage) else 0
         measured += 1
         flagged += layer
