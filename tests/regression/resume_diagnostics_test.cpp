@@ -20,24 +20,14 @@
 #include "io/hdf5_dataset.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/particle_snapshot.hpp"
+#include "support/slab_case.hpp"
 
 using namespace freeboard;
 
 namespace {
 
 std::string case_text(double gas_frame_interval, double averages_start = 1e4, const std::string& end_time = "0.012") {
-  return R"(
-[run]
-end_time = )" + end_time + R"(
-time_step = 5e-6
-[domain]
-size = [0.033, 0.06, 0.0096]
-[flow]
-cells = [10, 17, 1]
-time_step = 1e-4
-[particles]
-count = 400
-fill_box_max = [0.033, 0.02, 0.0096]
+  return testing::slab_case_text({end_time, 400, "0.02"}) + R"(
 [output]
 snapshot_interval = 0.0
 checkpoint_interval = 1.0

@@ -15,6 +15,7 @@
 #include "casefile/case_config.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io/hdf5_file.hpp"
+#include "support/slab_case.hpp"
 
 using namespace freeboard;
 
@@ -39,18 +40,7 @@ TEST_CASE("analyse: diagnostics from snapshots at every gas step equal the run's
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_snapshot_analysis_test";
   std::filesystem::remove_all(directory);
   // A small jetted slab: the jet opens a void in the first few milliseconds.
-  const casefile::CaseConfig config = casefile::read_case_text(R"(
-[run]
-end_time = 0.03
-time_step = 5e-6
-[domain]
-size = [0.033, 0.06, 0.0096]
-[flow]
-cells = [10, 17, 1]
-time_step = 1e-4
-[particles]
-count = 2400
-fill_box_max = [0.033, 0.02, 0.0096]
+  const casefile::CaseConfig config = casefile::read_case_text(testing::slab_case_text({"0.03", 2400, "0.02"}) + R"(
 [output]
 snapshot_interval = 1e-4
 checkpoint_interval = 1.0

@@ -8,7 +8,6 @@
 #include <omp.h>
 
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 
 #include <catch2/catch.hpp>
@@ -22,23 +21,15 @@
 #include "io/dem_checkpoint.hpp"
 #include "io/gas_fields.hpp"
 #include "io/particle_snapshot.hpp"
+#include "support/same_bytes.hpp"
+#include "support/slab_case.hpp"
 
 using namespace freeboard;
+using testing::same_bytes;
 
 namespace {
 
-constexpr const char* case_text = R"(
-[run]
-end_time = 0.02
-time_step = 5e-6
-[domain]
-size = [0.033, 0.06, 0.0096]
-[flow]
-cells = [10, 17, 1]
-time_step = 1e-4
-[particles]
-count = 800
-fill_box_max = [0.033, 0.03, 0.0096]
+const std::string case_text = testing::slab_case_text({"0.02", 800, "0.03"}) + R"(
 [neighbour]
 sort_interval = 50
 [output]
@@ -55,11 +46,6 @@ name = "jet"
   from = [0.0116, 0.0, 0.0]
   to = [0.0214, 0.0, 0.0096]
 )";
-
-template <class Value>
-bool same_bytes(const std::vector<Value>& a, const std::vector<Value>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Value)) == 0);
-}
 
 int run(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
   app::RunOptions options{out, 2, true, "compact_resume_test", resume, max_steps};

@@ -15,23 +15,13 @@
 #include "app/case_to_dem.hpp"
 #include "app/simulation.hpp"
 #include "casefile/case_config.hpp"
+#include "support/slab_case.hpp"
 
 using namespace freeboard;
 
 TEST_CASE("the tracer budget of a coupled run closes to round-off and stays bounded", "[coupling][verification][tracer]") {
   omp_set_num_threads(2);
-  const casefile::CaseConfig config = casefile::read_case_text(R"(
-[run]
-end_time = 0.04
-time_step = 5e-6
-[domain]
-size = [0.033, 0.06, 0.0096]
-[flow]
-cells = [10, 17, 1]
-time_step = 1e-4
-[particles]
-count = 400
-fill_box_max = [0.033, 0.02, 0.0096]
+  const casefile::CaseConfig config = casefile::read_case_text(testing::slab_case_text({"0.04", 400, "0.02"}) + R"(
 [[tracer]]
 name = "jet"
   [[tracer.injection]]
