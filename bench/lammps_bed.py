@@ -4,7 +4,7 @@ Reads the settled bed that `freeboard bench dem --bed FILE` caches (HDF5, layout
 /particles/position N x 3 [m], /particles/radius N [m], /particles/id N) and writes
   - a LAMMPS data file, atom_style sphere: `atom-ID atom-type diameter density x y z` (SI), ids shifted
     by one because LAMMPS ids start at 1;
-  - a LAMMPS input (units si) for the contact law of `freeboard bench dem` (src/app/dem_benchmark.cpp):
+  - a LAMMPS input (units si) for the contact law of `freeboard bench dem` (src/bench/dem_benchmark.cpp):
     linear spring-dashpot with tangential history and Coulomb friction, k_n = 1000 N/m, k_t = 500 N/m,
     e = 0.94, mu = 0.3, eta_t = eta_n / 2, gravity 9.81 m/s^2, dt = 2.5e-6 s, skin 2.4e-4 m, walls on
     all six faces of the slab (Freeboard has a lid), then `run 1` to set up and `run STEPS` timed.

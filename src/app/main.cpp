@@ -25,16 +25,16 @@
 #include <string>
 #include <vector>
 
-#include "app/coupled_benchmark.hpp"
-#include "app/dem_benchmark.hpp"
-#include "app/case_run.hpp"
-#include "app/eruption_pooling.hpp"
-#include "app/vortex_pooling.hpp"
-#include "app/eruption_snapshot_analysis.hpp"
-#include "app/snapshot_analysis.hpp"
-#include "app/vortex_analysis.hpp"
-#include "app/run_checkpoint.hpp"
-#include "app/flow_benchmark.hpp"
+#include "bench/coupled_benchmark.hpp"
+#include "bench/dem_benchmark.hpp"
+#include "run/case_run.hpp"
+#include "analyse/eruption_pooling.hpp"
+#include "analyse/vortex_pooling.hpp"
+#include "analyse/eruption_snapshot_analysis.hpp"
+#include "analyse/snapshot_analysis.hpp"
+#include "analyse/vortex_analysis.hpp"
+#include "run/run_checkpoint.hpp"
+#include "bench/flow_benchmark.hpp"
 #include "casefile/case_config.hpp"
 #include "core/build_info.hpp"
 #include "core/error.hpp"
@@ -221,17 +221,17 @@ int resume_run(const Arguments& arguments, const std::string& command_line) {
                   "command line: --out cannot be combined with --resume: a resumed run writes into DIR");
   const std::filesystem::path directory = arguments.resume;
   const std::filesystem::path checkpoint = directory / "checkpoint.h5";
-  const freeboard::app::CheckpointOrigin origin = freeboard::app::read_checkpoint_origin(checkpoint);
+  const freeboard::run::CheckpointOrigin origin = freeboard::run::read_checkpoint_origin(checkpoint);
   std::optional<freeboard::casefile::CaseConfig> given;
   if (!arguments.positional.empty()) given = freeboard::casefile::read_case_file(arguments.positional[0]);
-  const auto config = freeboard::app::case_to_resume(checkpoint, origin, given ? &*given : nullptr);
+  const auto config = freeboard::run::case_to_resume(checkpoint, origin, given ? &*given : nullptr);
   const int threads = arguments.threads > 0 ? int(arguments.threads) : int(origin.threads);
   if (threads != origin.threads)
     std::fprintf(stderr, "warning: resuming with %d threads, the checkpoint was written with %lld: the run continues, "
                          "but not bit for bit\n", threads, static_cast<long long>(origin.threads));
   omp_set_num_threads(threads);
-  freeboard::app::RunOptions options{directory, threads, arguments.quiet, command_line, true, arguments.max_steps};
-  return freeboard::app::run_case(config, options);
+  freeboard::run::RunOptions options{directory, threads, arguments.quiet, command_line, true, arguments.max_steps};
+  return freeboard::run::run_case(config, options);
 }
 
 // `freeboard checkpoint compact DIR OUT.h5` (io/compact_checkpoint.hpp); prints key=value lines.
@@ -250,7 +250,7 @@ int compact_checkpoint(const Arguments& arguments) {
   return 0;
 }
 
-// `freeboard pool eruptions|vortices OUT TABLE...` (app/eruption_pooling.hpp, app/vortex_pooling.hpp).
+// `freeboard pool eruptions|vortices OUT TABLE...` (analyse/eruption_pooling.hpp, analyse/vortex_pooling.hpp).
 int pool_tables(const Arguments& arguments) {
   const bool is_known = !arguments.positional.empty() &&
                         (arguments.positional[0] == "eruptions" || arguments.positional[0] == "vortices");
@@ -262,9 +262,9 @@ int pool_tables(const Arguments& arguments) {
   if (arguments.positional[0] == "vortices") {
     FREEBOARD_CHECK(!arguments.interstitial_velocity, CaseError,
                     "command line: --interstitial-velocity belongs to 'pool eruptions', not 'pool vortices'");
-    return freeboard::app::pool_vortices({arguments.positional[1], tables, from_time});
+    return freeboard::analyse::pool_vortices({arguments.positional[1], tables, from_time});
   }
-  return freeboard::app::pool_eruptions(
+  return freeboard::analyse::pool_eruptions(
       {arguments.positional[1], tables, from_time, arguments.interstitial_velocity.value_or(0.0)});
 }
 
@@ -302,9 +302,9 @@ int dispatch(int argc, char** argv) {
     }
     const int threads = arguments.threads > 0 ? int(arguments.threads) : omp_get_max_threads();
     omp_set_num_threads(threads);
-    freeboard::app::RunOptions options{arguments.out.empty() ? config.output.directory : arguments.out, threads,
+    freeboard::run::RunOptions options{arguments.out.empty() ? config.output.directory : arguments.out, threads,
                                        arguments.quiet, joined(argc, argv), false, arguments.max_steps};
-    return freeboard::app::run_case(config, options);
+    return freeboard::run::run_case(config, options);
   }
   if (command == "analyse" && arguments.positional.size() == 2 && arguments.positional[0] == "vortices") {
     FREEBOARD_CHECK(!arguments.threshold && !arguments.averages_from, CaseError,
@@ -314,7 +314,7 @@ int dispatch(int argc, char** argv) {
     if (arguments.min_core_cells) min_core_cells = int(*arguments.min_core_cells);
     FREEBOARD_CHECK(!arguments.tracer_threshold && !arguments.interstitial_velocity && arguments.tracer.empty(), CaseError,
                     "command line: --tracer-threshold, --interstitial-velocity and --tracer belong to 'analyse eruptions DIR'");
-    return freeboard::app::analyse_vortices({arguments.positional[1], arguments.void_threshold, gamma_radius,
+    return freeboard::analyse::analyse_vortices({arguments.positional[1], arguments.void_threshold, gamma_radius,
                                              min_core_cells, arguments.eruption_table, arguments.quiet,
                                              joined(argc, argv), arguments.out});
   }
@@ -323,7 +323,7 @@ int dispatch(int argc, char** argv) {
                     "command line: 'analyse eruptions' takes --void-threshold, not --threshold or --averages-from; see freeboard --help");
     FREEBOARD_CHECK(!arguments.gamma_radius && !arguments.min_core_cells, CaseError,
                     "command line: --gamma-radius and --min-core-cells belong to 'analyse vortices DIR'");
-    return freeboard::app::analyse_eruptions({arguments.positional[1], arguments.void_threshold, arguments.tracer_threshold,
+    return freeboard::analyse::analyse_eruptions({arguments.positional[1], arguments.void_threshold, arguments.tracer_threshold,
                                               arguments.interstitial_velocity, arguments.tracer, arguments.quiet,
                                               joined(argc, argv), arguments.out});
   }
@@ -340,7 +340,7 @@ int dispatch(int argc, char** argv) {
     FREEBOARD_CHECK(!arguments.void_threshold && !arguments.gamma_radius && !arguments.min_core_cells, CaseError,
                     "command line: --void-threshold, --gamma-radius and --min-core-cells belong to 'analyse vortices DIR' "
                     "or 'analyse eruptions DIR'");
-    return freeboard::app::analyse_snapshots(
+    return freeboard::analyse::analyse_snapshots(
         {arguments.positional[0], arguments.threshold, arguments.averages_from, arguments.quiet, joined(argc, argv)});
   }
   if (command == "bench") {
@@ -349,16 +349,16 @@ int dispatch(int argc, char** argv) {
                          arguments.positional[0] == "coupled"),
                     CaseError, "command line: bench needs a benchmark name: 'dem', 'flow' or 'coupled'");
     if (arguments.positional[0] == "coupled") {
-      freeboard::app::CoupledBenchmarkOptions options;
+      freeboard::bench::CoupledBenchmarkOptions options;
       options.bed = arguments.bed;
       options.case_file = arguments.case_file;
       if (arguments.steps > 0) options.flow_steps = arguments.steps;
       options.threads = arguments.threads > 0 ? int(arguments.threads) : 1;
       options.quiet = arguments.quiet;
-      return freeboard::app::run_coupled_benchmark(options);
+      return freeboard::bench::run_coupled_benchmark(options);
     }
     if (arguments.positional[0] == "flow") {
-      freeboard::app::FlowBenchmarkOptions options;
+      freeboard::bench::FlowBenchmarkOptions options;
       if (arguments.steps > 0) options.steps = arguments.steps;
       options.linear_solver = arguments.linear_solver;
       options.coupling = arguments.coupling;
@@ -367,12 +367,12 @@ int dispatch(int argc, char** argv) {
       options.freeze_pressure_matrix = arguments.freeze_pressure_matrix;
       options.log_steps = arguments.log;
       options.quiet = arguments.quiet;
-      return freeboard::app::run_flow_benchmark(options);
+      return freeboard::bench::run_flow_benchmark(options);
     }
-    freeboard::app::DemBenchmarkOptions options{arguments.particles, arguments.steps > 0 ? arguments.steps : 1000,
+    freeboard::bench::DemBenchmarkOptions options{arguments.particles, arguments.steps > 0 ? arguments.steps : 1000,
                                                 arguments.threads > 0 ? int(arguments.threads) : 1, arguments.bed,
                                                 arguments.quiet};
-    return freeboard::app::run_dem_benchmark(options);
+    return freeboard::bench::run_dem_benchmark(options);
   }
   throw CaseError("command line: unknown command '" + command + "'; see freeboard --help");
 }

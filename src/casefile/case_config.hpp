@@ -142,7 +142,7 @@ struct BubblesConfig {
 struct EruptionsConfig {
   diagnostics::EruptionSettings settings;
   std::string tracer;
-  bool on_the_fly = false;   // analyse at every gas frame of the run (app/eruption_monitor.hpp)
+  bool on_the_fly = false;   // analyse at every gas frame of the run (analyse/eruption_monitor.hpp)
   std::int64_t stop_after = 0;   // end the run once the on-the-fly analysis has this many eruptions; 0: never
   friend bool operator==(const EruptionsConfig&, const EruptionsConfig&) = default;
 };

@@ -4,7 +4,7 @@
 // A frame holds the bubbles of the void fraction (bubbles.hpp: connected cells above the threshold,
 // closed to the freeboard), the track each one continues (bubble_tracker.hpp, which the frame advances)
 // and the bed-surface height y_s of every column. One function, so that the two routes give the same
-// frame from the same field. Knows no files (app/bubble_log.hpp writes them).
+// frame from the same field. Knows no files (analyse/bubble_log.hpp writes them).
 #pragma once
 
 #include <vector>

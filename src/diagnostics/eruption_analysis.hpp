@@ -1,6 +1,6 @@
 // EruptionAnalysis: eruptions of bubbles at the bed surface and how each releases its tracer along
 // the dome (issue 7; reference 1.5, Steps A-D), fed one frame at a time so that `freeboard analyse
-// eruptions` (saved frames) and the run loop (on the fly, app/eruption_monitor.hpp) share one code path.
+// eruptions` (saved frames) and the run loop (on the fly, analyse/eruption_monitor.hpp) share one code path.
 //
 // Each frame (time, grid, void fraction, interstitial velocity, gas density, tracer mass fraction and,
 // when the frame has it, the cell particle velocity):
@@ -42,7 +42,7 @@
 // bubble floor as a collapse. Pocket: any frame in (t_e, t_e + tau_2] with a pocket at c_th =
 // tracer_threshold x max(c) in the bubble just before t_e. Frames older than every window still to come
 // are dropped; a frame with particle velocities keeps 2 nx ny numbers for the shell (144 kB for the
-// paper bed's 61 x 148 cells). Deliberately not here: files (app/eruption_table.hpp) and frequencies
+// paper bed's 61 x 148 cells). Deliberately not here: files (analyse/eruption_table.hpp) and frequencies
 // (release_frequencies.hpp).
 #pragma once
 

@@ -31,7 +31,7 @@
 // taken in order of |t_0 - t_e|. An eruption without one reports, of the pairs in its window that are
 // no other eruption's signature, the one that came furthest through the steps (status), the earliest of
 // equals; "no-pair-in-window" when there is none. Deliberately not here: finding pairs (vortex_pairs.hpp),
-// eruptions (eruption_analysis.hpp) and files (app/vortex_tables.hpp).
+// eruptions (eruption_analysis.hpp) and files (analyse/vortex_tables.hpp).
 #pragma once
 
 #include <array>

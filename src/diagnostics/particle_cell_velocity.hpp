@@ -5,7 +5,7 @@
 // (clamped to the grid), not spread by the coupling kernel: the quantity is "how the solids in this
 // cell move", which needs no smoothing, and a particle is a third of a cell across in the reference bed.
 // The deposition is written once and serves both the instantaneous field of a gas frame
-// (app/case_run.cpp, io/gas_fields.hpp) or of a particle snapshot (app/eruption_snapshot_analysis.cpp)
+// (run/case_run.cpp, io/gas_fields.hpp) or of a particle snapshot (analyse/eruption_snapshot_analysis.cpp)
 // and the time averages (time_averages.hpp), which add it up with the step length as the weight.
 // Deliberately not here: the void fraction (coupling/, kernel-weighted) and any file.
 #pragma once

@@ -5,7 +5,7 @@
 // lambda_ci and omega (vortex_criteria.hpp); 3. the cores (vortex_cores.hpp); 4. their tracks, the
 // tracker advanced (vortex_tracker.hpp); 5. the counter-rotating pairs, added to the pair history
 // (vortex_pairs.hpp). VortexParameters gathers every threshold with its default and reason. Knows no
-// files (app/vortex_tables.hpp writes them).
+// files (analyse/vortex_tables.hpp writes them).
 #pragma once
 
 #include <optional>

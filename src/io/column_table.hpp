@@ -10,7 +10,7 @@
 // same number of rows. A CSV reads back (`read_csv`) with the kinds it can tell from the text: a column
 // all of whose fields parse as numbers ("nan" included) is `real` (integers and times come back as the
 // same doubles, times exactly), any other is `text`; units are not in a CSV and come back empty.
-// Deliberately not here: which tables exist (their builders, e.g. app/vortex_tables.hpp) and the files
+// Deliberately not here: which tables exist (their builders, e.g. analyse/vortex_tables.hpp) and the files
 // around them.
 #pragma once
 

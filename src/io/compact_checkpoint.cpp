@@ -19,7 +19,7 @@ void write_compact_checkpoint(const std::filesystem::path& checkpoint, const std
     copy_object(source.root(), "run", file.root());
     write_compact_dem_checkpoint(file, saved.particles, saved.contacts, saved.loop);
     const Group compact_checkpoint = file.root().open_group("checkpoint");
-    // The solver states beside the particles' (app/run_checkpoint.cpp), each present or not: exact,
+    // The solver states beside the particles' (run/run_checkpoint.cpp), each present or not: exact,
     // compressed (the 2D bed's z velocities and the tracer's empty cells are zeros).
     for (const char* state : {"gas", "bubbles", "averages", "tracers"})
       if (source_checkpoint.has(state)) copy_compressed(source_checkpoint, state, compact_checkpoint);

@@ -9,7 +9,7 @@
 // groups copied exactly, compressed. Its counters differ from the source's in two:
 // `forces_are_current` = 0 (the forces were not kept) and `first_gas_frame` = the number of gas frames
 // written so far, because the frames stay behind on the old machine: the eruption analysis of the
-// resumed run starts afresh there (app/case_run.cpp).
+// resumed run starts afresh there (run/case_run.cpp).
 //
 // A run resumed from it (`freeboard run --resume DIR` with the compact file as DIR/checkpoint.h5)
 // continues the same physical state, but not bit for bit: the rounding and a first-order start of
@@ -20,7 +20,7 @@
 // for bit.
 //
 // Deliberately not here: when to write one (scripts/carry-runs.sh) and the resume itself
-// (app/run_checkpoint.hpp).
+// (run/run_checkpoint.hpp).
 #pragma once
 
 #include <filesystem>

@@ -13,7 +13,7 @@
 //
 // Reading back gives the grid and the stored fields (void fraction, pressure, density, face velocities
 // and, when the file has it, the particle velocity: gas frames written before it was stored have not)
-// for diagnostics from saved snapshots (app/snapshot_analysis.hpp); analysis/freeboard_h5.py reads the
+// for diagnostics from saved snapshots (analyse/snapshot_analysis.hpp); analysis/freeboard_h5.py reads the
 // same layout. Deliberately not here: ghost values and time-scheme history (the checkpoint keeps those,
 // io/gas_checkpoint.hpp).
 #pragma once

@@ -1,4 +1,4 @@
-// The on-the-fly eruption analysis ([eruptions] on_the_fly, app/eruption_monitor.hpp) against
+// The on-the-fly eruption analysis ([eruptions] on_the_fly, analyse/eruption_monitor.hpp) against
 // `freeboard analyse eruptions` on the same run's frames, and across a stop and resume. The case is a
 // shallow slice of the paper bed (9 x 40 cells, 3360 particles, a 3 cm bed): the 5.64 m/s jet opens a
 // channel over the orifice that reaches the surface and erupts at 0.135 s. Also [eruptions] stop_after,
@@ -12,9 +12,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/case_run.hpp"
-#include "app/eruption_snapshot_analysis.hpp"
-#include "app/run_checkpoint.hpp"
+#include "run/case_run.hpp"
+#include "analyse/eruption_snapshot_analysis.hpp"
+#include "run/run_checkpoint.hpp"
 #include "casefile/case_config.hpp"
 #include "io/dem_checkpoint.hpp"
 
@@ -73,8 +73,8 @@ std::string contents(const std::filesystem::path& path) {
 
 double checkpoint_time(const std::filesystem::path& path) { return io::read_dem_checkpoint_file(path).loop.time; }
 
-app::RunOptions options_for(const std::filesystem::path& directory) {
-  app::RunOptions options;
+run::RunOptions options_for(const std::filesystem::path& directory) {
+  run::RunOptions options;
   options.output_directory = directory;
   options.quiet = true;
   return options;
@@ -90,16 +90,16 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   const auto whole = base / "whole", stopped = base / "stopped", analysed = base / "analysed";
   std::filesystem::remove_all(base);
 
-  REQUIRE(app::run_case(config, options_for(whole)) == 0);
+  REQUIRE(run::run_case(config, options_for(whole)) == 0);
   const std::string table = contents(whole / "eruptions.csv");
   // At least one eruption, or the comparisons below would compare empty tables.
   REQUIRE(std::count(table.begin(), table.end(), '\n') >= 2);
 
-  app::EruptionAnalysisOptions analysis;
+  analyse::EruptionAnalysisOptions analysis;
   analysis.run_directory = whole;
   analysis.quiet = true;
   analysis.output_directory = analysed;
-  REQUIRE(app::analyse_eruptions(analysis) == 0);
+  REQUIRE(analyse::analyse_eruptions(analysis) == 0);
   CHECK(contents(analysed / "eruptions.csv") == table);
   CHECK(contents(analysed / "release_classes.csv") == contents(whole / "release_classes.csv"));
 
@@ -109,17 +109,17 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   // the replay alone must then rebuild it.
   casefile::CaseConfig without = config;
   without.eruptions.on_the_fly = false;
-  app::RunOptions first = options_for(stopped);
+  run::RunOptions first = options_for(stopped);
   first.max_steps = 700;
-  REQUIRE(app::run_case(without, first) == 0);
+  REQUIRE(run::run_case(without, first) == 0);
   CHECK_FALSE(std::filesystem::exists(stopped / "eruptions.csv"));
   // The resume takes the case with the analysis on, as `run CASE --resume DIR` would check it.
   const auto checkpoint = stopped / "checkpoint.h5";
-  const casefile::CaseConfig resumed_case = app::case_to_resume(checkpoint, app::read_checkpoint_origin(checkpoint), &config);
+  const casefile::CaseConfig resumed_case = run::case_to_resume(checkpoint, run::read_checkpoint_origin(checkpoint), &config);
   REQUIRE(resumed_case.eruptions.on_the_fly);
-  app::RunOptions resumed = options_for(stopped);
+  run::RunOptions resumed = options_for(stopped);
   resumed.resume = true;
-  REQUIRE(app::run_case(resumed_case, resumed) == 0);
+  REQUIRE(run::run_case(resumed_case, resumed) == 0);
   CHECK(contents(stopped / "eruptions.csv") == table);
   CHECK(contents(stopped / "release_classes.csv") == contents(whole / "release_classes.csv"));
 
@@ -131,7 +131,7 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   stop_early.eruptions.stop_after = 1;
   stop_early.eruptions.settings.post_window_cap = 1.0;
   const auto early = base / "early";
-  REQUIRE(app::run_case(stop_early, options_for(early)) == 0);
+  REQUIRE(run::run_case(stop_early, options_for(early)) == 0);
   const double stop_time = checkpoint_time(early / "checkpoint.h5");
   CHECK(stop_time < 0.3);
   // The same first eruption (number, track, t_e), now with its window closed.
@@ -143,9 +143,9 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   };
   const std::string early_table = contents(early / "eruptions.csv");
   CHECK(first_fields(early_table) == first_fields(table));
-  app::RunOptions again = options_for(early);
+  run::RunOptions again = options_for(early);
   again.resume = true;
-  REQUIRE(app::run_case(stop_early, again) == 0);
+  REQUIRE(run::run_case(stop_early, again) == 0);
   CHECK(checkpoint_time(early / "checkpoint.h5") == stop_time);   // not one step more
   CHECK(contents(early / "eruptions.csv") == early_table);
   std::filesystem::remove_all(base);

@@ -16,8 +16,8 @@
 
 #include <cmath>
 
-#include "app/case_to_dem.hpp"
-#include "app/simulation.hpp"
+#include "run/case_to_dem.hpp"
+#include "run/simulation.hpp"
 #include "casefile/case_config.hpp"
 
 using namespace freeboard;
@@ -44,7 +44,7 @@ TEST_CASE("a slice of the paper bed fluidizes at U_mf and the jet opens a tracke
   omp_set_num_threads(2);
   const casefile::CaseConfig config =
       casefile::read_case_file(std::string(FREEBOARD_SOURCE_DIR) + "/cases/paper-bed/slice.toml");
-  app::Simulation simulation(config, app::initial_particles(config));
+  run::Simulation simulation(config, run::initial_particles(config));
   REQUIRE(simulation.has_tracers());
   REQUIRE(simulation.has_bubble_tracker());
   const StaggeredGrid& grid = simulation.gas().grid();
@@ -55,7 +55,7 @@ TEST_CASE("a slice of the paper bed fluidizes at U_mf and the jet opens a tracke
   std::optional<diagnostics::BubbleFrame> last_frame;
   const double jet_start = 0.02;
   while (simulation.time() < config.run.end_time - 0.5 * simulation.step_length()) {
-    const app::LoopStepReport report = simulation.step();
+    const run::LoopStepReport report = simulation.step();
     REQUIRE(report.tracers);
     smallest = std::min(smallest, report.tracers->smallest_mass_fraction);
     largest = std::max(largest, report.tracers->largest_mass_fraction);

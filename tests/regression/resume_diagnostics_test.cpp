@@ -10,9 +10,9 @@
 
 #include <filesystem>
 
-#include "app/case_run.hpp"
-#include "app/finished_run_averages.hpp"
-#include "app/run_checkpoint.hpp"
+#include "run/case_run.hpp"
+#include "run/finished_run_averages.hpp"
+#include "run/run_checkpoint.hpp"
 #include "core/error.hpp"
 #include "casefile/case_config.hpp"
 #include "io/gas_fields.hpp"
@@ -42,13 +42,13 @@ double frame_time(const std::filesystem::path& path) {
 
 // Runs `first` in a fresh `directory` for `max_steps` gas steps (53: to 5.3 ms, stopped with a
 // checkpoint; 0: to its end) and returns the options that resume it.
-app::RunOptions run_and_stop(const std::filesystem::path& directory, const std::string& first, int max_steps = 53) {
+run::RunOptions run_and_stop(const std::filesystem::path& directory, const std::string& first, int max_steps = 53) {
   std::filesystem::remove_all(directory);
-  app::RunOptions run;
+  run::RunOptions run;
   run.output_directory = directory;
   run.quiet = true;
   run.max_steps = max_steps;
-  REQUIRE(app::run_case(casefile::read_case_text(first, "first.toml"), run) == 0);
+  REQUIRE(run::run_case(casefile::read_case_text(first, "first.toml"), run) == 0);
   run.resume = true;
   run.max_steps = 0;
   return run;
@@ -72,8 +72,8 @@ TEST_CASE("gas frames come at every multiple of their interval, across a resume 
           "[regression][io]") {
   omp_set_num_threads(1);
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_gas_frames_test";
-  const app::RunOptions run = run_and_stop(directory, case_text(2e-3));
-  REQUIRE(app::run_case(casefile::read_case_text(case_text(1e-3), "second.toml"), run) == 0);
+  const run::RunOptions run = run_and_stop(directory, case_text(2e-3));
+  REQUIRE(run::run_case(casefile::read_case_text(case_text(1e-3), "second.toml"), run) == 0);
 
   // 0, 2, 4 ms before the stop; 6, 7, ..., 12 ms after it.
   std::vector<double> expected = {0.0, 2e-3, 4e-3};
@@ -95,16 +95,16 @@ TEST_CASE("gas frames come at every multiple of their interval, across a resume 
 TEST_CASE("a resume with a later averages.start_time averages afresh from it", "[regression][diagnostics]") {
   omp_set_num_threads(1);
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_resume_averages_test";
-  const app::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002));   // 3.3 ms into the first window
+  const run::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002));   // 3.3 ms into the first window
   // The command line's check: the later start time is accepted, a change to the physics is refused.
   const auto checkpoint = directory / "checkpoint.h5";
   const casefile::CaseConfig later = casefile::read_case_text(case_text(0.0, 0.008), "second.toml");
-  CHECK_NOTHROW(app::case_to_resume(checkpoint, app::read_checkpoint_origin(checkpoint), &later));
+  CHECK_NOTHROW(run::case_to_resume(checkpoint, run::read_checkpoint_origin(checkpoint), &later));
   std::string other = case_text(0.0, 0.008);
   other.replace(other.find("count = 400"), 11, "count = 401");
   const casefile::CaseConfig changed = casefile::read_case_text(other, "third.toml");
-  CHECK_THROWS_AS(app::case_to_resume(checkpoint, app::read_checkpoint_origin(checkpoint), &changed), CaseError);
-  REQUIRE(app::run_case(later, run) == 0);
+  CHECK_THROWS_AS(run::case_to_resume(checkpoint, run::read_checkpoint_origin(checkpoint), &changed), CaseError);
+  REQUIRE(run::run_case(later, run) == 0);
   const io::File file = io::File::open_read_only(directory / "averages.h5");
   const io::Group averages = file.root().open_group("averages");
   // Samples are the gas steps of 1e-4 s that end after 8 ms (the step ending at 8 ms may count: its
@@ -123,10 +123,10 @@ TEST_CASE("a resume with another neighbour skin goes on with the same particles 
   const auto resumed = std::filesystem::temp_directory_path() / "freeboard_resume_skin_resumed";
   run_and_stop(straight, case_text(0.0), 0);
   // Stopped at 5.3 ms, resumed with twice the default skin (0.48 mm) to 12 ms.
-  const app::RunOptions resume = run_and_stop(resumed, case_text(0.0));
+  const run::RunOptions resume = run_and_stop(resumed, case_text(0.0));
   const casefile::CaseConfig wider = casefile::read_case_text(case_text(0.0) + "[neighbour]\nskin = 4.8e-4\n", "wider.toml");
   REQUIRE(wider.neighbour.skin == 4.8e-4);
-  REQUIRE(app::run_case(wider, resume) == 0);
+  REQUIRE(run::run_case(wider, resume) == 0);
 
   const io::ParticleSnapshot a = io::read_particle_snapshot(straight / "final.h5");
   const io::ParticleSnapshot b = io::read_particle_snapshot(resumed / "final.h5");
@@ -152,11 +152,11 @@ TEST_CASE("a finished run taken to a later end time keeps the averages of the wi
           "[regression][diagnostics]") {
   omp_set_num_threads(1);
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_finished_averages_test";
-  const app::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002), 0);
+  const run::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002), 0);
   const double first_window = sampled_time(directory / "averages.h5");
   REQUIRE(first_window == Approx(0.010).margin(1.5e-4));   // 2-12 ms, give or take the step at 2 ms
 
-  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.015"), "longer.toml"), run) == 0);
+  REQUIRE(run::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.015"), "longer.toml"), run) == 0);
   const auto kept = directory / "averages-0.002-0.012s.h5";
   REQUIRE(std::filesystem::exists(kept));
   CHECK(sampled_time(kept) == first_window);
@@ -164,7 +164,7 @@ TEST_CASE("a finished run taken to a later end time keeps the averages of the wi
   CHECK(sampled_time(directory / "averages.h5") == Approx(first_window + 0.003).margin(1e-12));
 
   // Taken further once more: the second window is kept beside the first, which stays as it was.
-  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.016"), "longest.toml"), run) == 0);
+  REQUIRE(run::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.016"), "longest.toml"), run) == 0);
   CHECK(sampled_time(directory / "averages-0.002-0.015s.h5") == Approx(first_window + 0.003).margin(1e-12));
   CHECK(sampled_time(kept) == first_window);
   CHECK(window_files(directory) == 2);
@@ -174,8 +174,8 @@ TEST_CASE("a finished run taken to a later end time keeps the averages of the wi
 TEST_CASE("a run stopped before its end keeps no window when it is resumed", "[regression][diagnostics]") {
   omp_set_num_threads(1);
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_stopped_averages_test";
-  const app::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002));
-  REQUIRE(app::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.015"), "longer.toml"), run) == 0);
+  const run::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002));
+  REQUIRE(run::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.015"), "longer.toml"), run) == 0);
   CHECK(window_files(directory) == 0);
   std::filesystem::remove_all(directory);
 }

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/case_run.hpp"
-#include "app/snapshot_analysis.hpp"
+#include "run/case_run.hpp"
+#include "analyse/snapshot_analysis.hpp"
 #include "casefile/case_config.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io/hdf5_file.hpp"
@@ -60,14 +60,14 @@ kind = "inflow"
   to = [0.0198, 0.0, 0.0096]
   superficial_velocity = 5.64
 )", "snapshot_analysis_test.toml");
-  app::RunOptions run;
+  run::RunOptions run;
   run.output_directory = directory;
   run.quiet = true;
-  REQUIRE(app::run_case(config, run) == 0);
-  app::AnalysisOptions analysis;
+  REQUIRE(run::run_case(config, run) == 0);
+  analyse::AnalysisOptions analysis;
   analysis.run_directory = directory;
   analysis.quiet = true;
-  REQUIRE(app::analyse_snapshots(analysis) == 0);
+  REQUIRE(analyse::analyse_snapshots(analysis) == 0);
 
   // The frame at t = 0 comes from the first snapshot only (the run takes frames after its steps).
   std::string run_bubbles = contents(directory / "bubbles.csv");

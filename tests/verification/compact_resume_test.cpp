@@ -12,10 +12,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "app/case_run.hpp"
-#include "app/run_checkpoint.hpp"
-#include "app/simulation.hpp"
-#include "app/snapshot_series.hpp"
+#include "run/case_run.hpp"
+#include "run/run_checkpoint.hpp"
+#include "run/simulation.hpp"
+#include "analyse/snapshot_series.hpp"
 #include "casefile/case_config.hpp"
 #include "io/compact_checkpoint.hpp"
 #include "io/dem_checkpoint.hpp"
@@ -48,8 +48,8 @@ name = "jet"
 )";
 
 int run(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
-  app::RunOptions options{out, 2, true, "compact_resume_test", resume, max_steps};
-  return app::run_case(config, options);
+  run::RunOptions options{out, 2, true, "compact_resume_test", resume, max_steps};
+  return run::run_case(config, options);
 }
 
 double mean_height(const dem::Particles& particles) {
@@ -77,8 +77,8 @@ TEST_CASE("a run resumed from its compact checkpoint continues the same state", 
   io::write_compact_checkpoint(base / "half" / "checkpoint.h5", base / "carried" / "checkpoint.h5");
 
   {   // the resumed solver holds the rounded particles, the exact gas and a recomputed forcing
-    const app::ResumedRun exact = app::resume_from_checkpoint(base / "half" / "checkpoint.h5", config);
-    const app::ResumedRun carried = app::resume_from_checkpoint(base / "carried" / "checkpoint.h5", config);
+    const run::ResumedRun exact = run::resume_from_checkpoint(base / "half" / "checkpoint.h5", config);
+    const run::ResumedRun carried = run::resume_from_checkpoint(base / "carried" / "checkpoint.h5", config);
     CHECK_FALSE(exact.is_from_compact_checkpoint);
     CHECK(carried.is_from_compact_checkpoint);
     const dem::Particles& a = exact.simulation->dem().particles();
@@ -131,11 +131,11 @@ TEST_CASE("a run resumed from its compact checkpoint continues the same state", 
     CHECK(std::abs(kinetic_energy(carried.particles) - energy_whole) < 1e-3 * energy_whole);
 
     // The analyses of the carried directory start at its first frame and first snapshot.
-    const app::SnapshotSeries frames = app::read_snapshot_series(base / "carried", "test", app::SeriesSource::gas_frames_if_any);
+    const analyse::SnapshotSeries frames = analyse::read_snapshot_series(base / "carried", "test", analyse::SeriesSource::gas_frames_if_any);
     REQUIRE(frames.is_gas_frames);
     CHECK(frames.paths.front().filename() == io::gas_frame_file_name(11));
     CHECK(frames.paths.back().filename() == io::gas_frame_file_name(20));
-    const app::SnapshotSeries snapshots = app::read_snapshot_series(base / "carried", "test");
+    const analyse::SnapshotSeries snapshots = analyse::read_snapshot_series(base / "carried", "test");
     CHECK(snapshots.paths.front().filename() == io::particle_snapshot_file_name(6));
   }
   std::filesystem::remove_all(base);

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "app/coupled_solver.hpp"
+#include "run/coupled_solver.hpp"
 #include "support/approx.hpp"
 
 using namespace freeboard;
@@ -38,7 +38,7 @@ Outcome run_jetted_box() {
   inflow.segments.push_back({Vec3{{3 * 3.3e-3, 0.0, 0.0}}, Vec3{{5 * 3.3e-3, 0.0, 1.0}}, 4.0, 0.0, 0.0});
   boundaries.at(Axis::y, flow::Side::high).kind = flow::BoundaryKind::outlet;
   const flow::GasProperties gas;
-  app::CoupledSolver solver(dem_settings, std::move(particles), grid, gas, boundaries, flow::FlowSettings{},
+  run::CoupledSolver solver(dem_settings, std::move(particles), grid, gas, boundaries, flow::FlowSettings{},
                             coupling::CouplingSettings{}, 40);
   solver.initialise(flow::hydrostatic_pressure(grid, gas, boundaries, dem_settings.gravity, 101325.0));
   for (int step = 0; step < 20; ++step) solver.step();

@@ -22,7 +22,7 @@
 #include <cmath>
 #include <vector>
 
-#include "app/coupled_solver.hpp"
+#include "run/coupled_solver.hpp"
 #include "coupling/drag_law.hpp"
 #include "dem/bed_measures.hpp"
 #include "dem/filling.hpp"
@@ -95,7 +95,7 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
     level_start += holds[level];
   }
   boundaries.at(Axis::y, flow::Side::high).kind = flow::BoundaryKind::outlet;
-  app::CoupledSolver solver(column_settings(), std::move(bed), grid, gas, boundaries, flow::FlowSettings{},
+  run::CoupledSolver solver(column_settings(), std::move(bed), grid, gas, boundaries, flow::FlowSettings{},
                             coupling::CouplingSettings{}, 20);
   solver.initialise(flow::hydrostatic_pressure(grid, gas, boundaries, column_settings().gravity, 101325.0));
   // The packed bed's void fraction as the gas sees it, row by row: the drag law's prediction integrates

@@ -16,8 +16,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "app/case_run.hpp"
-#include "app/simulation.hpp"
+#include "run/case_run.hpp"
+#include "run/simulation.hpp"
 #include "casefile/case_config.hpp"
 #include "io/dem_checkpoint.hpp"
 #include "io/average_fields.hpp"
@@ -58,8 +58,8 @@ initial_mass_fraction = 0.5
 )";
 
 int run(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
-  app::RunOptions options{out, 2, true, "coupled_restart_test", resume, max_steps};
-  return app::run_case(config, options);
+  run::RunOptions options{out, 2, true, "coupled_restart_test", resume, max_steps};
+  return run::run_case(config, options);
 }
 
 }  // namespace
@@ -108,7 +108,7 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
                       sizeof(Vec3)) == 0);
   }
 
-  const StaggeredGrid grid = app::gas_grid_from(config);
+  const StaggeredGrid grid = run::gas_grid_from(config);
   const flow::FlowState gas_a = io::read_gas_checkpoint(whole_file.root().open_group("checkpoint"), grid);
   const flow::FlowState gas_b = io::read_gas_checkpoint(pieces_file.root().open_group("checkpoint"), grid);
   CHECK(gas_a.n_steps == 200);

@@ -12,8 +12,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "app/case_to_dem.hpp"
-#include "app/simulation.hpp"
+#include "run/case_to_dem.hpp"
+#include "run/simulation.hpp"
 #include "casefile/case_config.hpp"
 #include "support/slab_case.hpp"
 
@@ -31,14 +31,14 @@ name = "jet"
 name = "washed_out"
 initial_mass_fraction = 0.5
 )", "coupled_tracer_budget_test.toml");
-  app::Simulation simulation(config, app::initial_particles(config));
+  run::Simulation simulation(config, run::initial_particles(config));
   REQUIRE(simulation.has_tracers());
   const scalar::TracerTransport& tracers = simulation.tracers();
   std::vector<double> initial;
   for (int k = 0; k < tracers.n_tracers(); ++k) initial.push_back(tracers.budget(k).in_domain);
   double smallest = 1.0, largest = 0.0;
   for (int step = 0; step < 400; ++step) {
-    const app::LoopStepReport report = simulation.step();
+    const run::LoopStepReport report = simulation.step();
     REQUIRE(report.tracers);
     smallest = std::min(smallest, report.tracers->smallest_mass_fraction);
     largest = std::max(largest, report.tracers->largest_mass_fraction);
