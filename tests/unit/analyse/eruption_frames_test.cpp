@@ -115,7 +115,7 @@ std::filesystem::path analysed_table(const std::filesystem::path& directory) {
 }  // namespace
 
 TEST_CASE("analyse eruptions: older gas frames without the particle velocity fall back to the surface rate, and say so",
-          "[unit][app]") {
+          "[unit][analyse]") {
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_eruption_frames_test";
   write_frames(directory, std::nan(""));
   const auto table = analysed_table(directory);

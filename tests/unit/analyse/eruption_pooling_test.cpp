@@ -42,7 +42,7 @@ std::filesystem::path write_table(const std::string& name, std::vector<diagnosti
 }
 }  // namespace
 
-TEST_CASE("pooled eruptions: complete windows after T from every table, classed together", "[unit][app]") {
+TEST_CASE("pooled eruptions: complete windows after T from every table, classed together", "[unit][analyse]") {
   using diagnostics::ReleaseClass;
   std::filesystem::remove_all(directory);
   const auto first = write_table("first.csv", {eruption(0.7, ReleaseClass::flank, true, 0.4),        // start-up: before T
@@ -77,7 +77,7 @@ TEST_CASE("pooled eruptions: complete windows after T from every table, classed 
   CHECK(alpha.values[row_of(ReleaseClass::apex_biased)] == approx(0.3, 0.0, 1e-8));
 }
 
-TEST_CASE("pooled eruptions: a missing table is bad input, a table of other columns an IoError", "[unit][app]") {
+TEST_CASE("pooled eruptions: a missing table is bad input, a table of other columns an IoError", "[unit][analyse]") {
   std::filesystem::remove_all(directory);
   const auto table = write_table("table.csv", {eruption(1.2, diagnostics::ReleaseClass::homogeneous, true, 0.5)});
   CHECK_THROWS_AS(analyse::pool_eruptions({directory / "out", {table, directory / "no-such.csv"}, 0.0, 0.0}), CaseError);

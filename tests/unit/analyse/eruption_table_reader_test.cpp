@@ -25,7 +25,7 @@ std::filesystem::path scratch(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("eruptions.csv reads back into the events it was written from", "[unit][app]") {
+TEST_CASE("eruptions.csv reads back into the events it was written from", "[unit][analyse]") {
   std::vector<diagnostics::EruptionEvent> events(2);
   // Values like the 5.64 m/s run's eruption, with more digits than the table keeps.
   events[0].track_id = 2;
@@ -83,7 +83,7 @@ TEST_CASE("eruptions.csv reads back into the events it was written from", "[unit
   }
 }
 
-TEST_CASE("a missing eruption table is bad input, a table without a column names it", "[unit][app]") {
+TEST_CASE("a missing eruption table is bad input, a table without a column names it", "[unit][analyse]") {
   CHECK_THROWS_AS(analyse::read_eruption_table(scratch("no-such.csv")), CaseError);
   CHECK_THROWS_WITH(analyse::read_eruption_table(scratch("no-such.csv")), Catch::Contains("no-such.csv"));
   const auto path = scratch("vortex_pairs.csv");

@@ -50,7 +50,7 @@ std::filesystem::path write_table(const std::string& name, const std::vector<Row
 }
 }  // namespace
 
-TEST_CASE("pooled vortices: complete windows after T from every table, the pair fraction of those", "[unit][app]") {
+TEST_CASE("pooled vortices: complete windows after T from every table, the pair fraction of those", "[unit][analyse]") {
   using diagnostics::SignatureStatus;
   std::filesystem::remove_all(directory);
   const auto first = write_table("first.csv", {{0.7, true, SignatureStatus::toroidal_pair, 0.05},   // before T
@@ -84,7 +84,7 @@ TEST_CASE("pooled vortices: complete windows after T from every table, the pair 
   CHECK(count_of(SignatureStatus::not_level) == 0);
 }
 
-TEST_CASE("pooled vortices: a missing table is bad input, an unknown status an IoError", "[unit][app]") {
+TEST_CASE("pooled vortices: a missing table is bad input, an unknown status an IoError", "[unit][analyse]") {
   std::filesystem::remove_all(directory);
   const auto table = write_table("table.csv", {{1.2, true, diagnostics::SignatureStatus::off_axis, 0.0}});
   CHECK_THROWS_AS(analyse::pool_vortex_tables({directory / "out", {table, directory / "no-such.csv"}, 0.0}), CaseError);

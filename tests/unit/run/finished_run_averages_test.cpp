@@ -5,9 +5,9 @@
 
 #include "run/finished_run_averages.hpp"
 
-using namespace freeboard::app;
+using namespace freeboard::run;
 
-TEST_CASE("a kept averaging window is named by its start and end in seconds", "[unit][app]") {
+TEST_CASE("a kept averaging window is named by its start and end in seconds", "[unit][run]") {
   CHECK(window_averages_file_name(1.0, 3.0) == "averages-1.0-3.0s.h5");
   CHECK(window_averages_file_name(0.002, 0.012) == "averages-0.002-0.012s.h5");
   CHECK(seconds_label(2.5) == "2.5");

@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 
 using namespace freeboard;
-using namespace freeboard::app;
+using namespace freeboard::run;
 
 namespace {
 
@@ -33,13 +33,13 @@ std::string contents(const std::filesystem::path& path) {
 
 }  // namespace
 
-TEST_CASE("run log: a fresh log holds the header only, replacing an old file", "[unit][app]") {
+TEST_CASE("run log: a fresh log holds the header only, replacing an old file", "[unit][run]") {
   const auto path = scratch_log("old,stuff\n1,2\n");
   { std::ofstream log = open_run_log(path, header, 1, std::nullopt); }
   CHECK(contents(path) == header);
 }
 
-TEST_CASE("run log: resuming keeps the rows up to the checkpoint time and appends after them", "[unit][app]") {
+TEST_CASE("run log: resuming keeps the rows up to the checkpoint time and appends after them", "[unit][run]") {
   // Rows after the checkpoint (t = 0.2) came from the killed run and are replayed; the last is cut off.
   const auto path = scratch_log(std::string(header) + "1,0.10000000000000001,a\n2,0.20000000000000001,b\n3,0.30000000000000004,c\n4,0.4");
   {
@@ -50,7 +50,7 @@ TEST_CASE("run log: resuming keeps the rows up to the checkpoint time and append
   CHECK_FALSE(std::filesystem::exists(path.string() + ".tmp"));
 }
 
-TEST_CASE("run log: the row of the checkpoint's step is kept when another clock wrote it", "[unit][app]") {
+TEST_CASE("run log: the row of the checkpoint's step is kept when another clock wrote it", "[unit][run]") {
   // The bubble rows carry the gas clock, the checkpoint the DEM clock: at 3 s of the reference bed
   // (0.1 ms gas steps of 20 DEM steps) they read 3.0000000000019065 and 2.9999999999710107. That row
   // belongs to the checkpoint's step and is not replayed; the next step's row, 0.1 ms later, is.
@@ -59,7 +59,7 @@ TEST_CASE("run log: the row of the checkpoint's step is kept when another clock 
   CHECK(contents(path) == std::string(header) + "29999,2.9999000000019,a\n30000,3.0000000000019065,b\n");
 }
 
-TEST_CASE("run log: a missing log is started afresh, a log of another kind is refused", "[unit][app]") {
+TEST_CASE("run log: a missing log is started afresh, a log of another kind is refused", "[unit][run]") {
   auto path = scratch_log("");
   std::filesystem::remove(path);
   { std::ofstream log = open_run_log(path, header, 1, LogResume{0.5, 0.1}); }
