@@ -28,7 +28,7 @@ for extra in eruptions.h5 averages.h5; do if [ -f "$run/$extra" ]; then cp "$run
 n_frames="$(/usr/bin/python3 -c "
 import sys
 sys.path.insert(0, sys.argv[1])
-from freeboard_h5 import read_checkpoint_counters
+from freeboard_analysis.freeboard_h5 import read_checkpoint_counters
 print(read_checkpoint_counters(sys.argv[2]).get('gas_frames', 0))" "$here/../analysis" "$run/checkpoint.h5")"
 run_path="$(cd "$run" && pwd)"
 for ((k = 0; k < n_frames; ++k)); do ln -s "$(printf '%s/gas_%06d.h5' "$run_path" "$k")" "$work/start/"; done

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# How far a run carried by its compact checkpoint (src/io/compact_checkpoint.hpp, carry/README.md)
+# How far a run carried by its compact checkpoint (src/io/compact_checkpoint.hpp, studies/paper-bed-validation/README.md)
 # strays from the same run resumed from its full checkpoint: both resume copies of a real run's state
 # for the same number of gas steps, and their final.h5 are compared particle by particle
 # (bench/state_distance.py). Also the two files' sizes and the time to write the compact one.
@@ -20,7 +20,7 @@ cp "$run/checkpoint.h5" "$run"/*.csv "$work/full/"
 n_frames="$(/usr/bin/python3 -c "
 import sys
 sys.path.insert(0, sys.argv[1])
-from freeboard_h5 import read_checkpoint_counters
+from freeboard_analysis.freeboard_h5 import read_checkpoint_counters
 print(read_checkpoint_counters(sys.argv[2]).get('gas_frames', 0))" "$here/../analysis" "$run/checkpoint.h5")"
 run_path="$(cd "$run" && pwd)"
 for ((k = 0; k < n_frames; ++k)); do ln -s "$(printf '%s/gas_%06d.h5' "$run_path" "$k")" "$work/full/"; done

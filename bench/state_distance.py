@@ -9,7 +9,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analysis"))
-from freeboard_h5 import has_gas, read_gas, read_particles  # noqa: E402
+from freeboard_analysis.freeboard_h5 import has_gas, read_gas, read_particles  # noqa: E402
 
 
 def by_id(particles):

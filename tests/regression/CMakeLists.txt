@@ -18,11 +18,12 @@ freeboard_add_tests(test_regression_paper_bed LABEL regression
   SOURCES paper_bed_slice_test.cpp snapshot_analysis_test.cpp resume_diagnostics_test.cpp eruptions_on_the_fly_test.cpp
   LIBS freeboard_app)
 
-# The run order of a working session of the reference-bed runs, with a stand-in for the runs.
+# The paper-bed validation study's run plumbing (studies/paper-bed-validation/tests): the run order of
+# paper-bed-session.sh with a stand-in for the runs, and how paper-bed-runs.sh picks up a run (its own
+# checkpoint, else the compact one carried in the study's carry/, else a fresh start).
+set(paper_bed_study ${PROJECT_SOURCE_DIR}/studies/paper-bed-validation)
 add_test(NAME regression:paper-bed-session
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bed_session_test.sh ${PROJECT_SOURCE_DIR}/scripts/paper-bed-session.sh)
-set_tests_properties(regression:paper-bed-session PROPERTIES LABELS regression)
-# How a run is picked up: its own checkpoint, else the compact one carried in carry/, else a fresh start.
+         COMMAND bash ${paper_bed_study}/tests/paper_bed_session_test.sh ${paper_bed_study}/paper-bed-session.sh)
 add_test(NAME regression:paper-bed-runs-carry
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bed_runs_carry_test.sh ${PROJECT_SOURCE_DIR}/scripts/paper-bed-runs.sh)
-set_tests_properties(regression:paper-bed-runs-carry PROPERTIES LABELS regression)
+         COMMAND bash ${paper_bed_study}/tests/paper_bed_runs_carry_test.sh ${paper_bed_study}/paper-bed-runs.sh)
+set_tests_properties(regression:paper-bed-session regression:paper-bed-runs-carry PROPERTIES LABELS regression)

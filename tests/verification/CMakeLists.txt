@@ -20,24 +20,27 @@ freeboard_add_tests(test_verification_diagnostics LABEL verification
   SOURCES vortex_cavity_test.cpp
   LIBS freeboard_diagnostics freeboard_flow)
 
-# The analysis scripts' own checks on synthetic frames (Debian's Python with numpy, h5py and matplotlib,
-# which scripts/install-deps.sh installs): the PLIF-like counts of analysis/plot_eruption_plif.py, the
-# Fig. 5b trend rows of analysis/validation_table.py, the window of analysis/bubble_statistics.py and
-# the joined per-eruption rows of analysis/eruption_rows.py, the jet-axis sign test of
-# analysis/release_jet_axis.py and the surface-layer measures of analysis/surface_layer.py.
-add_test(NAME verification:analysis-eruption-plif
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/plot_eruption_plif.py --self-test)
-add_test(NAME verification:analysis-validation-trend
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/validation_table.py --self-test)
-add_test(NAME verification:analysis-bubble-window
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/bubble_statistics.py --self-test)
-add_test(NAME verification:analysis-eruption-rows
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/eruption_rows.py --self-test)
-add_test(NAME verification:analysis-release-jet-axis
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/release_jet_axis.py --self-test)
-add_test(NAME verification:analysis-surface-layer
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/surface_layer.py --self-test)
-set_tests_properties(verification:analysis-eruption-plif verification:analysis-validation-trend
-                     verification:analysis-bubble-window verification:analysis-eruption-rows
+# The analysis package's checks (Debian's Python with numpy, h5py and matplotlib, which
+# scripts/install-deps.sh installs), through its launcher analysis/freeboard-analysis: the self-tests
+# of the PLIF-like counts (plot-eruption-plif) and of the bubble window (bubble-statistics); the
+# command-line contract of every command (--help, a missing file, a wrong kind of file: exit 2, one
+# line naming the file); the depth average and --layer of the field plots on a synthetic 3D snapshot.
+# Then the self-tests of the paper-bed validation study's scripts, which import the package's reader:
+# the Fig. 5b trend rows, the joined per-eruption rows, the jet-axis sign test and the surface layer.
+set(analysis_launcher ${PROJECT_SOURCE_DIR}/analysis/freeboard-analysis)
+set(analysis_path PYTHONPATH=${PROJECT_SOURCE_DIR}/analysis)
+set(study_dir ${PROJECT_SOURCE_DIR}/studies/paper-bed-validation)
+add_test(NAME verification:analysis-eruption-plif COMMAND ${analysis_launcher} self-test plot-eruption-plif)
+add_test(NAME verification:analysis-bubble-window COMMAND ${analysis_launcher} self-test bubble-statistics)
+add_test(NAME verification:analysis-command-line
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/tests/test_command_line.py)
+add_test(NAME verification:analysis-layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/tests/test_layers.py)
+add_test(NAME verification:analysis-validation-trend COMMAND /usr/bin/python3 ${study_dir}/validation_table.py --self-test)
+add_test(NAME verification:analysis-eruption-rows COMMAND /usr/bin/python3 ${study_dir}/eruption_rows.py --self-test)
+add_test(NAME verification:analysis-release-jet-axis COMMAND /usr/bin/python3 ${study_dir}/release_jet_axis.py --self-test)
+add_test(NAME verification:analysis-surface-layer COMMAND /usr/bin/python3 ${study_dir}/surface_layer.py --self-test)
+set_tests_properties(verification:analysis-eruption-plif verification:analysis-bubble-window
+                     verification:analysis-command-line verification:analysis-layers
+                     verification:analysis-validation-trend verification:analysis-eruption-rows
                      verification:analysis-release-jet-axis verification:analysis-surface-layer
-                     PROPERTIES LABELS verification)
+                     PROPERTIES LABELS verification ENVIRONMENT ${analysis_path})
