@@ -5,8 +5,8 @@ of each release class, seen as a PLIF camera would see the tagged orifice gas (t
 For each chosen eruption of the table that `freeboard analyse eruptions` writes (eruptions.csv), one row of
 panels at t_e + k tau (k = -1, 0, 1, 2 by default), each from the gas frame nearest that time: the tracer
 mass fraction c averaged over the cell layers of a 3D run (like a light sheet integrating over the bed
-thickness; --layer K for cell layer K alone, nz/2 being the slab's mid-plane), the contour c = c_th, the bubble outline (void fraction
-0.8), the bed surface y_s(x) (per column the highest y where 1 - eps > 0.1, linear between cell centres,
+thickness; --layer K for cell layer K alone, nz/2 being the slab's mid-plane), the contour c = c_th,
+the bubble outline (void fraction 0.8), the bed surface y_s(x) (per column the highest y where 1 - eps > 0.1, linear between cell centres,
 the rule of docs/eruption-patterns.md) and the dome apex x_0 and half-width w of the table. The window is
 x_0 +- 3 w (cut at the walls) by the bottom of the dome's bubble in the last frame before t_e to 0.1 m
 above the apex.
