@@ -52,9 +52,12 @@ def self_test(names):
 
 
 def main(argv):
-    if not argv or argv[0] in ("-h", "--help"):
+    if not argv:
+        print(usage(), file=sys.stderr)
+        return 2
+    if argv[0] in ("-h", "--help"):
         print(usage())
-        return 0 if argv else 2
+        return 0
     command, arguments = argv[0], argv[1:]
     if command == "self-test":
         if any(argument in ("-h", "--help") for argument in arguments):
