@@ -1,4 +1,4 @@
-// EruptionMonitor: the eruption analysis of issue 7 (diagnostics/eruption_analysis.hpp) fed with saved
+// EruptionMonitor: the release-pattern analysis (diagnostics/eruption_analysis.hpp) fed with saved
 // frames, one file at a time: `freeboard analyse eruptions DIR` feeds it a run's frames afterwards, and a
 // run with [eruptions] on_the_fly feeds it each gas frame right after writing it. Reading the frame from
 // its file on the fly too makes the two one code path to the bit: the run's tables are the ones the

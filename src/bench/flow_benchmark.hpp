@@ -2,7 +2,7 @@
 //
 // The paper's 61 x 148 x 1 grid (200.1 x 532.8 x 9.6 mm), air as an ideal gas, the distributor at
 // U_mf = 0.665 m/s superficial and the 9.84 mm orifice (three central columns) at 3.64 m/s, pressure
-// outlet on top, no-slip side walls and free-slip front and back (physics.md 7). The void fraction is
+// outlet on top, no-slip side walls and free-slip front and back (docs/model.md §15). The void fraction is
 // bed-like and changes every step: a packed bed of eps = 0.42 up to 0.2 m with a smoothed surface, and a
 // bubble of 25 mm radius rising above the orifice at 0.5 m/s that restarts at the distributor when it
 // has crossed the surface. beta follows the Ergun form with the slip fixed at U_mf / eps (particles at

@@ -152,7 +152,7 @@ void check_flow_time_step(const CaseConfig& config, const ResolvedValues& values
 
 // The gas grid resolves the bed width and height: with a single cell along x or y there is no interior
 // face for the velocity along that axis, and the flow cannot turn. A single cell through the thickness
-// (z = 1) is the pseudo-2D slab of physics.md 3.1 and allowed.
+// (z = 1) is the pseudo-2D slab of docs/model.md §11 and allowed.
 void check_flow_cells(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   const Index3& cells = config.flow.cells;
   std::string too_few;

@@ -3,7 +3,7 @@
 // A side that no [[boundary]] entry names keeps its condition from this set. It is defined once here
 // and follows the domain size, so that a narrower or shallower box still gets a closed, consistent set:
 //   y-low   inflow: the whole distributor, [0, size_x] x [0, size_z], at 0.665 m/s superficial (U_mf of
-//           the reference particles by the Beetstra drag, physics.md 8.1), and over it the orifice, the
+//           the reference particles by the Beetstra drag, docs/model.md §23), and over it the orifice, the
 //           central 9.84 mm along x (clipped to the width), at 3.64 m/s, the later segment winning;
 //   y-high  outlet at 101325 Pa;
 //   x-low, x-high  no-slip walls at rest (the side walls of the bed);

@@ -1,7 +1,7 @@
 // StaggeredGrid: the geometry of a uniform MAC (marker-and-cell) grid of nx x ny x nz cells.
 //
 // Scalars (pressure, density, void fraction) live at cell centres, the velocity component along an axis
-// lives on the faces normal to that axis (Harlow & Welch 1965; physics.md 3.1). Indices are integer
+// lives on the faces normal to that axis (Harlow & Welch 1965; docs/model.md §11). Indices are integer
 // triples: cell (i, j, k) spans [origin + (i, j, k) * spacing, origin + (i+1, j+1, k+1) * spacing]; face
 // I of axis a lies between cell I - e_a (below) and cell I (above), so faces along a run from 0 (the low
 // boundary) to n_a (the high boundary). nz = 1 is the pseudo-2D slab: one cell through the thickness,

@@ -11,7 +11,7 @@ namespace freeboard::coupling {
 namespace {
 
 // Below this Reynolds number the inertial corrections are zero to double precision; it keeps the
-// negative powers of Re finite for a particle at rest relative to the gas (physics.md 1.2).
+// negative powers of Re finite for a particle at rest relative to the gas (docs/model.md §16).
 constexpr double smallest_reynolds = 1e-12;
 
 // Wen & Yu's drag coefficient of a sphere.

@@ -3,13 +3,13 @@
 // Each law gives the per-particle coefficient K = V_p beta / (1 - eps) [kg/s] of the reference paper's
 // particle equation (eq. 1), m dv/dt = ... + K (u - v), with eps the local void fraction, |u - v| the
 // interstitial slip and Re = eps rho |u - v| d / mu the Reynolds number of the superficial slip
-// (physics.md 1). beta = K (1 - eps) / V_p is the coefficient of the gas equation (eq. 4, model A).
-//   Beetstra, van der Hoef & Kuipers (2007), AIChE J. 53, 489, eq. 16 (physics.md 1.1-1.2):
+// (docs/model.md §16). beta = K (1 - eps) / V_p is the coefficient of the gas equation (eq. 4, model A).
+//   Beetstra, van der Hoef & Kuipers (2007), AIChE J. 53, 489, eq. 16 (docs/model.md §16):
 //     K = 3 pi mu d eps F(phi, Re), phi = 1 - eps, with F the normalised drag below; the default.
 //   Gidaspow (1994, Multiphase Flow and Fluidization): Ergun (1952) for eps <= 0.8,
 //     beta = 150 phi^2 mu / (eps d^2) + 1.75 phi rho |u - v| / d, and Wen & Yu (1966) above,
 //     beta = (3/4) C_d eps phi rho |u - v| eps^-2.65 / d, C_d = 24/Re (1 + 0.15 Re^0.687) (0.44 above Re 1000).
-//   Di Felice (1994), Int. J. Multiphase Flow 20, 153, in CFDEM's model-A form (physics.md 1.4):
+//   Di Felice (1994), Int. J. Multiphase Flow 20, 153, in CFDEM's model-A form (docs/model.md §16):
 //     K = (1/8) C_d rho pi d^2 eps^(2 - chi) |u - v|, C_d = (0.63 + 4.8 / sqrt(Re))^2,
 //     chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2).
 #pragma once

@@ -1,13 +1,13 @@
 // InterphaseExchange: the two stages of the gas-particle coupling, with one set of kernel weights.
 //
-// Particles to gas (reference paper eq. 6, physics.md 6.1 and 6.3): the void fraction
+// Particles to gas (reference paper eq. 6, docs/model.md §17 and §18): the void fraction
 //   eps_cell = 1 - sum_i w_i V_p,i / V_cell   (true particle volumes in the slab cells, kernel weights w)
 // bounded below by `minimum_void_fraction`, and the reaction on the faces of each axis
 //   beta_f = sum_i w_i K_i / V_cell,   S_f = sum_i w_i K_i v_i / V_cell,
 // which the gas momentum takes as -beta_f u_f + S_f, implicit in u_f.
 // Gas to particles (eq. 1): eps, rho, u and grad p interpolated from their own locations with the same
 // weights, K_i = V_p beta / (1 - eps) from the drag law (eps clipped to >= 0.1 for the law only,
-// physics.md 1.2), and the particle forcing F_i = K_i (u_i - v_i) - V_p grad p held during the DEM
+// docs/model.md §16), and the particle forcing F_i = K_i (u_i - v_i) - V_p grad p held during the DEM
 // sub-steps. Because the weights are the same, the momentum the gas receives, sum_f V (S_f - beta_f u_f),
 // is exactly minus sum_i K_i (u_i - v_i) the particles receive along every axis that has gas unknowns;
 // along the thickness of the one-cell slab the gas has none and the particles' drag there goes to the
@@ -29,7 +29,7 @@ struct CouplingSettings {
   DragLaw drag_law = DragLaw::beetstra;
   // Guards the gas equations against a collapsed cell; a settled bed of spheres is at 0.36-0.42.
   double minimum_void_fraction = 0.2;
-  // Lower clip of eps in the drag law only (CFDEM's minVoidfraction, physics.md 1.2).
+  // Lower clip of eps in the drag law only (CFDEM's minVoidfraction, docs/model.md §16).
   double minimum_drag_void_fraction = 0.1;
   friend bool operator==(const CouplingSettings&, const CouplingSettings&) = default;
 };

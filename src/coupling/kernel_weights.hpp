@@ -4,7 +4,7 @@
 // spacings along each axis: with s the particle's offset from its nearest node in spacings (|s| <= 1/2)
 // the weights of the nodes -1, 0, +1 are (1/2 - s)^2 / 2, 3/4 - s^2, (1/2 + s)^2 / 2. They sum to one,
 // are continuous with a continuous first derivative in the particle position, and spread a 1.2 mm
-// particle over about 10 mm of the paper's 3.3 mm cells, which keeps d(eps)/dt smooth (physics.md 6.1).
+// particle over about 10 mm of the paper's 3.3 mm cells, which keeps d(eps)/dt smooth (docs/model.md §17).
 // Nodes are the cell centres (void fraction, density) or the faces normal to one axis (velocity,
 // pressure gradient, momentum exchange). Weight falling on a node that is not an unknown of the gas
 // solver (beyond a wall, a fixed wall or inflow face) is folded onto the nearest unknown node along

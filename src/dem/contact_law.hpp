@@ -1,4 +1,4 @@
-// Linear spring-dashpot contact with a Coulomb-limited tangential spring (physics.md 4.1, 4.2).
+// Linear spring-dashpot contact with a Coulomb-limited tangential spring (docs/model.md §3 and §4).
 //
 // Normal force on particle i from partner j, with n the unit vector from i to j, overlap δ > 0 and
 // relative contact-point velocity v_ij = v_i - v_j + (R_i ω_i + R_j ω_j) × n:

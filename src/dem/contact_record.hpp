@@ -1,6 +1,6 @@
 // ContactRecord: one contact's history in a form that does not depend on slots or neighbour lists.
 //
-// The tangential spring of a contact (physics.md 4.2) is path dependent, so it must survive neighbour
+// The tangential spring of a contact (docs/model.md §4) is path dependent, so it must survive neighbour
 // list rebuilds, particle re-sorts and checkpoints. Records name particles by stable id; the stored
 // displacement is that of `first` relative to `second` (the partner sees its negative). A wall
 // contact has `second == wall_partner(wall_index)`.

@@ -1,4 +1,4 @@
-// Time integration of the particle equations of motion (reference paper eq. 1-2; physics.md 5).
+// Time integration of the particle equations of motion (reference paper eq. 1-2; docs/model.md §6).
 //
 // Adams-Bashforth 3 (the reference paper's scheme), applied consistently to x (rate v), v (rate a) and
 // ω (rate α), for a constant step h:

@@ -2,7 +2,7 @@
 //
 // Row i (a slot) lists every partner j > i with |x_j - x_i| < R_i + R_j + skin, ascending, followed by
 // the walls closer than R_i + skin (encoded with wall_partner()). Each entry carries the tangential
-// spring ξ of that pair (physics.md 4.2), stored once per pair. The list stays valid until some
+// spring ξ of that pair (docs/model.md §4), stored once per pair. The list stays valid until some
 // particle has moved more than skin/2 since the build (then two particles may have closed the skin
 // between them), which `needs_rebuild` tests.
 //

@@ -1,4 +1,4 @@
-// Bubbles and the bed surface in a void-fraction field (issue 5; the reference paper's Figs. 3-4).
+// Bubbles and the bed surface in a void-fraction field (docs/model.md §20; the reference paper's Figs. 3-4).
 //
 // A bubble is a connected region of cells with eps > threshold (0.8 by default) that does not reach the
 // top of the domain: a region open to the freeboard is the freeboard itself, and a bubble that joins it

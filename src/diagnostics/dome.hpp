@@ -1,4 +1,4 @@
-// Dome: the bed above a bubble that approaches the surface (reference 1.5, Step A).
+// Dome: the bed above a bubble that approaches the surface (docs/model.md §21, geometry).
 //
 // For a closed bubble (a connected region with eps > eps_b, connected_regions.hpp) under the bed
 // surface y_s(x) (bubbles.hpp, bed_surface_heights):

@@ -1,5 +1,5 @@
 // The dome shell's particle velocity: how the solids over an erupting bubble move, the apex velocity of
-// the release features (reference 1.5, Step C: positive while the dome lifts or ruptures upward,
+// the release features (docs/model.md §21, features: positive while the dome lifts or ruptures upward,
 // negative while it collapses, particles raining back).
 //
 // The shell is made of the cells of the dome's central columns, |x_i - x_0| <= central_band x w (0.33, the

@@ -1,5 +1,5 @@
 // EruptionAnalysis: eruptions of bubbles at the bed surface and how each releases its tracer along
-// the dome (issue 7; reference 1.5, Steps A-D), fed one frame at a time so that `freeboard analyse
+// the dome (docs/model.md §21), fed one frame at a time so that `freeboard analyse
 // eruptions` (saved frames) and the run loop (on the fly, analyse/eruption_monitor.hpp) share one code path.
 //
 // Each frame (time, grid, void fraction, interstitial velocity, gas density, tracer mass fraction and,

@@ -1,4 +1,4 @@
-// EruptionSettings: every threshold of the eruption and release-pattern analysis (issue 7), with the
+// EruptionSettings: every threshold of the eruption and release-pattern analysis (docs/model.md §21), with the
 // defaults of the reference rule (shared/reference/eruptions-vortices-validation.md 1.5).
 //
 // Plain data; the case schema ([eruptions], casefile/case_schema.cpp) reads its defaults from a

@@ -1,7 +1,7 @@
 // Eruption-vortex matching: whether an eruption (eruption_event.hpp) leaves the toroidal-vortex
 // signature of Levy & Lockwood (1983, AIChE J. 29, 889) and Solimene et al. (2007, Chem. Eng. Sci. 62,
 // 94) in the freeboard: a counter-rotating pair (vortex_pairs.hpp) that forms over the erupting dome,
-// moves apart towards the walls, then rises. The rule is that of the validation notes 3.3, step 8, with
+// moves apart towards the walls, then rises. The rule is the toroidal signature of docs/model.md §22, with
 // the erupting bubble's own d_b, apex x_0 and time t_e; the defaults of MatchParameters give each
 // number its source.
 //

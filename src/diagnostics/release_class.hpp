@@ -1,4 +1,4 @@
-// ReleaseClass: the five ordinal release patterns of the reference rule (1.5, Step D), from the
+// ReleaseClass: the five ordinal release patterns of docs/model.md §21 (classes), from the
 // "nose pocket -> homogeneous -> sides" continuum. The mapping of these classes to Hartung et al.'s
 // (2008) five labels is a proposal: their names and definitions could not be verified.
 //

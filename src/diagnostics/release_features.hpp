@@ -1,4 +1,4 @@
-// ReleaseFeatures: the dimensionless features of one eruption's release profile (reference 1.5, Step C),
+// ReleaseFeatures: the dimensionless features of one eruption's release profile (docs/model.md §21, features),
 // a pure function of the profile q(xi) (release_profile.hpp) and the dome kinematics, so that they can
 // be checked on synthetic profiles.
 //

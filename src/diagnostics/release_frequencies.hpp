@@ -1,5 +1,5 @@
-// Release-class frequencies of a run with binomial 95 % confidence intervals (reference 1.5,
-// Reporting), and the bubble regime alpha beside them (reference 1.4).
+// Release-class frequencies of a run with binomial 95 % confidence intervals (docs/model.md §21,
+// frequencies), and the bubble regime alpha beside them.
 //
 // For k eruptions of a class out of n, the Wilson (1927) score interval at z = 1.959964 (95 %):
 //   centre = (p + z^2/(2n)) / (1 + z^2/n),  half-width = z/(1 + z^2/n) sqrt(p(1 - p)/n + z^2/(4n^2)),

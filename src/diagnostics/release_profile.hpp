@@ -1,5 +1,5 @@
 // ReleaseProfile: the tracer released through the sampling line above a dome, as a function of the
-// normalised lateral coordinate xi = (x - x_0)/w (reference 1.5, Step B).
+// normalised lateral coordinate xi = (x - x_0)/w (docs/model.md §21, release profile).
 //
 //   q(xi) = integral over [t_e - tau_1, t_e + tau_2] of eps c rho_g (v - dy_s/dt) dt   [kg/m^2]
 //

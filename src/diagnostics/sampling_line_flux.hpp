@@ -1,4 +1,4 @@
-// The upward tracer flux through the sampling line above the bed surface (reference 1.5, Step B).
+// The upward tracer flux through the sampling line above the bed surface (docs/model.md §21, release profile).
 //
 // In each column i the line lies h_s cells above the local surface, y_m = y_s(x_i) + h_s dy, and
 //   f_i = max(0, eps c rho_g (v - v_line))   [kg/(m^2 s)]

@@ -1,4 +1,4 @@
-// TimeAverages: time-averaged gas and particle fields of a run from a set start time (issue 5; the
+// TimeAverages: time-averaged gas and particle fields of a run from a set start time (docs/model.md §20; the
 // reference paper's Fig. 5 averages the gas velocity over a bubbling bed).
 //
 // Every gas step after `start_time` adds a sample weighted by its length dt, so that the means are time

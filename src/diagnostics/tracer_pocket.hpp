@@ -1,4 +1,4 @@
-// The pocket test of the reference rule (1.5, Step C): after t_e, is there a compact tracer blob above
+// The pocket test of the release-pattern rule (docs/model.md §21): after t_e, is there a compact tracer blob above
 // the apex?
 //
 // A blob is a connected region of cells with c > c_th (connected_regions.hpp); it is a pocket when

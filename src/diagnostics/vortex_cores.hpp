@@ -2,9 +2,9 @@
 //
 // A core is a face-connected region of gas cells where |Gamma2| > 2/pi with one sign of Gamma2
 // (Graftieaux et al. 2001: rotation dominates strain there; in the small-window limit Omega/|mu| > 1),
-// of at least `min_core_cells` cells, and passes two checks of ASDA and the validation notes 3.3: the
+// of at least `min_core_cells` cells, and passes two checks of ASDA (docs/model.md §22): the
 // peak |Gamma1| of the core is at least `min_peak_gamma1`, and at least `min_swirling_fraction` of its
-// cells have lambda_ci > 0. Per core (validation notes 3.3, steps 4-6):
+// cells have lambda_ci > 0. Per core (docs/model.md §22):
 //   - the convection velocity u_c: the mean velocity of the core's cells [m/s];
 //   - the centre: the cell of largest |Gamma1| refined along x and along y by the vertex of the parabola
 //     through it and its two neighbours (kept within half a cell; no shift along an axis where a

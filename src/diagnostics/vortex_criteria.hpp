@@ -28,7 +28,7 @@
 namespace freeboard::diagnostics {
 
 struct CriteriaParameters {
-  // Half-width r of the Graftieaux window in cells: 3 gives ASDA's 7 x 7 default (validation notes 3.1;
+  // Half-width r of the Graftieaux window in cells: 3 gives ASDA's 7 x 7 default (docs/model.md §22;
   // at least 2, at most about the core radius).
   int gamma_radius = 3;
   // Fewest gas cells, as a fraction of the (2r+1)^2 - 1 window cells, for Gamma at a cell: 0.5 keeps a

@@ -18,7 +18,7 @@ namespace freeboard::diagnostics {
 
 struct VortexParameters {
   // A cell is gas when eps > void_threshold: 0.95 masks cells with a solid fraction above 5 %, the
-  // PIV-like rule of the validation notes 3.3 (step 2); about six of the paper's 1.2 mm beads in one
+  // PIV-like rule of docs/model.md §22; about six of the paper's 1.2 mm beads in one
   // of its 3.28 x 3.6 x 9.6 mm cells (one bead is 0.8 %). 0.99 would mask a cell with two beads in it.
   double void_threshold = 0.95;
   // Only cells above the bed surface y_s(x) at this eps take part: the surface of the bubble

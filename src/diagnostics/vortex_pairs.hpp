@@ -3,10 +3,10 @@
 // frame and followed over the frames.
 //
 // A vortex ring rising with upflow on its axis cuts the x-y plane in two cores: the left one turns
-// counter-clockwise (omega > 0), the right one clockwise (validation notes 3.3, step 8). Two cores of one
+// counter-clockwise (omega > 0), the right one clockwise (docs/model.md §22). Two cores of one
 // frame are a pair when the counter-clockwise one lies left of the clockwise one (x_L < x_R), at about
 // the same height, |y_L - y_R| <= `max_height_difference_ratio` (x_R - x_L), and about as strong,
-// |Gamma_L + Gamma_R| / (|Gamma_L| + |Gamma_R|) <= `max_circulation_imbalance` (0.3, the notes). The
+// |Gamma_L + Gamma_R| / (|Gamma_L| + |Gamma_R|) <= `max_circulation_imbalance` (0.3). The
 // notes' bound |y_L - y_R| < 0.25 d_b needs the erupting bubble's diameter; the separation stands in
 // for it (about d_b at eruption, larger later). Candidates are taken best first (cost: the height ratio
 // plus the imbalance), each core in one pair at most. The opposite arrangement (clockwise left) is the

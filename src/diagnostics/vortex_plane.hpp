@@ -6,12 +6,12 @@
 // thickness (one cell in pseudo 2D); only its x and y components are kept. A plane cell counts as gas
 // (`is_gas`) only when eps > void_threshold in every cell of its column through the thickness: the
 // bed, dense splashes and single ejected particles are left out of every Graftieaux sum and every
-// velocity gradient, as PIV outliers are (validation notes 3.3, step 2: mask (1 - eps) > 0.05). The
+// velocity gradient, as PIV outliers are (docs/model.md §22: mask (1 - eps) > 0.05). The
 // default threshold 0.95 is that rule (VortexParameters, vortex_frame.hpp). With a surface threshold,
 // a cell also counts only above the bed surface y_s of its column (bubbles.hpp, the same rule as the
 // bubbles'): the vortices sought are the freeboard's, and the eps mask alone admits the gas of bubbles
 // and of the jet channel inside the bed, whose swirl is not a freeboard vortex. Deliberately not here:
-// filtering to a PIV-like interrogation window (notes 3.3, step 1); the cells are used as they are.
+// filtering to a PIV-like interrogation window; the cells are used as they are.
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
 // VortexTracker: vortex cores followed from frame to frame into tracks, with births, deaths and paths.
 //
-// The rules of the validation notes 3.3, step 7 (after the public CFD-DEM audit they cite): a core
+// The rules of the tracking rules of docs/model.md §22: a core
 // continues an open track only when it turns the same way (same sense) and lies within the search
 // radius of the track's predicted position,
 //   x_pred = x_last + u_c,last (t - t_last),   R_s = max(r_e,last, |u_c,last| (t - t_last)) + m dx,

@@ -1,7 +1,7 @@
 // BoundaryConditions: what the gas sees on each of the six sides of the box, as plain data.
 //
 // A side is a wall (no-slip, optionally moving tangentially, or free-slip), an inflow of prescribed
-// superficial velocity made of segments (physics.md 7: the distributor at U_mf and the orifice at the
+// superficial velocity made of segments (docs/model.md §15: the distributor at U_mf and the orifice at the
 // jet velocity, each with an optional start time and linear ramp), a pressure outlet (fixed pressure,
 // zero normal gradient of velocity), or periodic (then the opposite side is periodic too). The velocity
 // of an inflow face is the superficial one, U_s = eps u, directed into the domain. This file holds data

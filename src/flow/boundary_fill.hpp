@@ -1,7 +1,7 @@
 // Boundary conditions written into the stored fields: ghost layers and fixed boundary-face velocities.
 //
 // Cell fields: a periodic ghost copies its image; at a pressure outlet the pressure ghost holds the
-// outlet pressure (physics.md 7); everything else has zero normal gradient (the ghost copies its interior
+// outlet pressure (docs/model.md §15); everything else has zero normal gradient (the ghost copies its interior
 // neighbour). Face fields of axis a: across their own axis the ghost beyond a boundary face copies it
 // (zero gradient); across a tangential axis a no-slip wall or an inflow mirrors the value about the
 // prescribed tangential velocity (u_ghost = 2 u_wall - u, so the wall value sits half-way), a free-slip

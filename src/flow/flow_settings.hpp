@@ -4,7 +4,7 @@
 // Defaults: SIMPLEC with alpha_u = 0.9, alpha_p = 1 and the pressure matrix factorised once per step,
 // the fastest robust setting measured on the reference grid (6 outer iterations per 1e-4 s step against
 // 14.5 for SIMPLE with MFiX's 0.5/0.8; docs/performance.md). The mass tolerance is tighter than MFiX's
-// because the tracer's boundedness depends on conserved fluxes (physics.md 9.2).
+// because the tracer's boundedness depends on conserved fluxes (docs/model.md §19).
 #pragma once
 
 #include "core/tvd_limiter.hpp"

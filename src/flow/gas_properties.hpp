@@ -1,6 +1,6 @@
 // GasProperties: the equation of state and viscosity of the gas.
 //
-// Ideal gas at a fixed temperature, rho = p M / (R T) (physics.md 0; air at 298.15 K and 101325 Pa gives
+// Ideal gas at a fixed temperature, rho = p M / (R T) (docs/model.md §10; air at 298.15 K and 101325 Pa gives
 // 1.1445 kg/m^3 with M = 0.028 kg/mol), or an incompressible gas of fixed density. The viscosity is
 // constant (Newtonian stress, reference paper eq. 5).
 #pragma once

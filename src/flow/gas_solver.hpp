@@ -1,6 +1,6 @@
 // GasSolver: one implicit time step of the volume-averaged gas, by SIMPLE or SIMPLEC outer iterations.
 //
-// Per step (physics.md 3.4): take the new void fraction eps^(n+1) and interphase terms as given, set the
+// Per step (docs/model.md §14): take the new void fraction eps^(n+1) and interphase terms as given, set the
 // boundary velocities at t^(n+1), then repeat until the normalised mass and momentum residuals are
 // below the case's tolerances: (1) face mass fluxes from the latest iterate, (2) momentum predictor of
 // each component, (3) pressure correction, (4) correct p, u, rho. Backward Euler, or BDF2 from the

@@ -1,6 +1,6 @@
 // Face mass fluxes and the cell mass balance of the volume-averaged continuity equation.
 //
-//   F_f = (eps rho)_f u_f A_f  [kg/s],  (eps rho)_f = ((eps rho)_P + (eps rho)_E) / 2   (physics.md 3.1),
+//   F_f = (eps rho)_f u_f A_f  [kg/s],  (eps rho)_f = ((eps rho)_P + (eps rho)_E) / 2   (docs/model.md §11),
 //   imbalance_P = [c0 (eps rho)_P - c1 (eps rho)^n_P + c2 (eps rho)^(n-1)_P] V / dt + sum_faces (+/-) F_f,
 // with (c0, c1, c2) = (1, 1, 0) for backward Euler and (3/2, 2, 1/2) for BDF2 (reference paper eq. 3).
 // The same face average is used by the momentum convection and the pressure correction, so the mass

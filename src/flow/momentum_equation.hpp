@@ -1,6 +1,6 @@
 // The gas momentum equation of one velocity component, assembled on its staggered control volumes.
 //
-// Model A of Anderson & Jackson (reference paper eq. 4, physics.md 2 and 3.2) for the component along a,
+// Model A of Anderson & Jackson (reference paper eq. 4, docs/model.md §9 and §11) for the component along a,
 // on the control volume V centred on a face normal to a:
 //   [c0 (eps rho)_f u - c1 (eps rho)^n_f u^n + c2 (eps rho)^(n-1)_f u^(n-1)] V / dt + sum_cv F_cv u_cv
 //     = - eps_f (p_E - p_P) A_a + div(eps sigma)_a V - beta_f u V + S_f V + eps_f rho_f g_a V,

@@ -1,5 +1,5 @@
 // The pressure-correction equation of SIMPLE/SIMPLEC with void fraction and compressibility, and the
-// correction of pressure, velocity and density it yields (physics.md 3.3).
+// correction of pressure, velocity and density it yields (docs/model.md §14).
 //
 // Velocity correction u'_f = d_f (p'_P - p'_E) with d_f = eps_f A_f / a_f (SIMPLE) or
 // eps_f A_f / (a_f - sum a_nb) (SIMPLEC), a_f the relaxed momentum diagonal. Substituting it and

@@ -1,5 +1,5 @@
 // CoupledSolver: one flow step of the CFD-DEM model, composed of the DEM solver, the gas solver and
-// the interphase exchange (reference paper eq. 1-6; physics.md 6.4 for the sub-stepping).
+// the interphase exchange (reference paper eq. 1-6; docs/model.md §18 for the sub-stepping).
 //
 // One coupled step from t^n to t^(n+1) = t^n + K dt_DEM:
 //   1. K DEM steps with the gas forcing K_i (u_i - v_i) - V_p grad p set from the gas at t^n (the drag

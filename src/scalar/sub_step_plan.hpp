@@ -5,7 +5,7 @@
 // (dx_f m V). The plan takes the smallest N with courant / courant_limit + diffusion_number /
 // diffusion_limit <= 1 in every cell at h = dt / N (the diffusion term only for explicit diffusion, with
 // the half-cell faces of the fixed sides); see
-// tracer_settings.hpp for why these bounds keep 0 <= c <= 1 (physics.md 9.2). Does not integrate.
+// tracer_settings.hpp for why these bounds keep 0 <= c <= 1 (docs/model.md §19). Does not integrate.
 #pragma once
 
 #include <vector>

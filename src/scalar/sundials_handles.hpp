@@ -5,7 +5,7 @@
 // table), frees it in its destructor and cannot be copied, so no path leaks. Members of an owner must be
 // declared context first and ARKODE memory last, so that destruction frees the integrator before the
 // objects it refers to. Every SUNDIALS call goes through check_sundials, which throws SolverError naming
-// the function and its return code (physics.md 9.3 for the call sequence).
+// the function and its return code (docs/model.md §19 for the schemes).
 #pragma once
 
 #include <cstdio>  // arkode_butcher.h names FILE without including stdio

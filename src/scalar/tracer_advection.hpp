@@ -4,7 +4,7 @@
 // On an interior face with mass flux F [kg/s] (positive along +axis) the face mass fraction is the TVD
 // value c_f = c_U + psi(r)(c_D - c_U)/2, r = (c_U - c_UU)/(c_D - c_U), with U the upwind cell, UU the one
 // beyond it (a ghost next to a boundary) and D the downwind cell (Sweby 1984; core/tvd_limiter.hpp;
-// physics.md 9.2). On a boundary face the flux is F c_b with c_b the caller's inflow value when F points
+// docs/model.md §19). On a boundary face the flux is F c_b with c_b the caller's inflow value when F points
 // into the domain and the interior cell's c when it points out (upwind outflow); walls carry F = 0.
 // Ghosts hold c_b at inflow faces and the interior value elsewhere, so r of the first interior face sees
 // the inflow. No diffusion here (tracer_diffusion), no time integration (tracer_integrator).

@@ -2,7 +2,7 @@
 // for all axes.
 //
 // grad(m D grad c) in finite volumes with m_f the arithmetic face average of the carrier density
-// [kg/m^3] (physics.md 3.1), D the tracer's molecular diffusivity [m^2/s] and a two-point gradient.
+// [kg/m^3] (docs/model.md §11), D the tracer's molecular diffusivity [m^2/s] and a two-point gradient.
 // A non-periodic boundary face carries zero diffusive flux unless it lies on a fixed side
 // (fixed_mass_fraction_side.hpp): walls pass nothing, an inflow's tracer arrives with its advective flux
 // F c_b (Danckwerts 1953), an outlet has zero gradient. Periodic axes wrap. The operator is affine in

@@ -5,10 +5,10 @@
 //   courant / courant_limit + diffusion_number / diffusion_limit <= 1   (explicit integrators)
 //   courant / courant_limit <= 1                                        (imex: diffusion is implicit)
 // where courant = h sum_out |F| / (m V) and diffusion_number = h sum_f m_f D A_f / (dx_f m V), with m
-// the smaller carrier density of the two time levels (physics.md 9.2). A forward-Euler step of the
+// the smaller carrier density of the two time levels (docs/model.md §19). A forward-Euler step of the
 // limited scheme keeps 0 <= c <= 1 for (1 + psi_max / 2) courant + diffusion_number <= 1; psi_max = 2 for
 // van Leer and Barton, hence the default courant_limit 0.5. The SSP integrators keep that bound per step
-// (Shu & Osher 1988), the IMEX tables do not (physics.md 9.3, caveat). Does not hold physical
+// (Shu & Osher 1988), the IMEX tables do not (docs/model.md §19). Does not hold physical
 // properties: the diffusivity belongs to each tracer.
 #pragma once
 

@@ -2,7 +2,7 @@
 //
 // Each tracer's mass fraction c [-] obeys
 //   d(m c)/dt + div(F c) = div(m D grad c),   m = eps rho [kg/m^3], D its molecular diffusivity [m^2/s]
-// (physics.md 9.1), with the face mass fluxes F [kg/s] of the gas continuity equation held over each flow
+// (docs/model.md §19), with the face mass fluxes F [kg/s] of the gas continuity equation held over each flow
 // step. The module advances its own carrier density m with the same fluxes (m^(n+1) = m^n - dt sum F / V,
 // exact discrete continuity), so a uniform tracer stays uniform to round-off and sum m c V changes
 // exactly by the boundary flows; it reports how far m has drifted from the gas's eps rho. A flow step is

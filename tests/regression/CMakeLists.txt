@@ -13,12 +13,12 @@ add_test(NAME regression:command-line-contract
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command_line_contract.sh $<TARGET_FILE:freeboard>)
 set_tests_properties(regression:command-line-contract PROPERTIES LABELS regression)
 
-# The reference bed scaled down: a slice of it through the whole coupled model (issue 5).
+# The reference bed scaled down: a slice of it through the whole coupled model.
 freeboard_add_tests(test_regression_paper_bed LABEL regression
   SOURCES paper_bed_slice_test.cpp snapshot_analysis_test.cpp resume_diagnostics_test.cpp eruptions_on_the_fly_test.cpp
   LIBS freeboard_run)
 
-# The run order of a working session of the reference-bed runs, with a stand-in for the runs.
+# The order in which scripts/paper-bed-session.sh runs the reference-bed runs, with a stand-in for the runs.
 add_test(NAME regression:paper-bed-session
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bed_session_test.sh ${PROJECT_SOURCE_DIR}/scripts/paper-bed-session.sh)
 set_tests_properties(regression:paper-bed-session PROPERTIES LABELS regression)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The command-line contract of `freeboard` (README, issue 2): exit codes, messages naming the key,
+# The command-line contract of `freeboard` (README): exit codes, messages naming the key,
 # nothing written on bad input, and the outputs of a short run.
 set -euo pipefail
 freeboard="$1"

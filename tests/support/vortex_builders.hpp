@@ -1,6 +1,6 @@
 // Builders for the vortex-detection tests: Lamb-Oseen vortices sampled on a VortexPlane.
 //
-// Lamb-Oseen (validation notes 3.4): v_theta(r) = Gamma / (2 pi r) (1 - exp(-r^2 / r_c^2)), vorticity
+// Lamb-Oseen: v_theta(r) = Gamma / (2 pi r) (1 - exp(-r^2 / r_c^2)), vorticity
 // omega(r) = Gamma / (pi r_c^2) exp(-r^2 / r_c^2), circulation inside radius R Gamma (1 - exp(-R^2/r_c^2)),
 // counter-clockwise for Gamma > 0.
 #pragma once

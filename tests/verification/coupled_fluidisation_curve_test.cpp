@@ -1,5 +1,5 @@
 // A small bed's fluidisation curve: its packed branch, minimum fluidisation velocity and fluidised
-// plateau (issue 4).
+// plateau.
 //
 // 3,000 of the paper's particles (1.2 mm, 2600 kg/m^3) are poured at random into a 16.5 mm x 9.6 mm
 // column on the paper's cells and settled (DEM with background damping; a bed 30 mm high, solid
@@ -170,7 +170,7 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
   CHECK(drops[0] < drops[1]);
   CHECK(drops[1] < drops[2]);
   CHECK(drops[2] < plateau);
-  // The fluidised plateau (issue 4's 3 %), read from the inflow face; measured 0.995 (0.934 at the
+  // The fluidised plateau (within 3 %), read from the inflow face; measured 0.995 (0.934 at the
   // bottom cell centre).
   CHECK(inflow_drops[3] == approx(plateau, 0.0, 0.03));
 }

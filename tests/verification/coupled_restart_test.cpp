@@ -1,5 +1,5 @@
 // A coupled run stopped and resumed from its checkpoint ends in bitwise the same state as an
-// uninterrupted run (issue 4: "a run stopped and resumed gives bitwise the same state").
+// uninterrupted run: a run stopped and resumed gives bitwise the same state.
 //
 // A small slab with the default boundaries (distributor at U_mf, the 9.84 mm jet on from t = 0, so
 // that particles fall, collide and re-sort) runs 200 gas steps of 20 DEM steps on two threads in one

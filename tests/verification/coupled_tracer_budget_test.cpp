@@ -1,5 +1,5 @@
 // The tracer budget of a coupled run closes: the tracer in the domain equals what was there at the
-// start plus what came in minus what left through the outlet, to round-off (issue 6).
+// start plus what came in minus what left through the outlet, to round-off.
 //
 // A small slab with the default boundaries (distributor at U_mf, the 9.84 mm jet from t = 0) and 400
 // particles; a tracer tags the jet gas (c = 1) from the start and a second one starts at 0.5

@@ -1,4 +1,4 @@
-// Pressure drop across a fixed packed bed against the drag law at the measured void fraction (issue 4).
+// Pressure drop across a fixed packed bed against the drag law at the measured void fraction.
 //
 // 5,670 of the paper's 1.2 mm particles, fixed on a simple cubic lattice of spacing 1.32 mm with seven
 // layers through the 9.6 mm depth (eps = 1 - 7 (pi/6) d^3 / (1.32^2 mm^2 x 9.6 mm) = 0.621), fill the lower 71 mm of a 19.8 mm x 144 mm x 9.6 mm column on

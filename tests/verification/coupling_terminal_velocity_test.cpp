@@ -1,4 +1,4 @@
-// One sphere settling in still gas reaches the terminal velocity of the drag law (issue 4).
+// One sphere settling in still gas reaches the terminal velocity of the drag law.
 //
 // A 0.3 mm glass sphere (2600 kg/m^3) falls from rest through air at rest in a 5 m column; the gas is
 // the hydrostatic state of the solver (eps = 1, not stepped: still gas). The particle equation of the

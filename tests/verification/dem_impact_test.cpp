@@ -1,4 +1,4 @@
-// Normal and oblique impacts against the analytic linear spring-dashpot (physics.md 4.1-4.3).
+// Normal and oblique impacts against the analytic linear spring-dashpot (docs/model.md §3 and §7).
 //
 // Normal: restitution e = exp(-ζπ/sqrt(1-ζ²)) and duration t_c = π/(ω_0 sqrt(1-ζ²)) exactly for the
 // linear model, so the measured values may deviate only by the integrator's error at the default

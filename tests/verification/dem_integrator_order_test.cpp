@@ -3,7 +3,7 @@
 // x'' = -ω² (x - x0) has the exact solution x0 + A cos(ω t); the largest error over one period is
 // measured for steps T/40 ... T/320 (the error at the end of a whole period alone would hide the phase
 // error of a symplectic scheme, which enters there only quadratically). Adams-Bashforth 3 with its Heun starter must converge at third order, velocity
-// Verlet at second order (physics.md 5).
+// Verlet at second order (docs/model.md §6).
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -1,11 +1,11 @@
-// A settled slab bed of 20,000 of the paper's particles: packing and overlap (issue 2).
+// A settled slab bed of 20,000 of the paper's particles: packing and overlap.
 //
 // Particles are placed on a jittered lattice in the reference bed's slab (200.1 mm wide, 9.6 mm thick)
 // and fall under gravity after a random stir; a light viscous damping (settle_bed) removes the kinetic
 // energy faster than the restitution alone would. Randomly packed monodisperse spheres have a bulk solid fraction of
 // 0.55-0.64 (random loose to random close packing); the thin slab's wall layering lowers it somewhat
 // but must stay in that range. The largest overlap must stay below 1 % of d: the static overlap under
-// a 30 mm bed is about 0.1 % of d (physics.md 4.3), so 1 % fails if the contact force were wrong.
+// a 30 mm bed is about 0.1 % of d (docs/model.md §7), so 1 % fails if the contact force were wrong.
 #include <catch2/catch.hpp>
 
 #include "core/random.hpp"

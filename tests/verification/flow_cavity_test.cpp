@@ -17,13 +17,13 @@
 //   0.0083), 202 outer iterations, 0.5 s;
 //   Re = 400, 56 x 56: max |du| = 0.0088, max |dv| = 0.0095 (32 x 32: 0.030, 0.035; 48 x 48: 0.013,
 //   0.014; 64 x 64: 0.0065, 0.0063), 307 outer iterations, 2.7 s;
-// the file takes 3 to 6 s on the shared two-core machine.
+// the file takes 3 to 6 s on two shared cores.
 // At Re = 100 the deviation grows slightly with refinement because Ghia's own table is about 3 % low in
 // |v| there: the grid-converged minimum of v on y = 0.5 is -0.2538 (Botella & Peyret 1998, Comput. Fluids
 // 27, 421; Marchi et al. 2009 - quoted from public validation scripts, not from the papers), Ghia's
 // -0.24533, ours on 64 x 64 -0.2526 at Ghia's station x = 0.8047.
 //
-// Transcription guards (validation notes 4.3): the Re = 100 u value at y = 0.1719 is the majority
+// Transcription guards (Ghia, Ghia & Shin 1982): the Re = 100 u value at y = 0.1719 is the majority
 // -0.10150 (one transcription has -0.10372). The trapezoidal integral of Ghia's v over Table II's own
 // stations must be small (-0.0004 at Re = 100, -0.0070 at Re = 400: the quadrature error of gaps 0.3
 // wide; a public erratum with mismatched stations gave -0.095) and equal to that of the computed v

@@ -1,10 +1,10 @@
 // Steady gas flow through a fixed porous column: a prescribed void fraction eps = 0.4 and interphase
 // coefficient beta with the particles at rest.
 //
-// Model A (reference paper eq. 4, physics.md 2) for plug flow of superficial velocity U = eps u:
+// Model A (reference paper eq. 4, docs/model.md §9) for plug flow of superficial velocity U = eps u:
 //   0 = -eps dp/dy - beta u + eps rho g_y   =>   -dp/dy = beta U / eps^2 + rho g,
 // so over the height H the pressure drops by (beta U / eps^2 + rho g) H. With beta = 3500 kg/(m^3 s),
-// U = 0.665 m/s (the Beetstra U_mf of physics.md 8.1) and H = 0.2 m this is 2910 Pa, about the weight
+// U = 0.665 m/s (the Beetstra U_mf of docs/model.md §23) and H = 0.2 m this is 2910 Pa, about the weight
 // of the reference bed: the balance that fluidises it. Free-slip side walls keep the flow a plug.
 #include "support/approx.hpp"
 #include "support/flow_builders.hpp"

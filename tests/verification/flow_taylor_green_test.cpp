@@ -17,7 +17,7 @@
 // clips are O(dx^2) and the few faces concerned do not lower the global order (upwind gives 0.80 here).
 //
 // Measured, L-infinity error of u and v at t = 1 s on 16, 32, 64 cells (Release, one core; 3 s in all
-// unloaded, up to 12 s on the shared machine): 6.31e-3, 8.73e-4, 1.19e-4 of U, orders 2.85 and 2.88.
+// unloaded, up to 12 s on two shared cores): 6.31e-3, 8.73e-4, 1.19e-4 of U, orders 2.85 and 2.88.
 // The convective error is small and falls at about 3 on these grids, towards the viscous floor of the
 // MAC Laplacian, amplitude error 2 nu t dx^2 / 12 (1.3e-4 U on 64 cells), which makes the asymptotic
 // order 2: hence the window [1.8, 3.2] for the order. This test found a seam defect: the TVD correction

@@ -48,7 +48,7 @@ BoundaryCondition inflow(std::vector<InflowSegment> segments) {
   return result;
 }
 
-// The reference bed's set, written out from the numbers of the brief (physics.md 7 and 8.1).
+// The reference bed's set, written out from the numbers of the brief (docs/model.md §15 and §23).
 BoundarySet reference_set() {
   BoundarySet set;
   set.at(Axis::x, Side::low) = wall(WallSlip::no_slip);

@@ -1,5 +1,5 @@
-// Drag laws against the test vectors of physics.md 1.3 (Beetstra's F from the exact constants) and the
-// case values and cross-check of physics.md 1.3-1.4 (beta at eps = 0.4 and |u - v| = 1.7 m/s: Beetstra
+// Drag laws against the test vectors of docs/model.md §16 (Beetstra's F from the exact constants) and the
+// case values and cross-check of docs/model.md §16 (beta at eps = 0.4 and |u - v| = 1.7 m/s: Beetstra
 // 3552, Ergun 3390, Di Felice ~3253 kg/(m^3 s)).
 #include <cmath>
 #include <numbers>
@@ -30,13 +30,13 @@ TEST_CASE("Beetstra's normalised drag matches the tabulated test vectors", "[cou
 }
 
 TEST_CASE("beta and K of each law at the reference bed's conditions", "[coupling][unit]") {
-  // physics.md 1.3 case values (four figures given).
+  // docs/model.md §16 case values (four figures given).
   CHECK(interphase_coefficient(DragLaw::beetstra, 0.4, 1.7, diameter, density, viscosity) == approx(3551.6, 0.0, 1e-4));
   CHECK(interphase_coefficient(DragLaw::beetstra, 0.6, 3.0, diameter, density, viscosity) == approx(1998.4, 0.0, 1e-4));
   CHECK(interphase_coefficient(DragLaw::beetstra, 0.9, 5.0, diameter, density, viscosity) == approx(408.6, 0.0, 2e-4));
   CHECK(particle_drag_coefficient(DragLaw::beetstra, 0.4, 1.7, diameter, density, viscosity) ==
         approx(5.356e-6, 0.0, 2e-4));
-  // physics.md 1.4 cross-check: Gidaspow is Ergun at eps = 0.4; Di Felice "about 3253".
+  // docs/model.md §16 cross-check: Gidaspow is Ergun at eps = 0.4; Di Felice "about 3253".
   CHECK(interphase_coefficient(DragLaw::gidaspow, 0.4, 1.7, diameter, density, viscosity) == approx(3390.0, 0.0, 1e-3));
   CHECK(interphase_coefficient(DragLaw::di_felice, 0.4, 1.7, diameter, density, viscosity) == approx(3253.0, 0.0, 5e-3));
 }
