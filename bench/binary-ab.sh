@@ -3,8 +3,8 @@
 # the same number of gas steps, alternating for ROUNDS rounds, and the first round's final.h5 of each
 # is compared bit for bit (bench/compare_runs.py), so that a change meant to alter only the speed is
 # shown to leave the numbers alone. Prints key=value lines: per round and binary its particle-steps per
-# second over the session (start-up included), its wall time and the mean DEM, coupling and gas time
-# per gas step of the session's steps (flow_steps.csv); then the medians of the DEM time per step,
+# second over the run's invocation (start-up included), its wall time and the mean DEM, coupling and gas time
+# per gas step of the steps of that invocation (flow_steps.csv); then the medians of the DEM time per step,
 # their ratio (A over B: the speed-up of B) and whether the results are identical.
 # Pause other work on the machine first (a background run: kill -STOP, then kill -CONT).
 # Usage: bench/binary-ab.sh BINARY_A BINARY_B RUN_DIR [STEPS=40] [THREADS=2] [ROUNDS=2]
@@ -42,7 +42,7 @@ for round in $(seq 1 "$rounds"); do
     output="$(OMP_WAIT_POLICY=passive "$binary" run --resume "$directory" --threads "$threads" --max-steps "$steps" --quiet)"
     rate="$(echo "$output" | sed -n 's/^particle_steps_per_second=//p')"
     wall="$(echo "$output" | sed -n 's/^wall_s=//p')"
-    # Columns dem_s, coupling_s, gas_s of the session's own rows.
+    # Columns dem_s, coupling_s, gas_s of the invocation's own rows.
     read -r dem coupling gas < <(tail -n "$steps" "$directory/flow_steps.csv" | awk -F, '{d += $9; c += $10; g += $11} END {printf "%.4f %.4f %.4f\n", d / NR, c / NR, g / NR}')
     echo "round=$round binary=$side particle_steps_per_second=$rate wall_s=$wall dem_s_per_step=$dem coupling_s_per_step=$coupling gas_s_per_step=$gas"
     if [ "$side" = a ]; then rate_a+=("$dem"); else rate_b+=("$dem"); fi

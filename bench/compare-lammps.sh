@@ -59,7 +59,7 @@ fi
 lmp="$(command -v lmp || true)"
 [ -n "$lmp" ] || { echo "compare-lammps: the lammps package is installed but ships no 'lmp' on PATH" >&2; exit 1; }
 
-# 2. Freeboard. Another session may be relinking the binary: wait for it rather than fail.
+# 2. Freeboard. Another build may be relinking the binary: wait for it rather than fail.
 for _ in $(seq 60); do [ -x "$freeboard" ] && break; sleep 10; done
 [ -x "$freeboard" ] || { echo "compare-lammps: $freeboard missing after 10 minutes; build it first (make build)" >&2; exit 1; }
 [ -f "$bed" ] || echo "compare-lammps: no $bed yet; Freeboard settles the bed first (minutes)" >&2

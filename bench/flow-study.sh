@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The gas-solver study recorded in docs/performance.md: `freeboard bench flow` on the paper's grid for
 # each linear-solver choice and coupling, against `freeboard bench dem` on the 250,000-particle bed run
-# in the same session, to express the flow step as a share of a coupled step (one flow step of 1e-4 s
+# in the same sitting, to express the flow step as a share of a coupled step (one flow step of 1e-4 s
 # per 40 DEM steps of 2.5e-6 s).
 # Usage: bench/flow-study.sh [--steps S] [--dem-steps S]    (defaults 200 and 200)
 set -euo pipefail
