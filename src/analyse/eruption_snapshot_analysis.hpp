@@ -9,7 +9,7 @@
 // was stored have none, and their eruptions fall back to dy_s/dt at the apex (the table's
 // apex_velocity_source says which). Each frame goes to one EruptionAnalysis, the class that a run can
 // feed on the fly. The thresholds are the case's [eruptions] keys; the command line may override the bubble's
-// void threshold and the pocket's tracer threshold (the sensitivity scan of the reference rule), the
+// void threshold and the pocket's tracer threshold (the sensitivity scan of the release-pattern rule), the
 // interstitial minimum-fluidisation velocity u_i of alpha = u_b/u_i, and the tracer. Writes
 // DIR/from-snapshots/ (or --out's directory, for a threshold scan) eruptions.csv, release_classes.csv
 // and eruptions.h5 (analyse/eruption_table.hpp) and

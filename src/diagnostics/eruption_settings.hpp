@@ -1,5 +1,5 @@
 // EruptionSettings: every threshold of the eruption and release-pattern analysis (docs/model.md §21), with the
-// defaults of the reference rule (shared/reference/eruptions-vortices-validation.md 1.5).
+// defaults of the release-pattern rule.
 //
 // Plain data; the case schema ([eruptions], casefile/case_schema.cpp) reads its defaults from a
 // default-constructed EruptionSettings, so the schema and the analysis cannot disagree. Lengths along

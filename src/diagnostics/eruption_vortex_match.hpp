@@ -10,8 +10,8 @@
 // sighting t_0:
 //   1. time:   t_e - n_b dt_frame <= t_0 <= t_e + k_w tau  (n_b = `frames_before_eruption`: the dome is
 //              open to the gas a frame before the surface rule calls it erupted; k_w = `window_ratio`);
-//   2. axis:   |(x_L + x_R)/2 - x_0| <= a d_b at k = 0 (a = `max_axis_offset_ratio`, the notes' 0.25);
-//   3. level:  |y_L - y_R| <= b d_b (b = `max_height_difference_ratio`, the notes' 0.25); the frames
+//   2. axis:   |(x_L + x_R)/2 - x_0| <= a d_b at k = 0 (a = `max_axis_offset_ratio`, 0.25);
+//   3. level:  |y_L - y_R| <= b d_b (b = `max_height_difference_ratio`, 0.25); the frames
 //              used are the leading run of frames that are level, at least 2 m - 1 of them (m =
 //              `min_phase_frames`; the phases share their boundary frame);
 //   4. phases: some split frame j cuts the used frames into phase 1, 0..j, and phase 2, j..n-1, each of
@@ -19,10 +19,10 @@
 //              and of the midpoint height y such that
 //              phase 1 "towards the walls" (duration T_1):  ds/dt > 0, |dy/dt| < (ds/dt)/2, each
 //                core moved (ds/dt)/2 T_1 >= n_c dx, and at frame j both cores within c W of their
-//                walls (c = `wall_band_ratio`, the notes' 0.2; W the width between the walls);
+//                walls (c = `wall_band_ratio`, 0.2; W the width between the walls);
 //              phase 2 "upward" (T_2):  dy/dt > 0, dy/dt > |ds/dt|/2 and dy/dt T_2 >= n_c dy.
 //              (ds/dt)/2 is each core's speed towards its wall, so each phase is the motion that
-//              dominates; the notes give the phase-1 inequality and dy/dt > 0, the phase-2 dominance is
+//              dominates; the phase-1 inequality and dy/dt > 0 are the rule's, the phase-2 dominance is
 //              its mirror [our reading]. n_c = `min_phase_displacement_cells` (dx, dy the cell edges)
 //              keeps noise on a still pair from passing for motion. Of several valid splits the one
 //              with the least squared residual of s and y about the two fitted lines (the best

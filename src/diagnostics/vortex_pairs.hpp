@@ -7,7 +7,7 @@
 // frame are a pair when the counter-clockwise one lies left of the clockwise one (x_L < x_R), at about
 // the same height, |y_L - y_R| <= `max_height_difference_ratio` (x_R - x_L), and about as strong,
 // |Gamma_L + Gamma_R| / (|Gamma_L| + |Gamma_R|) <= `max_circulation_imbalance` (0.3). The
-// notes' bound |y_L - y_R| < 0.25 d_b needs the erupting bubble's diameter; the separation stands in
+// eruption rule's bound |y_L - y_R| < 0.25 d_b needs the erupting bubble's diameter; the separation stands in
 // for it (about d_b at eruption, larger later). Candidates are taken best first (cost: the height ratio
 // plus the imbalance), each core in one pair at most. The opposite arrangement (clockwise left) is the
 // mean-flow recirculation of the freeboard, not a ring, and is no pair.

@@ -7,7 +7,7 @@
 // with m = `search_margin_cells` and dx the larger cell edge. Candidates are taken cheapest first, each
 // core and track once, with the cost |x - x_pred| / R_s + w |ln(Gamma / Gamma_last)| (w =
 // `strength_weight`): a strength jump is penalised, not forbidden. With a handful of cores per frame the
-// greedy order gives the assignment the Hungarian algorithm of the notes would; it is a deliberate
+// greedy order gives the assignment the Hungarian algorithm would; it is a deliberate
 // simplification. A track that no core continues misses the frame; one that has missed more than
 // `max_missed_frames` in a row ends (its death is the last time it was seen), so a vortex hidden for two
 // frames (by a splash that masks its cells, or a dip of |Gamma1| below the threshold) keeps its id. A
