@@ -1,6 +1,6 @@
 // eruption_pooling: `freeboard pool eruptions OUT TABLE... [--from T] [--interstitial-velocity U]`,
 // the eruptions of several eruption tables (eruptions.csv, analyse/eruption_table.hpp) taken as one
-// sample: the segments of a run carried across machines (io/compact_checkpoint.hpp), whose gas frames
+// sample: the segments of a run carried by compact checkpoints (io/compact_checkpoint.hpp), whose gas frames
 // no longer exist together, or independent realizations of one case.
 //
 // A row is kept by the rule of table_pooling.hpp: its window was complete (the frames covered [t_e - tau_1,

@@ -15,7 +15,7 @@ namespace freeboard::analyse {
 namespace {
 
 // The lowest k for which the directory holds the file name_of(k): 0 for a run's own series, more for a
-// run resumed from a compact checkpoint, whose earlier files stayed on another machine
+// run resumed from a compact checkpoint, whose earlier files stayed with the original run
 // (io/compact_checkpoint.hpp). Empty when there is none.
 std::optional<std::int64_t> lowest_number(const std::filesystem::path& run_directory,
                                           std::string (*name_of)(std::int64_t)) {

@@ -2,7 +2,7 @@
 // `freeboard analyse` form reads first.
 //
 // The snapshots are DIR/particles_NNNNNN.h5 from the lowest number present (0, unless the run was
-// resumed from a compact checkpoint on another machine) up to the first missing number, or, for the analyses
+// resumed from a compact checkpoint elsewhere) up to the first missing number, or, for the analyses
 // that need the gas alone, the gas frames DIR/gas_NNNNNN.h5 when the run wrote any (output.
 // gas_frame_interval: denser in time, a twentieth of the size); the case is the one stored in the first
 // of them (/run/case_text). A directory without snapshots, or a particle-only run

@@ -1,6 +1,6 @@
 // vortex_pooling: `freeboard pool vortices OUT TABLE... [--from T]`, the toroidal-vortex signature of
 // several eruption-vortex tables (eruption_vortices.csv of `analyse vortices --eruptions`,
-// analyse/vortex_tables.hpp) taken as one sample: the segments of a run carried across machines, or
+// analyse/vortex_tables.hpp) taken as one sample: the segments of a run carried by compact checkpoints, or
 // independent realizations of one case.
 //
 // A row is kept by the rule of table_pooling.hpp: its matching window was complete and t_e >= T. Of

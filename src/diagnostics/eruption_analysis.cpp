@@ -194,7 +194,7 @@ void EruptionAnalysis::close_eruption(OpenEruption& eruption, bool is_complete) 
   }
   event.post_window = window_end - eruption_time;
   // Complete only when the frames cover the whole window: not when they ended inside it, nor when
-  // they began inside tau_1 (a run resumed on another machine without its earlier frames,
+  // they began inside tau_1 (a run resumed from a compact checkpoint without its earlier frames,
   // io/compact_checkpoint.hpp), which would leave F_pre and the profile before t_e short.
   event.is_window_complete = is_complete && start >= m_first_frame_time;
 

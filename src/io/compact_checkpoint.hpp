@@ -1,5 +1,5 @@
 // Compact checkpoints: a run's checkpoint cut down to a file small enough to keep with the code, so
-// that a long run survives the loss of the machine it ran on (the reference bed at 0.02 s: 16 MB
+// that a long run can continue in another checkout (the reference bed at 0.02 s: 16 MB
 // against 115 MB; the Adams-Bashforth histories, the gas forcing, the forces and the neighbour
 // reference are most of the difference, and double precision the rest).
 //
@@ -8,7 +8,7 @@
 // in single precision; no forces or histories), and the gas, bubble-track, time-average and tracer
 // groups copied exactly, compressed. Its counters differ from the source's in two:
 // `forces_are_current` = 0 (the forces were not kept) and `first_gas_frame` = the number of gas frames
-// written so far, because the frames stay behind on the old machine: the eruption analysis of the
+// written so far, because the frames stay where they were written: the eruption analysis of the
 // resumed run starts afresh there (run/case_run.cpp).
 //
 // A run resumed from it (`freeboard run --resume DIR` with the compact file as DIR/checkpoint.h5)

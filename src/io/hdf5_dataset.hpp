@@ -12,7 +12,7 @@
 // for and throw IoError (naming file and dataset) on any mismatch: no silent conversions.
 //
 // The one exception to native storage is the compact checkpoint (io/compact_checkpoint.hpp), which
-// carries a run to another machine in a file small enough to keep with the code: its writers store
+// carries a run to another checkout in a file small enough to keep with the code: its writers store
 // datasets chunked, byte-shuffled and deflated, and its particle kinematics as single-precision floats
 // (each value rounded to the nearest float, a relative change of at most 2^-24 = 6e-8), read back
 // into doubles by read_single_precision_vec3_dataset alone, so that no other reader converts silently.

@@ -19,7 +19,7 @@
 //   - with [eruptions] on_the_fly, the eruption tables eruptions.csv, release_classes.csv and
 //     eruptions.h5 of the gas frames so far at every checkpoint and at the end (analyse/eruption_monitor.hpp);
 // and at the end, on SIGINT/SIGTERM (after the current step) or after --max-steps steps of this
-// session: final.h5 (a snapshot that later cases can start from via particles.initial_bed) and
+// invocation: final.h5 (a snapshot that later cases can start from via particles.initial_bed) and
 // checkpoint.h5. A step that fails its health checks (NaN, overlap, a diverging gas solve) stops the
 // run with the error and leaves the last good checkpoint in place. Every file is written to a
 // temporary name and renamed. Prints key=value lines with the totals when done.

@@ -1,4 +1,4 @@
-// A run carried to another machine by its compact checkpoint (io/compact_checkpoint.hpp) continues the
+// A run carried to another checkout by its compact checkpoint (io/compact_checkpoint.hpp) continues the
 // same physical state: the resumed solver holds the rounded particles and springs, the exact gas,
 // tracers, averages and bubble tracks, and a gas forcing recomputed from that gas; its outputs continue the numbering, and
 // the snapshot analyses read them from where they start.
