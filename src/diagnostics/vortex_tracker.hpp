@@ -1,13 +1,13 @@
 // VortexTracker: vortex cores followed from frame to frame into tracks, with births, deaths and paths.
 //
-// The rules of the validation notes 3.3, step 7 (after the public CFD-DEM audit they cite): a core
+// The rules of the tracking rules of docs/model.md §22: a core
 // continues an open track only when it turns the same way (same sense) and lies within the search
 // radius of the track's predicted position,
 //   x_pred = x_last + u_c,last (t - t_last),   R_s = max(r_e,last, |u_c,last| (t - t_last)) + m dx,
 // with m = `search_margin_cells` and dx the larger cell edge. Candidates are taken cheapest first, each
 // core and track once, with the cost |x - x_pred| / R_s + w |ln(Gamma / Gamma_last)| (w =
 // `strength_weight`): a strength jump is penalised, not forbidden. With a handful of cores per frame the
-// greedy order gives the assignment the Hungarian algorithm of the notes would; it is a deliberate
+// greedy order gives the assignment the Hungarian algorithm would; it is a deliberate
 // simplification. A track that no core continues misses the frame; one that has missed more than
 // `max_missed_frames` in a row ends (its death is the last time it was seen), so a vortex hidden for two
 // frames (by a splash that masks its cells, or a dip of |Gamma1| below the threshold) keeps its id. A

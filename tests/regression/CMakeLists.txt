@@ -13,7 +13,7 @@ add_test(NAME regression:command-line-contract
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command_line_contract.sh $<TARGET_FILE:freeboard>)
 set_tests_properties(regression:command-line-contract PROPERTIES LABELS regression)
 
-# The reference bed scaled down: a slice of it through the whole coupled model (issue 5).
+# The reference bed scaled down: a slice of it through the whole coupled model.
 freeboard_add_tests(test_regression_paper_bed LABEL regression
   SOURCES paper_bed_slice_test.cpp snapshot_analysis_test.cpp resume_diagnostics_test.cpp eruptions_on_the_fly_test.cpp
   LIBS freeboard_run)
