@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libsundials-dev libhdf5-dev catch2 libtomlplusplus-dev libomp-dev
+  libeigen3-dev libsundials-dev libhdf5-dev catch2 libtomlplusplus-dev libcli11-dev libomp-dev
   python3-numpy python3-h5py python3-matplotlib
 )
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The command-line contract of `freeboard` (README, issue 2): exit codes, messages naming the key,
-# nothing written on bad input, and the outputs of a short run.
+# The command-line contract of `freeboard` (README): exit codes, messages naming the key, the help of
+# every command, nothing written on bad input, and the outputs of a short run.
 set -euo pipefail
 freeboard="$1"
 work="$(mktemp -d)"
@@ -8,10 +8,80 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
 
 "$freeboard" --version | grep -q "freeboard" || fail "--version"
-"$freeboard" --help > "$work/help.txt"   # to a file: grep -q on a pipe could close it early (SIGPIPE)
-grep -q "freeboard run CASE.toml" "$work/help.txt" || fail "--help"
 "$freeboard" defaults > "$work/defaults.toml"
 "$freeboard" check "$work/defaults.toml" > /dev/null || fail "the defaults template does not validate"
+
+# The help of every command and subcommand exits with 0 and names its options (and its commands);
+# 'freeboard' alone is 'freeboard --help'. To a file: grep -q on a pipe could close it early (SIGPIPE).
+"$freeboard" > "$work/bare.txt" || fail "freeboard without a command: exit code $?"
+"$freeboard" --help > "$work/help.txt" || fail "--help: exit code $?"
+cmp -s "$work/bare.txt" "$work/help.txt" || fail "freeboard without a command does not print the help"
+while IFS='|' read -r command words; do
+  # shellcheck disable=SC2086
+  "$freeboard" $command --help > "$work/help.txt" || fail "$command --help: exit code $?"
+  grep -q "^Usage: freeboard $command" "$work/help.txt" || fail "$command --help: no usage line"
+  for word in $words; do
+    grep -q -- "$word" "$work/help.txt" || fail "'$command --help' does not mention $word"
+  done
+done <<'COMMANDS'
+|run check defaults analyse pool checkpoint bench --version exit
+run|CASE.toml --out --resume --threads --max-steps --quiet -q
+check|CASE.toml
+defaults|
+analyse|DIR --threshold --averages-from --quiet eruptions vortices
+analyse eruptions|DIR --void-threshold --tracer-threshold --interstitial-velocity --tracer --out --quiet
+analyse vortices|DIR --void-threshold --gamma-radius --min-core-cells --eruptions --out --quiet
+pool|eruptions vortices
+pool eruptions|OUT TABLE --from --interstitial-velocity
+pool vortices|OUT TABLE --from
+checkpoint|compact
+checkpoint compact|DIR OUT.h5
+bench|dem flow coupled
+bench dem|--particles --steps --threads --bed --quiet
+bench flow|--steps --linear-solver --coupling --velocity-relaxation --pressure-relaxation --freeze-pressure-matrix --log
+bench coupled|--case --bed --steps --threads --quiet
+COMMANDS
+
+# A refused command line exits with 2 and names what it refused: an unknown command, an option of
+# another command (each command knows its own only), a value out of its range (named with the option),
+# and --out with --resume. Nothing runs, so nothing is written.
+refused() {
+  local what="$1"
+  shift
+  set +e
+  "$freeboard" "$@" > /dev/null 2> "$work/stderr-refused.txt"
+  local code=$?
+  set -e
+  [ "$code" -eq 2 ] || fail "$*: exit code $code, expected 2"
+  grep -q "^error: " "$work/stderr-refused.txt" || fail "$*: no error line"
+  for fragment in $what; do
+    grep -q -- "$fragment" "$work/stderr-refused.txt" || fail "$*: the message does not name $fragment"
+  done
+}
+refused "frobnicate" frobnicate
+refused "'expand' compact" checkpoint expand "$work" "$work/x.h5"
+refused "eruptions vortices" pool
+refused "--eruptions" analyse "$work" --eruptions "$work/defaults.toml"
+refused "--interstitial-velocity" pool vortices "$work/pooled" "$work/defaults.toml" --interstitial-velocity 1
+refused "--threshold" analyse vortices "$work" --threshold 0.5
+refused "--threads" bench flow --threads 2
+refused "--threads" check "$work/defaults.toml" --threads 2
+refused "--quiet" pool eruptions "$work/pooled" "$work/defaults.toml" --quiet
+refused "--threads 0 1024" run "$work/defaults.toml" --threads 0
+refused "--max-steps 0" run "$work/defaults.toml" --max-steps 0
+refused "--out --resume" run "$work/defaults.toml" --out "$work/out" --resume "$work"
+refused "--particles 0" bench dem --particles 0
+refused "--steps 2.5" bench dem --steps 2.5
+refused "--velocity-relaxation 1.5 (0, 1]" bench flow --velocity-relaxation 1.5
+refused "--linear-solver magic iterative" bench flow --linear-solver magic
+refused "--case --bed" bench coupled --case "$work/defaults.toml" --bed "$work/defaults.toml"
+refused "--averages-from -1" analyse "$work" --averages-from -1
+refused "--threshold inf" analyse "$work" --threshold inf
+refused "--from -0.5" pool eruptions "$work/pooled" "$work/defaults.toml" --from -0.5
+refused "--tracer-threshold 0 (0, 1]" analyse eruptions "$work" --tracer-threshold 0
+refused "--min-core-cells 0" analyse vortices "$work" --min-core-cells 0
+refused "no-such-case.toml" check "$work/no-such-case.toml"
+[ ! -e "$work/out" ] && [ ! -e "$work/pooled" ] || fail "a refused command line wrote its output folder"
 
 cat > "$work/bad.toml" <<'TOML'
 [contact]
@@ -97,7 +167,8 @@ set -e
 [ "$code" -eq 2 ] || fail "analyse vortices without snapshots: exit code $code, expected 2"
 grep -q "nothing-here" "$work/stderr.txt" || fail "analyse vortices: the message does not name the directory"
 [ "$code_void" -eq 2 ] || fail "analyse vortices --void-threshold 1.5: exit code $code_void, expected 2"
-grep -q -- "--void-threshold = 1.5" "$work/stderr-void.txt" || fail "analyse vortices: the message does not name --void-threshold"
+grep -q -- "--void-threshold: Value 1.5 is not a number in (0, 1)" "$work/stderr-void.txt" ||
+  fail "analyse vortices: the message does not name --void-threshold, its value and its range"
 [ "$code_radius" -eq 2 ] || fail "analyse vortices --gamma-radius 0: exit code $code_radius, expected 2"
 grep -q -- "--gamma-radius" "$work/stderr-radius.txt" || fail "analyse vortices: the message does not name --gamma-radius"
 [ "$code_form" -eq 2 ] || fail "analyse DIR --min-core-cells: exit code $code_form, expected 2"
@@ -122,7 +193,7 @@ grep -q -- "--void-threshold" "$work/stderr-void.txt" || fail "analyse eruptions
 grep -q "acetone" "$work/stderr-tracer.txt" || fail "analyse eruptions: the message does not name the tracer"
 
 # The vortex pairs matched to those eruptions (`analyse vortices DIR --eruptions FILE`); a missing table
-# is bad input naming it, and --eruptions belongs to 'analyse vortices' only.
+# is bad input naming it, and 'analyse eruptions' has no --eruptions.
 "$freeboard" analyse vortices "$work/run" --eruptions "$work/run/from-snapshots/eruptions.csv" --quiet \
   > "$work/matched.txt" || fail "analyse vortices --eruptions failed"
 for key in eruptions eruptions_with_toroidal_pair toroidal_pair_fraction toroidal_pair_lower_95 toroidal_pair_upper_95; do
@@ -142,7 +213,7 @@ grep -q "no-such-eruptions.csv" "$work/stderr-table.txt" || fail "analyse vortic
 grep -q -- "--eruptions" "$work/stderr-misplaced.txt" || fail "analyse eruptions: the message does not name --eruptions"
 
 # --out sends one threshold setting of a scan to its own directory, the same tables; 'analyse DIR'
-# refuses it (it always writes DIR/from-snapshots/).
+# has no --out (it always writes DIR/from-snapshots/).
 "$freeboard" analyse eruptions "$work/run" --void-threshold 0.7 --out "$work/scan-0.7" --quiet > "$work/scan.txt" \
   || fail "analyse eruptions --out failed"
 grep -q "^output=$work/scan-0.7$" "$work/scan.txt" || fail "analyse eruptions --out: output= does not name the directory"
@@ -172,7 +243,7 @@ initial_bed = "$work/run/final.h5"
 [output]
 snapshot_interval = 0.0
 TOML
-"$freeboard" run "$work/resume_bed.toml" --out "$work/from_bed" --quiet > "$work/from_bed.txt"
+"$freeboard" run "$work/resume_bed.toml" --out "$work/from_bed" -q > "$work/from_bed.txt"   # -q: --quiet
 grep -q "particles=500" "$work/from_bed.txt" || fail "run from a saved bed lost particles"
 grep -q "status=finished" "$work/from_bed.txt" || fail "run from a saved bed did not finish"
 # SIGTERM: the run finishes its step, writes final.h5 and checkpoint.h5, exits with 130; --resume
@@ -229,9 +300,10 @@ for form in "compact $work/nothing-here $work/x.h5" "compact $work/long" "expand
   [ "$code" -eq 2 ] || fail "checkpoint $form: exit code $code, expected 2"
   [ ! -e "$work/x.h5" ] || fail "checkpoint $form: wrote a file"
 done
-grep -q "checkpoint' takes 'compact DIR OUT.h5'" "$work/stderr.txt" || fail "checkpoint with a wrong form: no usage in the message"
+grep -q "'freeboard checkpoint' has no command 'expand'; it has compact" "$work/stderr.txt" ||
+  fail "checkpoint with a wrong form: the message does not name the commands there are"
 # pool eruptions or vortices without a table, an unknown kind, a velocity for vortices, or --from
-# elsewhere: bad input.
+# given to another command: bad input.
 for form in "pool eruptions $work/pooled" "pool vortices $work/pooled" "pool $work/pooled $work/table.csv" \
   "pool bubbles $work/pooled $work/table.csv" "pool vortices $work/pooled $work/table.csv --interstitial-velocity 1" \
   "run --from 1.0 $work/short.toml"; do

@@ -1,0 +1,164 @@
+// run_commands: `freeboard run`, `check`, `defaults` and `checkpoint compact`, the commands around one
+// case and its run directory (app/command_line.hpp).
+#include <omp.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/command_line.hpp"
+#include "casefile/case_config.hpp"
+#include "core/error.hpp"
+#include "io/compact_checkpoint.hpp"
+#include "run/case_run.hpp"
+#include "run/run_checkpoint.hpp"
+
+namespace freeboard::app {
+
+namespace {
+
+struct RunArguments {
+  std::string case_file;                  // optional with --resume
+  std::filesystem::path out;              // empty: the case's output.directory
+  std::filesystem::path resume;           // empty: a fresh run
+  std::optional<int> threads;             // unset: OpenMP's default, or the checkpoint's with --resume
+  std::int64_t max_steps = 0;             // 0: no limit
+  bool quiet = false;
+};
+
+// `freeboard run [CASE] --resume DIR`: the case and thread count of the checkpoint unless overridden.
+int resume_run(const RunArguments& arguments, const std::string& command_line) {
+  const std::filesystem::path checkpoint = arguments.resume / "checkpoint.h5";
+  const run::CheckpointOrigin origin = run::read_checkpoint_origin(checkpoint);
+  std::optional<casefile::CaseConfig> given;
+  if (!arguments.case_file.empty()) given = casefile::read_case_file(arguments.case_file);
+  const casefile::CaseConfig config = run::case_to_resume(checkpoint, origin, given ? &*given : nullptr);
+  const int threads = arguments.threads.value_or(int(origin.threads));
+  if (threads != origin.threads)
+    std::fprintf(stderr, "warning: resuming with %d threads, the checkpoint was written with %lld: the run continues, "
+                         "but not bit for bit\n", threads, static_cast<long long>(origin.threads));
+  omp_set_num_threads(threads);
+  run::RunOptions options;
+  options.output_directory = arguments.resume;
+  options.threads = threads;
+  options.quiet = arguments.quiet;
+  options.command_line = command_line;
+  options.resume = true;
+  options.max_steps = arguments.max_steps;
+  return run::run_case(config, options);
+}
+
+int fresh_run(const RunArguments& arguments, const std::string& command_line) {
+  FREEBOARD_CHECK(!arguments.case_file.empty(), CaseError,
+                  "command line: 'run' needs a case file CASE.toml, or --resume DIR; see 'freeboard run --help'");
+  const casefile::CaseConfig config = casefile::read_case_file(arguments.case_file);
+  const int threads = arguments.threads.value_or(omp_get_max_threads());
+  omp_set_num_threads(threads);
+  run::RunOptions options;
+  options.output_directory = arguments.out.empty() ? std::filesystem::path(config.output.directory) : arguments.out;
+  options.threads = threads;
+  options.quiet = arguments.quiet;
+  options.command_line = command_line;
+  options.max_steps = arguments.max_steps;
+  return run::run_case(config, options);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& freeboard, CommandTable& commands, const Invocation& invocation) {
+  CLI::App* command = add_command(
+      freeboard, "run", "run a case, or continue a run from its checkpoint",
+      "With --resume the run continues from DIR/checkpoint.h5, bit for bit with the same thread count (the "
+      "checkpoint's unless --threads says otherwise). CASE, when given, may change run.end_time (a finished run "
+      "taken further first keeps its averages.h5 as DIR/averages-START-ENDs.h5), output.gas_frame_interval, "
+      "averages.start_time (averages then begin afresh), neighbour.skin (round-off differences from there) and the "
+      "[eruptions] keys (the analysis replays the run's gas frames) only.");
+  auto arguments = std::make_shared<RunArguments>();
+  command->add_option("CASE.toml", arguments->case_file, "the case file; optional with --resume")
+      ->type_name("")
+      ->check(existing_file());
+  CLI::Option* out = command->add_option("--out", arguments->out, "output directory (default: the case's output.directory)")
+                         ->type_name("DIR");
+  command->add_option("--resume", arguments->resume, "continue the run in DIR")->type_name("DIR")->excludes(out);
+  command->add_option("--threads", arguments->threads, "OpenMP threads (default: OpenMP's, or the checkpoint's)")
+      ->type_name("N")
+      ->check(integer_in(1, 1024));
+  command->add_option("--max-steps", arguments->max_steps,
+                      "stop cleanly with a checkpoint after N time-loop steps (gas steps of a cfd-dem case)")
+      ->type_name("N")
+      ->check(integer_in(1, 1000000000000));
+  add_quiet_flag(*command, arguments->quiet);
+  commands.push_back({command, [arguments, invocation] {
+                        if (!arguments->resume.empty()) return resume_run(*arguments, invocation.command_line);
+                        return fresh_run(*arguments, invocation.command_line);
+                      }});
+}
+
+void add_check_command(CLI::App& freeboard, CommandTable& commands, const Invocation&) {
+  CLI::App* command = add_command(freeboard, "check", "validate a case file and report every problem; writes nothing");
+  auto case_file = std::make_shared<std::string>();
+  command->add_option("CASE.toml", *case_file, "the case file")->required()->type_name("")->check(existing_file());
+  commands.push_back({command, [case_file] {
+                        casefile::read_case_file(*case_file);
+                        std::printf("%s: ok\n", case_file->c_str());
+                        return 0;
+                      }});
+}
+
+namespace {
+
+int print(const std::string& text) {
+  std::fputs(text.c_str(), stdout);
+  return 0;
+}
+
+}  // namespace
+
+void add_defaults_command(CLI::App& freeboard, CommandTable& commands, const Invocation&) {
+  CLI::App* command = add_command(freeboard, "defaults", "print a fully commented template case with every key and its default");
+  commands.push_back({command, [] { return print(casefile::defaults_template()); }});
+}
+
+namespace {
+
+// `freeboard checkpoint compact DIR OUT.h5` (io/compact_checkpoint.hpp); prints key=value lines.
+int compact_checkpoint(const std::filesystem::path& directory, const std::filesystem::path& compact) {
+  const std::filesystem::path checkpoint = directory / "checkpoint.h5";
+  FREEBOARD_CHECK(std::filesystem::exists(checkpoint), CaseError,
+                  "checkpoint compact: no checkpoint '" << checkpoint.string()
+                                                         << "' (a run writes it at output.checkpoint_interval, at its end and when stopped)");
+  io::write_compact_checkpoint(checkpoint, compact);
+  std::printf("checkpoint=%s\ncompact=%s\ncheckpoint_bytes=%lld\ncompact_bytes=%lld\n", checkpoint.string().c_str(),
+              compact.string().c_str(), static_cast<long long>(std::filesystem::file_size(checkpoint)),
+              static_cast<long long>(std::filesystem::file_size(compact)));
+  return 0;
+}
+
+struct CompactArguments {
+  std::filesystem::path run_directory;
+  std::filesystem::path compact;
+};
+
+}  // namespace
+
+void add_checkpoint_commands(CLI::App& freeboard, CommandTable& commands, const Invocation&) {
+  CLI::App* checkpoint = add_command(freeboard, "checkpoint", "the checkpoint of a run in other forms");
+  checkpoint->require_subcommand(1);
+  CLI::App* command = add_command(
+      *checkpoint, "compact", "write the checkpoint of the run in DIR in compact form, a seventh of the size",
+      "The compact form keeps the particle kinematics and springs in single precision, and no forces or integrator "
+      "history. Copied to NEWDIR/checkpoint.h5 on another machine, 'run --resume NEWDIR' continues the run from it, "
+      "not bit for bit, its eruption analysis starting afresh.");
+  auto arguments = std::make_shared<CompactArguments>();
+  command->add_option("DIR", arguments->run_directory, "the run directory")
+      ->required()
+      ->type_name("")
+      ->check(existing_directory());
+  command->add_option("OUT.h5", arguments->compact, "the compact checkpoint to write")->required()->type_name("");
+  commands.push_back({command, [arguments] { return compact_checkpoint(arguments->run_directory, arguments->compact); }});
+}
+
+}  // namespace freeboard::app
