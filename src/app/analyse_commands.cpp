@@ -84,7 +84,10 @@ void add_pool_eruptions(CLI::App& pool, CommandTable& commands) {
       "mean alpha to OUT/release_classes.csv.");
   auto options = std::make_shared<analyse::EruptionPoolOptions>();
   command->add_option("OUT", options->output_directory, "output directory")->required()->type_name("");
-  command->add_option("TABLE", options->tables, "eruptions.csv files")->required()->type_name("")->check(existing_file());
+  command->add_option("TABLE", options->tables, "eruptions.csv files")
+      ->required()
+      ->type_name("")
+      ->check(existing_file());
   command->add_option("--from", options->from_time, "rows with t_e >= T [s]")
       ->type_name("T")
       ->check(non_negative())

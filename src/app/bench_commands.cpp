@@ -46,14 +46,17 @@ void add_flow(CLI::App& bench, CommandTable& commands) {
                                   "The void fraction is bed-like and changes every step, the jet is on.");
   auto options = std::make_shared<bench::FlowBenchmarkOptions>();
   add_steps(*command, options->steps, "timed gas steps");
-  command->add_option("--linear-solver", options->linear_solver, "the linear solver of the pressure correction (default automatic)")
+  command->add_option("--linear-solver", options->linear_solver,
+                      "the linear solver of the pressure correction (default automatic)")
       ->check(CLI::IsMember({"automatic", "direct", "iterative"}));
   command->add_option("--coupling", options->coupling, "the pressure-velocity coupling (default simplec)")
       ->check(CLI::IsMember({"simple", "simplec"}));
-  command->add_option("--velocity-relaxation", options->velocity_relaxation, "alpha_u of the momentum predictor (default 0.9)")
+  command->add_option("--velocity-relaxation", options->velocity_relaxation,
+                      "alpha_u of the momentum predictor (default 0.9)")
       ->type_name("A")
       ->check(fraction());
-  command->add_option("--pressure-relaxation", options->pressure_relaxation, "alpha_p of p = p* + alpha_p p' (default 1)")
+  command->add_option("--pressure-relaxation", options->pressure_relaxation,
+                      "alpha_p of p = p* + alpha_p p' (default 1)")
       ->type_name("A")
       ->check(fraction());
   command->add_option("--freeze-pressure-matrix", options->freeze_pressure_matrix,

@@ -66,6 +66,30 @@ int fresh_run(const RunArguments& arguments, const std::string& command_line) {
   return run::run_case(config, options);
 }
 
+int print(const std::string& text) {
+  std::fputs(text.c_str(), stdout);
+  return 0;
+}
+
+// `freeboard checkpoint compact DIR OUT.h5` (io/compact_checkpoint.hpp); prints key=value lines.
+int compact_checkpoint(const std::filesystem::path& directory, const std::filesystem::path& compact) {
+  const std::filesystem::path checkpoint = directory / "checkpoint.h5";
+  FREEBOARD_CHECK(std::filesystem::exists(checkpoint), CaseError,
+                  "checkpoint compact: no checkpoint '"
+                      << checkpoint.string()
+                      << "' (a run writes it at output.checkpoint_interval, at its end and when stopped)");
+  io::write_compact_checkpoint(checkpoint, compact);
+  std::printf("checkpoint=%s\ncompact=%s\ncheckpoint_bytes=%lld\ncompact_bytes=%lld\n", checkpoint.string().c_str(),
+              compact.string().c_str(), static_cast<long long>(std::filesystem::file_size(checkpoint)),
+              static_cast<long long>(std::filesystem::file_size(compact)));
+  return 0;
+}
+
+struct CompactArguments {
+  std::filesystem::path run_directory;
+  std::filesystem::path compact;
+};
+
 }  // namespace
 
 void add_run_command(CLI::App& freeboard, CommandTable& commands, const Invocation& invocation) {
@@ -80,8 +104,9 @@ void add_run_command(CLI::App& freeboard, CommandTable& commands, const Invocati
   command->add_option("CASE.toml", arguments->case_file, "the case file; optional with --resume")
       ->type_name("")
       ->check(existing_file());
-  CLI::Option* out = command->add_option("--out", arguments->out, "output directory (default: the case's output.directory)")
-                         ->type_name("DIR");
+  CLI::Option* out =
+      command->add_option("--out", arguments->out, "output directory (default: the case's output.directory)")
+          ->type_name("DIR");
   command->add_option("--resume", arguments->resume, "continue the run in DIR")->type_name("DIR")->excludes(out);
   command->add_option("--threads", arguments->threads, "OpenMP threads (default: OpenMP's, or the checkpoint's)")
       ->type_name("N")
@@ -108,41 +133,11 @@ void add_check_command(CLI::App& freeboard, CommandTable& commands, const Invoca
                       }});
 }
 
-namespace {
-
-int print(const std::string& text) {
-  std::fputs(text.c_str(), stdout);
-  return 0;
-}
-
-}  // namespace
-
 void add_defaults_command(CLI::App& freeboard, CommandTable& commands, const Invocation&) {
-  CLI::App* command = add_command(freeboard, "defaults", "print a fully commented template case with every key and its default");
+  CLI::App* command =
+      add_command(freeboard, "defaults", "print a fully commented template case with every key and its default");
   commands.push_back({command, [] { return print(casefile::defaults_template()); }});
 }
-
-namespace {
-
-// `freeboard checkpoint compact DIR OUT.h5` (io/compact_checkpoint.hpp); prints key=value lines.
-int compact_checkpoint(const std::filesystem::path& directory, const std::filesystem::path& compact) {
-  const std::filesystem::path checkpoint = directory / "checkpoint.h5";
-  FREEBOARD_CHECK(std::filesystem::exists(checkpoint), CaseError,
-                  "checkpoint compact: no checkpoint '" << checkpoint.string()
-                                                         << "' (a run writes it at output.checkpoint_interval, at its end and when stopped)");
-  io::write_compact_checkpoint(checkpoint, compact);
-  std::printf("checkpoint=%s\ncompact=%s\ncheckpoint_bytes=%lld\ncompact_bytes=%lld\n", checkpoint.string().c_str(),
-              compact.string().c_str(), static_cast<long long>(std::filesystem::file_size(checkpoint)),
-              static_cast<long long>(std::filesystem::file_size(compact)));
-  return 0;
-}
-
-struct CompactArguments {
-  std::filesystem::path run_directory;
-  std::filesystem::path compact;
-};
-
-}  // namespace
 
 void add_checkpoint_commands(CLI::App& freeboard, CommandTable& commands, const Invocation&) {
   CLI::App* checkpoint = add_command(freeboard, "checkpoint", "the checkpoint of a run in other forms");
@@ -158,7 +153,8 @@ void add_checkpoint_commands(CLI::App& freeboard, CommandTable& commands, const 
       ->type_name("")
       ->check(existing_directory());
   command->add_option("OUT.h5", arguments->compact, "the compact checkpoint to write")->required()->type_name("");
-  commands.push_back({command, [arguments] { return compact_checkpoint(arguments->run_directory, arguments->compact); }});
+  commands.push_back(
+      {command, [arguments] { return compact_checkpoint(arguments->run_directory, arguments->compact); }});
 }
 
 }  // namespace freeboard::app
