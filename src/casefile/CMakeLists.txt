@@ -11,6 +11,7 @@ add_library(freeboard_casefile STATIC
   cross_checks.cpp
   default_boundaries.cpp
   problems.cpp
+  key_table.cpp
   read_case.cpp
   resolve_document.cpp
   resolved_values.cpp

@@ -1,9 +1,11 @@
 // The typed CaseConfig read out of individually valid ResolvedValues.
 //
-// The only place that knows both the key names and the struct members (boundary_entries.cpp holds the
-// inverse for the boundaries, for the echo); choices become enum values by their position in the
-// case_config.hpp name arrays. Does no validation: resolve_document.cpp has done the per-key rules and
-// cross_checks.cpp does the rest on the result.
+// The keys of the plain sections go into the members their declarations bind (case_schema.cpp); the
+// entries of the repeated sections ([[boundary]], [[tracer]]) become list elements here, the one place
+// that knows both their key names and their structs (boundary_entries.cpp holds the inverse for the
+// boundaries, for the echo). Choices become enum values by their position in the case_config.hpp name
+// arrays. Does no validation: resolve_document.cpp has done the per-key rules and cross_checks.cpp does
+// the rest on the result.
 #pragma once
 
 #include <string>

@@ -3,26 +3,35 @@
 // Plain structs, one per TOML section, holding SI values that have passed every per-key rule (type,
 // range, choices) and every cross-field rule (DEM time step against the contact duration, fill box
 // inside the domain and large enough for `count` particles, neighbour skin below the diameter, gas cells
-// and time step against the particles and the DEM step, boundary sides and inflow segments). The keys,
-// their defaults, ranges, units and help live in one declaration list (casefile/case_schema.cpp); this
-// header holds no defaults of its own so that the two cannot drift apart. The gas phase is described
-// with the flow module's own structs (flow/gas_properties.hpp, flow/flow_settings.hpp,
-// flow/boundary_conditions.hpp), whose member defaults the schema repeats (a test holds them equal).
+// and time step against the particles and the DEM step, boundary sides and inflow segments). Where a
+// module has its own settings struct, CaseConfig holds that struct itself: the contact laws
+// (dem::ContactParameters), the neighbour list (dem::NeighbourSettings), the gas
+// (flow::GasProperties, flow::FlowSettings, flow::BoundarySet), the coupling, the tracers and the
+// eruption analysis. Defaults have one source, the member initializers: those of the modules' structs
+// and those below (the DEM ones read from a default-constructed dem::DemSettings); the schema
+// (case_schema.cpp) reads every default from a default-constructed CaseConfig.
 //
 // Coordinates: the domain is the box [0, size] with y vertical, x the bed width and z the slab
 // thickness (core/axis.hpp).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "core/staggered_grid.hpp"
 #include "core/tvd_limiter.hpp"
 #include "core/vec3.hpp"
 #include "coupling/interphase_exchange.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/dem_solver.hpp"
+#include "dem/filling.hpp"
+#include "dem/integrators.hpp"
 #include "diagnostics/eruption_settings.hpp"
 #include "flow/boundary_conditions.hpp"
 #include "flow/flow_settings.hpp"
@@ -34,106 +43,94 @@ namespace freeboard::casefile {
 
 // What the case simulates: particles in the gas (the CFD-DEM model) or particles alone.
 enum class Model { cfd_dem, dem };
-enum class Integrator { adams_bashforth_3, velocity_verlet };
-enum class FillPattern { lattice, random };
 
-// Case-file spellings, indexed by the enum value; the schema's allowed choices are built from these.
-inline constexpr std::array<std::string_view, 2> model_names = {"cfd-dem", "dem"};
-inline constexpr std::array<std::string_view, 2> integrator_names = {"adams-bashforth-3", "velocity-verlet"};
-inline constexpr std::array<std::string_view, 2> fill_pattern_names = {"lattice", "random"};
-
-inline constexpr std::array<std::string_view, 2> equation_of_state_names = {"ideal-gas", "incompressible"};
-inline constexpr std::array<std::string_view, 2> time_scheme_names = {"backward-euler", "bdf2"};
-inline constexpr std::array<std::string_view, 2> pressure_coupling_names = {"simple", "simplec"};
-inline constexpr std::array<std::string_view, 3> tvd_limiter_names = {"upwind", "van-leer", "barton"};
-inline constexpr std::array<std::string_view, 3> drag_law_names = {"beetstra", "gidaspow", "di-felice"};
-inline constexpr std::array<std::string_view, 3> tracer_integrator_names = {"ssp-rk3", "heun", "imex"};
-inline constexpr std::array<std::string_view, 3> linear_solver_names = {"automatic", "direct", "iterative"};
-inline constexpr std::array<std::string_view, 4> boundary_kind_names = {"wall", "inflow", "outlet", "periodic"};
-inline constexpr std::array<std::string_view, 2> wall_slip_names = {"no-slip", "free-slip"};
+// Case-file spellings of every enum a key chooses, indexed by the enum value: the one table. The
+// schema's allowed choices, the reading of a choice (enum_from_name) and its echo (name) all use it.
+template <typename Enum>
+inline constexpr std::array<std::string_view, 0> spellings = {};
+template <> inline constexpr std::array<std::string_view, 2> spellings<Model> = {"cfd-dem", "dem"};
+template <> inline constexpr std::array<std::string_view, 2> spellings<dem::IntegratorKind> = {"adams-bashforth-3", "velocity-verlet"};
+template <> inline constexpr std::array<std::string_view, 2> spellings<dem::FillPattern> = {"lattice", "random"};
+template <> inline constexpr std::array<std::string_view, 2> spellings<flow::EquationOfState> = {"ideal-gas", "incompressible"};
+template <> inline constexpr std::array<std::string_view, 2> spellings<flow::TimeScheme> = {"backward-euler", "bdf2"};
+template <> inline constexpr std::array<std::string_view, 2> spellings<flow::PressureCoupling> = {"simple", "simplec"};
+template <> inline constexpr std::array<std::string_view, 3> spellings<TvdLimiter> = {"upwind", "van-leer", "barton"};
+template <> inline constexpr std::array<std::string_view, 3> spellings<coupling::DragLaw> = {"beetstra", "gidaspow", "di-felice"};
+template <> inline constexpr std::array<std::string_view, 3> spellings<scalar::TracerIntegrator> = {"ssp-rk3", "heun", "imex"};
+template <> inline constexpr std::array<std::string_view, 3> spellings<flow::LinearSolverKind> = {"automatic", "direct", "iterative"};
+template <> inline constexpr std::array<std::string_view, 4> spellings<flow::BoundaryKind> = {"wall", "inflow", "outlet", "periodic"};
+template <> inline constexpr std::array<std::string_view, 2> spellings<flow::WallSlip> = {"no-slip", "free-slip"};
 // Indexed by 2 * axis + side (flow::Side: low = 0, high = 1).
 inline constexpr std::array<std::string_view, 6> boundary_side_names = {"x-low", "x-high", "y-low",
                                                                         "y-high", "z-low", "z-high"};
 
-constexpr std::string_view name(Model model) { return model_names[static_cast<int>(model)]; }
-constexpr std::string_view name(Integrator integrator) { return integrator_names[static_cast<int>(integrator)]; }
-constexpr std::string_view name(FillPattern fill) { return fill_pattern_names[static_cast<int>(fill)]; }
-constexpr std::string_view name(flow::EquationOfState equation) { return equation_of_state_names[static_cast<int>(equation)]; }
-constexpr std::string_view name(flow::TimeScheme scheme) { return time_scheme_names[static_cast<int>(scheme)]; }
-constexpr std::string_view name(flow::PressureCoupling coupling) { return pressure_coupling_names[static_cast<int>(coupling)]; }
-constexpr std::string_view name(TvdLimiter limiter) { return tvd_limiter_names[static_cast<int>(limiter)]; }
-constexpr std::string_view name(coupling::DragLaw law) { return drag_law_names[static_cast<int>(law)]; }
-constexpr std::string_view name(scalar::TracerIntegrator integrator) { return tracer_integrator_names[static_cast<int>(integrator)]; }
-constexpr std::string_view name(flow::LinearSolverKind solver) { return linear_solver_names[static_cast<int>(solver)]; }
-constexpr std::string_view name(flow::BoundaryKind kind) { return boundary_kind_names[static_cast<int>(kind)]; }
-constexpr std::string_view name(flow::WallSlip slip) { return wall_slip_names[static_cast<int>(slip)]; }
+// The case-file name of an enum value.
+template <typename Enum>
+  requires std::is_enum_v<Enum>
+constexpr std::string_view name(Enum value) {
+  static_assert(spellings<Enum>.size() > 0, "an enum a key chooses needs its spellings");
+  return spellings<Enum>[static_cast<std::size_t>(value)];
+}
 constexpr std::string_view side_name(Axis axis, flow::Side side) {
   return boundary_side_names[2 * static_cast<int>(axis) + static_cast<int>(side)];
 }
 
+// The enum value a case-file name stands for; a name not in the table is a programming error (the
+// schema has already checked the choice).
+template <typename Enum>
+Enum enum_from_name(std::string_view text) {
+  const auto& names = spellings<Enum>;
+  const auto found = std::find(names.begin(), names.end(), text);
+  if (found == names.end()) throw std::logic_error("'" + std::string(text) + "' is not a declared choice");
+  return static_cast<Enum>(found - names.begin());
+}
+
 struct RunConfig {
-  double end_time;         // simulated time span [s]
-  double time_step;        // DEM time step [s]
-  Model model;
-  Integrator integrator;
-  bool force_time_step;    // accept a time step above t_c/10
-  std::int64_t seed;       // random number seed for fill and jitter
+  double end_time = 0.1;                    // simulated time span [s]
+  double time_step = dem::DemSettings{}.time_step;   // DEM time step [s]
+  Model model = Model::cfd_dem;
+  dem::IntegratorKind integrator = dem::DemSettings{}.integrator;
+  bool force_time_step = false;             // accept a time step above t_c/10
+  std::int64_t seed = 1;                    // random number seed for fill and jitter
   friend bool operator==(const RunConfig&, const RunConfig&) = default;
 };
 
 struct DomainConfig {
-  Vec3 size;               // box edge lengths [m]
-  Vec3 gravity;            // gravitational acceleration [m/s^2]
-  bool lid;                // a wall at the top (y = size[y])
+  Vec3 size = dem::DemSettings{}.domain_size;       // box edge lengths [m]
+  Vec3 gravity = dem::DemSettings{}.gravity;        // gravitational acceleration [m/s^2]
+  bool lid = dem::DemSettings{}.lid;                // a wall at the top (y = size[y])
   friend bool operator==(const DomainConfig&, const DomainConfig&) = default;
 };
 
+// The particles and how the initial bed is made (dem/filling.hpp, or a saved bed).
 struct ParticlesConfig {
-  std::int64_t count;
-  double diameter;         // [m]
-  double density;          // solid density [kg/m^3]
-  std::string initial_bed; // path of a saved bed file; empty means fill the box
-  FillPattern fill;
-  Vec3 fill_box_min;       // [m]
-  Vec3 fill_box_max;       // [m]
-  double fill_jitter;      // lattice gap and random offset as a fraction of the diameter [-]
+  std::int64_t count = 20000;
+  double diameter = 1.2e-3;         // [m]
+  double density = 2600.0;          // solid density [kg/m^3]
+  std::string initial_bed;          // path of a saved bed file; empty means fill the box
+  dem::FillPattern fill = dem::FillPattern::lattice;
+  Vec3 fill_box_min{};              // [m]
+  Vec3 fill_box_max = DomainConfig{}.size;   // [m]; the case file's default is its domain.size
+  double fill_jitter = 0.1;         // lattice gap and random offset as a fraction of the diameter [-]
   friend bool operator==(const ParticlesConfig&, const ParticlesConfig&) = default;
 };
 
-struct ContactConfig {
-  double normal_stiffness;          // k_n [N/m]
-  double tangential_stiffness;      // k_t [N/m]
-  double restitution;               // particle-particle e [-]
-  double friction;                  // particle-particle Coulomb coefficient [-]
-  double tangential_damping_ratio;  // eta_t / eta_n [-]
-  double wall_restitution;          // [-]
-  double wall_friction;             // [-]
-  bool limit_force;                 // clip attractive normal force at the end of a contact
-  friend bool operator==(const ContactConfig&, const ContactConfig&) = default;
-};
-
-struct NeighbourConfig {
-  double skin;                  // Verlet list skin distance [m]
-  std::int64_t sort_interval;   // steps between re-sorts by cell; 0 = never
-  friend bool operator==(const NeighbourConfig&, const NeighbourConfig&) = default;
-};
-
 struct OutputConfig {
-  double snapshot_interval;     // [s]; 0 = final state only
-  double checkpoint_interval;   // [s]; 0 = at the end and on a stop only
-  double gas_frame_interval;    // [s]; 0 = no gas frames
-  std::string directory;
+  double snapshot_interval = 0.01;     // [s]; 0 = final state only
+  double checkpoint_interval = 0.1;    // [s]; 0 = at the end and on a stop only
+  double gas_frame_interval = 0.0;     // [s]; 0 = no gas frames
+  std::string directory = "output";
   friend bool operator==(const OutputConfig&, const OutputConfig&) = default;
 };
 
 struct AveragesConfig {
-  double start_time;            // [s]; averaging starts after it; 1e4 = never
+  double start_time = 1e4;      // [s]; averaging starts after it; 1e4 = never
   friend bool operator==(const AveragesConfig&, const AveragesConfig&) = default;
 };
 
 struct BubblesConfig {
-  double interval;              // [s] between frames; 0 = off
-  double threshold;             // void fraction [-]
+  double interval = 0.0;        // [s] between frames; 0 = off
+  double threshold = 0.8;       // void fraction [-]
   friend bool operator==(const BubblesConfig&, const BubblesConfig&) = default;
 };
 
@@ -149,8 +146,8 @@ struct EruptionsConfig {
 
 // The gas grid and the numerics of the gas solver.
 struct FlowConfig {
-  Index3 cells;                 // gas cells along x, y, z; z = 1 is the pseudo-2D slab
-  double time_step;             // gas time step [s], a whole number of DEM steps
+  Index3 cells{61, 148, 1};     // gas cells along x, y, z; z = 1 is the pseudo-2D slab
+  double time_step = 1e-4;      // gas time step [s], a whole number of DEM steps
   flow::FlowSettings settings;
   friend bool operator==(const FlowConfig&, const FlowConfig&) = default;
 };
@@ -159,8 +156,8 @@ struct FlowConfig {
 // fraction everywhere, and the patches of inflow sides through which it enters.
 struct TracerConfig {
   std::string name;
-  double diffusivity;                 // [m^2/s]
-  double initial_mass_fraction;       // [-]
+  double diffusivity = 1.1e-5;        // [m^2/s]
+  double initial_mass_fraction = 0.0; // [-]
   std::vector<scalar::TracerInjection> injections;
   friend bool operator==(const TracerConfig&, const TracerConfig&) = default;
 };
@@ -178,8 +175,11 @@ struct CaseConfig {
   scalar::TracerSettings tracer_settings;   // [tracers]
   std::vector<TracerConfig> tracers;       // [[tracer]] entries, in file order
   ParticlesConfig particles;
-  ContactConfig contact;
-  NeighbourConfig neighbour;
+  // [contact]: the stiffnesses, tangential damping and limit_force are shared; restitution and
+  // friction are particle_contact's, wall_restitution and wall_friction wall_contact's.
+  dem::ContactParameters particle_contact;
+  dem::ContactParameters wall_contact;
+  dem::NeighbourSettings neighbour;
   OutputConfig output;
   AveragesConfig averages;
   BubblesConfig bubbles;
@@ -197,5 +197,10 @@ CaseConfig read_case_text(const std::string& text, const std::string& source_nam
 // A TOML case file with every key at its default, each preceded by its help, unit, range and default.
 // It parses back to the default CaseConfig.
 std::string defaults_template();
+
+// The key table of src/casefile/README.md, in Markdown: one row per declared key (section, key, type,
+// default, range or choices, unit, help), sections in declaration order; `freeboard defaults --markdown`
+// prints it.
+std::string key_table_markdown();
 
 }  // namespace freeboard::casefile

@@ -7,14 +7,17 @@
 // the cross-field check against the domain (cross_checks.cpp) is its range; nor have the inflow segment
 // corners (boundary_checks.cpp).
 //
-// The gas and solver defaults are read from default-constructed flow::GasProperties and
-// flow::FlowSettings, so the schema and the solver cannot disagree (air-like ideal gas at 298.15 K;
-// 61 x 148 x 1 cells of about 3.3 mm x 3.6 mm, some three particle diameters, and a gas step of 40 DEM
-// steps). The default [[boundary]] set is not declared
+// One rule for defaults: a key's default is the member initializer of the struct member it fills.
+// case_keys() reads the default of every bound key from a default-constructed CaseConfig (which holds
+// the modules' own settings structs, so the schema and the solvers cannot disagree), and the keys of
+// the repeated sections from default-constructed entry structs (flow::BoundaryCondition,
+// flow::InflowSegment, TracerConfig, scalar::TracerInjection). A declaration states a default only for
+// a required key, as the example value of the template. The default [[boundary]] set is not declared
 // here but built by default_boundaries.cpp, since it follows the domain size.
 #include "casefile/case_schema.hpp"
 
 #include <string>
+#include <type_traits>
 
 #include "casefile/case_config.hpp"
 
@@ -27,318 +30,229 @@ std::vector<std::string> choice_list(const std::array<std::string_view, n>& name
   return {names.begin(), names.end()};
 }
 
+template <typename Enum>
+std::vector<std::string> choice_list() {
+  return choice_list(spellings<Enum>);
+}
+
+// The member that `path` (pointers to members, outermost first) leads to from `config`.
+template <typename Config, typename... Path>
+auto& member_of(Config& config, Path... path) {
+  return (config .* ... .* path);
+}
+
+// A key bound to a member along `path`: a number, boolean, string or vector as it is, an enum as its
+// case-file name (spellings in case_config.hpp), an int (a count whose key range keeps it inside int)
+// as a TOML integer.
+template <typename... Path>
+MemberBinding bind_to(Path... path) {
+  using Member = std::remove_reference_t<decltype(member_of(std::declval<CaseConfig&>(), path...))>;
+  return {[=](CaseConfig& config, const Value& value) {
+            if constexpr (std::is_enum_v<Member>) {
+              member_of(config, path...) = enum_from_name<Member>(std::get<std::string>(value));
+            } else if constexpr (std::is_same_v<Member, int>) {
+              member_of(config, path...) = static_cast<int>(std::get<std::int64_t>(value));
+            } else {
+              member_of(config, path...) = std::get<Member>(value);
+            }
+          },
+          [=](const CaseConfig& config) -> Value {
+            if constexpr (std::is_enum_v<Member>) return std::string(name(member_of(config, path...)));
+            else if constexpr (std::is_same_v<Member, int>) return std::int64_t{member_of(config, path...)};
+            else return member_of(config, path...);
+          }};
+}
+
+using diagnostics::EruptionSettings;
+using flow::FlowSettings;
+
+// Keys of [flow] that fill flow::FlowSettings, and of [eruptions] that fill diagnostics::EruptionSettings.
+template <typename Member>
+MemberBinding flow_setting(Member FlowSettings::*field) {
+  return bind_to(&CaseConfig::flow, &FlowConfig::settings, field);
+}
+template <typename Member>
+MemberBinding eruption_setting(Member EruptionSettings::*field) {
+  return bind_to(&CaseConfig::eruptions, &EruptionsConfig::settings, field);
+}
+
+// A [contact] key that particle-particle and particle-wall contacts share.
+template <typename Member>
+MemberBinding both_contacts(Member dem::ContactParameters::*field) {
+  return {[=](CaseConfig& config, const Value& value) {
+            config.particle_contact.*field = std::get<Member>(value);
+            config.wall_contact.*field = std::get<Member>(value);
+          },
+          [=](const CaseConfig& config) -> Value { return config.particle_contact.*field; }};
+}
+
 std::vector<KeyDeclaration> declare_keys() {
-  const flow::GasProperties gas;
-  const flow::FlowSettings flow;
-  const coupling::CouplingSettings coupling;
-  const scalar::TracerSettings tracer;
-  const diagnostics::EruptionSettings eruptions;
+  const flow::BoundaryCondition boundary;
+  const flow::InflowSegment segment;
+  const TracerConfig tracer;
+  const scalar::TracerInjection injection;
   return {
       // [run]
-      {.section = "run", .name = "end_time", .type = ValueType::real, .default_value = 0.1,
-       .range = open_closed(0, 1e4), .unit = "s", .help = "Simulated time at which the run stops."},
-      {.section = "run", .name = "time_step", .type = ValueType::real, .default_value = 2.5e-6,
-       .range = open_closed(0, 1e-2), .unit = "s",
-       .help = "DEM time step; must be at most t_c/10, t_c the particle contact duration."},
-      {.section = "run", .name = "model", .type = ValueType::choice,
-       .default_value = std::string(name(Model::cfd_dem)), .choices = choice_list(model_names),
-       .help = "cfd-dem: particles in the volume-averaged gas ([gas], [flow], [coupling], [[boundary]]); dem: particles only."},
-      {.section = "run", .name = "integrator", .type = ValueType::choice,
-       .default_value = std::string(name(Integrator::adams_bashforth_3)),
-       .choices = choice_list(integrator_names), .help = "Time integration scheme of the particle motion."},
-      {.section = "run", .name = "force_time_step", .type = ValueType::boolean, .default_value = false,
-       .help = "Accept a time step above t_c/10 (the contact is then poorly resolved)."},
-      {.section = "run", .name = "seed", .type = ValueType::integer, .default_value = std::int64_t{1},
-       .range = at_least(0), .help = "Seed of the random numbers (random fill, lattice jitter)."},
+      {.section = "run", .name = "end_time", .type = ValueType::real, .range = open_closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::run, &RunConfig::end_time), .help = "Simulated time at which the run stops."},
+      {.section = "run", .name = "time_step", .type = ValueType::real, .range = open_closed(0, 1e-2), .unit = "s", .member = bind_to(&CaseConfig::run, &RunConfig::time_step), .help = "DEM time step; must be at most t_c/10, t_c the particle contact duration."},
+      {.section = "run", .name = "model", .type = ValueType::choice, .choices = choice_list<Model>(), .member = bind_to(&CaseConfig::run, &RunConfig::model), .help = "cfd-dem: particles in the volume-averaged gas ([gas], [flow], [coupling], [[boundary]]); dem: particles only."},
+      {.section = "run", .name = "integrator", .type = ValueType::choice, .choices = choice_list<dem::IntegratorKind>(), .member = bind_to(&CaseConfig::run, &RunConfig::integrator), .help = "Time integration scheme of the particle motion."},
+      {.section = "run", .name = "force_time_step", .type = ValueType::boolean, .member = bind_to(&CaseConfig::run, &RunConfig::force_time_step), .help = "Accept a time step above t_c/10 (the contact is then poorly resolved)."},
+      {.section = "run", .name = "seed", .type = ValueType::integer, .range = at_least(0), .member = bind_to(&CaseConfig::run, &RunConfig::seed), .help = "Seed of the random numbers (random fill, lattice jitter)."},
 
       // [domain]
-      {.section = "domain", .name = "size", .type = ValueType::vector,
-       .default_value = Vec3{{0.2001, 0.5328, 0.0096}}, .range = open_closed(0, 100), .unit = "m",
-       .help = "Edge lengths of the box [0, size]: x width, y height, z slab thickness."},
-      {.section = "domain", .name = "gravity", .type = ValueType::vector,
-       .default_value = Vec3{{0.0, -9.81, 0.0}}, .range = closed(-1000, 1000), .unit = "m/s^2",
-       .help = "Gravitational acceleration; y is vertical."},
-      {.section = "domain", .name = "lid", .type = ValueType::boolean, .default_value = true,
-       .help = "A wall at the top of the domain (y = size[1])."},
+      {.section = "domain", .name = "size", .type = ValueType::vector, .range = open_closed(0, 100), .unit = "m", .member = bind_to(&CaseConfig::domain, &DomainConfig::size), .help = "Edge lengths of the box [0, size]: x width, y height, z slab thickness."},
+      {.section = "domain", .name = "gravity", .type = ValueType::vector, .range = closed(-1000, 1000), .unit = "m/s^2", .member = bind_to(&CaseConfig::domain, &DomainConfig::gravity), .help = "Gravitational acceleration; y is vertical."},
+      {.section = "domain", .name = "lid", .type = ValueType::boolean, .member = bind_to(&CaseConfig::domain, &DomainConfig::lid), .help = "A wall at the top of the domain (y = size[1])."},
 
       // [gas]
-      {.section = "gas", .name = "equation_of_state", .type = ValueType::choice,
-       .default_value = std::string(name(gas.equation_of_state)), .choices = choice_list(equation_of_state_names),
-       .help = "Ideal gas rho = p M / (R T) at a fixed temperature, or an incompressible gas of fixed density."},
-      {.section = "gas", .name = "temperature", .type = ValueType::real, .default_value = gas.temperature,
-       .range = open_closed(0, 5000), .unit = "K", .help = "Gas temperature T, uniform and constant (ideal gas)."},
-      {.section = "gas", .name = "molar_mass", .type = ValueType::real, .default_value = gas.molar_mass,
-       .range = open_closed(0, 1), .unit = "kg/mol", .help = "Molar mass M of the gas (ideal gas)."},
-      {.section = "gas", .name = "viscosity", .type = ValueType::real, .default_value = gas.viscosity,
-       .range = open_closed(0, 1), .unit = "Pa s", .help = "Dynamic viscosity mu of the gas, constant."},
-      {.section = "gas", .name = "density", .type = ValueType::real, .default_value = gas.density,
-       .range = open_closed(0, 1e5), .unit = "kg/m^3",
-       .help = "Density of the incompressible gas; not used by the ideal gas, whose density follows the pressure."},
+      {.section = "gas", .name = "equation_of_state", .type = ValueType::choice, .choices = choice_list<flow::EquationOfState>(), .member = bind_to(&CaseConfig::gas, &flow::GasProperties::equation_of_state), .help = "Ideal gas rho = p M / (R T) at a fixed temperature, or an incompressible gas of fixed density."},
+      {.section = "gas", .name = "temperature", .type = ValueType::real, .range = open_closed(0, 5000), .unit = "K", .member = bind_to(&CaseConfig::gas, &flow::GasProperties::temperature), .help = "Gas temperature T, uniform and constant (ideal gas)."},
+      {.section = "gas", .name = "molar_mass", .type = ValueType::real, .range = open_closed(0, 1), .unit = "kg/mol", .member = bind_to(&CaseConfig::gas, &flow::GasProperties::molar_mass), .help = "Molar mass M of the gas (ideal gas)."},
+      {.section = "gas", .name = "viscosity", .type = ValueType::real, .range = open_closed(0, 1), .unit = "Pa s", .member = bind_to(&CaseConfig::gas, &flow::GasProperties::viscosity), .help = "Dynamic viscosity mu of the gas, constant."},
+      {.section = "gas", .name = "density", .type = ValueType::real, .range = open_closed(0, 1e5), .unit = "kg/m^3", .member = bind_to(&CaseConfig::gas, &flow::GasProperties::density), .help = "Density of the incompressible gas; not used by the ideal gas, whose density follows the pressure."},
 
       // [flow]
-      {.section = "flow", .name = "cells", .type = ValueType::integer_vector, .default_value = Index3{61, 148, 1},
-       .range = closed(1, 4096),
-       .help = "Gas cells along x, y and z; at least 2 along x and y, and z = 1 is the pseudo-2D slab."},
-      {.section = "flow", .name = "time_step", .type = ValueType::real, .default_value = 1e-4,
-       .range = open_closed(0, 1), .unit = "s", .help = "Gas time step; a whole multiple of run.time_step, the DEM step."},
-      {.section = "flow", .name = "time_scheme", .type = ValueType::choice,
-       .default_value = std::string(name(flow.time_scheme)), .choices = choice_list(time_scheme_names),
-       .help = "Time discretisation of the gas equations: first-order backward Euler or second-order BDF2."},
-      {.section = "flow", .name = "coupling", .type = ValueType::choice,
-       .default_value = std::string(name(flow.coupling)), .choices = choice_list(pressure_coupling_names),
-       .help = "Pressure-velocity coupling of the outer iterations: SIMPLE or SIMPLEC."},
-      {.section = "flow", .name = "convection", .type = ValueType::choice,
-       .default_value = std::string(name(flow.convection)), .choices = choice_list(tvd_limiter_names),
-       .help = "Convection scheme of the gas momentum: first-order upwind or a TVD limiter by deferred correction."},
-      {.section = "flow", .name = "velocity_relaxation", .type = ValueType::real, .default_value = flow.velocity_relaxation,
-       .range = open_closed(0, 1), .unit = "-", .help = "Under-relaxation alpha_u of the momentum predictor."},
-      {.section = "flow", .name = "pressure_relaxation", .type = ValueType::real, .default_value = flow.pressure_relaxation,
-       .range = open_closed(0, 1), .unit = "-", .help = "Under-relaxation alpha_p of the pressure correction, p = p* + alpha_p p'."},
-      {.section = "flow", .name = "mass_tolerance", .type = ValueType::real, .default_value = flow.mass_tolerance,
-       .range = open(0, 1), .unit = "-", .help = "Normalised mass residual at which the outer iterations have converged."},
-      {.section = "flow", .name = "momentum_tolerance", .type = ValueType::real, .default_value = flow.momentum_tolerance,
-       .range = open(0, 1), .unit = "-", .help = "Normalised momentum residual at which the outer iterations have converged."},
-      {.section = "flow", .name = "max_outer_iterations", .type = ValueType::integer, .default_value = std::int64_t{flow.max_outer_iterations},
-       .range = closed(1, 100000), .help = "Most outer (pressure-velocity) iterations per gas time step."},
-      {.section = "flow", .name = "linear_solver", .type = ValueType::choice,
-       .default_value = std::string(name(flow.linear_solver)), .choices = choice_list(linear_solver_names),
-       .help = "Linear solves: automatic (Krylov momentum, Cholesky pressure), direct, or iterative."},
-      {.section = "flow", .name = "linear_tolerance", .type = ValueType::real, .default_value = flow.linear_tolerance,
-       .range = open(0, 1), .unit = "-", .help = "Relative residual at which an iterative linear solve stops."},
-      {.section = "flow", .name = "cfl_limit", .type = ValueType::real, .default_value = flow.cfl_limit,
-       .range = open_closed(0, 100), .unit = "-", .help = "Largest gas Courant number allowed; a step above it is an error."},
-      {.section = "flow", .name = "freeze_pressure_matrix", .type = ValueType::boolean,
-       .default_value = flow.freeze_pressure_matrix,
-       .help = "Factorise the pressure-correction matrix once per gas step and reuse it in later outer iterations."},
+      {.section = "flow", .name = "cells", .type = ValueType::integer_vector, .range = closed(1, 4096), .member = bind_to(&CaseConfig::flow, &FlowConfig::cells), .help = "Gas cells along x, y and z; at least 2 along x and y, and z = 1 is the pseudo-2D slab."},
+      {.section = "flow", .name = "time_step", .type = ValueType::real, .range = open_closed(0, 1), .unit = "s", .member = bind_to(&CaseConfig::flow, &FlowConfig::time_step), .help = "Gas time step; a whole multiple of run.time_step, the DEM step."},
+      {.section = "flow", .name = "time_scheme", .type = ValueType::choice, .choices = choice_list<flow::TimeScheme>(), .member = flow_setting(&FlowSettings::time_scheme), .help = "Time discretisation of the gas equations: first-order backward Euler or second-order BDF2."},
+      {.section = "flow", .name = "coupling", .type = ValueType::choice, .choices = choice_list<flow::PressureCoupling>(), .member = flow_setting(&FlowSettings::coupling), .help = "Pressure-velocity coupling of the outer iterations: SIMPLE or SIMPLEC."},
+      {.section = "flow", .name = "convection", .type = ValueType::choice, .choices = choice_list<TvdLimiter>(), .member = flow_setting(&FlowSettings::convection), .help = "Convection scheme of the gas momentum: first-order upwind or a TVD limiter by deferred correction."},
+      {.section = "flow", .name = "velocity_relaxation", .type = ValueType::real, .range = open_closed(0, 1), .unit = "-", .member = flow_setting(&FlowSettings::velocity_relaxation), .help = "Under-relaxation alpha_u of the momentum predictor."},
+      {.section = "flow", .name = "pressure_relaxation", .type = ValueType::real, .range = open_closed(0, 1), .unit = "-", .member = flow_setting(&FlowSettings::pressure_relaxation), .help = "Under-relaxation alpha_p of the pressure correction, p = p* + alpha_p p'."},
+      {.section = "flow", .name = "mass_tolerance", .type = ValueType::real, .range = open(0, 1), .unit = "-", .member = flow_setting(&FlowSettings::mass_tolerance), .help = "Normalised mass residual at which the outer iterations have converged."},
+      {.section = "flow", .name = "momentum_tolerance", .type = ValueType::real, .range = open(0, 1), .unit = "-", .member = flow_setting(&FlowSettings::momentum_tolerance), .help = "Normalised momentum residual at which the outer iterations have converged."},
+      {.section = "flow", .name = "max_outer_iterations", .type = ValueType::integer, .range = closed(1, 100000), .member = flow_setting(&FlowSettings::max_outer_iterations), .help = "Most outer (pressure-velocity) iterations per gas time step."},
+      {.section = "flow", .name = "linear_solver", .type = ValueType::choice, .choices = choice_list<flow::LinearSolverKind>(), .member = flow_setting(&FlowSettings::linear_solver), .help = "Linear solves: automatic (Krylov momentum, Cholesky pressure), direct, or iterative."},
+      {.section = "flow", .name = "linear_tolerance", .type = ValueType::real, .range = open(0, 1), .unit = "-", .member = flow_setting(&FlowSettings::linear_tolerance), .help = "Relative residual at which an iterative linear solve stops."},
+      {.section = "flow", .name = "cfl_limit", .type = ValueType::real, .range = open_closed(0, 100), .unit = "-", .member = flow_setting(&FlowSettings::cfl_limit), .help = "Largest gas Courant number allowed; a step above it is an error."},
+      {.section = "flow", .name = "freeze_pressure_matrix", .type = ValueType::boolean, .member = flow_setting(&FlowSettings::freeze_pressure_matrix), .help = "Factorise the pressure-correction matrix once per gas step and reuse it in later outer iterations."},
 
       // [coupling]
-      {.section = "coupling", .name = "drag_law", .type = ValueType::choice,
-       .default_value = std::string(name(coupling.drag_law)), .choices = choice_list(drag_law_names),
-       .help = "Gas-particle drag: Beetstra et al. (2007), Gidaspow (Ergun / Wen-Yu) or Di Felice (1994)."},
-      {.section = "coupling", .name = "minimum_void_fraction", .type = ValueType::real,
-       .default_value = coupling.minimum_void_fraction, .range = open(0, 1), .unit = "-",
-       .help = "Lower bound of the cells' void fraction; a settled bed of spheres is at 0.36-0.42."},
-      {.section = "coupling", .name = "minimum_drag_void_fraction", .type = ValueType::real,
-       .default_value = coupling.minimum_drag_void_fraction, .range = open(0, 1), .unit = "-",
-       .help = "Lower clip of the void fraction in the drag law only (CFDEM's minVoidfraction)."},
+      {.section = "coupling", .name = "drag_law", .type = ValueType::choice, .choices = choice_list<coupling::DragLaw>(), .member = bind_to(&CaseConfig::coupling, &coupling::CouplingSettings::drag_law), .help = "Gas-particle drag: Beetstra et al. (2007), Gidaspow (Ergun / Wen-Yu) or Di Felice (1994)."},
+      {.section = "coupling", .name = "minimum_void_fraction", .type = ValueType::real, .range = open(0, 1), .unit = "-", .member = bind_to(&CaseConfig::coupling, &coupling::CouplingSettings::minimum_void_fraction), .help = "Lower bound of the cells' void fraction; a settled bed of spheres is at 0.36-0.42."},
+      {.section = "coupling", .name = "minimum_drag_void_fraction", .type = ValueType::real, .range = open(0, 1), .unit = "-", .member = bind_to(&CaseConfig::coupling, &coupling::CouplingSettings::minimum_drag_void_fraction), .help = "Lower clip of the void fraction in the drag law only (CFDEM's minVoidfraction)."},
 
       // [tracers]
-      {.section = "tracers", .name = "integrator", .type = ValueType::choice,
-       .default_value = std::string(name(tracer.integrator)), .choices = choice_list(tracer_integrator_names),
-       .help = "Time integration of the tracers: ssp-rk3 and heun are explicit and bounded, imex treats diffusion implicitly."},
-      {.section = "tracers", .name = "limiter", .type = ValueType::choice,
-       .default_value = std::string(name(tracer.limiter)), .choices = choice_list(tvd_limiter_names),
-       .help = "Face values of tracer advection: a bounded TVD limiter, or first-order upwind."},
-      {.section = "tracers", .name = "courant_limit", .type = ValueType::real, .default_value = tracer.courant_limit,
-       .range = open_closed(0, 1), .unit = "-",
-       .help = "Largest advective Courant number of a tracer sub-step; the gas step is split to meet it."},
-      {.section = "tracers", .name = "diffusion_limit", .type = ValueType::real, .default_value = tracer.diffusion_limit,
-       .range = open_closed(0, 1), .unit = "-", .help = "Largest explicit diffusion number of a tracer sub-step."},
+      {.section = "tracers", .name = "integrator", .type = ValueType::choice, .choices = choice_list<scalar::TracerIntegrator>(), .member = bind_to(&CaseConfig::tracer_settings, &scalar::TracerSettings::integrator), .help = "Time integration of the tracers: ssp-rk3 and heun are explicit and bounded, imex treats diffusion implicitly."},
+      {.section = "tracers", .name = "limiter", .type = ValueType::choice, .choices = choice_list<TvdLimiter>(), .member = bind_to(&CaseConfig::tracer_settings, &scalar::TracerSettings::limiter), .help = "Face values of tracer advection: a bounded TVD limiter, or first-order upwind."},
+      {.section = "tracers", .name = "courant_limit", .type = ValueType::real, .range = open_closed(0, 1), .unit = "-", .member = bind_to(&CaseConfig::tracer_settings, &scalar::TracerSettings::courant_limit), .help = "Largest advective Courant number of a tracer sub-step; the gas step is split to meet it."},
+      {.section = "tracers", .name = "diffusion_limit", .type = ValueType::real, .range = open_closed(0, 1), .unit = "-", .member = bind_to(&CaseConfig::tracer_settings, &scalar::TracerSettings::diffusion_limit), .help = "Largest explicit diffusion number of a tracer sub-step."},
 
       // [[tracer]]
       {.section = "tracer", .name = "name", .type = ValueType::string, .default_value = std::string("orifice_gas"),
        .is_required = true,
        .help = "Name of the tracer: lower-case letters, digits and underscores; output datasets are named after it."},
-      {.section = "tracer", .name = "diffusivity", .type = ValueType::real, .default_value = 1.1e-5,
+      {.section = "tracer", .name = "diffusivity", .type = ValueType::real, .default_value = tracer.diffusivity,
        .range = closed(0, 1), .unit = "m^2/s",
        .help = "Molecular diffusivity in the gas (acetone in air at 298 K: 1.1e-5 m^2/s)."},
-      {.section = "tracer", .name = "initial_mass_fraction", .type = ValueType::real, .default_value = 0.0,
+      {.section = "tracer", .name = "initial_mass_fraction", .type = ValueType::real, .default_value = tracer.initial_mass_fraction,
        .range = closed(0, 1), .unit = "-", .help = "Mass fraction everywhere at the start."},
 
       // [[tracer.injection]]
-      {.section = "tracer.injection", .name = "side", .type = ValueType::choice, .default_value = std::string("y-low"),
+      {.section = "tracer.injection", .name = "side", .type = ValueType::choice,
+       .default_value = std::string(side_name(injection.axis, injection.is_high_side ? flow::Side::high : flow::Side::low)),
        .choices = choice_list(boundary_side_names), .help = "Inflow side the tracer enters through."},
       {.section = "tracer.injection", .name = "from", .type = ValueType::vector, .default_value = Vec3{{0.09513, 0, 0}},
        .is_required = true, .unit = "m",
        .help = "Lower corner of the patch on the side; the component normal to the side is ignored."},
       {.section = "tracer.injection", .name = "to", .type = ValueType::vector, .default_value = Vec3{{0.10497, 0, 0.0096}},
        .is_required = true, .unit = "m", .help = "Upper corner of the patch: faces with centres in [from, to) inject."},
-      {.section = "tracer.injection", .name = "mass_fraction", .type = ValueType::real, .default_value = 1.0,
+      {.section = "tracer.injection", .name = "mass_fraction", .type = ValueType::real, .default_value = injection.mass_fraction,
        .range = closed(0, 1), .unit = "-", .help = "Tracer mass fraction of the gas flowing in through the patch."},
-      {.section = "tracer.injection", .name = "start_time", .type = ValueType::real, .default_value = 0.0,
+      {.section = "tracer.injection", .name = "start_time", .type = ValueType::real, .default_value = injection.start_time,
        .range = closed(0, 1e4), .unit = "s", .help = "Time at which the injection starts."},
-      {.section = "tracer.injection", .name = "stop_time", .type = ValueType::real, .default_value = 1e4,
+      {.section = "tracer.injection", .name = "stop_time", .type = ValueType::real, .default_value = injection.stop_time,
        .range = closed(0, 1e4), .unit = "s", .help = "Time at which the injection stops (a pulse tags one bubble); 1e4 = never."},
 
       // [particles]
-      {.section = "particles", .name = "count", .type = ValueType::integer,
-       .default_value = std::int64_t{20000}, .range = closed(1, 1e8),
-       .help = "Number of particles placed in the fill box (ignored with initial_bed)."},
-      {.section = "particles", .name = "diameter", .type = ValueType::real, .default_value = 1.2e-3,
-       .range = open_closed(0, 1), .unit = "m", .help = "Particle diameter (monodisperse)."},
-      {.section = "particles", .name = "density", .type = ValueType::real, .default_value = 2600.0,
-       .range = open_closed(0, 1e5), .unit = "kg/m^3", .help = "Solid density of the particles."},
-      {.section = "particles", .name = "initial_bed", .type = ValueType::string,
-       .default_value = std::string(),
-       .help = "Path of a saved bed HDF5 file to start from; empty means fill the fill box."},
-      {.section = "particles", .name = "fill", .type = ValueType::choice,
-       .default_value = std::string(name(FillPattern::lattice)), .choices = choice_list(fill_pattern_names),
-       .help = "How the fill box is filled: a jittered simple cubic lattice or random positions."},
-      {.section = "particles", .name = "fill_box_min", .type = ValueType::vector,
-       .default_value = Vec3{{0.0, 0.0, 0.0}}, .unit = "m",
-       .help = "Lower corner of the box the particles are placed in; must lie inside the domain."},
-      {.section = "particles", .name = "fill_box_max", .type = ValueType::vector, .default_from = "domain.size",
-       .unit = "m",
-       .help = "Upper corner of the fill box; must lie inside the domain."},
-      {.section = "particles", .name = "fill_jitter", .type = ValueType::real, .default_value = 0.1,
-       .range = closed(0, 1), .unit = "-",
-       .help = "Fraction of the diameter added as lattice gap and used as random offset."},
+      {.section = "particles", .name = "count", .type = ValueType::integer, .range = closed(1, 1e8), .member = bind_to(&CaseConfig::particles, &ParticlesConfig::count), .help = "Number of particles placed in the fill box (ignored with initial_bed)."},
+      {.section = "particles", .name = "diameter", .type = ValueType::real, .range = open_closed(0, 1), .unit = "m", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::diameter), .help = "Particle diameter (monodisperse)."},
+      {.section = "particles", .name = "density", .type = ValueType::real, .range = open_closed(0, 1e5), .unit = "kg/m^3", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::density), .help = "Solid density of the particles."},
+      {.section = "particles", .name = "initial_bed", .type = ValueType::string, .member = bind_to(&CaseConfig::particles, &ParticlesConfig::initial_bed), .help = "Path of a saved bed HDF5 file to start from; empty means fill the fill box."},
+      {.section = "particles", .name = "fill", .type = ValueType::choice, .choices = choice_list<dem::FillPattern>(), .member = bind_to(&CaseConfig::particles, &ParticlesConfig::fill), .help = "How the fill box is filled: a jittered simple cubic lattice or random positions."},
+      {.section = "particles", .name = "fill_box_min", .type = ValueType::vector, .unit = "m", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::fill_box_min), .help = "Lower corner of the box the particles are placed in; must lie inside the domain."},
+      {.section = "particles", .name = "fill_box_max", .type = ValueType::vector, .default_from = "domain.size", .unit = "m", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::fill_box_max), .help = "Upper corner of the fill box; must lie inside the domain."},
+      {.section = "particles", .name = "fill_jitter", .type = ValueType::real, .range = closed(0, 1), .unit = "-", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::fill_jitter), .help = "Fraction of the diameter added as lattice gap and used as random offset."},
 
       // [contact]
-      {.section = "contact", .name = "normal_stiffness", .type = ValueType::real, .default_value = 1000.0,
-       .range = open_closed(0, 1e12), .unit = "N/m", .help = "Linear spring stiffness k_n of the normal force."},
-      {.section = "contact", .name = "tangential_stiffness", .type = ValueType::real, .default_value = 500.0,
-       .range = closed(0, 1e12), .unit = "N/m", .help = "Linear spring stiffness k_t of the tangential force."},
-      {.section = "contact", .name = "restitution", .type = ValueType::real, .default_value = 0.94,
-       .range = open_closed(0, 1), .unit = "-",
-       .help = "Particle-particle coefficient of restitution e; sets the normal damping."},
-      {.section = "contact", .name = "friction", .type = ValueType::real, .default_value = 0.3,
-       .range = closed(0, 10), .unit = "-", .help = "Particle-particle Coulomb friction coefficient."},
-      {.section = "contact", .name = "tangential_damping_ratio", .type = ValueType::real, .default_value = 0.5,
-       .range = closed(0, 10), .unit = "-",
-       .help = "Tangential to normal damping coefficient ratio eta_t/eta_n (MFiX DES_ETAT_FAC default)."},
-      {.section = "contact", .name = "wall_restitution", .type = ValueType::real, .default_value = 0.94,
-       .range = open_closed(0, 1), .unit = "-", .help = "Particle-wall coefficient of restitution."},
-      {.section = "contact", .name = "wall_friction", .type = ValueType::real, .default_value = 0.3,
-       .range = closed(0, 10), .unit = "-", .help = "Particle-wall Coulomb friction coefficient."},
-      {.section = "contact", .name = "limit_force", .type = ValueType::boolean, .default_value = false,
-       .help = "Clip the attractive normal force at the end of a contact (LIGGGHTS limitForce)."},
+      {.section = "contact", .name = "normal_stiffness", .type = ValueType::real, .range = open_closed(0, 1e12), .unit = "N/m", .member = both_contacts(&dem::ContactParameters::normal_stiffness), .help = "Linear spring stiffness k_n of the normal force."},
+      {.section = "contact", .name = "tangential_stiffness", .type = ValueType::real, .range = closed(0, 1e12), .unit = "N/m", .member = both_contacts(&dem::ContactParameters::tangential_stiffness), .help = "Linear spring stiffness k_t of the tangential force."},
+      {.section = "contact", .name = "restitution", .type = ValueType::real, .range = open_closed(0, 1), .unit = "-", .member = bind_to(&CaseConfig::particle_contact, &dem::ContactParameters::restitution), .help = "Particle-particle coefficient of restitution e; sets the normal damping."},
+      {.section = "contact", .name = "friction", .type = ValueType::real, .range = closed(0, 10), .unit = "-", .member = bind_to(&CaseConfig::particle_contact, &dem::ContactParameters::friction), .help = "Particle-particle Coulomb friction coefficient."},
+      {.section = "contact", .name = "tangential_damping_ratio", .type = ValueType::real, .range = closed(0, 10), .unit = "-", .member = both_contacts(&dem::ContactParameters::tangential_damping_ratio), .help = "Tangential to normal damping coefficient ratio eta_t/eta_n (MFiX DES_ETAT_FAC default)."},
+      {.section = "contact", .name = "wall_restitution", .type = ValueType::real, .range = open_closed(0, 1), .unit = "-", .member = bind_to(&CaseConfig::wall_contact, &dem::ContactParameters::restitution), .help = "Particle-wall coefficient of restitution."},
+      {.section = "contact", .name = "wall_friction", .type = ValueType::real, .range = closed(0, 10), .unit = "-", .member = bind_to(&CaseConfig::wall_contact, &dem::ContactParameters::friction), .help = "Particle-wall Coulomb friction coefficient."},
+      {.section = "contact", .name = "limit_force", .type = ValueType::boolean, .member = both_contacts(&dem::ContactParameters::limit_force), .help = "Clip the attractive normal force at the end of a contact (LIGGGHTS limitForce)."},
 
       // [neighbour]
-      {.section = "neighbour", .name = "skin", .type = ValueType::real, .default_value = 2.4e-4,
-       .range = open_closed(0, 1), .unit = "m",
-       .help = "Verlet list skin distance; must be smaller than the particle diameter."},
-      {.section = "neighbour", .name = "sort_interval", .type = ValueType::integer,
-       .default_value = std::int64_t{2000}, .range = closed(0, 1e9), .unit = "steps",
-       .help = "Steps between re-sorts of the particles by cell; 0 = never re-sort."},
+      {.section = "neighbour", .name = "skin", .type = ValueType::real, .range = open_closed(0, 1), .unit = "m", .member = bind_to(&CaseConfig::neighbour, &dem::NeighbourSettings::skin), .help = "Verlet list skin distance; must be smaller than the particle diameter."},
+      {.section = "neighbour", .name = "sort_interval", .type = ValueType::integer, .range = closed(0, 1e9), .unit = "steps", .member = bind_to(&CaseConfig::neighbour, &dem::NeighbourSettings::sort_interval), .help = "Steps between re-sorts of the particles by cell; 0 = never re-sort."},
 
       // [output]
-      {.section = "output", .name = "snapshot_interval", .type = ValueType::real, .default_value = 0.01,
-       .range = closed(0, 1e4), .unit = "s", .help = "Simulated time between snapshots; 0 = final state only."},
-      {.section = "output", .name = "checkpoint_interval", .type = ValueType::real, .default_value = 0.1,
-       .range = closed(0, 1e4), .unit = "s",
-       .help = "Simulated time between full-state checkpoints (checkpoint.h5, for --resume); 0 = at the end and on a stop only."},
-      {.section = "output", .name = "gas_frame_interval", .type = ValueType::real, .default_value = 0.0,
-       .range = closed(0, 1e4), .unit = "s",
-       .help = "Simulated time between gas frames gas_NNNNNN.h5: the gas fields and tracers without the particles, "
-               "light enough for the millisecond frames an eruption needs (cfd-dem); 0 = none. May change on --resume."},
-      {.section = "output", .name = "directory", .type = ValueType::string, .default_value = std::string("output"),
-       .help = "Directory the output files are written to."},
+      {.section = "output", .name = "snapshot_interval", .type = ValueType::real, .range = closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::output, &OutputConfig::snapshot_interval), .help = "Simulated time between snapshots; 0 = final state only."},
+      {.section = "output", .name = "checkpoint_interval", .type = ValueType::real, .range = closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::output, &OutputConfig::checkpoint_interval), .help = "Simulated time between full-state checkpoints (checkpoint.h5, for --resume); 0 = at the end and on a stop only."},
+      {.section = "output", .name = "gas_frame_interval", .type = ValueType::real, .range = closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::output, &OutputConfig::gas_frame_interval), .help = "Simulated time between gas frames gas_NNNNNN.h5: the gas fields and tracers without the particles, light enough for the millisecond frames an eruption needs (cfd-dem); 0 = none. May change on --resume."},
+      {.section = "output", .name = "directory", .type = ValueType::string, .member = bind_to(&CaseConfig::output, &OutputConfig::directory), .help = "Directory the output files are written to."},
 
       // [averages]
-      {.section = "averages", .name = "start_time", .type = ValueType::real, .default_value = 1e4,
-       .range = closed(0, 1e4), .unit = "s",
-       .help = "Time after which the gas and particle fields are time-averaged into averages.h5 (cfd-dem); 1e4 = never."},
+      {.section = "averages", .name = "start_time", .type = ValueType::real, .range = closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::averages, &AveragesConfig::start_time), .help = "Time after which the gas and particle fields are time-averaged into averages.h5 (cfd-dem); 1e4 = never."},
 
       // [bubbles]
-      {.section = "bubbles", .name = "interval", .type = ValueType::real, .default_value = 0.0,
-       .range = closed(0, 1e4), .unit = "s",
-       .help = "Simulated time between bubble frames (bubbles.csv, bed_surface.csv; cfd-dem); 0 = no bubble tracking."},
-      {.section = "bubbles", .name = "threshold", .type = ValueType::real, .default_value = 0.8,
-       .range = open(0, 1), .unit = "-", .help = "Void fraction above which a cell belongs to a bubble; also the bed surface."},
+      {.section = "bubbles", .name = "interval", .type = ValueType::real, .range = closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::bubbles, &BubblesConfig::interval), .help = "Simulated time between bubble frames (bubbles.csv, bed_surface.csv; cfd-dem); 0 = no bubble tracking."},
+      {.section = "bubbles", .name = "threshold", .type = ValueType::real, .range = open(0, 1), .unit = "-", .member = bind_to(&CaseConfig::bubbles, &BubblesConfig::threshold), .help = "Void fraction above which a cell belongs to a bubble; also the bed surface."},
 
       // [eruptions]
-      {.section = "eruptions", .name = "void_threshold", .type = ValueType::real, .default_value = eruptions.void_threshold,
-       .range = open(0, 1), .unit = "-",
-       .help = "eps_b: a bubble is a connected region with eps above it (scan 0.7-0.85 for robustness)."},
-      {.section = "eruptions", .name = "surface_solids_fraction", .type = ValueType::real,
-       .default_value = eruptions.surface_solids_fraction, .range = open(0, 1), .unit = "-",
-       .help = "Bed surface y_s(x): the highest y where the solids fraction 1 - eps exceeds this; also the least "
-               "solids fraction of a dome-shell cell in the apex velocity."},
-      {.section = "eruptions", .name = "eruption_thickness", .type = ValueType::real,
-       .default_value = eruptions.eruption_thickness, .range = closed(0, 100), .unit = "d_p",
-       .help = "The bubble erupts (t_e) when it connects to the freeboard or its dome thins to this many particle diameters."},
-      {.section = "eruptions", .name = "minimum_bubble_cells", .type = ValueType::integer,
-       .default_value = std::int64_t{eruptions.minimum_bubble_cells}, .range = closed(1, 1000000), .unit = "cells",
-       .help = "A void of fewer cells is too small to be a bubble whose eruption is measured (grid-scale noise)."},
-      {.section = "eruptions", .name = "reclosing_time", .type = ValueType::real, .default_value = eruptions.reclosing_time,
-       .range = closed(0, 100), .unit = "d_b/u_b",
-       .help = "A bubble first seen less than this many rise times after an eruption, in cells of that eruption's bubble, "
-               "is that dome re-closing, not a new eruption."},
-      {.section = "eruptions", .name = "sampling_height", .type = ValueType::integer,
-       .default_value = std::int64_t{eruptions.sampling_height}, .range = closed(0, 100), .unit = "cells",
-       .help = "h_s: the release is measured through a line this many cells above the local surface."},
-      {.section = "eruptions", .name = "pre_window", .type = ValueType::real, .default_value = eruptions.pre_window,
-       .range = closed(0, 100), .unit = "d_b/u_b",
-       .help = "tau_1: the release window opens this many bubble rise times d_b/u_b before t_e (pre-eruption seepage)."},
-      {.section = "eruptions", .name = "post_window_cap", .type = ValueType::real, .default_value = eruptions.post_window_cap,
-       .range = open_closed(0, 100), .unit = "d_b/u_b", .help = "tau_2 is at most this many bubble rise times after t_e."},
-      {.section = "eruptions", .name = "release_fraction", .type = ValueType::real, .default_value = eruptions.release_fraction,
-       .range = open_closed(0, 1), .unit = "-",
-       .help = "tau_2 ends at the first frame after t_e by which this fraction of the window's tracer has crossed."},
-      {.section = "eruptions", .name = "minimum_rise_velocity", .type = ValueType::real,
-       .default_value = eruptions.minimum_rise_velocity, .range = open_closed(0, 100), .unit = "m/s",
-       .help = "Floor of u_b in the rise time d_b/u_b, for bubbles seen in too few frames to fit a rise velocity."},
-      {.section = "eruptions", .name = "tracer_threshold", .type = ValueType::real, .default_value = eruptions.tracer_threshold,
-       .range = open_closed(0, 1), .unit = "-",
-       .help = "c_th of the pocket test as a fraction of the largest tracer mass fraction in the bubble just before t_e (scan 0.1-0.3)."},
-      {.section = "eruptions", .name = "central_band", .type = ValueType::real, .default_value = eruptions.central_band,
-       .range = open(0, 10), .unit = "w",
-       .help = "F_c: the release within |xi| <= this, xi = (x - x_0)/w; also the dome-shell columns of the apex velocity."},
-      {.section = "eruptions", .name = "side_band_inner", .type = ValueType::real, .default_value = eruptions.side_band_inner,
-       .range = open(0, 10), .unit = "w", .help = "F_m: the release out to |xi| = this; the margins (F_s) begin beyond it."},
-      {.section = "eruptions", .name = "side_band_outer", .type = ValueType::real, .default_value = eruptions.side_band_outer,
-       .range = open(0, 10), .unit = "w", .help = "F_s: the margins end at |xi| = this, which also bounds R, A, F_pre and the peaks."},
-      {.section = "eruptions", .name = "entropy_bins", .type = ValueType::integer, .default_value = std::int64_t{eruptions.entropy_bins},
-       .range = closed(2, 1000), .help = "N equal xi-bins on [-1, 1] of the uniformity H = -sum p ln p / ln N."},
-      {.section = "eruptions", .name = "smoothing_width", .type = ValueType::real, .default_value = eruptions.smoothing_width,
-       .range = open(0, 10), .unit = "w", .help = "sigma of the Gaussian that smooths q(xi) before its peaks are counted."},
-      {.section = "eruptions", .name = "peak_threshold", .type = ValueType::real, .default_value = eruptions.peak_threshold,
-       .range = open(0, 100), .unit = "-", .help = "A peak of the smoothed q counts when above this times the mean of q on the dome."},
-      {.section = "eruptions", .name = "pocket_aspect_min", .type = ValueType::real, .default_value = eruptions.pocket_aspect_min,
-       .range = open(0, 100), .unit = "-", .help = "Pocket test: height over width of the tracer blob at least this."},
-      {.section = "eruptions", .name = "pocket_aspect_max", .type = ValueType::real, .default_value = eruptions.pocket_aspect_max,
-       .range = open(0, 100), .unit = "-", .help = "Pocket test: height over width of the tracer blob at most this."},
-      {.section = "eruptions", .name = "pocket_offset", .type = ValueType::real, .default_value = eruptions.pocket_offset,
-       .range = open(0, 10), .unit = "w", .help = "Pocket test: the blob's centroid within |xi| below this."},
-      {.section = "eruptions", .name = "pocket_rise", .type = ValueType::real, .default_value = eruptions.pocket_rise,
-       .range = closed(0, 100), .unit = "w", .help = "Pocket test: the blob's centroid at least this many half-widths above the pre-eruption apex."},
-      {.section = "eruptions", .name = "pocket_centroid", .type = ValueType::real, .default_value = eruptions.pocket_centroid,
-       .range = open(0, 10), .unit = "-", .help = "P1 (nose pocket): R below this, the pocket test true and F_c at least pocket_central_fraction."},
-      {.section = "eruptions", .name = "central_centroid", .type = ValueType::real, .default_value = eruptions.central_centroid,
-       .range = open(0, 10), .unit = "-", .help = "P2 (apex-biased): R below this; P3 and P4 need R at least this."},
-      {.section = "eruptions", .name = "lateral_centroid", .type = ValueType::real, .default_value = eruptions.lateral_centroid,
-       .range = open(0, 10), .unit = "-", .help = "P3 (homogeneous): R at most this; P5 (side release on collapse): R above this."},
-      {.section = "eruptions", .name = "pocket_central_fraction", .type = ValueType::real,
-       .default_value = eruptions.pocket_central_fraction, .range = closed(0, 1), .unit = "-", .help = "P1: F_c at least this."},
-      {.section = "eruptions", .name = "homogeneous_entropy", .type = ValueType::real, .default_value = eruptions.homogeneous_entropy,
-       .range = closed(0, 1), .unit = "-", .help = "P3: the uniformity H at least this."},
-      {.section = "eruptions", .name = "flank_asymmetry", .type = ValueType::real, .default_value = eruptions.flank_asymmetry,
-       .range = closed(0, 1), .unit = "-", .help = "P4 (flank): |A| at least this, A = (Q_left - Q_right)/Q_tot."},
-      {.section = "eruptions", .name = "apex_peak_offset", .type = ValueType::real, .default_value = eruptions.apex_peak_offset,
-       .range = open(0, 10), .unit = "w", .help = "P2: the single peak at |xi| below this."},
-      {.section = "eruptions", .name = "side_peak_offset", .type = ValueType::real, .default_value = eruptions.side_peak_offset,
-       .range = closed(0, 10), .unit = "w", .help = "P5: both peaks at |xi| at least this."},
-      {.section = "eruptions", .name = "interstitial_minimum_fluidisation_velocity", .type = ValueType::real,
-       .default_value = eruptions.interstitial_minimum_fluidisation_velocity, .range = closed(0, 100), .unit = "m/s",
-       .help = "The interstitial velocity at minimum fluidisation, u_i = U_mf/eps_mf, for the bubble regime alpha = u_b/u_i reported beside the classes; 0 = unknown (alpha not reported)."},
-      {.section = "eruptions", .name = "tracer", .type = ValueType::string, .default_value = std::string(),
-       .help = "The [[tracer]] whose release is classified; empty means the first."},
-      {.section = "eruptions", .name = "on_the_fly", .type = ValueType::boolean, .default_value = false,
-       .help = "Analyse the eruptions during the run, at every gas frame (needs output.gas_frame_interval > 0 and a "
-               "[[tracer]]); the run writes eruptions.csv, release_classes.csv and eruptions.h5 at every checkpoint "
-               "and at the end, the tables `freeboard analyse eruptions` gives on its frames."},
-      {.section = "eruptions", .name = "stop_after", .type = ValueType::integer, .default_value = std::int64_t{0},
-       .range = closed(0, 1000000), .unit = "eruptions",
-       .help = "End the run, as finished, once the on-the-fly analysis has this many eruptions whose release windows "
-               "have closed (needs on_the_fly = true); 0 means run to run.end_time, which ends the run in any case."},
+      {.section = "eruptions", .name = "void_threshold", .type = ValueType::real, .range = open(0, 1), .unit = "-", .member = eruption_setting(&EruptionSettings::void_threshold), .help = "eps_b: a bubble is a connected region with eps above it (scan 0.7-0.85 for robustness)."},
+      {.section = "eruptions", .name = "surface_solids_fraction", .type = ValueType::real, .range = open(0, 1), .unit = "-", .member = eruption_setting(&EruptionSettings::surface_solids_fraction), .help = "Bed surface y_s(x): the highest y where the solids fraction 1 - eps exceeds this; also the least solids fraction of a dome-shell cell in the apex velocity."},
+      {.section = "eruptions", .name = "eruption_thickness", .type = ValueType::real, .range = closed(0, 100), .unit = "d_p", .member = eruption_setting(&EruptionSettings::eruption_thickness), .help = "The bubble erupts (t_e) when it connects to the freeboard or its dome thins to this many particle diameters."},
+      {.section = "eruptions", .name = "minimum_bubble_cells", .type = ValueType::integer, .range = closed(1, 1000000), .unit = "cells", .member = eruption_setting(&EruptionSettings::minimum_bubble_cells), .help = "A void of fewer cells is too small to be a bubble whose eruption is measured (grid-scale noise)."},
+      {.section = "eruptions", .name = "reclosing_time", .type = ValueType::real, .range = closed(0, 100), .unit = "d_b/u_b", .member = eruption_setting(&EruptionSettings::reclosing_time), .help = "A bubble first seen less than this many rise times after an eruption, in cells of that eruption's bubble, is that dome re-closing, not a new eruption."},
+      {.section = "eruptions", .name = "sampling_height", .type = ValueType::integer, .range = closed(0, 100), .unit = "cells", .member = eruption_setting(&EruptionSettings::sampling_height), .help = "h_s: the release is measured through a line this many cells above the local surface."},
+      {.section = "eruptions", .name = "pre_window", .type = ValueType::real, .range = closed(0, 100), .unit = "d_b/u_b", .member = eruption_setting(&EruptionSettings::pre_window), .help = "tau_1: the release window opens this many bubble rise times d_b/u_b before t_e (pre-eruption seepage)."},
+      {.section = "eruptions", .name = "post_window_cap", .type = ValueType::real, .range = open_closed(0, 100), .unit = "d_b/u_b", .member = eruption_setting(&EruptionSettings::post_window_cap), .help = "tau_2 is at most this many bubble rise times after t_e."},
+      {.section = "eruptions", .name = "release_fraction", .type = ValueType::real, .range = open_closed(0, 1), .unit = "-", .member = eruption_setting(&EruptionSettings::release_fraction), .help = "tau_2 ends at the first frame after t_e by which this fraction of the window's tracer has crossed."},
+      {.section = "eruptions", .name = "minimum_rise_velocity", .type = ValueType::real, .range = open_closed(0, 100), .unit = "m/s", .member = eruption_setting(&EruptionSettings::minimum_rise_velocity), .help = "Floor of u_b in the rise time d_b/u_b, for bubbles seen in too few frames to fit a rise velocity."},
+      {.section = "eruptions", .name = "tracer_threshold", .type = ValueType::real, .range = open_closed(0, 1), .unit = "-", .member = eruption_setting(&EruptionSettings::tracer_threshold), .help = "c_th of the pocket test as a fraction of the largest tracer mass fraction in the bubble just before t_e (scan 0.1-0.3)."},
+      {.section = "eruptions", .name = "central_band", .type = ValueType::real, .range = open(0, 10), .unit = "w", .member = eruption_setting(&EruptionSettings::central_band), .help = "F_c: the release within |xi| <= this, xi = (x - x_0)/w; also the dome-shell columns of the apex velocity."},
+      {.section = "eruptions", .name = "side_band_inner", .type = ValueType::real, .range = open(0, 10), .unit = "w", .member = eruption_setting(&EruptionSettings::side_band_inner), .help = "F_m: the release out to |xi| = this; the margins (F_s) begin beyond it."},
+      {.section = "eruptions", .name = "side_band_outer", .type = ValueType::real, .range = open(0, 10), .unit = "w", .member = eruption_setting(&EruptionSettings::side_band_outer), .help = "F_s: the margins end at |xi| = this, which also bounds R, A, F_pre and the peaks."},
+      {.section = "eruptions", .name = "entropy_bins", .type = ValueType::integer, .range = closed(2, 1000), .member = eruption_setting(&EruptionSettings::entropy_bins), .help = "N equal xi-bins on [-1, 1] of the uniformity H = -sum p ln p / ln N."},
+      {.section = "eruptions", .name = "smoothing_width", .type = ValueType::real, .range = open(0, 10), .unit = "w", .member = eruption_setting(&EruptionSettings::smoothing_width), .help = "sigma of the Gaussian that smooths q(xi) before its peaks are counted."},
+      {.section = "eruptions", .name = "peak_threshold", .type = ValueType::real, .range = open(0, 100), .unit = "-", .member = eruption_setting(&EruptionSettings::peak_threshold), .help = "A peak of the smoothed q counts when above this times the mean of q on the dome."},
+      {.section = "eruptions", .name = "pocket_aspect_min", .type = ValueType::real, .range = open(0, 100), .unit = "-", .member = eruption_setting(&EruptionSettings::pocket_aspect_min), .help = "Pocket test: height over width of the tracer blob at least this."},
+      {.section = "eruptions", .name = "pocket_aspect_max", .type = ValueType::real, .range = open(0, 100), .unit = "-", .member = eruption_setting(&EruptionSettings::pocket_aspect_max), .help = "Pocket test: height over width of the tracer blob at most this."},
+      {.section = "eruptions", .name = "pocket_offset", .type = ValueType::real, .range = open(0, 10), .unit = "w", .member = eruption_setting(&EruptionSettings::pocket_offset), .help = "Pocket test: the blob's centroid within |xi| below this."},
+      {.section = "eruptions", .name = "pocket_rise", .type = ValueType::real, .range = closed(0, 100), .unit = "w", .member = eruption_setting(&EruptionSettings::pocket_rise), .help = "Pocket test: the blob's centroid at least this many half-widths above the pre-eruption apex."},
+      {.section = "eruptions", .name = "pocket_centroid", .type = ValueType::real, .range = open(0, 10), .unit = "-", .member = eruption_setting(&EruptionSettings::pocket_centroid), .help = "P1 (nose pocket): R below this, the pocket test true and F_c at least pocket_central_fraction."},
+      {.section = "eruptions", .name = "central_centroid", .type = ValueType::real, .range = open(0, 10), .unit = "-", .member = eruption_setting(&EruptionSettings::central_centroid), .help = "P2 (apex-biased): R below this; P3 and P4 need R at least this."},
+      {.section = "eruptions", .name = "lateral_centroid", .type = ValueType::real, .range = open(0, 10), .unit = "-", .member = eruption_setting(&EruptionSettings::lateral_centroid), .help = "P3 (homogeneous): R at most this; P5 (side release on collapse): R above this."},
+      {.section = "eruptions", .name = "pocket_central_fraction", .type = ValueType::real, .range = closed(0, 1), .unit = "-", .member = eruption_setting(&EruptionSettings::pocket_central_fraction), .help = "P1: F_c at least this."},
+      {.section = "eruptions", .name = "homogeneous_entropy", .type = ValueType::real, .range = closed(0, 1), .unit = "-", .member = eruption_setting(&EruptionSettings::homogeneous_entropy), .help = "P3: the uniformity H at least this."},
+      {.section = "eruptions", .name = "flank_asymmetry", .type = ValueType::real, .range = closed(0, 1), .unit = "-", .member = eruption_setting(&EruptionSettings::flank_asymmetry), .help = "P4 (flank): |A| at least this, A = (Q_left - Q_right)/Q_tot."},
+      {.section = "eruptions", .name = "apex_peak_offset", .type = ValueType::real, .range = open(0, 10), .unit = "w", .member = eruption_setting(&EruptionSettings::apex_peak_offset), .help = "P2: the single peak at |xi| below this."},
+      {.section = "eruptions", .name = "side_peak_offset", .type = ValueType::real, .range = closed(0, 10), .unit = "w", .member = eruption_setting(&EruptionSettings::side_peak_offset), .help = "P5: both peaks at |xi| at least this."},
+      {.section = "eruptions", .name = "interstitial_minimum_fluidisation_velocity", .type = ValueType::real, .range = closed(0, 100), .unit = "m/s", .member = eruption_setting(&EruptionSettings::interstitial_minimum_fluidisation_velocity), .help = "The interstitial velocity at minimum fluidisation, u_i = U_mf/eps_mf, for the bubble regime alpha = u_b/u_i reported beside the classes; 0 = unknown (alpha not reported)."},
+      {.section = "eruptions", .name = "tracer", .type = ValueType::string, .member = bind_to(&CaseConfig::eruptions, &EruptionsConfig::tracer), .help = "The [[tracer]] whose release is classified; empty means the first."},
+      {.section = "eruptions", .name = "on_the_fly", .type = ValueType::boolean, .member = bind_to(&CaseConfig::eruptions, &EruptionsConfig::on_the_fly), .help = "Analyse the eruptions during the run, at every gas frame (needs output.gas_frame_interval > 0 and a [[tracer]]); the run writes eruptions.csv, release_classes.csv and eruptions.h5 at every checkpoint and at the end, the tables `freeboard analyse eruptions` gives on its frames."},
+      {.section = "eruptions", .name = "stop_after", .type = ValueType::integer, .range = closed(0, 1000000), .unit = "eruptions", .member = bind_to(&CaseConfig::eruptions, &EruptionsConfig::stop_after), .help = "End the run, as finished, once the on-the-fly analysis has this many eruptions whose release windows have closed (needs on_the_fly = true); 0 means run to run.end_time, which ends the run in any case."},
 
       // [[boundary]]
       {.section = "boundary", .name = "side", .type = ValueType::choice, .default_value = std::string("y-low"),
        .is_required = true, .choices = choice_list(boundary_side_names),
        .help = "Side of the box the entry describes; each side at most once."},
       {.section = "boundary", .name = "kind", .type = ValueType::choice, .default_value = std::string("wall"),
-       .is_required = true, .choices = choice_list(boundary_kind_names),
+       .is_required = true, .choices = choice_list<flow::BoundaryKind>(),
        .help = "What the gas sees there; a periodic side needs its opposite side periodic too."},
       {.section = "boundary", .name = "slip", .type = ValueType::choice,
-       .default_value = std::string(name(flow::WallSlip::no_slip)), .choices = choice_list(wall_slip_names),
+       .default_value = std::string(name(boundary.slip)), .choices = choice_list<flow::WallSlip>(),
        .help = "No-slip (the gas takes the wall velocity) or free-slip (zero tangential stress).",
        .applies_when = Condition{"kind", {"wall"}}},
-      {.section = "boundary", .name = "wall_velocity", .type = ValueType::vector, .default_value = Vec3{},
+      {.section = "boundary", .name = "wall_velocity", .type = ValueType::vector, .default_value = boundary.wall_velocity,
        .range = closed(-1000, 1000), .unit = "m/s",
        .help = "Velocity of a moving no-slip wall, tangential to it (the normal component must be 0).",
        .applies_when = Condition{"kind", {"wall"}}},
-      {.section = "boundary", .name = "pressure", .type = ValueType::real, .default_value = 101325.0,
+      {.section = "boundary", .name = "pressure", .type = ValueType::real, .default_value = boundary.pressure,
        .range = open_closed(0, 1e8), .unit = "Pa", .help = "Absolute pressure at the outlet.",
        .applies_when = Condition{"kind", {"outlet"}}},
 
@@ -351,9 +265,9 @@ std::vector<KeyDeclaration> declare_keys() {
       {.section = "boundary.segment", .name = "superficial_velocity", .type = ValueType::real, .default_value = 0.665,
        .is_required = true, .range = closed(-1000, 1000), .unit = "m/s",
        .help = "Superficial gas velocity U_s = eps u into the domain; later segments override earlier ones."},
-      {.section = "boundary.segment", .name = "start_time", .type = ValueType::real, .default_value = 0.0,
+      {.section = "boundary.segment", .name = "start_time", .type = ValueType::real, .default_value = segment.start_time,
        .range = closed(0, 1e4), .unit = "s", .help = "Time at which the segment starts to blow."},
-      {.section = "boundary.segment", .name = "ramp_time", .type = ValueType::real, .default_value = 0.0,
+      {.section = "boundary.segment", .name = "ramp_time", .type = ValueType::real, .default_value = segment.ramp_time,
        .range = closed(0, 1e4), .unit = "s", .help = "Duration of the linear ramp from 0 to the full velocity; 0 = a step."},
   };
 }
@@ -391,7 +305,14 @@ const std::vector<SectionDeclaration>& case_sections() {
 }
 
 const std::vector<KeyDeclaration>& case_keys() {
-  static const std::vector<KeyDeclaration> keys = declare_keys();
+  static const std::vector<KeyDeclaration> keys = [] {
+    std::vector<KeyDeclaration> declared = declare_keys();
+    const CaseConfig defaults;
+    for (KeyDeclaration& key : declared) {
+      if (key.member.load && key.default_from.empty()) key.default_value = key.member.load(defaults);
+    }
+    return declared;
+  }();
   return keys;
 }
 

@@ -10,19 +10,6 @@ namespace freeboard::casefile {
 
 namespace {
 
-const char* type_name(ValueType type) {
-  switch (type) {
-    case ValueType::real: return "real";
-    case ValueType::integer: return "integer";
-    case ValueType::boolean: return "boolean";
-    case ValueType::string: return "string";
-    case ValueType::choice: return "choice";
-    case ValueType::vector: return "vector of 3 reals";
-    case ValueType::integer_vector: return "vector of 3 integers";
-  }
-  return "";
-}
-
 // "# type: real; unit: s; range: (0, 10000]; default: 0.1"
 std::string rule_comment(const KeyDeclaration& key, const Value& value) {
   std::string line = std::string("# type: ") + type_name(key.type);

@@ -4,20 +4,14 @@
 
 #include <algorithm>
 
-#include "dem/contact_law.hpp"
 #include "dem/particles.hpp"
 
 namespace freeboard::casefile {
 
-ContactTimes particle_contact_times(double normal_stiffness, double tangential_stiffness, double restitution,
-                                    double diameter, double density) {
-  dem::ContactParameters parameters;
-  parameters.normal_stiffness = normal_stiffness;
-  parameters.tangential_stiffness = tangential_stiffness;
-  parameters.restitution = restitution;
+ContactTimes particle_contact_times(const dem::ContactParameters& contact, double diameter, double density) {
   const double effective_mass = 0.5 * dem::sphere_mass(0.5 * diameter, density);
-  const double normal_duration = dem::contact_duration(parameters, effective_mass);
-  const double tangential_period = dem::tangential_half_period(parameters, effective_mass);
+  const double normal_duration = dem::contact_duration(contact, effective_mass);
+  const double tangential_period = dem::tangential_half_period(contact, effective_mass);
   return {normal_duration, tangential_period, std::min(normal_duration, tangential_period)};
 }
 

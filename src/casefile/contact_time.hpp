@@ -10,6 +10,8 @@
 // The rule uses the smaller of the two; both come from the DEM contact law (src/dem/contact_law.hpp).
 #pragma once
 
+#include "dem/contact_law.hpp"
+
 namespace freeboard::casefile {
 
 struct ContactTimes {
@@ -18,8 +20,8 @@ struct ContactTimes {
   double limiting;           // min(t_n, t_t) [s], the t_c of the time-step rule
 };
 
-// Contact times of two equal spheres; all arguments SI as in the header paragraph.
-ContactTimes particle_contact_times(double normal_stiffness, double tangential_stiffness, double restitution,
-                                    double diameter, double density);
+// Contact times of two equal spheres under the particle-particle contact law; diameter and density SI
+// as in the header paragraph.
+ContactTimes particle_contact_times(const dem::ContactParameters& contact, double diameter, double density);
 
 }  // namespace freeboard::casefile

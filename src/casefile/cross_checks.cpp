@@ -38,10 +38,9 @@ std::string whole_number(double value) {
 }
 
 void check_time_step(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
-  const ContactConfig& contact = config.contact;
+  const dem::ContactParameters& contact = config.particle_contact;
   const ParticlesConfig& particles = config.particles;
-  const ContactTimes times = particle_contact_times(contact.normal_stiffness, contact.tangential_stiffness,
-                                                    contact.restitution, particles.diameter, particles.density);
+  const ContactTimes times = particle_contact_times(contact, particles.diameter, particles.density);
   const double limit = times.limiting / 10.0;
   if (config.run.time_step <= limit || config.run.force_time_step) return;
 

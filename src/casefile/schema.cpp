@@ -46,6 +46,19 @@ std::string format_range(const Range& range, ValueType type) {
   return text;
 }
 
+const char* type_name(ValueType type) {
+  switch (type) {
+    case ValueType::real: return "real";
+    case ValueType::integer: return "integer";
+    case ValueType::boolean: return "boolean";
+    case ValueType::string: return "string";
+    case ValueType::choice: return "choice";
+    case ValueType::vector: return "vector of 3 reals";
+    case ValueType::integer_vector: return "vector of 3 integers";
+  }
+  throw std::logic_error("type_name: unknown ValueType");
+}
+
 std::string type_description(ValueType type) {
   switch (type) {
     case ValueType::real: return "a real number";

@@ -1,13 +1,15 @@
 // Schema vocabulary: how one case-file key or section is declared.
 //
 // A KeyDeclaration states everything Freeboard knows about a key: section, name, type, default (or
-// required), allowed range with open or closed ends, allowed choices, unit and help text. Parsing,
+// required), allowed range with open or closed ends, allowed choices, unit, help text and the member of
+// CaseConfig it fills (from which its default is also read, see case_schema.cpp). Parsing,
 // validation, the `freeboard defaults` template, the echo of resolved values and src/casefile/README.md
 // are all driven by these declarations; the declarations themselves are in case_schema.cpp. This file
 // holds only the types and the range arithmetic, no keys.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -18,6 +20,8 @@
 #include "core/vec3.hpp"
 
 namespace freeboard::casefile {
+
+struct CaseConfig;
 
 // `choice` is a lower-case string from a fixed list; `vector` is a TOML array of exactly 3 numbers;
 // `integer_vector` is a TOML array of exactly 3 integers (cell counts), held as an Index3 and so limited
@@ -48,6 +52,14 @@ struct Condition {
   std::vector<std::string> choices;
 };
 
+// The member of CaseConfig a key fills: `store` writes a resolved value into it, `load` reads it back
+// as a Value (a choice as its case-file name). Unset for a key that build_config.cpp reads by hand
+// (the keys of repeated sections, whose entries become list elements).
+struct MemberBinding {
+  std::function<void(CaseConfig&, const Value&)> store;
+  std::function<Value(const CaseConfig&)> load;
+};
+
 struct KeyDeclaration {
   std::string section{};
   std::string name{};
@@ -60,6 +72,7 @@ struct KeyDeclaration {
   std::optional<Range> range{};
   std::vector<std::string> choices{};
   std::string unit{};  // SI; "-" for dimensionless, "" for counts, strings, choices and booleans
+  MemberBinding member{};
   std::string help{};
   // Only in entries of a repeated section: the entries the key belongs to; unset means every entry.
   std::optional<Condition> applies_when{};
@@ -92,6 +105,9 @@ bool is_inside(const Range& range, double value);
 // "(0, 1]", "[0, 1e+12]"; integer keys print whole numbers and an unbounded upper end as the largest
 // TOML integer, 2^63 - 1 (for integer vectors the largest int).
 std::string format_range(const Range& range, ValueType type);
+
+// "real", "vector of 3 reals", ...: the type as the template and the key table name it.
+const char* type_name(ValueType type);
 
 // "real number", "integer", ... as used in "expected a real number".
 std::string type_description(ValueType type);

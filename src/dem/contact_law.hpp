@@ -43,6 +43,7 @@ struct ContactParameters {
   double friction = 0.3;                  // μ [-]
   double tangential_damping_ratio = 0.5;  // η_t / η_n [-]
   bool limit_force = false;               // clip an attractive normal force to zero
+  friend bool operator==(const ContactParameters&, const ContactParameters&) = default;
 };
 
 // ζ of the linear dashpot that gives restitution e (exact for the linear spring-dashpot).

@@ -13,7 +13,7 @@ DemSolver::DemSolver(const DemSettings& settings, Particles particles)
     : m_settings(settings),
       m_particles(std::move(particles)),
       m_walls(slab_walls(settings.domain_size, settings.lid)),
-      m_list(settings.skin),
+      m_list(settings.neighbour.skin),
       m_laws{LinearSpringDashpot(settings.particle_contact), LinearSpringDashpot(settings.wall_contact)} {
   FREEBOARD_CHECK(m_particles.size() > 0, SolverError, "DEM: no particles");
   double largest_radius = 0.0, smallest_radius = INFINITY;
@@ -22,7 +22,7 @@ DemSolver::DemSolver(const DemSettings& settings, Particles particles)
     smallest_radius = std::min(smallest_radius, radius);
   }
   m_smallest_diameter = 2.0 * smallest_radius;
-  m_grid = CellGrid(settings.domain_size, 2.0 * largest_radius + settings.skin);
+  m_grid = CellGrid(settings.domain_size, 2.0 * largest_radius + settings.neighbour.skin);
   // Adams-Bashforth evaluates forces at the start of the step, so springs are read half an increment back.
   const double spring_lag = settings.integrator == IntegratorKind::adams_bashforth_3 ? 0.5 : 0.0;
   m_laws.particle_particle.spring_lag = spring_lag;
@@ -68,14 +68,14 @@ void DemSolver::maintain_neighbour_list() {
   if (!m_list.needs_rebuild(m_particles)) return;
   check_health();
   std::vector<ContactRecord> history = m_list.export_history(m_particles);
-  if (m_list.n_builds() == 0 || (m_settings.sort_interval > 0 && m_steps_since_sort >= m_settings.sort_interval))
-    sort_by_cell();
+  const std::int64_t sort_interval = m_settings.neighbour.sort_interval;
+  if (m_list.n_builds() == 0 || (sort_interval > 0 && m_steps_since_sort >= sort_interval)) sort_by_cell();
   m_list.build(m_particles, m_walls, m_grid, history);
   // Particles that moved far since the last sort can leave partners beyond the next block, and the
   // force loop then runs on one thread until the next sort (in the fluidised paper bed, after a few
   // hundred steps: 5 of the first 11 builds of a 2000-step sort interval). Re-sorting then is
   // cheaper than the serial loop; the test depends on the state alone, so runs stay deterministic.
-  if (!m_list.blocks_are_independent() && m_settings.sort_interval > 0 && m_steps_since_sort > 0) {
+  if (!m_list.blocks_are_independent() && sort_interval > 0 && m_steps_since_sort > 0) {
     sort_by_cell();
     m_list.build(m_particles, m_walls, m_grid, history);
   }

@@ -26,6 +26,15 @@
 
 namespace freeboard::dem {
 
+// The Verlet list and the re-sorting of the particles by cell.
+struct NeighbourSettings {
+  double skin = 2.4e-4;                // Verlet list skin distance [m]
+  std::int64_t sort_interval = 2000;   // steps between re-sorts by cell; 0 = never
+  friend bool operator==(const NeighbourSettings&, const NeighbourSettings&) = default;
+};
+
+// Everything a DemSolver is built from; the member initializers are the defaults of the case file
+// (casefile reads them from a default-constructed struct).
 struct DemSettings {
   ContactParameters particle_contact;
   ContactParameters wall_contact;
@@ -34,8 +43,8 @@ struct DemSettings {
   bool lid = true;
   double time_step = 2.5e-6;                   // [s]
   IntegratorKind integrator = IntegratorKind::adams_bashforth_3;
-  double skin = 2.4e-4;                        // [m]
-  std::int64_t sort_interval = 2000;           // [steps], 0 = never
+  NeighbourSettings neighbour;
+  friend bool operator==(const DemSettings&, const DemSettings&) = default;
 };
 
 class DemSolver {

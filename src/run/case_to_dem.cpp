@@ -1,4 +1,4 @@
-// case_to_dem: enum and parameter mapping, and the initial particle state.
+// case_to_dem: the DEM settings gathered from the case's sections, and the initial particle state.
 #include "run/case_to_dem.hpp"
 
 #include "dem/filling.hpp"
@@ -7,22 +7,15 @@
 namespace freeboard::run {
 
 dem::DemSettings dem_settings_from(const casefile::CaseConfig& config) {
-  const auto& contact = config.contact;
   dem::DemSettings settings;
-  settings.particle_contact = {contact.normal_stiffness, contact.tangential_stiffness, contact.restitution,
-                               contact.friction, contact.tangential_damping_ratio, contact.limit_force};
-  settings.wall_contact = settings.particle_contact;
-  settings.wall_contact.restitution = contact.wall_restitution;
-  settings.wall_contact.friction = contact.wall_friction;
+  settings.particle_contact = config.particle_contact;
+  settings.wall_contact = config.wall_contact;
   settings.domain_size = config.domain.size;
   settings.gravity = config.domain.gravity;
   settings.lid = config.domain.lid;
   settings.time_step = config.run.time_step;
-  settings.integrator = config.run.integrator == casefile::Integrator::velocity_verlet
-                            ? dem::IntegratorKind::velocity_verlet
-                            : dem::IntegratorKind::adams_bashforth_3;
-  settings.skin = config.neighbour.skin;
-  settings.sort_interval = config.neighbour.sort_interval;
+  settings.integrator = config.run.integrator;
+  settings.neighbour = config.neighbour;
   return settings;
 }
 
@@ -34,11 +27,10 @@ dem::Particles initial_particles(const casefile::CaseConfig& config) {
       bed.particles.mass[i] = dem::sphere_mass(bed.particles.radius[i], config.particles.density);
     return std::move(bed.particles);
   }
-  const auto pattern =
-      config.particles.fill == casefile::FillPattern::random ? dem::FillPattern::random : dem::FillPattern::lattice;
   const auto centres = dem::fill_positions({config.particles.fill_box_min, config.particles.fill_box_max},
                                            config.particles.count, config.particles.diameter,
-                                           config.particles.fill_jitter, pattern, std::uint64_t(config.run.seed));
+                                           config.particles.fill_jitter, config.particles.fill,
+                                           std::uint64_t(config.run.seed));
   dem::Particles particles;
   const double mass = dem::sphere_mass(radius, config.particles.density);
   for (std::size_t i = 0; i < centres.size(); ++i) particles.add(dem::ParticleId(i), 0, radius, mass, centres[i]);

@@ -1,7 +1,8 @@
 // case_to_dem: the DEM engine's settings and initial particles from a validated case.
 //
-// The casefile module knows TOML and rules, the DEM module knows particles; this is the one place that
-// translates between the two vocabularies (enums, contact parameters, the fill or a saved bed).
+// The case holds the DEM module's own structs (contact parameters, neighbour settings, the integrator
+// and fill pattern enums); dem_settings_from only gathers them, with the domain and the DEM step, into
+// the one struct a DemSolver is built from. No value is converted on the way.
 #pragma once
 
 #include "casefile/case_config.hpp"

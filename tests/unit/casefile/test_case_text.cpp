@@ -15,7 +15,8 @@ namespace {
 // Equal typed values; source_path and resolved_text are compared separately where they matter.
 bool same_values(const CaseConfig& a, const CaseConfig& b) {
   return a.run == b.run && a.domain == b.domain && a.gas == b.gas && a.flow == b.flow && a.boundaries == b.boundaries &&
-         a.particles == b.particles && a.contact == b.contact && a.neighbour == b.neighbour && a.output == b.output;
+         a.particles == b.particles && a.particle_contact == b.particle_contact &&
+         a.wall_contact == b.wall_contact && a.neighbour == b.neighbour && a.output == b.output;
 }
 
 // `text` with the commented-out TOML lines of the template ("# [[boundary]]", "# side = ...") made live.
@@ -111,7 +112,7 @@ TEST_CASE("an empty case file gives the declared defaults", "[unit][casefile]") 
   CHECK(config.source_path == "empty.toml");
   CHECK(config.run.end_time == 0.1);
   CHECK(config.run.time_step == 2.5e-6);
-  CHECK(config.run.integrator == Integrator::adams_bashforth_3);
+  CHECK(config.run.integrator == freeboard::dem::IntegratorKind::adams_bashforth_3);
   CHECK_FALSE(config.run.force_time_step);
   CHECK(config.run.seed == 1);
   CHECK(config.domain.size == freeboard::Vec3{{0.2001, 0.5328, 0.0096}});
@@ -121,18 +122,18 @@ TEST_CASE("an empty case file gives the declared defaults", "[unit][casefile]") 
   CHECK(config.particles.diameter == 1.2e-3);
   CHECK(config.particles.density == 2600.0);
   CHECK(config.particles.initial_bed.empty());
-  CHECK(config.particles.fill == FillPattern::lattice);
+  CHECK(config.particles.fill == freeboard::dem::FillPattern::lattice);
   CHECK(config.particles.fill_box_min == freeboard::Vec3{{0.0, 0.0, 0.0}});
   CHECK(config.particles.fill_box_max == config.domain.size);
   CHECK(config.particles.fill_jitter == 0.1);
-  CHECK(config.contact.normal_stiffness == 1000.0);
-  CHECK(config.contact.tangential_stiffness == 500.0);
-  CHECK(config.contact.restitution == 0.94);
-  CHECK(config.contact.friction == 0.3);
-  CHECK(config.contact.tangential_damping_ratio == 0.5);
-  CHECK(config.contact.wall_restitution == 0.94);
-  CHECK(config.contact.wall_friction == 0.3);
-  CHECK_FALSE(config.contact.limit_force);
+  CHECK(config.particle_contact.normal_stiffness == 1000.0);
+  CHECK(config.particle_contact.tangential_stiffness == 500.0);
+  CHECK(config.particle_contact.restitution == 0.94);
+  CHECK(config.particle_contact.friction == 0.3);
+  CHECK(config.particle_contact.tangential_damping_ratio == 0.5);
+  CHECK(config.wall_contact.restitution == 0.94);
+  CHECK(config.wall_contact.friction == 0.3);
+  CHECK_FALSE(config.particle_contact.limit_force);
   CHECK(config.neighbour.skin == 2.4e-4);
   CHECK(config.neighbour.sort_interval == 2000);
   CHECK(config.output.snapshot_interval == 0.01);
@@ -207,7 +208,7 @@ TEST_CASE("the resolved text holds all six boundary sides", "[unit][casefile]") 
 
 TEST_CASE("the resolved text re-parses to the same config", "[unit][casefile]") {
   const CaseConfig config = read_case_text(varied_case, "varied.toml");
-  CHECK(config.run.integrator == Integrator::velocity_verlet);
+  CHECK(config.run.integrator == freeboard::dem::IntegratorKind::velocity_verlet);
   CHECK(config.output.directory == "out \"quoted\" dir");
   CHECK(config.flow.settings.convection == freeboard::TvdLimiter::barton);
   CHECK(config.boundaries.is_periodic(freeboard::Axis::z));

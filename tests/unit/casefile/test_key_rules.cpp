@@ -51,8 +51,8 @@ TEST_CASE("a real where an integer is declared is a type error, even a whole one
 
 TEST_CASE("an integer where a real is declared is accepted", "[unit][casefile]") {
   const auto config = freeboard::casefile::read_case_text("[contact]\nnormal_stiffness = 2000\nrestitution = 1\n", "case.toml");
-  CHECK(config.contact.normal_stiffness == 2000.0);
-  CHECK(config.contact.restitution == 1.0);
+  CHECK(config.particle_contact.normal_stiffness == 2000.0);
+  CHECK(config.particle_contact.restitution == 1.0);
 }
 
 TEST_CASE("booleans and strings are type-checked", "[unit][casefile]") {
@@ -112,8 +112,8 @@ TEST_CASE("a bad choice is rejected with the list of allowed choices", "[unit][c
 TEST_CASE("choices map to their enum values", "[unit][casefile]") {
   using namespace freeboard::casefile;
   const auto config = read_case_text("[run]\nintegrator = \"velocity-verlet\"\n[particles]\nfill = \"random\"\n", "case.toml");
-  CHECK(config.run.integrator == Integrator::velocity_verlet);
-  CHECK(config.particles.fill == FillPattern::random);
+  CHECK(config.run.integrator == freeboard::dem::IntegratorKind::velocity_verlet);
+  CHECK(config.particles.fill == freeboard::dem::FillPattern::random);
 }
 
 TEST_CASE("several problems are reported together, one per line in file order", "[unit][casefile]") {

@@ -57,10 +57,10 @@ TEST_CASE("the paper-bed cases hold Table 1 of the reference paper", "[unit][cas
     CHECK(config.domain.size == Vec3{{0.2001, 0.5328, 0.0096}});
     CHECK(config.particles.diameter == 1.2e-3);
     CHECK(config.particles.density == 2600.0);
-    CHECK(config.contact.normal_stiffness == 1000.0);
-    CHECK(config.contact.tangential_stiffness == 500.0);
-    CHECK(config.contact.restitution == 0.94);
-    CHECK(config.contact.friction == 0.3);
+    const dem::ContactParameters& contact = config.particle_contact;
+    // k_n [N/m], k_t [N/m], e, mu of Table 1
+    CHECK(std::array{contact.normal_stiffness, contact.tangential_stiffness, contact.restitution, contact.friction} ==
+          std::array{1000.0, 500.0, 0.94, 0.3});
     CHECK(config.gas.temperature == 298.15);
     CHECK(config.gas.viscosity == 1.8e-5);
     CHECK(config.gas.molar_mass == 0.028);

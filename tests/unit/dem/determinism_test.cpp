@@ -19,7 +19,7 @@ dem::Particles run_bed(int threads, dem::IntegratorKind integrator) {
   const Vec3 size{{0.03, 0.03, 0.0096}};
   dem::DemSettings settings = testing::paper_settings(size, true);
   settings.integrator = integrator;
-  settings.sort_interval = 50;
+  settings.neighbour.sort_interval = 50;
   auto centres = dem::fill_positions({Vec3{}, size}, 3000, testing::paper_diameter, 0.1, dem::FillPattern::lattice, 3);
   dem::Particles particles = testing::paper_particles(centres);
   SplitMix64 random(8);  // lively enough that the list is rebuilt and re-sorted several times

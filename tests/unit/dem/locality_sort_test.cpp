@@ -25,7 +25,7 @@ struct SortOutcome {
 SortOutcome run_bar(std::int64_t sort_interval) {
   const Vec3 size{{0.5, 0.0096, 0.0096}};
   dem::DemSettings settings = testing::paper_settings(size);
-  settings.sort_interval = sort_interval;
+  settings.neighbour.sort_interval = sort_interval;
   const auto centres = dem::fill_positions({Vec3{}, size}, 3000, testing::paper_diameter, 0.1, dem::FillPattern::random, 5);
   dem::Particles particles = testing::paper_particles(centres);
   SplitMix64 random(11);

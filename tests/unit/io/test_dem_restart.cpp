@@ -19,7 +19,7 @@ dem::DemSolver lively_bed(dem::IntegratorKind integrator) {
   const Vec3 size{{0.03, 0.03, 0.0096}};
   dem::DemSettings settings = testing::paper_settings(size, true);
   settings.integrator = integrator;
-  settings.sort_interval = 40;
+  settings.neighbour.sort_interval = 40;
   const auto centres = dem::fill_positions({Vec3{}, size}, 1500, testing::paper_diameter, 0.1, dem::FillPattern::lattice, 5);
   dem::Particles particles = testing::paper_particles(centres);
   SplitMix64 random(6);  // fast enough that the list is rebuilt and re-sorted between the checkpoints
