@@ -136,7 +136,11 @@ void add_check_command(CLI::App& freeboard, CommandTable& commands, const Invoca
 void add_defaults_command(CLI::App& freeboard, CommandTable& commands, const Invocation&) {
   CLI::App* command =
       add_command(freeboard, "defaults", "print a fully commented template case with every key and its default");
-  commands.push_back({command, [] { return print(casefile::defaults_template()); }});
+  auto markdown = std::make_shared<bool>(false);
+  command->add_flag("--markdown", *markdown, "print the table of keys (section, key, type, default, range, unit, help) in "
+                                             "Markdown instead, as in src/casefile/README.md");
+  commands.push_back(
+      {command, [markdown] { return print(*markdown ? casefile::key_table_markdown() : casefile::defaults_template()); }});
 }
 
 void add_checkpoint_commands(CLI::App& freeboard, CommandTable& commands, const Invocation&) {
@@ -145,7 +149,7 @@ void add_checkpoint_commands(CLI::App& freeboard, CommandTable& commands, const 
   CLI::App* command = add_command(
       *checkpoint, "compact", "write the checkpoint of the run in DIR in compact form, a seventh of the size",
       "The compact form keeps the particle kinematics and springs in single precision, and no forces or integrator "
-      "history. Copied to NEWDIR/checkpoint.h5 on another machine, 'run --resume NEWDIR' continues the run from it, "
+      "history. Copied to NEWDIR/checkpoint.h5 in another checkout, 'run --resume NEWDIR' continues the run from it, "
       "not bit for bit, its eruption analysis starting afresh.");
   auto arguments = std::make_shared<CompactArguments>();
   command->add_option("DIR", arguments->run_directory, "the run directory")

@@ -7,7 +7,7 @@ namespace freeboard::casefile {
 
 namespace {
 
-constexpr double distributor_superficial_velocity = 0.665;  // [m/s], U_mf (physics.md 8.1)
+constexpr double distributor_superficial_velocity = 0.665;  // [m/s], U_mf (docs/model.md §23)
 constexpr double orifice_superficial_velocity = 3.64;       // [m/s], the jet of the reference bed
 constexpr double orifice_width = 9.84e-3;                   // [m], along x, centred on the bed
 constexpr double outlet_pressure = 101325.0;                // [Pa], atmospheric

@@ -52,8 +52,8 @@ struct MatchParameters {
   // about the time the bubble needs to rise its own diameter; later pairs are not its gas.
   double window_ratio = 1.0;
   double minimum_rise_velocity = 0.05;     // u_min, the floor on u_b in tau [m/s] (EruptionSettings')
-  double max_axis_offset_ratio = 0.25;     // a: midpoint from the apex [d_b] (notes 3.3, step 8)
-  double max_height_difference_ratio = 0.25;   // b: |y_L - y_R| [d_b] (notes 3.3, step 8)
+  double max_axis_offset_ratio = 0.25;     // a: midpoint from the apex [d_b] (docs/model.md §22)
+  double max_height_difference_ratio = 0.25;   // b: |y_L - y_R| [d_b] (docs/model.md §22)
   double wall_band_ratio = 0.2;            // c: the cores' distance to their walls ending phase 1 [W] (notes)
   int min_phase_frames = 2;                // m: frames per phase; a slope needs two
   // n_c: the centres are good to about a tenth of a cell (docs/vortex-detection.md, 3), so a cell of

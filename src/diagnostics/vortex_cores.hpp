@@ -34,8 +34,8 @@ struct CoreParameters {
   // the three-point centre fit resolve. ASDA's r_e >= 4 cells (about 50 cells) suits PIV fields hundreds
   // of vectors wide; the paper's bed is 61 cells wide.
   int min_core_cells = 9;
-  double min_peak_gamma1 = 0.89;       // ASDA's gamma_min (validation notes 3.1) [-]
-  double min_swirling_fraction = 0.5;  // validation notes 3.3, step 3 [-]
+  double min_peak_gamma1 = 0.89;       // ASDA's gamma_min (docs/model.md §22) [-]
+  double min_swirling_fraction = 0.5;  // docs/model.md §22 [-]
   CentreFrame centre_frame = CentreFrame::core;
 };
 

@@ -29,7 +29,7 @@ namespace freeboard::diagnostics {
 
 struct PairParameters {
   double max_height_difference_ratio = 0.25;   // |y_L - y_R| / (x_R - x_L) [-]
-  double max_circulation_imbalance = 0.3;      // validation notes 3.3, step 8 [-]
+  double max_circulation_imbalance = 0.3;      // docs/model.md §22 [-]
 };
 
 // Indices into one frame's cores.

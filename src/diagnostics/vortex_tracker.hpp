@@ -22,7 +22,7 @@
 namespace freeboard::diagnostics {
 
 struct TrackingParameters {
-  int max_missed_frames = 2;          // frames in a row a track may miss and go on (notes 3.3, step 7)
+  int max_missed_frames = 2;          // frames in a row a track may miss and go on (docs/model.md §22)
   double search_margin_cells = 2.0;   // m in R_s [cells]
   double strength_weight = 0.5;       // w in the cost [-]
 };

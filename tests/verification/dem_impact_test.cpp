@@ -120,7 +120,7 @@ TEST_CASE("normal impact: restitution and contact duration match the linear spri
 }
 
 
-TEST_CASE("reference contact numbers of physics.md 4.3", "[verification][dem][impact]") {
+TEST_CASE("reference contact numbers of docs/model.md §7", "[verification][dem][impact]") {
   dem::ContactParameters parameters;  // k_n 1000 N/m, e 0.94
   // Tables quote five significant figures.
   CHECK(dem::damping_ratio(0.94) == approx(0.019692, 0.0, 1e-4));
