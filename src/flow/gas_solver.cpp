@@ -95,89 +95,38 @@ std::string GasSolver::step_label() const {
   return text.str();
 }
 
+// The working arrays of the outer iterations of one step.
+struct GasSolver::OuterIterationWork {
+  std::array<MomentumCoefficients, 3> momentum;
+  std::array<std::vector<double>, 3> correction;   // velocity-correction coefficients per component
+  Eigen::VectorXd solution;
+};
+
 FlowStepReport GasSolver::step(double time_step, const CellField& void_fraction, const InterphaseMomentum& interphase) {
   const auto step_start = std::chrono::steady_clock::now();
   const bool second_order = m_settings.time_scheme == TimeScheme::bdf2 && m_state.n_steps > 0;
   const TimeDerivative derivative = second_order ? TimeDerivative{1.5, 2.0, 0.5} : TimeDerivative{1.0, 1.0, 0.0};
 
   // 1. The old levels, the new void fraction and the boundary velocities at t^(n+1).
-  std::swap(m_state.before_previous_void_density, m_state.previous_void_density);
-  m_state.previous_void_density = m_state.void_density;
-  std::swap(m_state.before_previous_velocity, m_state.previous_velocity);
-  m_state.previous_velocity = m_state.velocity;
-  for_each_interior(m_state.void_fraction.layout,
-                    [&](const Index3& cell) { m_state.void_fraction(cell) = void_fraction(cell); });
-  fill_cell_ghosts(m_state.void_fraction, m_boundaries, OutletGhost::zero_gradient);
-  update_density(m_state, m_gas);
   const double new_time = m_state.time + time_step;
-  apply_boundary_velocities(m_state.velocity, m_state.void_fraction, m_grid, m_boundaries, new_time);
-  fill_velocity_ghosts(m_state.velocity, m_boundaries);
+  advance_time_levels(void_fraction, new_time);
 
   const MomentumContext momentum_context{m_grid,        m_boundaries, m_gas,     m_settings, m_state,
                                          interphase,    m_gravity,    time_step, derivative};
   FlowStepReport report;
-  std::array<MomentumCoefficients, 3> coefficients;
-  std::array<std::vector<double>, 3> correction_coefficients;
+  OuterIterationWork work;
   MassResidual mass;
-  Eigen::VectorXd solution;
   bool has_converged = false;
   while (!has_converged && report.outer_iterations < m_settings.max_outer_iterations) {
     ++report.outer_iterations;
     // 2. Momentum predictor of each component with the mass fluxes of the latest iterate.
-    auto phase_start = std::chrono::steady_clock::now();
-    compute_mass_fluxes(m_state, m_grid, m_boundaries);
-    MomentumResidual momentum;
-    for (Axis axis : all_axes) {
-      const UnknownNumbering& faces = m_numbering.faces[index(axis)];
-      if (faces.n_rows() == 0) continue;
-      const MomentumResidual component =
-          assemble_momentum(momentum_context, axis, faces, m_system, coefficients[index(axis)]);
-      momentum.absolute += component.absolute;
-      momentum.scale += component.scale;
-      FaceField& velocity = m_state.velocity[axis];
-      solution.resize(faces.n_rows());
-      for (int row = 0; row < faces.n_rows(); ++row) solution[row] = velocity(faces.index_of_row(row));
-      report.momentum_assembly_seconds += seconds_since(phase_start);
-      phase_start = std::chrono::steady_clock::now();
-      check_finite(m_system, faces, std::string(name(axis)) + "-momentum equation at face ");
-      m_momentum_solvers[index(axis)].solve(m_system, solution, step_label() + ": " + name(axis) + "-momentum predictor");
-      report.linear_iterations += m_momentum_solvers[index(axis)].last_iterations();
-      report.momentum_solve_seconds += seconds_since(phase_start);
-      phase_start = std::chrono::steady_clock::now();
-      for (int row = 0; row < faces.n_rows(); ++row) velocity(faces.index_of_row(row)) = solution[row];
-      // The next component's explicit stress reads this one, periodic images and ghosts included.
-      fill_velocity_ghosts(m_state.velocity, m_boundaries);
-      correction_coefficients[index(axis)] = velocity_correction_coefficients(
-          m_state, m_grid, m_settings, axis, faces, coefficients[index(axis)]);
-    }
-
-    report.momentum_assembly_seconds += seconds_since(phase_start);
-
+    const MomentumResidual momentum = predict_momentum(momentum_context, work, report);
     // 3. Pressure correction from the mass imbalance of the predicted fluxes.
-    phase_start = std::chrono::steady_clock::now();
-    compute_mass_fluxes(m_state, m_grid, m_boundaries);
-    mass = assemble_pressure_correction(m_state, m_grid, m_gas, m_settings, m_numbering, correction_coefficients,
-                                        derivative, time_step, m_system);
-    report.mass_residual = normalised_mass_residual(mass, time_step);
-    report.momentum_residual = momentum.scale > 0.0 ? momentum.absolute / momentum.scale : momentum.absolute;
-    FREEBOARD_CHECK(std::isfinite(report.mass_residual) && std::isfinite(report.momentum_residual), SolverError,
-                    step_label() << ": the gas solution became NaN or infinite in outer iteration "
-                                 << report.outer_iterations << " (mass imbalance " << mass.largest << " kg/s in cell "
-                                 << index_text(mass.largest_cell) << ")");
+    mass = assemble_pressure_step(derivative, time_step, momentum, work, report);
     has_converged = report.mass_residual <= m_settings.mass_tolerance &&
                     report.momentum_residual <= m_settings.momentum_tolerance;
-
     // 4. Correct pressure, velocity and density.
-    report.pressure_assembly_seconds += seconds_since(phase_start);
-    phase_start = std::chrono::steady_clock::now();
-    solution.setZero(m_numbering.cells.n_rows());
-    check_finite(m_system, m_numbering.cells, "pressure correction at cell ");
-    m_pressure_solver.solve(m_system, solution, step_label() + ": pressure correction",
-                            m_settings.freeze_pressure_matrix && report.outer_iterations > 1);
-    report.linear_iterations += m_pressure_solver.last_iterations();
-    report.pressure_solve_seconds += seconds_since(phase_start);
-    apply_pressure_correction(m_state, m_grid, m_boundaries, m_gas, m_settings, m_numbering, correction_coefficients,
-                              solution);
+    correct_pressure(work, report);
   }
   FREEBOARD_CHECK(has_converged, SolverError,
                   step_label() << ": SIMPLE did not converge in " << m_settings.max_outer_iterations
@@ -193,6 +142,80 @@ FlowStepReport GasSolver::step(double time_step, const CellField& void_fraction,
   m_state.time = new_time;
   ++m_state.n_steps;
   return report;
+}
+
+void GasSolver::advance_time_levels(const CellField& void_fraction, double new_time) {
+  std::swap(m_state.before_previous_void_density, m_state.previous_void_density);
+  m_state.previous_void_density = m_state.void_density;
+  std::swap(m_state.before_previous_velocity, m_state.previous_velocity);
+  m_state.previous_velocity = m_state.velocity;
+  for_each_interior(m_state.void_fraction.layout,
+                    [&](const Index3& cell) { m_state.void_fraction(cell) = void_fraction(cell); });
+  fill_cell_ghosts(m_state.void_fraction, m_boundaries, OutletGhost::zero_gradient);
+  update_density(m_state, m_gas);
+  apply_boundary_velocities(m_state.velocity, m_state.void_fraction, m_grid, m_boundaries, new_time);
+  fill_velocity_ghosts(m_state.velocity, m_boundaries);
+}
+
+MomentumResidual GasSolver::predict_momentum(const MomentumContext& context, OuterIterationWork& work,
+                                             FlowStepReport& report) {
+  auto phase_start = std::chrono::steady_clock::now();
+  compute_mass_fluxes(m_state, m_grid, m_boundaries);
+  MomentumResidual momentum;
+  Eigen::VectorXd& solution = work.solution;
+  for (Axis axis : all_axes) {
+    const UnknownNumbering& faces = m_numbering.faces[index(axis)];
+    if (faces.n_rows() == 0) continue;
+    const MomentumResidual component = assemble_momentum(context, axis, faces, m_system, work.momentum[index(axis)]);
+    momentum.absolute += component.absolute;
+    momentum.scale += component.scale;
+    FaceField& velocity = m_state.velocity[axis];
+    solution.resize(faces.n_rows());
+    for (int row = 0; row < faces.n_rows(); ++row) solution[row] = velocity(faces.index_of_row(row));
+    report.momentum_assembly_seconds += seconds_since(phase_start);
+    phase_start = std::chrono::steady_clock::now();
+    check_finite(m_system, faces, std::string(name(axis)) + "-momentum equation at face ");
+    m_momentum_solvers[index(axis)].solve(m_system, solution, step_label() + ": " + name(axis) + "-momentum predictor");
+    report.linear_iterations += m_momentum_solvers[index(axis)].last_iterations();
+    report.momentum_solve_seconds += seconds_since(phase_start);
+    phase_start = std::chrono::steady_clock::now();
+    for (int row = 0; row < faces.n_rows(); ++row) velocity(faces.index_of_row(row)) = solution[row];
+    // The next component's explicit stress reads this one, periodic images and ghosts included.
+    fill_velocity_ghosts(m_state.velocity, m_boundaries);
+    work.correction[index(axis)] =
+        velocity_correction_coefficients(m_state, m_grid, m_settings, axis, faces, work.momentum[index(axis)]);
+  }
+  report.momentum_assembly_seconds += seconds_since(phase_start);
+  return momentum;
+}
+
+MassResidual GasSolver::assemble_pressure_step(const TimeDerivative& derivative, double time_step,
+                                               const MomentumResidual& momentum, OuterIterationWork& work,
+                                               FlowStepReport& report) {
+  const auto phase_start = std::chrono::steady_clock::now();
+  compute_mass_fluxes(m_state, m_grid, m_boundaries);
+  const MassResidual mass = assemble_pressure_correction(m_state, m_grid, m_gas, m_settings, m_numbering,
+                                                         work.correction, derivative, time_step, m_system);
+  report.mass_residual = normalised_mass_residual(mass, time_step);
+  report.momentum_residual = momentum.scale > 0.0 ? momentum.absolute / momentum.scale : momentum.absolute;
+  FREEBOARD_CHECK(std::isfinite(report.mass_residual) && std::isfinite(report.momentum_residual), SolverError,
+                  step_label() << ": the gas solution became NaN or infinite in outer iteration "
+                               << report.outer_iterations << " (mass imbalance " << mass.largest << " kg/s in cell "
+                               << index_text(mass.largest_cell) << ")");
+  report.pressure_assembly_seconds += seconds_since(phase_start);
+  return mass;
+}
+
+void GasSolver::correct_pressure(OuterIterationWork& work, FlowStepReport& report) {
+  const auto phase_start = std::chrono::steady_clock::now();
+  work.solution.setZero(m_numbering.cells.n_rows());
+  check_finite(m_system, m_numbering.cells, "pressure correction at cell ");
+  m_pressure_solver.solve(m_system, work.solution, step_label() + ": pressure correction",
+                          m_settings.freeze_pressure_matrix && report.outer_iterations > 1);
+  report.linear_iterations += m_pressure_solver.last_iterations();
+  report.pressure_solve_seconds += seconds_since(phase_start);
+  apply_pressure_correction(m_state, m_grid, m_boundaries, m_gas, m_settings, m_numbering, work.correction,
+                            work.solution);
 }
 
 void GasSolver::check_health(FlowStepReport& report, double time_step) const {

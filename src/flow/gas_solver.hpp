@@ -21,6 +21,9 @@
 
 namespace freeboard::flow {
 
+struct MomentumContext;
+struct MomentumResidual;
+
 struct FlowStepReport {
   int outer_iterations = 0;
   double mass_residual = 0.0;        // normalised, of the last predictor (what convergence tested)
@@ -63,6 +66,15 @@ class GasSolver {
   std::string step_label() const;
   // Throws SolverError naming the first row of `system` with a NaN or infinite entry.
   void check_finite(const LinearSystem& system, const UnknownNumbering& numbering, const std::string& what) const;
+
+  // The steps of `step`; OuterIterationWork holds the coefficients and the solution vector they share.
+  struct OuterIterationWork;
+  void advance_time_levels(const CellField& void_fraction, double new_time);
+  MomentumResidual predict_momentum(const MomentumContext& context, OuterIterationWork& work, FlowStepReport& report);
+  MassResidual assemble_pressure_step(const TimeDerivative& derivative, double time_step,
+                                      const MomentumResidual& momentum, OuterIterationWork& work,
+                                      FlowStepReport& report);
+  void correct_pressure(OuterIterationWork& work, FlowStepReport& report);
 
   StaggeredGrid m_grid;
   GasProperties m_gas;
