@@ -19,6 +19,21 @@ EruptionAnalysis::EruptionAnalysis(const EruptionSettings& settings, double part
 void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowState& gas, const CellField& tracer,
                                  const std::vector<double>& particle_velocity) {
   const double time = gas.time;
+  check_frame(grid, time);
+  // 1. The surface, its velocity and the flux through the sampling line.
+  const std::vector<double> surface = record_frame(grid, gas, tracer, particle_velocity);
+  // 2. Pocket tests after t_e, up to the cap of tau_2.
+  test_pockets(grid, tracer, time);
+  // 3. Windows that have closed.
+  for (OpenEruption& eruption : m_open)
+    if (time >= eruption.cap_time) close_eruption(eruption, true);
+  std::erase_if(m_open, [&](const OpenEruption& eruption) { return time >= eruption.cap_time; });
+  // 4. Bubbles, their domes and their eruptions.
+  find_eruptions(grid, gas, tracer, surface);
+  drop_old_frames();
+}
+
+void EruptionAnalysis::check_frame(const StaggeredGrid& grid, double time) {
   if (m_n_frames == 0) {
     m_grid = grid;
     // The largest bubble the domain can hold, rising at the floor velocity, sets how far back a window reaches.
@@ -30,17 +45,20 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
   FREEBOARD_CHECK(m_history.empty() || time > m_history.back().time, CaseError,
                   "eruptions: the frame at t = " << time << " s does not come after the frame at t = "
                                                  << m_history.back().time << " s");
+}
 
-  // 1. The surface and its velocity.
+std::vector<double> EruptionAnalysis::record_frame(const StaggeredGrid& grid, const flow::FlowState& gas,
+                                                   const CellField& tracer,
+                                                   const std::vector<double>& particle_velocity) {
+  const double time = gas.time;
   const std::vector<double> surface = bed_surface_heights(grid, gas.void_fraction, 1.0 - m_settings.surface_solids_fraction);
   std::vector<double> surface_velocities(surface.size(), 0.0);
   if (!m_history.empty()) {
     const double interval = time - m_history.back().time;
     for (std::size_t i = 0; i < surface.size(); ++i) surface_velocities[i] = (surface[i] - m_previous_surface[i]) / interval;
   }
-  // 2. The solids a dome shell can be made of, and the flux through the sampling line, which moves
-  //    with the surface's solids where the frame has their velocity (dome_shell.hpp) and at dy_s/dt
-  //    elsewhere.
+  // The solids a dome shell can be made of, and the flux through the sampling line, which moves with
+  // the surface's solids where the frame has their velocity (dome_shell.hpp) and at dy_s/dt elsewhere.
   std::optional<SolidsColumns> solids;
   std::vector<double> line_velocities = surface_velocities;
   if (!particle_velocity.empty()) {
@@ -55,20 +73,21 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
                        std::move(solids)});
   m_previous_surface = surface;
   ++m_n_frames;
+  return surface;
+}
 
-  // 3. Pocket tests after t_e, up to the cap of tau_2.
+void EruptionAnalysis::test_pockets(const StaggeredGrid& grid, const CellField& tracer, double time) {
   for (OpenEruption& eruption : m_open) {
     const EruptionEvent& event = eruption.event;
     if (time <= event.eruption_time || time > eruption.cap_time) continue;
     const PocketFrame dome{event.apex_x, event.apex_height, event.half_width};
     eruption.pockets.emplace_back(time, has_tracer_pocket(grid, tracer, event.tracer_threshold, dome, m_settings));
   }
-  // 4. Windows that have closed.
-  for (OpenEruption& eruption : m_open)
-    if (time >= eruption.cap_time) close_eruption(eruption, true);
-  std::erase_if(m_open, [&](const OpenEruption& eruption) { return time >= eruption.cap_time; });
+}
 
-  // 5. Bubbles, their domes and their eruptions.
+void EruptionAnalysis::find_eruptions(const StaggeredGrid& grid, const flow::FlowState& gas, const CellField& tracer,
+                                      const std::vector<double>& surface) {
+  const double time = gas.time;
   const std::vector<CellRegion> regions = connected_regions(grid, gas.void_fraction, m_settings.void_threshold);
   const std::vector<int> labels = region_labels(grid, regions);
   std::vector<const CellRegion*> closed;
@@ -101,7 +120,6 @@ void EruptionAnalysis::add_frame(const StaggeredGrid& grid, const flow::FlowStat
     current.push_back(std::move(bubble));
   }
   m_previous_bubbles = std::move(current);
-  drop_old_frames();
 }
 
 void EruptionAnalysis::consider_eruption(const ClosedBubble& bubble, EruptionCause cause, double time) {
@@ -156,36 +174,16 @@ void EruptionAnalysis::open_eruption(const ClosedBubble& bubble, EruptionCause c
 void EruptionAnalysis::close_eruption(OpenEruption& eruption, bool is_complete) {
   EruptionEvent& event = eruption.event;
   const double eruption_time = event.eruption_time, start = eruption_time - event.pre_window;
-  const double outer = m_settings.side_band_outer;
-  const int nx = m_grid.n_cells[0];
-  // The xi-interval of each column and its length inside [-X, X], the weight of its flux in the totals.
-  const double column_width = m_grid.spacing[0], x_origin = m_grid.origin[0];
-  const std::size_t n_columns = m_grid.n_cells[0];
-  std::vector<double> xi_low(n_columns), xi_high(n_columns), weight(n_columns);
-  for (int i = 0; i < nx; ++i) {
-    xi_low[std::size_t(i)] = (x_origin + i * column_width - event.apex_x) / event.half_width;
-    xi_high[std::size_t(i)] = (x_origin + (i + 1) * column_width - event.apex_x) / event.half_width;
-    weight[std::size_t(i)] = std::max(0.0, std::min(outer, xi_high[std::size_t(i)]) - std::max(-outer, xi_low[std::size_t(i)]));
-  }
-  // Each frame's flux is held until the next frame; the last frame seen has no interval yet.
-  struct Interval {
-    std::size_t frame;
-    double from, to, rate;
-  };
-  std::vector<Interval> intervals;
+  // 1. The xi-interval of each column and its weight in the totals.
+  const ColumnSpans columns = column_spans(event);
+  // 2. The release rate over each frame interval of the window, and the total release.
+  const std::vector<ReleaseInterval> intervals = release_intervals(columns, start, eruption.cap_time);
   double total = 0.0;
-  for (std::size_t k = 0; k + 1 < m_history.size(); ++k) {
-    const double from = std::max(m_history[k].time, start), to = std::min(m_history[k + 1].time, eruption.cap_time);
-    if (!(to > from)) continue;
-    double rate = 0.0;
-    for (int i = 0; i < nx; ++i) rate += m_history[k].upward_fluxes[std::size_t(i)] * weight[std::size_t(i)];
-    intervals.push_back({k, from, to, rate});
-    total += rate * (to - from);
-  }
-  // tau_2: the end of the first interval after t_e by which the release fraction has crossed.
+  for (const ReleaseInterval& interval : intervals) total += interval.rate * (interval.to - interval.from);
+  // 3. tau_2: the end of the first interval after t_e by which the release fraction has crossed.
   double window_end = intervals.empty() ? eruption_time : std::max(eruption_time, intervals.back().to);
   double crossed = 0.0;
-  for (const Interval& interval : intervals) {
+  for (const ReleaseInterval& interval : intervals) {
     crossed += interval.rate * (interval.to - interval.from);
     if (interval.to > eruption_time && total > 0.0 && crossed >= m_settings.release_fraction * total) {
       window_end = interval.to;
@@ -197,12 +195,59 @@ void EruptionAnalysis::close_eruption(OpenEruption& eruption, bool is_complete) 
   // they began inside tau_1 (a run resumed on another machine without its earlier frames,
   // io/compact_checkpoint.hpp), which would leave F_pre and the profile before t_e short.
   event.is_window_complete = is_complete && start >= m_first_frame_time;
+  // 4. q before and after t_e per column, and the frame of the largest release rate.
+  const ReleaseInterval* peak = release_profile(intervals, columns, eruption_time, window_end, event.profile);
+  // 5. The dome's kinematics and the features that classify the release.
+  DomeKinematics kinematics;
+  if (peak) kinematics.apex_velocity_at_peak_release = apex_velocity_at(m_history[peak->frame], eruption);
+  for (const auto& [time, has_pocket] : eruption.pockets)
+    if (time <= window_end && has_pocket) kinematics.has_pocket = true;
+  event.features = release_features(event.profile, kinematics, m_settings);
+  event.release_class = classify_release(event.features, m_settings);
+  m_events.push_back(event);
+}
 
-  // q before and after t_e per column, and the frame of the largest release rate.
-  std::vector<ReleaseSegment> segments(n_columns);
-  for (int i = 0; i < nx; ++i) segments[std::size_t(i)] = {xi_low[std::size_t(i)], xi_high[std::size_t(i)], 0.0, 0.0};
-  const Interval* peak = nullptr;
-  for (const Interval& interval : intervals) {
+EruptionAnalysis::ColumnSpans EruptionAnalysis::column_spans(const EruptionEvent& event) const {
+  const double outer = m_settings.side_band_outer;
+  const int nx = m_grid.n_cells[0];
+  const double column_width = m_grid.spacing[0], x_origin = m_grid.origin[0];
+  const std::size_t n_columns = m_grid.n_cells[0];
+  ColumnSpans columns{std::vector<double>(n_columns), std::vector<double>(n_columns), std::vector<double>(n_columns)};
+  for (int i = 0; i < nx; ++i) {
+    const std::size_t c = std::size_t(i);
+    columns.xi_low[c] = (x_origin + i * column_width - event.apex_x) / event.half_width;
+    columns.xi_high[c] = (x_origin + (i + 1) * column_width - event.apex_x) / event.half_width;
+    columns.weight[c] = std::max(0.0, std::min(outer, columns.xi_high[c]) - std::max(-outer, columns.xi_low[c]));
+  }
+  return columns;
+}
+
+std::vector<EruptionAnalysis::ReleaseInterval> EruptionAnalysis::release_intervals(const ColumnSpans& columns,
+                                                                                   double start,
+                                                                                   double cap_time) const {
+  // Each frame's flux is held until the next frame; the last frame seen has no interval yet.
+  const int nx = m_grid.n_cells[0];
+  std::vector<ReleaseInterval> intervals;
+  for (std::size_t k = 0; k + 1 < m_history.size(); ++k) {
+    const double from = std::max(m_history[k].time, start), to = std::min(m_history[k + 1].time, cap_time);
+    if (!(to > from)) continue;
+    double rate = 0.0;
+    for (int i = 0; i < nx; ++i) rate += m_history[k].upward_fluxes[std::size_t(i)] * columns.weight[std::size_t(i)];
+    intervals.push_back({k, from, to, rate});
+  }
+  return intervals;
+}
+
+const EruptionAnalysis::ReleaseInterval* EruptionAnalysis::release_profile(const std::vector<ReleaseInterval>& intervals,
+                                                                           const ColumnSpans& columns,
+                                                                           double eruption_time, double window_end,
+                                                                           ReleaseProfile& profile) const {
+  const int nx = m_grid.n_cells[0];
+  std::vector<ReleaseSegment> segments(columns.weight.size());
+  for (int i = 0; i < nx; ++i)
+    segments[std::size_t(i)] = {columns.xi_low[std::size_t(i)], columns.xi_high[std::size_t(i)], 0.0, 0.0};
+  const ReleaseInterval* peak = nullptr;
+  for (const ReleaseInterval& interval : intervals) {
     if (interval.from >= window_end) break;
     const std::vector<double>& fluxes = m_history[interval.frame].upward_fluxes;
     for (int i = 0; i < nx; ++i) {
@@ -211,29 +256,24 @@ void EruptionAnalysis::close_eruption(OpenEruption& eruption, bool is_complete) 
     }
     if (!peak || interval.rate > peak->rate) peak = &interval;
   }
-  event.profile.segments = std::move(segments);
-  DomeKinematics kinematics;
-  if (peak) {
-    const FrameRecord& frame = m_history[peak->frame];
-    event.peak_release_time = frame.time;
-    if (frame.solids) {
-      kinematics.apex_velocity_at_peak_release = shell_vertical_velocity(m_grid, *frame.solids, eruption.shell);
-      event.apex_velocity_source = ApexVelocitySource::dome_particles;
-      if (std::isnan(kinematics.apex_velocity_at_peak_release)) {
-        kinematics.apex_velocity_at_peak_release =
-            shell_surface_velocity(m_grid, *frame.solids, eruption.shell, frame.surface_heights);
-        event.apex_velocity_source = ApexVelocitySource::surface_particles;
-      }
-    } else {
-      kinematics.apex_velocity_at_peak_release = frame.surface_velocities[std::size_t(eruption.apex_column)];
-      event.apex_velocity_source = ApexVelocitySource::surface_rate;
-    }
+  profile.segments = std::move(segments);
+  return peak;
+}
+
+double EruptionAnalysis::apex_velocity_at(const FrameRecord& frame, OpenEruption& eruption) const {
+  EruptionEvent& event = eruption.event;
+  event.peak_release_time = frame.time;
+  if (!frame.solids) {
+    event.apex_velocity_source = ApexVelocitySource::surface_rate;
+    return frame.surface_velocities[std::size_t(eruption.apex_column)];
   }
-  for (const auto& [time, has_pocket] : eruption.pockets)
-    if (time <= window_end && has_pocket) kinematics.has_pocket = true;
-  event.features = release_features(event.profile, kinematics, m_settings);
-  event.release_class = classify_release(event.features, m_settings);
-  m_events.push_back(event);
+  const double dome_velocity = shell_vertical_velocity(m_grid, *frame.solids, eruption.shell);
+  if (!std::isnan(dome_velocity)) {
+    event.apex_velocity_source = ApexVelocitySource::dome_particles;
+    return dome_velocity;
+  }
+  event.apex_velocity_source = ApexVelocitySource::surface_particles;
+  return shell_surface_velocity(m_grid, *frame.solids, eruption.shell, frame.surface_heights);
 }
 
 void EruptionAnalysis::finish() {

@@ -114,7 +114,34 @@ class EruptionAnalysis {
   // same dome that flickered shut and open again. `closed` and `track_ids` are the frame's bubbles.
   void mark_reclosings(const std::vector<const CellRegion*>& closed, const std::vector<int>& track_ids, double time);
   void open_eruption(const ClosedBubble& bubble, EruptionCause cause, double time);
+  // The frame release over one interval between frames, clipped to the window.
+  struct ReleaseInterval {
+    std::size_t frame;   // the frame whose flux holds over the interval
+    double from, to;     // [s]
+    double rate;         // sum over columns of f_i x weight_i
+  };
+  // Per column: its xi-interval and its length inside [-X, X], the weight of its flux in the totals.
+  struct ColumnSpans {
+    std::vector<double> xi_low, xi_high, weight;
+  };
+
+  // The steps of add_frame: the grid and time checks, the frame record (returns the surface heights
+  // y_s per column [m]), the pocket tests of open windows and the eruptions of this frame's bubbles.
+  void check_frame(const StaggeredGrid& grid, double time);
+  std::vector<double> record_frame(const StaggeredGrid& grid, const flow::FlowState& gas, const CellField& tracer,
+                                   const std::vector<double>& particle_velocity);
+  void test_pockets(const StaggeredGrid& grid, const CellField& tracer, double time);
+  void find_eruptions(const StaggeredGrid& grid, const flow::FlowState& gas, const CellField& tracer,
+                      const std::vector<double>& surface);
   void close_eruption(OpenEruption& eruption, bool is_complete);
+  // The steps of close_eruption. release_intervals lists the frame intervals inside [start, cap_time];
+  // release_profile fills `profile` up to `window_end` and returns the interval of the largest rate
+  // (null when none); apex_velocity_at [m/s] records the peak's time and the velocity's source.
+  ColumnSpans column_spans(const EruptionEvent& event) const;
+  std::vector<ReleaseInterval> release_intervals(const ColumnSpans& columns, double start, double cap_time) const;
+  const ReleaseInterval* release_profile(const std::vector<ReleaseInterval>& intervals, const ColumnSpans& columns,
+                                         double eruption_time, double window_end, ReleaseProfile& profile) const;
+  double apex_velocity_at(const FrameRecord& frame, OpenEruption& eruption) const;
   void drop_old_frames();
 
   EruptionSettings m_settings;
