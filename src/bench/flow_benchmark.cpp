@@ -70,19 +70,20 @@ void set_interphase(flow::InterphaseMomentum& interphase, const CellField& void_
   }
 }
 
-}  // namespace
+// Throws CaseError naming `flag` unless `value` is empty or one of `allowed`.
+void check_choice(const std::string& flag, const std::string& value, std::initializer_list<const char*> allowed) {
+  bool is_allowed = value.empty();
+  std::string list;
+  for (const char* choice : allowed) {
+    is_allowed = is_allowed || value == choice;
+    list += std::string(list.empty() ? "'" : ", '") + choice + "'";
+  }
+  FREEBOARD_CHECK(is_allowed, CaseError, "command line: " << flag << " = '" << value << "': must be one of " << list);
+}
 
-int run_flow_benchmark(const FlowBenchmarkOptions& options) {
+// The FlowSettings defaults with the choices of the command line.
+flow::FlowSettings settings_from(const FlowBenchmarkOptions& options) {
   flow::FlowSettings settings;
-  auto check_choice = [](const std::string& flag, const std::string& value, std::initializer_list<const char*> allowed) {
-    bool is_allowed = value.empty();
-    std::string list;
-    for (const char* choice : allowed) {
-      is_allowed = is_allowed || value == choice;
-      list += std::string(list.empty() ? "'" : ", '") + choice + "'";
-    }
-    FREEBOARD_CHECK(is_allowed, CaseError, "command line: " << flag << " = '" << value << "': must be one of " << list);
-  };
   check_choice("--linear-solver", options.linear_solver, {"automatic", "direct", "iterative"});
   check_choice("--coupling", options.coupling, {"simple", "simplec"});
   check_choice("--freeze-pressure-matrix", options.freeze_pressure_matrix, {"on", "off"});
@@ -94,30 +95,16 @@ int run_flow_benchmark(const FlowBenchmarkOptions& options) {
   if (!options.freeze_pressure_matrix.empty()) settings.freeze_pressure_matrix = options.freeze_pressure_matrix == "on";
   if (options.velocity_relaxation > 0.0) settings.velocity_relaxation = options.velocity_relaxation;
   if (options.pressure_relaxation > 0.0) settings.pressure_relaxation = options.pressure_relaxation;
-  const StaggeredGrid grid = StaggeredGrid::box({61, 148, 1}, Vec3{{width, height, depth}});
-  const flow::GasProperties gas;
-  const flow::BoundarySet boundaries = reference_boundaries();
-  const Vec3 gravity{{0.0, -9.81, 0.0}};
-  flow::GasSolver solver(grid, gas, boundaries, settings, gravity);
-  solver.initialise(flow::hydrostatic_pressure(grid, gas, boundaries, gravity, 101325.0),
-                    bed_void_fraction_at(grid, 0.0));
-  flow::InterphaseMomentum interphase(grid);
+  return settings;
+}
 
+// Wall times [s], iterations summed and the largest Courant number and residual over the timed steps.
+struct FlowTotals {
   double total = 0.0, momentum_assembly = 0.0, momentum_solve = 0.0, pressure_assembly = 0.0, pressure_solve = 0.0;
   double iterations = 0.0, linear_iterations = 0.0, courant = 0.0, mass_residual = 0.0;
   int most_iterations = 0;
-  const std::int64_t n_steps = warm_up_steps + options.steps;
-  for (std::int64_t step = 1; step <= n_steps; ++step) {
-    const CellField void_fraction = bed_void_fraction_at(grid, step * time_step);
-    set_interphase(interphase, void_fraction, grid, gas);
-    const flow::FlowStepReport report = solver.step(time_step, void_fraction, interphase);
-    if (step <= warm_up_steps) continue;
-    if (options.log_steps)
-      std::printf("flow_step=%lld time_s=%.6g outer_iterations=%d mass_residual=%.3g momentum_residual=%.3g "
-                  "final_mass_residual=%.3g courant=%.3f ms=%.3f\n",
-                  static_cast<long long>(step), step * time_step, report.outer_iterations, report.mass_residual,
-                  report.momentum_residual, report.final_mass_residual, report.courant_number,
-                  1e3 * report.total_seconds);
+
+  void add(const flow::FlowStepReport& report) {
     total += report.total_seconds;
     momentum_assembly += report.momentum_assembly_seconds;
     momentum_solve += report.momentum_solve_seconds;
@@ -128,28 +115,69 @@ int run_flow_benchmark(const FlowBenchmarkOptions& options) {
     most_iterations = std::max(most_iterations, report.outer_iterations);
     courant = std::max(courant, report.courant_number);
     mass_residual = std::max(mass_residual, report.final_mass_residual);
-    if (!options.quiet && step % 50 == 0)
-      std::fprintf(stderr, "bench flow: step %lld, %d outer iterations, %.2f ms\n", static_cast<long long>(step),
-                   report.outer_iterations, 1e3 * report.total_seconds);
   }
-  const double n = double(options.steps);
+};
+
+void print_step(std::int64_t step, const flow::FlowStepReport& report) {
+  std::printf("flow_step=%lld time_s=%.6g outer_iterations=%d mass_residual=%.3g momentum_residual=%.3g "
+              "final_mass_residual=%.3g courant=%.3f ms=%.3f\n",
+              static_cast<long long>(step), step * time_step, report.outer_iterations, report.mass_residual,
+              report.momentum_residual, report.final_mass_residual, report.courant_number, 1e3 * report.total_seconds);
+}
+
+// The key=value record: the build, the problem, the settings and the per-step averages.
+void print_record(const StaggeredGrid& grid, const flow::FlowSettings& settings, std::int64_t n_steps,
+                  const FlowTotals& totals) {
+  const double n = double(n_steps);
   std::printf("benchmark=flow\ngit_hash=%s\nbuild_flags=%s\n", build_info().git_hash.c_str(),
               build_info().build_flags.c_str());
   const char* solver_names[] = {"automatic", "direct", "iterative"};
   std::printf("cells=%ld\ngrid=61x148x1\nsteps=%lld\ntime_step_s=%.4g\nlinear_solver=%s\ncoupling=%s\n",
-              grid.n_cells_total(), static_cast<long long>(options.steps), time_step,
+              grid.n_cells_total(), static_cast<long long>(n_steps), time_step,
               solver_names[static_cast<int>(settings.linear_solver)],
               settings.coupling == flow::PressureCoupling::simple ? "simple" : "simplec");
   std::printf("velocity_relaxation=%.3g\npressure_relaxation=%.3g\nfreeze_pressure_matrix=%d\n",
               settings.velocity_relaxation, settings.pressure_relaxation, int(settings.freeze_pressure_matrix));
-  std::printf("ms_per_step=%.3f\nouter_iterations_per_step=%.2f\nmost_outer_iterations=%d\n", 1e3 * total / n,
-              iterations / n, most_iterations);
-  std::printf("linear_iterations_per_step=%.1f\n", linear_iterations / n);
+  std::printf("ms_per_step=%.3f\nouter_iterations_per_step=%.2f\nmost_outer_iterations=%d\n", 1e3 * totals.total / n,
+              totals.iterations / n, totals.most_iterations);
+  std::printf("linear_iterations_per_step=%.1f\n", totals.linear_iterations / n);
   std::printf("ms_momentum_assembly=%.3f\nms_momentum_solve=%.3f\nms_pressure_assembly=%.3f\nms_pressure_solve=%.3f\n",
-              1e3 * momentum_assembly / n, 1e3 * momentum_solve / n, 1e3 * pressure_assembly / n,
-              1e3 * pressure_solve / n);
+              1e3 * totals.momentum_assembly / n, 1e3 * totals.momentum_solve / n, 1e3 * totals.pressure_assembly / n,
+              1e3 * totals.pressure_solve / n);
   std::printf("mass_tolerance=%.3g\nlargest_final_mass_residual=%.3g\nlargest_courant=%.3f\n", settings.mass_tolerance,
-              mass_residual, courant);
+              totals.mass_residual, totals.courant);
+}
+
+}  // namespace
+
+int run_flow_benchmark(const FlowBenchmarkOptions& options) {
+  // 1. The settings, the reference bed's grid and boundaries, and the gas at hydrostatic rest.
+  const flow::FlowSettings settings = settings_from(options);
+  const StaggeredGrid grid = StaggeredGrid::box({61, 148, 1}, Vec3{{width, height, depth}});
+  const flow::GasProperties gas;
+  const flow::BoundarySet boundaries = reference_boundaries();
+  const Vec3 gravity{{0.0, -9.81, 0.0}};
+  flow::GasSolver solver(grid, gas, boundaries, settings, gravity);
+  solver.initialise(flow::hydrostatic_pressure(grid, gas, boundaries, gravity, 101325.0),
+                    bed_void_fraction_at(grid, 0.0));
+  flow::InterphaseMomentum interphase(grid);
+
+  // 2. The warm-up steps, then the timed ones.
+  FlowTotals totals;
+  const std::int64_t n_steps = warm_up_steps + options.steps;
+  for (std::int64_t step = 1; step <= n_steps; ++step) {
+    const CellField void_fraction = bed_void_fraction_at(grid, step * time_step);
+    set_interphase(interphase, void_fraction, grid, gas);
+    const flow::FlowStepReport report = solver.step(time_step, void_fraction, interphase);
+    if (step <= warm_up_steps) continue;
+    if (options.log_steps) print_step(step, report);
+    totals.add(report);
+    if (!options.quiet && step % 50 == 0)
+      std::fprintf(stderr, "bench flow: step %lld, %d outer iterations, %.2f ms\n", static_cast<long long>(step),
+                   report.outer_iterations, 1e3 * report.total_seconds);
+  }
+  // 3. The record.
+  print_record(grid, settings, options.steps, totals);
   return 0;
 }
 
