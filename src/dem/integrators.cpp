@@ -14,6 +14,13 @@ Vec3 acceleration(const Particles& particles, std::size_t i, const Vec3& gravity
   return (1.0 / particles.mass[i]) * particles.force[i] + gravity;
 }
 
+// The velocity Verlet half kick of particle i: v += (dt/2) a, omega += (dt/2) alpha.
+void half_kick(Particles& particles, std::size_t i, const Vec3& gravity, double time_step) {
+  const double half = 0.5 * time_step;
+  particles.velocity[i] += half * acceleration(particles, i, gravity);
+  particles.angular_velocity[i] += half * angular_acceleration(particles, i);
+}
+
 }  // namespace
 
 void advance_adams_bashforth(Particles& particles, const Vec3& gravity, double time_step) {
@@ -86,24 +93,18 @@ void heun_correct(Particles& particles, const Vec3& gravity, double time_step) {
 }
 
 void velocity_verlet_kick_drift(Particles& particles, const Vec3& gravity, double time_step) {
-  const double half = 0.5 * time_step;
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    particles.velocity[i] += half * acceleration(particles, i, gravity);
-    particles.angular_velocity[i] += half * angular_acceleration(particles, i);
+    half_kick(particles, i, gravity, time_step);
     particles.position[i] += time_step * particles.velocity[i];
   }
 }
 
 void velocity_verlet_kick(Particles& particles, const Vec3& gravity, double time_step) {
-  const double half = 0.5 * time_step;
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    particles.velocity[i] += half * acceleration(particles, i, gravity);
-    particles.angular_velocity[i] += half * angular_acceleration(particles, i);
-  }
+  for (std::size_t i = 0; i < n; ++i) half_kick(particles, i, gravity, time_step);
 }
 
 }  // namespace freeboard::dem
