@@ -31,37 +31,33 @@ void TracerRates::store_rate(int tracer, double* rate) const {
 }
 
 void TracerRates::advection(double tau, const double* state, double* rate) {
-  advection_and_maybe_diffusion(tau, state, rate, false);
+  add_rates(tau, state, rate, true, std::nullopt);
 }
 
 void TracerRates::diffusion(double tau, const double* state, double* rate, DiffusionPart part) {
-  load_density(tau);
-  for (int tracer = 0; tracer < m_layout.n_tracers; ++tracer) {
-    load_mass_fraction(tracer, state);
-    const double diffused_in = add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density, m_mass_fraction,
-                                                  m_fixed_sides[tracer], part, m_rate);
-    store_rate(tracer, rate);
-    rate[m_layout.injected_entry(tracer)] = diffused_in;
-    rate[m_layout.outflow_entry(tracer)] = 0.0;
-  }
+  add_rates(tau, state, rate, false, part);
 }
 
 void TracerRates::total(double tau, const double* state, double* rate) {
-  advection_and_maybe_diffusion(tau, state, rate, true);
+  add_rates(tau, state, rate, true, DiffusionPart::full);
 }
 
-void TracerRates::advection_and_maybe_diffusion(double tau, const double* state, double* rate, bool with_diffusion) {
+void TracerRates::add_rates(double tau, const double* state, double* rate, bool with_advection,
+                            std::optional<DiffusionPart> diffusion) {
   load_density(tau);
   for (int tracer = 0; tracer < m_layout.n_tracers; ++tracer) {
     load_mass_fraction(tracer, state);
-    fill_mass_fraction_ghosts(m_topology, *m_inputs.mass_flux, (*m_inputs.inflow_mass_fraction)[tracer], m_mass_fraction);
-    const BoundaryFlow boundary = add_advection_rate(m_topology, m_limiter, *m_inputs.mass_flux, m_mass_fraction, m_rate);
-    const double diffused_in =
-        with_diffusion ? add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density, m_mass_fraction,
-                                            m_fixed_sides[tracer], DiffusionPart::full, m_rate)
-                       : 0.0;
+    BoundaryFlow boundary;
+    if (with_advection) {
+      fill_mass_fraction_ghosts(m_topology, *m_inputs.mass_flux, (*m_inputs.inflow_mass_fraction)[tracer], m_mass_fraction);
+      boundary = add_advection_rate(m_topology, m_limiter, *m_inputs.mass_flux, m_mass_fraction, m_rate);
+    }
+    const double diffused_in = diffusion ? add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density,
+                                                              m_mass_fraction, m_fixed_sides[tracer], *diffusion, m_rate)
+                                         : 0.0;
     store_rate(tracer, rate);
-    rate[m_layout.injected_entry(tracer)] = boundary.inflow + diffused_in;
+    // Without advection the diffused mass alone, so that its sign of zero is kept.
+    rate[m_layout.injected_entry(tracer)] = with_advection ? boundary.inflow + diffused_in : diffused_in;
     rate[m_layout.outflow_entry(tracer)] = boundary.outflow;
   }
 }

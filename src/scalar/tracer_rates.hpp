@@ -13,6 +13,7 @@
 // must outlive the calls. No time stepping here (tracer_integrator).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,8 +66,10 @@ class TracerRates {
   void mass_fraction_range(double tau, const double* state, double& smallest, double& largest);
 
  private:
-  // The advective rate and boundary flows, plus the diffusive rate when `with_diffusion`.
-  void advection_and_maybe_diffusion(double tau, const double* state, double* rate, bool with_diffusion);
+  // The advective rate and boundary flows when `with_advection`, plus the given part of the diffusive
+  // rate when `diffusion` has one.
+  void add_rates(double tau, const double* state, double* rate, bool with_advection,
+                 std::optional<DiffusionPart> diffusion);
   void load_density(double tau);
   void load_mass_fraction(int tracer, const double* state);
   void store_rate(int tracer, double* rate) const;
