@@ -13,16 +13,12 @@
 // frames (`analyse eruptions`).
 #pragma once
 
-#include <filesystem>
-#include <string>
-#include <vector>
+#include "analyse/table_pooling.hpp"
 
 namespace freeboard::analyse {
 
-struct EruptionPoolOptions {
-  std::filesystem::path output_directory;
-  std::vector<std::filesystem::path> tables;   // eruptions.csv files, all with the same columns
-  double from_time = 0.0;                      // T [s], >= 0
+// The tables are eruptions.csv files.
+struct EruptionPoolOptions : PoolOptions {
   double interstitial_minimum_fluidisation_velocity = 0.0;   // u_i [m/s] for alpha; 0: unknown
 };
 

@@ -14,6 +14,13 @@
 
 namespace freeboard::analyse {
 
+// What every pool command takes: OUT, the tables and T.
+struct PoolOptions {
+  std::filesystem::path output_directory;
+  std::vector<std::filesystem::path> tables;   // all with the same columns
+  double from_time = 0.0;                      // T [s], >= 0
+};
+
 // What a table's reader makes of one row, for the selection.
 struct PoolingRow {
   bool is_window_complete = false;

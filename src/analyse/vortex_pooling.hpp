@@ -21,11 +21,8 @@
 
 namespace freeboard::analyse {
 
-struct VortexPoolOptions {
-  std::filesystem::path output_directory;
-  std::vector<std::filesystem::path> tables;   // eruption_vortices.csv files, all with the same columns
-  double from_time = 0.0;                      // T [s], >= 0
-};
+// The tables are eruption_vortices.csv files.
+using VortexPoolOptions = PoolOptions;
 
 // The statistics of the kept rows.
 struct VortexPool {
