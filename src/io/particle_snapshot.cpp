@@ -40,6 +40,14 @@ void check_length(std::size_t length, std::size_t count, const Group& group, con
                   "HDF5 dataset " << group.describe(name) << " has " << length << " rows, expected count = " << count);
 }
 
+// Dataset `name` below `group` read by `read`; throws IoError unless it has `count` rows.
+template <class Read>
+auto read_rows_of(const Group& group, const std::string& name, std::size_t count, Read read) {
+  auto values = read(group, name);
+  check_length(values.size(), count, group, name);
+  return values;
+}
+
 }  // namespace
 
 void write_particle_snapshot(const std::filesystem::path& path, const dem::Particles& particles, double time,
@@ -80,19 +88,13 @@ ParticleSnapshot read_particle_snapshot(const std::filesystem::path& path) {
   FREEBOARD_CHECK(count >= 0, IoError, "HDF5 " << group.describe() << " has count = " << count << " < 0");
 
   dem::Particles& particles = snapshot.particles;
-  particles.id = read_uint32_dataset(group, "id");
-  particles.species = read_uint16_dataset(group, "species");
-  particles.radius = read_double_dataset(group, "radius");
-  particles.position = read_vec3_dataset(group, "position");
-  particles.velocity = read_vec3_dataset(group, "velocity");
-  particles.angular_velocity = read_vec3_dataset(group, "angular_velocity");
   const std::size_t n = std::size_t(count);
-  check_length(particles.id.size(), n, group, "id");
-  check_length(particles.species.size(), n, group, "species");
-  check_length(particles.radius.size(), n, group, "radius");
-  check_length(particles.position.size(), n, group, "position");
-  check_length(particles.velocity.size(), n, group, "velocity");
-  check_length(particles.angular_velocity.size(), n, group, "angular_velocity");
+  particles.id = read_rows_of(group, "id", n, read_uint32_dataset);
+  particles.species = read_rows_of(group, "species", n, read_uint16_dataset);
+  particles.radius = read_rows_of(group, "radius", n, read_double_dataset);
+  particles.position = read_rows_of(group, "position", n, read_vec3_dataset);
+  particles.velocity = read_rows_of(group, "velocity", n, read_vec3_dataset);
+  particles.angular_velocity = read_rows_of(group, "angular_velocity", n, read_vec3_dataset);
   particles.mass.assign(n, 0.0);
   particles.force.assign(n, Vec3{});
   particles.torque.assign(n, Vec3{});
