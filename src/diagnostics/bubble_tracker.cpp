@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "diagnostics/fitted_slope.hpp"
+#include "diagnostics/greedy_matching.hpp"
 
 namespace freeboard::diagnostics {
 
@@ -25,26 +26,12 @@ std::vector<int> BubbleTracker::add_frame(double time, const std::vector<Bubble>
         pairs.emplace_back(distance, t, b);
     }
   }
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<bool> track_taken(m_tracks.size(), false), bubble_taken(bubbles.size(), false);
-  for (const auto& [distance, t, b] : pairs) {
-    if (track_taken[t] || bubble_taken[b]) continue;
-    track_taken[t] = bubble_taken[b] = true;
-    ids[b] = m_tracks[t].id;
-    m_tracks[t].times.push_back(time);
-    m_tracks[t].states.push_back(bubbles[b]);
-  }
-  for (std::size_t t = 0; t < track_taken.size(); ++t)
-    if (!track_taken[t]) m_tracks[t].is_open = false;
-  for (std::size_t b = 0; b < bubbles.size(); ++b) {
-    if (bubble_taken[b]) continue;
-    BubbleTrack track;
-    track.id = int(m_tracks.size());
-    track.times = {time};
-    track.states = {bubbles[b]};
-    ids[b] = track.id;
-    m_tracks.push_back(std::move(track));
-  }
+  const GreedyMatching matching = greedy_matching(std::move(pairs), m_tracks.size(), bubbles.size());
+  continue_tracks(m_tracks, bubbles, matching, time, ids);
+  for (std::size_t t = 0; t < m_tracks.size(); ++t)
+    if (!matching.is_track_matched[t]) m_tracks[t].is_open = false;
+  for (std::size_t b = 0; b < bubbles.size(); ++b)
+    if (!matching.is_object_matched[b]) ids[b] = start_track(m_tracks, time, bubbles[b]);
   return ids;
 }
 

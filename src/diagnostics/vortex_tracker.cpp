@@ -6,6 +6,8 @@
 #include <limits>
 #include <tuple>
 
+#include "diagnostics/greedy_matching.hpp"
+
 namespace freeboard::diagnostics {
 
 namespace {
@@ -42,31 +44,19 @@ std::vector<int> VortexTracker::add_frame(double time, const std::vector<VortexC
       candidates.emplace_back(cost, t, c);
     }
   }
-  std::sort(candidates.begin(), candidates.end());
-  std::vector<bool> track_taken(m_tracks.size(), false), core_taken(cores.size(), false);
-  for (const auto& [cost, t, c] : candidates) {
-    if (track_taken[t] || core_taken[c]) continue;
-    track_taken[t] = core_taken[c] = true;
-    ids[c] = m_tracks[t].id;
-    m_tracks[t].times.push_back(time);
-    m_tracks[t].states.push_back(cores[c]);
-    m_tracks[t].missed_frames = 0;
-  }
-  for (std::size_t t = 0; t < track_taken.size(); ++t) {
+  const GreedyMatching matching = greedy_matching(std::move(candidates), m_tracks.size(), cores.size());
+  continue_tracks(m_tracks, cores, matching, time, ids);
+  for (const auto& [t, c] : matching.pairs) m_tracks[t].missed_frames = 0;
+  for (std::size_t t = 0; t < matching.is_track_matched.size(); ++t) {
     VortexTrack& track = m_tracks[t];
-    if (!track.is_open || track_taken[t]) continue;
+    if (!track.is_open || matching.is_track_matched[t]) continue;
     track.missed_frames += 1;
     if (track.missed_frames > m_parameters.max_missed_frames) track.is_open = false;
   }
   for (std::size_t c = 0; c < cores.size(); ++c) {
-    if (core_taken[c]) continue;
-    VortexTrack track;
-    track.id = int(m_tracks.size());
-    track.sense = cores[c].sense;
-    track.times = {time};
-    track.states = {cores[c]};
-    ids[c] = track.id;
-    m_tracks.push_back(std::move(track));
+    if (matching.is_object_matched[c]) continue;
+    ids[c] = start_track(m_tracks, time, cores[c]);
+    m_tracks.back().sense = cores[c].sense;
   }
   return ids;
 }
