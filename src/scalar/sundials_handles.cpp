@@ -11,6 +11,10 @@ void check_sundials(int code, const char* function) {
   FREEBOARD_CHECK(code >= 0, SolverError, "tracer integrator: SUNDIALS " << function << " returned " << code);
 }
 
+void check_created(bool is_created, const char* create_function) {
+  FREEBOARD_CHECK(is_created, SolverError, "tracer integrator: SUNDIALS " << create_function << " failed");
+}
+
 SundialsContext::SundialsContext() { check_sundials(SUNContext_Create(nullptr, &m_context), "SUNContext_Create"); }
 
 SundialsContext::~SundialsContext() { SUNContext_Free(&m_context); }
@@ -24,7 +28,7 @@ SerialVector::~SerialVector() { N_VDestroy(m_vector); }
 
 ArkodeMemory::ArkodeMemory(void* memory, Module module, const char* create_function)
     : m_memory(memory), m_module(module) {
-  FREEBOARD_CHECK(m_memory != nullptr, SolverError, "tracer integrator: SUNDIALS " << create_function << " failed");
+  check_created(m_memory != nullptr, create_function);
 }
 
 ArkodeMemory::~ArkodeMemory() {
@@ -33,17 +37,5 @@ ArkodeMemory::~ArkodeMemory() {
   else
     ARKStepFree(&m_memory);
 }
-
-LinearSolver::LinearSolver(SUNLinearSolver solver, const char* create_function) : m_solver(solver) {
-  FREEBOARD_CHECK(m_solver != nullptr, SolverError, "tracer integrator: SUNDIALS " << create_function << " failed");
-}
-
-LinearSolver::~LinearSolver() { SUNLinSolFree(m_solver); }
-
-ButcherTable::ButcherTable(ARKodeButcherTable table, const char* create_function) : m_table(table) {
-  FREEBOARD_CHECK(m_table != nullptr, SolverError, "tracer integrator: SUNDIALS " << create_function << " failed");
-}
-
-ButcherTable::~ButcherTable() { ARKodeButcherTable_Free(m_table); }
 
 }  // namespace freeboard::scalar

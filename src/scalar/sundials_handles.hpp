@@ -19,6 +19,8 @@ namespace freeboard::scalar {
 
 // Throws SolverError when `code` < 0 (SUNDIALS failures are negative, warnings positive).
 void check_sundials(int code, const char* function);
+// Throws SolverError naming `create_function` unless `is_created`.
+void check_created(bool is_created, const char* create_function);
 
 class SundialsContext {
  public:
@@ -60,28 +62,24 @@ class ArkodeMemory {
   Module m_module;
 };
 
-class LinearSolver {
+// An owner of one object that `create_function` returned (null when it failed, which throws
+// SolverError naming it), released by `release`.
+template <class Handle, auto release>
+class CreatedObject {
  public:
-  explicit LinearSolver(SUNLinearSolver solver, const char* create_function);
-  ~LinearSolver();
-  LinearSolver(const LinearSolver&) = delete;
-  LinearSolver& operator=(const LinearSolver&) = delete;
-  SUNLinearSolver get() const { return m_solver; }
+  CreatedObject(Handle handle, const char* create_function) : m_handle(handle) {
+    check_created(handle != nullptr, create_function);
+  }
+  ~CreatedObject() { release(m_handle); }
+  CreatedObject(const CreatedObject&) = delete;
+  CreatedObject& operator=(const CreatedObject&) = delete;
+  Handle get() const { return m_handle; }
 
  private:
-  SUNLinearSolver m_solver = nullptr;
+  Handle m_handle;
 };
 
-class ButcherTable {
- public:
-  explicit ButcherTable(ARKodeButcherTable table, const char* create_function);
-  ~ButcherTable();
-  ButcherTable(const ButcherTable&) = delete;
-  ButcherTable& operator=(const ButcherTable&) = delete;
-  ARKodeButcherTable get() const { return m_table; }
-
- private:
-  ARKodeButcherTable m_table = nullptr;
-};
+using LinearSolver = CreatedObject<SUNLinearSolver, SUNLinSolFree>;
+using ButcherTable = CreatedObject<ARKodeButcherTable, ARKodeButcherTable_Free>;
 
 }  // namespace freeboard::scalar
