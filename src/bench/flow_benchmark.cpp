@@ -15,10 +15,10 @@ namespace freeboard::bench {
 namespace {
 
 constexpr double width = 0.2001, height = 0.5328, depth = 0.0096;
-constexpr double minimum_fluidisation_velocity = 0.665;   // superficial [m/s], physics.md 8.1
+constexpr double minimum_fluidisation_velocity = 0.665;   // superficial [m/s], docs/model.md §23
 constexpr double bed_void_fraction = 0.42, bed_height = 0.2, bubble_radius = 0.025, bubble_speed = 0.5;
 constexpr double particle_diameter = 1.2e-3;
-constexpr double time_step = 1e-4;                        // physics.md 6.4
+constexpr double time_step = 1e-4;                        // docs/model.md §18
 constexpr int warm_up_steps = 50;
 
 // The case files' default set (the reference bed's distributor, orifice, outlet and walls), with the
