@@ -6,6 +6,7 @@
 #include "analyse/eruption_pooling.hpp"
 #include "analyse/eruption_snapshot_analysis.hpp"
 #include "analyse/snapshot_analysis.hpp"
+#include "analyse/table_pooling.hpp"
 #include "analyse/vortex_analysis.hpp"
 #include "analyse/vortex_pooling.hpp"
 #include "app/command_line.hpp"
@@ -33,18 +34,10 @@ void add_vortices(CLI::App& analyse, CommandTable& commands, const Invocation& i
   auto options = std::make_shared<analyse::VortexAnalysisOptions>();
   options->command_line = invocation.command_line;
   add_run_directory(*command, options->run_directory);
-  command->add_option("--void-threshold", options->void_threshold, "a cell is gas where eps > X (default 0.95)")
-      ->type_name("X")
-      ->check(fraction_open());
-  command->add_option("--gamma-radius", options->gamma_radius, "the (2N+1)^2 window of Gamma1/Gamma2 (default 3)")
-      ->type_name("N")
-      ->check(integer_in(1, 50));
-  command->add_option("--min-core-cells", options->min_core_cells, "cores of at least N cells (default 9)")
-      ->type_name("N")
-      ->check(integer_in(1, 100000000));
-  command->add_option("--eruptions", options->eruption_table, "an eruptions.csv of 'analyse eruptions' to match")
-      ->type_name("FILE")
-      ->check(existing_file());
+  add_checked_option(*command, "--void-threshold", options->void_threshold, "a cell is gas where eps > X (default 0.95)", "X", fraction_open());
+  add_checked_option(*command, "--gamma-radius", options->gamma_radius, "the (2N+1)^2 window of Gamma1/Gamma2 (default 3)", "N", integer_in(1, 50));
+  add_checked_option(*command, "--min-core-cells", options->min_core_cells, "cores of at least N cells (default 9)", "N", integer_in(1, 100000000));
+  add_checked_option(*command, "--eruptions", options->eruption_table, "an eruptions.csv of 'analyse eruptions' to match", "FILE", existing_file());
   add_out(*command, options->output_directory);
   add_quiet_flag(*command, options->quiet);
   commands.push_back({command, [options] { return analyse::analyse_vortices(*options); }});
@@ -58,22 +51,22 @@ void add_eruptions(CLI::App& analyse, CommandTable& commands, const Invocation& 
   auto options = std::make_shared<analyse::EruptionAnalysisOptions>();
   options->command_line = invocation.command_line;
   add_run_directory(*command, options->run_directory);
-  command->add_option("--void-threshold", options->void_threshold, "a cell is bubble where eps > X")
-      ->type_name("X")
-      ->check(fraction_open());
-  command->add_option("--tracer-threshold", options->tracer_threshold,
-                      "released gas is where the tracer exceeds X times its largest value in the bubble")
-      ->type_name("X")
-      ->check(fraction());
-  command->add_option("--interstitial-velocity", options->interstitial_minimum_fluidisation_velocity,
-                      "interstitial velocity at minimum fluidisation U [m/s], for alpha = u_b/U")
-      ->type_name("U")
-      ->check(non_negative());
+  add_checked_option(*command, "--void-threshold", options->void_threshold, "a cell is bubble where eps > X", "X", fraction_open());
+  add_checked_option(*command, "--tracer-threshold", options->tracer_threshold, "released gas is where the tracer exceeds X times its largest value in the bubble", "X", fraction());
+  add_checked_option(*command, "--interstitial-velocity", options->interstitial_minimum_fluidisation_velocity, "interstitial velocity at minimum fluidisation U [m/s], for alpha = u_b/U", "U", non_negative());
   command->add_option("--tracer", options->tracer, "the tracer (default: [eruptions] tracer, else the case's first)")
       ->type_name("NAME");
   add_out(*command, options->output_directory);
   add_quiet_flag(*command, options->quiet);
   commands.push_back({command, [options] { return analyse::analyse_eruptions(*options); }});
+}
+
+// What both pool commands take: OUT, the tables and the earliest eruption time --from.
+void add_pool_tables(CLI::App& command, analyse::PoolOptions& options, const std::string& tables_help) {
+  command.add_option("OUT", options.output_directory, "output directory")->required()->type_name("");
+  command.add_option("TABLE", options.tables, tables_help)->required()->type_name("")->check(existing_file());
+  add_checked_option(command, "--from", options.from_time, "rows with t_e >= T [s]", "T", non_negative())
+      ->capture_default_str();
 }
 
 void add_pool_eruptions(CLI::App& pool, CommandTable& commands) {
@@ -83,19 +76,8 @@ void add_pool_eruptions(CLI::App& pool, CommandTable& commands) {
       "and t_e >= T; writes them to OUT/eruptions.csv, and their class frequencies with Wilson 95 % intervals and "
       "mean alpha to OUT/release_classes.csv.");
   auto options = std::make_shared<analyse::EruptionPoolOptions>();
-  command->add_option("OUT", options->output_directory, "output directory")->required()->type_name("");
-  command->add_option("TABLE", options->tables, "eruptions.csv files")
-      ->required()
-      ->type_name("")
-      ->check(existing_file());
-  command->add_option("--from", options->from_time, "rows with t_e >= T [s]")
-      ->type_name("T")
-      ->check(non_negative())
-      ->capture_default_str();
-  command->add_option("--interstitial-velocity", options->interstitial_minimum_fluidisation_velocity,
-                      "interstitial velocity at minimum fluidisation U [m/s] for alpha (0: unknown)")
-      ->type_name("U")
-      ->check(non_negative())
+  add_pool_tables(*command, *options, "eruptions.csv files");
+  add_checked_option(*command, "--interstitial-velocity", options->interstitial_minimum_fluidisation_velocity, "interstitial velocity at minimum fluidisation U [m/s] for alpha (0: unknown)", "U", non_negative())
       ->capture_default_str();
   commands.push_back({command, [options] { return analyse::pool_eruptions(*options); }});
 }
@@ -107,15 +89,7 @@ void add_pool_vortices(CLI::App& pool, CommandTable& commands) {
       "OUT/eruption_vortices.csv and prints the fraction with a toroidal pair, its Wilson 95 % interval, the mean "
       "delay and the count of each status.");
   auto options = std::make_shared<analyse::VortexPoolOptions>();
-  command->add_option("OUT", options->output_directory, "output directory")->required()->type_name("");
-  command->add_option("TABLE", options->tables, "eruption_vortices.csv files")
-      ->required()
-      ->type_name("")
-      ->check(existing_file());
-  command->add_option("--from", options->from_time, "rows with t_e >= T [s]")
-      ->type_name("T")
-      ->check(non_negative())
-      ->capture_default_str();
+  add_pool_tables(*command, *options, "eruption_vortices.csv files");
   commands.push_back({command, [options] { return analyse::pool_vortices(*options); }});
 }
 
@@ -129,13 +103,8 @@ void add_analyse_commands(CLI::App& freeboard, CommandTable& commands, const Inv
   auto options = std::make_shared<analyse::AnalysisOptions>();
   options->command_line = invocation.command_line;
   command->add_option("DIR", options->run_directory, "the run directory")->type_name("");
-  command->add_option("--threshold", options->threshold, "a cell is bubble where eps > X (default: bubbles.threshold)")
-      ->type_name("X")
-      ->check(fraction_open());
-  command->add_option("--averages-from", options->averages_start,
-                      "time averages from T [s] (default: averages.start_time)")
-      ->type_name("T")
-      ->check(non_negative());
+  add_checked_option(*command, "--threshold", options->threshold, "a cell is bubble where eps > X (default: bubbles.threshold)", "X", fraction_open());
+  add_checked_option(*command, "--averages-from", options->averages_start, "time averages from T [s] (default: averages.start_time)", "T", non_negative());
   add_quiet_flag(*command, options->quiet);
   commands.push_back({command, [options] {
                         FREEBOARD_CHECK(!options->run_directory.empty(), CaseError,

@@ -13,25 +13,19 @@ namespace freeboard::app {
 namespace {
 
 CLI::Option* add_steps(CLI::App& command, std::int64_t& steps, const char* description) {
-  return command.add_option("--steps", steps, description)
-      ->type_name("S")
-      ->check(integer_in(1, 1000000000))
+  return add_checked_option(command, "--steps", steps, description, "S", integer_in(1, 1000000000))
       ->capture_default_str();
 }
 
 CLI::Option* add_threads(CLI::App& command, int& threads) {
-  return command.add_option("--threads", threads, "OpenMP threads")
-      ->type_name("T")
-      ->check(integer_in(1, 1024))
+  return add_checked_option(command, "--threads", threads, "OpenMP threads", "T", integer_in(1, 1024))
       ->capture_default_str();
 }
 
 void add_dem(CLI::App& bench, CommandTable& commands) {
   CLI::App* command = add_command(bench, "dem", "time the DEM engine on a settled slab bed of the reference paper");
   auto options = std::make_shared<bench::DemBenchmarkOptions>();
-  command->add_option("--particles", options->particles, "particles in the bed")
-      ->type_name("N")
-      ->check(integer_in(1, 100000000))
+  add_checked_option(*command, "--particles", options->particles, "particles in the bed", "N", integer_in(1, 100000000))
       ->capture_default_str();
   add_steps(*command, options->steps, "timed DEM steps");
   add_threads(*command, options->threads);
@@ -51,14 +45,8 @@ void add_flow(CLI::App& bench, CommandTable& commands) {
       ->check(CLI::IsMember({"automatic", "direct", "iterative"}));
   command->add_option("--coupling", options->coupling, "the pressure-velocity coupling (default simplec)")
       ->check(CLI::IsMember({"simple", "simplec"}));
-  command->add_option("--velocity-relaxation", options->velocity_relaxation,
-                      "alpha_u of the momentum predictor (default 0.9)")
-      ->type_name("A")
-      ->check(fraction());
-  command->add_option("--pressure-relaxation", options->pressure_relaxation,
-                      "alpha_p of p = p* + alpha_p p' (default 1)")
-      ->type_name("A")
-      ->check(fraction());
+  add_checked_option(*command, "--velocity-relaxation", options->velocity_relaxation, "alpha_u of the momentum predictor (default 0.9)", "A", fraction());
+  add_checked_option(*command, "--pressure-relaxation", options->pressure_relaxation, "alpha_p of p = p* + alpha_p p' (default 1)", "A", fraction());
   command->add_option("--freeze-pressure-matrix", options->freeze_pressure_matrix,
                       "factorise the pressure-correction matrix once per step (default on)")
       ->check(CLI::IsMember({"on", "off"}));
@@ -74,10 +62,8 @@ void add_coupled(CLI::App& bench, CommandTable& commands) {
       "needed.");
   auto options = std::make_shared<bench::CoupledBenchmarkOptions>();
   CLI::Option* case_file =
-      command->add_option("--case", options->case_file, "a cfd-dem case")->type_name("FILE")->check(existing_file());
-  command->add_option("--bed", options->bed, "a settled bed file ('bench dem --bed FILE') for the reference case")
-      ->type_name("FILE")
-      ->check(existing_file())
+      add_checked_option(*command, "--case", options->case_file, "a cfd-dem case", "FILE", existing_file());
+  add_checked_option(*command, "--bed", options->bed, "a settled bed file ('bench dem --bed FILE') for the reference case", "FILE", existing_file())
       ->excludes(case_file);
   add_steps(*command, options->flow_steps, "timed flow steps");
   add_threads(*command, options->threads);

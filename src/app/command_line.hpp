@@ -51,6 +51,14 @@ CLI::Validator non_negative();      // [0, inf)
 CLI::Validator existing_file();
 CLI::Validator existing_directory();
 
+// The option `name` bound to `member`, shown as `value_name` in the help and accepted when `rule`
+// accepts it: how every checked option of every command is declared.
+template <class Member>
+CLI::Option* add_checked_option(CLI::App& command, const std::string& name, Member& member, const std::string& help,
+                                const std::string& value_name, const CLI::Validator& rule) {
+  return command.add_option(name, member, help)->type_name(value_name)->check(rule);
+}
+
 // `-q,--quiet`: no progress lines on stderr.
 CLI::Option* add_quiet_flag(CLI::App& command, bool& quiet);
 

@@ -101,20 +101,13 @@ void add_run_command(CLI::App& freeboard, CommandTable& commands, const Invocati
       "averages.start_time (averages then begin afresh), neighbour.skin (round-off differences from there) and the "
       "[eruptions] keys (the analysis replays the run's gas frames) only.");
   auto arguments = std::make_shared<RunArguments>();
-  command->add_option("CASE.toml", arguments->case_file, "the case file; optional with --resume")
-      ->type_name("")
-      ->check(existing_file());
+  add_checked_option(*command, "CASE.toml", arguments->case_file, "the case file; optional with --resume", "", existing_file());
   CLI::Option* out =
       command->add_option("--out", arguments->out, "output directory (default: the case's output.directory)")
           ->type_name("DIR");
   command->add_option("--resume", arguments->resume, "continue the run in DIR")->type_name("DIR")->excludes(out);
-  command->add_option("--threads", arguments->threads, "OpenMP threads (default: OpenMP's, or the checkpoint's)")
-      ->type_name("N")
-      ->check(integer_in(1, 1024));
-  command->add_option("--max-steps", arguments->max_steps,
-                      "stop cleanly with a checkpoint after N time-loop steps (gas steps of a cfd-dem case)")
-      ->type_name("N")
-      ->check(integer_in(1, 1000000000000));
+  add_checked_option(*command, "--threads", arguments->threads, "OpenMP threads (default: OpenMP's, or the checkpoint's)", "N", integer_in(1, 1024));
+  add_checked_option(*command, "--max-steps", arguments->max_steps, "stop cleanly with a checkpoint after N time-loop steps (gas steps of a cfd-dem case)", "N", integer_in(1, 1000000000000));
   add_quiet_flag(*command, arguments->quiet);
   commands.push_back({command, [arguments, invocation] {
                         if (!arguments->resume.empty()) return resume_run(*arguments, invocation.command_line);
