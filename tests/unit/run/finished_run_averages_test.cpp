@@ -5,7 +5,7 @@
 
 #include "run/finished_run_averages.hpp"
 
-using namespace freeboard::app;
+using namespace freeboard::run;
 
 TEST_CASE("a kept averaging window is named by its start and end in seconds", "[unit][app]") {
   CHECK(window_averages_file_name(1.0, 3.0) == "averages-1.0-3.0s.h5");

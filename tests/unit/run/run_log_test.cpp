@@ -1,5 +1,7 @@
 // The run logs: a resumed run continues each CSV log from its checkpoint without gaps, repeats or a
 // cut-off line.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -10,7 +12,7 @@
 #include "core/error.hpp"
 
 using namespace freeboard;
-using namespace freeboard::app;
+using namespace freeboard::run;
 
 namespace {
 
@@ -19,7 +21,8 @@ constexpr const char* header = "step,time_s,value\n";
 std::filesystem::path scratch_log(const std::string& text) {
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_run_log_test";
   std::filesystem::create_directories(directory);
-  const auto path = directory / "log.csv";
+  // One file per process: ctest runs the cases of this file side by side.
+  const auto path = directory / ("log_" + std::to_string(::getpid()) + ".csv");
   std::ofstream(path, std::ios::trunc) << text;
   return path;
 }
