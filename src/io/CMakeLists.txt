@@ -17,6 +17,7 @@ add_library(freeboard_io STATIC
   gas_fields.cpp
   tracer_checkpoint.cpp
   tracer_fields.cpp
+  appended_text_file.cpp
   xdmf_series.cpp)
 target_link_libraries(freeboard_io PUBLIC freeboard_dem freeboard_flow freeboard_scalar freeboard_diagnostics freeboard_core)
 # HDF5 is public: the headers expose hid_t, and tests walk files with the C API.

@@ -5,11 +5,11 @@
 #include <charconv>
 #include <type_traits>
 #include <ostream>
+#include <sstream>
 #include <system_error>
 #include <utility>
 
 #include "core/error.hpp"
-#include "io/atomic_file.hpp"
 #include "io/hdf5_attribute.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io/hdf5_file.hpp"
@@ -56,13 +56,6 @@ void write_data_item(std::ostream& out, const std::string& indent, const std::st
       << ":/particles/" << data.dataset << "</DataItem>\n";
 }
 
-void write_attribute(std::ostream& out, const std::string& file_name, std::int64_t count, const HeavyData& data) {
-  out << "        <Attribute Name=\"" << data.dataset << "\" AttributeType=\"" << (data.is_vector ? "Vector" : "Scalar")
-      << "\" Center=\"Node\">\n";
-  write_data_item(out, "          ", file_name, count, data);
-  out << "        </Attribute>\n";
-}
-
 // The three numbers of a grid triple in XDMF's z, y, x order.
 template <class Value>
 std::string reversed_triple(const std::vector<Value>& xyz) {
@@ -75,69 +68,19 @@ std::string reversed_triple(const std::vector<Value>& xyz) {
   return text;
 }
 
-void write_gas_grid(std::ostream& out, const std::string& grid_name, const std::string& time_text,
-                    const std::string& file_name, const XdmfSeries::GasGrid& gas) {
-  const std::vector<std::int64_t>& cells = gas.cells;
-  const std::vector<std::int64_t> nodes = {cells[0] + 1, cells[1] + 1, cells[2] + 1};
-  const std::string cell_dimensions = reversed_triple(cells);
-  out << "      <Grid Name=\"" << xml_escaped(grid_name) << "\" GridType=\"Uniform\">\n"
-      << "        <Time Value=\"" << time_text << "\" />\n"
-      << "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << reversed_triple(nodes) << "\" />\n"
-      << "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
-      << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
-      << reversed_triple(gas.origin) << "</DataItem>\n"
-      << "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
-      << reversed_triple(gas.spacing) << "</DataItem>\n"
-      << "        </Geometry>\n";
-  std::vector<std::pair<std::string, bool>> attributes = {{"void_fraction", false},
-                                                          {"pressure", false},
-                                                          {"density", false},
-                                                          {"interstitial_velocity", true},
-                                                          {"superficial_velocity", true}};
-  for (const std::string& tracer : gas.tracers) attributes.emplace_back("tracer_" + tracer, false);
-  for (const auto& [dataset, is_vector] : attributes) {
-    out << "        <Attribute Name=\"" << dataset << "\" AttributeType=\"" << (is_vector ? "Vector" : "Scalar")
-        << "\" Center=\"Cell\">\n"
-        << "          <DataItem Dimensions=\"" << cell_dimensions << (is_vector ? " 3" : "")
-        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << xml_escaped(file_name) << ":/gas/" << dataset
-        << "</DataItem>\n"
-        << "        </Attribute>\n";
-  }
-  out << "      </Grid>\n";
-}
+// What one entry describes, read from its file.
+struct EntryData {
+  double time = 0.0;        // [s]
+  std::string file_name;    // relative to the index file's directory
+  std::int64_t count = 0;   // particles; 0 for a gas frame
+  bool has_gas = false;
+  XdmfSeries::GasGrid gas;
+};
 
-}  // namespace
-
-XdmfSeries::XdmfSeries(std::filesystem::path index_path) : m_path(std::move(index_path)) {}
-
-void XdmfSeries::add_snapshot(const std::filesystem::path& snapshot_path) {
-  SnapshotEntry entry;
-  {
-    const File file = File::open_read_only(snapshot_path);
-    const Group particles = file.root().open_group("particles");
-    entry.time = read_double_attribute(particles, "time");
-    entry.count = read_int64_attribute(particles, "count");
-    entry.has_gas = file.root().has("gas");
-    if (entry.has_gas) {
-      const Group gas = file.root().open_group("gas");
-      entry.gas = {read_int64_dataset(gas, "cells"), read_double_dataset(gas, "origin"),
-                   read_double_dataset(gas, "spacing"), {}};
-      if (gas.has("tracer_names")) entry.gas.tracers = read_string_array_dataset(gas, "tracer_names");
-      FREEBOARD_CHECK(entry.gas.cells.size() == 3 && entry.gas.origin.size() == 3 && entry.gas.spacing.size() == 3,
-                      IoError, "HDF5 " << gas.describe() << " does not describe a 3D grid (cells, origin, spacing)");
-    }
-  }
-  const std::filesystem::path directory = m_path.parent_path().empty() ? "." : m_path.parent_path();
-  std::error_code error;
-  entry.file_name = std::filesystem::relative(snapshot_path, directory, error).generic_string();
-  FREEBOARD_CHECK(!error && !entry.file_name.empty(), IoError,
-                  "cannot express snapshot '" << snapshot_path.string() << "' relative to the XDMF index directory '"
-                                              << directory.string() << "'");
-  m_snapshots.push_back(entry);
-  rewrite();
-}
-
-void XdmfSeries::rewrite() const {
+// The particle grid of a snapshot; `indent` is that of its <Grid> tag, `time` empty when the
+// enclosing collection carries the time.
+void write_particle_grid(std::ostream& out, const std::string& indent, const std::string& grid_name,
+                         const std::string& time, const EntryData& entry) {
   static constexpr HeavyData position = {"position", "Float", 8, true};
   static constexpr HeavyData connectivity = {"polyvertex_connectivity", "UInt", 4, false};
   static constexpr HeavyData attributes[] = {{"id", "UInt", 4, false},
@@ -145,42 +88,135 @@ void XdmfSeries::rewrite() const {
                                              {"radius", "Float", 8, false},
                                              {"velocity", "Float", 8, true},
                                              {"angular_velocity", "Float", 8, true}};
+  const std::string inner = indent + "  ", data = indent + "    ";
+  out << indent << "<Grid Name=\"" << xml_escaped(grid_name) << "\" GridType=\"Uniform\">\n";
+  if (!time.empty()) out << inner << "<Time Value=\"" << time << "\" />\n";
+  out << inner << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << entry.count
+      << "\" NodesPerElement=\"1\">\n";
+  write_data_item(out, data, entry.file_name, entry.count, connectivity);
+  out << inner << "</Topology>\n" << inner << "<Geometry GeometryType=\"XYZ\">\n";
+  write_data_item(out, data, entry.file_name, entry.count, position);
+  out << inner << "</Geometry>\n";
+  for (const HeavyData& attribute : attributes) {
+    out << inner << "<Attribute Name=\"" << attribute.dataset << "\" AttributeType=\""
+        << (attribute.is_vector ? "Vector" : "Scalar") << "\" Center=\"Node\">\n";
+    write_data_item(out, data, entry.file_name, entry.count, attribute);
+    out << inner << "</Attribute>\n";
+  }
+  out << indent << "</Grid>\n";
+}
 
-  write_text_atomically(m_path, [&](std::ostream& out) {
-    out << "<?xml version=\"1.0\" ?>\n"
-        << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-        << "<Xdmf Version=\"3.0\">\n"
-        << "  <Domain>\n"
-        << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const SnapshotEntry& entry : m_snapshots) {
-      const std::string grid_name = std::filesystem::path(entry.file_name).stem().string();
-      out << "      <Grid Name=\"" << xml_escaped(grid_name) << "\" GridType=\"Uniform\">\n"
-          << "        <Time Value=\"" << exact_decimal(entry.time) << "\" />\n"
-          << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << entry.count
-          << "\" NodesPerElement=\"1\">\n";
-      write_data_item(out, "          ", entry.file_name, entry.count, connectivity);
-      out << "        </Topology>\n"
-          << "        <Geometry GeometryType=\"XYZ\">\n";
-      write_data_item(out, "          ", entry.file_name, entry.count, position);
-      out << "        </Geometry>\n";
-      for (const HeavyData& attribute : attributes) {
-        write_attribute(out, entry.file_name, entry.count, attribute);
-      }
-      out << "      </Grid>\n";
-    }
-    out << "    </Grid>\n";
-    if (std::any_of(m_snapshots.begin(), m_snapshots.end(), [](const SnapshotEntry& entry) { return entry.has_gas; })) {
-      out << "    <Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-      for (const SnapshotEntry& entry : m_snapshots) {
-        if (!entry.has_gas) continue;
-        const std::string grid_name = "gas_" + std::filesystem::path(entry.file_name).stem().string();
-        write_gas_grid(out, grid_name, exact_decimal(entry.time), entry.file_name, entry.gas);
-      }
-      out << "    </Grid>\n";
-    }
-    out << "  </Domain>\n"
-        << "</Xdmf>\n";
-  });
+// The gas grid of a file, with the same indent and time conventions.
+void write_gas_grid(std::ostream& out, const std::string& indent, const std::string& grid_name,
+                    const std::string& time, const EntryData& entry) {
+  const XdmfSeries::GasGrid& gas = entry.gas;
+  const std::vector<std::int64_t> nodes = {gas.cells[0] + 1, gas.cells[1] + 1, gas.cells[2] + 1};
+  const std::string cell_dimensions = reversed_triple(gas.cells);
+  const std::string inner = indent + "  ", data = indent + "    ";
+  out << indent << "<Grid Name=\"" << xml_escaped(grid_name) << "\" GridType=\"Uniform\">\n";
+  if (!time.empty()) out << inner << "<Time Value=\"" << time << "\" />\n";
+  out << inner << "<Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << reversed_triple(nodes) << "\" />\n"
+      << inner << "<Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
+      << data << "<DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
+      << reversed_triple(gas.origin) << "</DataItem>\n"
+      << data << "<DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">"
+      << reversed_triple(gas.spacing) << "</DataItem>\n"
+      << inner << "</Geometry>\n";
+  std::vector<std::pair<std::string, bool>> attributes = {{"void_fraction", false},
+                                                          {"pressure", false},
+                                                          {"density", false},
+                                                          {"interstitial_velocity", true},
+                                                          {"superficial_velocity", true}};
+  if (gas.has_particle_velocity) attributes.emplace_back("particle_velocity", true);
+  for (const std::string& tracer : gas.tracers) attributes.emplace_back("tracer_" + tracer, false);
+  for (const auto& [dataset, is_vector] : attributes) {
+    out << inner << "<Attribute Name=\"" << dataset << "\" AttributeType=\"" << (is_vector ? "Vector" : "Scalar")
+        << "\" Center=\"Cell\">\n"
+        << data << "<DataItem Dimensions=\"" << cell_dimensions << (is_vector ? " 3" : "")
+        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << xml_escaped(entry.file_name) << ":/gas/"
+        << dataset << "</DataItem>\n"
+        << inner << "</Attribute>\n";
+  }
+  out << indent << "</Grid>\n";
+}
+
+// The /gas grid description of an open file.
+XdmfSeries::GasGrid read_gas_grid(const File& file) {
+  const Group gas = file.root().open_group("gas");
+  XdmfSeries::GasGrid grid{read_int64_dataset(gas, "cells"), read_double_dataset(gas, "origin"),
+                           read_double_dataset(gas, "spacing"), {}, gas.has("particle_velocity")};
+  if (gas.has("tracer_names")) grid.tracers = read_string_array_dataset(gas, "tracer_names");
+  FREEBOARD_CHECK(grid.cells.size() == 3 && grid.origin.size() == 3 && grid.spacing.size() == 3, IoError,
+                  "HDF5 " << gas.describe() << " does not describe a 3D grid (cells, origin, spacing)");
+  return grid;
+}
+
+EntryData read_entry(const std::filesystem::path& file_path, XdmfSeries::Content content) {
+  EntryData entry;
+  const File file = File::open_read_only(file_path);
+  if (content == XdmfSeries::Content::snapshots) {
+    const Group particles = file.root().open_group("particles");
+    entry.time = read_double_attribute(particles, "time");
+    entry.count = read_int64_attribute(particles, "count");
+  } else {
+    entry.time = read_double_attribute(file.root().open_group("gas"), "time");
+  }
+  entry.has_gas = file.root().has("gas");
+  if (entry.has_gas) entry.gas = read_gas_grid(file);
+  return entry;
+}
+
+std::string collection_head(XdmfSeries::Content content) {
+  return std::string("<?xml version=\"1.0\" ?>\n") + "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n" +
+         "<Xdmf Version=\"3.0\">\n" + "  <Domain>\n" + "    <Grid Name=\"" +
+         (content == XdmfSeries::Content::snapshots ? "particles" : "gas") +
+         "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+}
+
+constexpr const char* collection_tail = "    </Grid>\n  </Domain>\n</Xdmf>\n";
+
+}  // namespace
+
+XdmfSeries::XdmfSeries(std::filesystem::path index_path, Content content)
+    : m_content(content), m_file(std::move(index_path), collection_head(content), collection_tail) {}
+
+std::string XdmfSeries::entry_text(const std::filesystem::path& file_path) const {
+  EntryData entry = read_entry(file_path, m_content);
+  FREEBOARD_CHECK(m_content == Content::snapshots || entry.has_gas, IoError,
+                  "gas frame '" << file_path.string() << "' has no /gas");
+  const std::filesystem::path directory = path().parent_path().empty() ? "." : path().parent_path();
+  std::error_code error;
+  entry.file_name = std::filesystem::relative(file_path, directory, error).generic_string();
+  FREEBOARD_CHECK(!error && !entry.file_name.empty(), IoError,
+                  "cannot express '" << file_path.string() << "' relative to the XDMF index directory '"
+                                     << directory.string() << "'");
+  const std::string grid_name = std::filesystem::path(entry.file_name).stem().string();
+  const std::string time = exact_decimal(entry.time);
+  std::ostringstream out;
+  if (m_content == Content::gas_frames) {
+    write_gas_grid(out, "      ", grid_name, time, entry);
+  } else if (!entry.has_gas) {
+    write_particle_grid(out, "      ", grid_name, time, entry);
+  } else {
+    out << "      <Grid Name=\"" << xml_escaped(grid_name) << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+        << "        <Time Value=\"" << time << "\" />\n";
+    write_particle_grid(out, "        ", "particles", "", entry);
+    write_gas_grid(out, "        ", "gas", "", entry);
+    out << "      </Grid>\n";
+  }
+  return out.str();
+}
+
+void XdmfSeries::add_snapshot(const std::filesystem::path& file_path) {
+  m_file.append(entry_text(file_path));
+  ++m_n_entries;
+}
+
+void XdmfSeries::rebuild(std::span<const std::filesystem::path> file_paths) {
+  std::vector<std::string> entries;
+  for (const std::filesystem::path& file_path : file_paths) entries.push_back(entry_text(file_path));
+  m_file.rewrite(entries);
+  m_n_entries = entries.size();
 }
 
 }  // namespace freeboard::io

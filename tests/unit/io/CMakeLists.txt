@@ -10,4 +10,5 @@ freeboard_add_tests(test_unit_io LABEL unit
     test_dem_restart.cpp
     test_gas_output.cpp
     test_column_table.cpp
+    test_xdmf_append.cpp
   LIBS freeboard_io)

@@ -144,7 +144,8 @@ TEST_CASE("a snapshot's gas fields have their shapes, values, units and location
   io::XdmfSeries series(directory / "particles.xmf");
   series.add_snapshot(path);
   const std::string text = freeboard::testing::read_text(series.path());
-  CHECK(text.find("<Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">") != std::string::npos);
+  CHECK(text.find("<Grid Name=\"particles_000000\" GridType=\"Collection\" CollectionType=\"Spatial\">") != std::string::npos);
+  CHECK(text.find("<Grid Name=\"gas\" GridType=\"Uniform\">") != std::string::npos);
   CHECK(text.find("TopologyType=\"3DCoRectMesh\" Dimensions=\"3 5 4\"") != std::string::npos);
   CHECK(text.find(">0 -0.1 0</DataItem>") != std::string::npos);   // origin z y x
   CHECK(text.find(">particles_000000.h5:/gas/superficial_velocity<") != std::string::npos);
