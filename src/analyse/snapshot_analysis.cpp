@@ -46,8 +46,8 @@ int analyse_snapshots(const AnalysisOptions& options) {
 
   diagnostics::BubbleTracker tracker;
   std::ostringstream bubbles_log, surface_log;
-  bubbles_log << bubbles_log_header;
-  surface_log << bed_surface_log_header;
+  bubbles_log << io::csv_header(bubbles_log_columns);
+  surface_log << io::csv_header(bed_surface_log_columns);
   std::optional<diagnostics::TimeAverages> averages;
   double previous_time = 0.0;
   for (std::size_t k = 0; k < paths.size(); ++k) {

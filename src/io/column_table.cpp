@@ -38,26 +38,58 @@ bool parses_as_number(const std::string& text, double& value) {
   return end == text.c_str() + text.size();
 }
 
+// Appends the CSV text of a number in the format of `kind` (not text) to `line`.
+void append_number(std::string& line, ColumnKind kind, double value) {
+  char text[64];
+  switch (kind) {
+    case ColumnKind::integer: std::snprintf(text, sizeof(text), "%lld", static_cast<long long>(value)); break;
+    case ColumnKind::time:
+    case ColumnKind::exact: std::snprintf(text, sizeof(text), "%.17g", value); break;
+    case ColumnKind::scientific: std::snprintf(text, sizeof(text), "%.6e", value); break;
+    case ColumnKind::real:
+    case ColumnKind::text: std::snprintf(text, sizeof(text), "%.9g", value); break;
+  }
+  line += text;
+}
+
 }  // namespace
+
+std::string csv_header(std::span<const LogColumn> columns) {
+  std::string line;
+  for (std::size_t c = 0; c < columns.size(); ++c) (line += c > 0 ? "," : "") += columns[c].name;
+  return line + "\n";
+}
+
+std::string csv_row(std::span<const LogColumn> columns, std::span<const LogValue> values) {
+  FREEBOARD_CHECK(columns.size() == values.size(), Error,
+                  "CSV row: " << values.size() << " values for " << columns.size() << " columns");
+  std::string line;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c > 0) line += ',';
+    const bool is_text = columns[c].kind == ColumnKind::text;
+    FREEBOARD_CHECK(is_text == std::holds_alternative<std::string_view>(values[c]), Error,
+                    "CSV row: the value of column '" << columns[c].name << "' is " << (is_text ? "not " : "")
+                                                     << "a text");
+    if (is_text) line += std::get<std::string_view>(values[c]);
+    else append_number(line, columns[c].kind, std::get<double>(values[c]));
+  }
+  return line + "\n";
+}
 
 void write_csv(std::ostream& out, const ColumnTable& table) {
   check_rectangular(table);
   for (std::size_t c = 0; c < table.columns.size(); ++c) out << (c > 0 ? "," : "") << table.columns[c].name;
   out << "\n";
-  char text[64];
+  std::string line;
   for (std::size_t row = 0; row < table.n_rows(); ++row) {
+    line.clear();
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
       const TableColumn& column = table.columns[c];
-      if (column.kind == ColumnKind::text) {
-        out << (c > 0 ? "," : "") << column.texts[row];
-        continue;
-      }
-      const double value = column.values[row];
-      if (column.kind == ColumnKind::integer) std::snprintf(text, sizeof(text), "%lld", static_cast<long long>(value));
-      else std::snprintf(text, sizeof(text), column.kind == ColumnKind::time ? "%.17g" : "%.9g", value);
-      out << (c > 0 ? "," : "") << text;
+      if (c > 0) line += ',';
+      if (column.kind == ColumnKind::text) line += column.texts[row];
+      else append_number(line, column.kind, column.values[row]);
     }
-    out << "\n";
+    out << line << "\n";
   }
 }
 

@@ -7,7 +7,11 @@
 // `integer` (ids, counts, flags; CSV as integers, HDF5 int64), `real` (CSV with 9 significant digits,
 // HDF5 float64), `time` (17 digits, so that a time read back is the time written) or `text` (labels;
 // CSV as written, HDF5 fixed-length strings, held in `texts` instead of `values`). All columns hold the
-// same number of rows. A CSV reads back (`read_csv`) with the kinds it can tell from the text: a column
+// same number of rows. Two more kinds serve the logs a run streams row by row: `scientific` (CSV as
+// %.6e: residuals, wall times) and `exact` (17 digits for a quantity that is not a time). A log declares
+// its columns once (`LogColumn`: name and kind, e.g. in analyse/bubble_log.hpp); its header and every
+// row come from that declaration (`csv_header`, `csv_row`), in the same field formats as write_csv.
+// A CSV reads back (`read_csv`) with the kinds it can tell from the text: a column
 // all of whose fields parse as numbers ("nan" included) is `real` (integers and times come back as the
 // same doubles, times exactly), any other is `text`; units are not in a CSV and come back empty.
 // Deliberately not here: which tables exist (their builders, e.g. analyse/vortex_tables.hpp) and the files
@@ -16,14 +20,17 @@
 
 #include <istream>
 #include <ostream>
+#include <span>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include "io/hdf5_file.hpp"
 
 namespace freeboard::io {
 
-enum class ColumnKind { integer, real, time, text };
+enum class ColumnKind { integer, real, time, text, scientific, exact };
 
 struct TableColumn {
   std::string name;
@@ -38,6 +45,22 @@ struct ColumnTable {
   std::vector<TableColumn> columns;
   std::size_t n_rows() const { return columns.empty() ? 0 : columns.front().n_rows(); }
 };
+
+// One column of a streamed log: its header name and how its fields are written.
+struct LogColumn {
+  const char* name;
+  ColumnKind kind;
+};
+
+// One field of a streamed row: a number for every kind but text (integers as exact doubles), or a text.
+using LogValue = std::variant<double, std::string_view>;
+
+// The header line of `columns`, ending in a newline.
+std::string csv_header(std::span<const LogColumn> columns);
+
+// One row, ending in a newline: `values[c]` written as `columns[c]` declares. Throws Error when the
+// counts differ or a value's type does not fit its column's kind.
+std::string csv_row(std::span<const LogColumn> columns, std::span<const LogValue> values);
 
 // The header line and one line per row.
 void write_csv(std::ostream& out, const ColumnTable& table);

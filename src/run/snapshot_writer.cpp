@@ -1,0 +1,66 @@
+#include "run/snapshot_writer.hpp"
+
+#include <functional>
+#include <vector>
+
+#include "io/average_fields.hpp"
+#include "io/gas_fields.hpp"
+#include "io/particle_snapshot.hpp"
+#include "io/tracer_fields.hpp"
+#include "run/log_writers.hpp"
+
+namespace freeboard::run {
+
+void write_snapshot_file(const RunContext& context, const std::filesystem::path& path) {
+  const Simulation& simulation = *context.simulation;
+  const dem::DemSolver& dem = simulation.dem();
+  std::function<void(const io::File&)> gas_fields;
+  if (simulation.has_gas())
+    gas_fields = [&](const io::File& file) {
+      io::write_gas_fields(file, simulation.gas().grid(), simulation.gas().state());
+      if (simulation.has_tracers()) io::write_tracer_fields(file, simulation.tracers());
+    };
+  io::write_particle_snapshot(path, dem.particles(), dem.time(), dem.step_count(), context.provenance, gas_fields);
+}
+
+namespace {
+
+void write_averages(const RunContext& context) {
+  const Simulation& simulation = *context.simulation;
+  if (simulation.has_averages() && simulation.averages().has_samples())
+    io::write_average_file(context.out / "averages.h5", simulation.averages(), context.provenance);
+}
+
+}  // namespace
+
+OutputWriter snapshot_writer(RunContext& context, io::XdmfSeries& index) {
+  OutputWriter writer;
+  writer.name = "snapshots";
+  writer.cadence = {Cadence::Kind::nth_multiple, context.config.output.snapshot_interval,
+                    &context.loop.counters["snapshots"], 0, 0.0};
+  writer.writes_at_start = true;
+  const std::int64_t* count = writer.cadence.count;
+  writer.write = [&context, &index, count](const LoopStepReport&) {
+    const auto path = context.out / io::particle_snapshot_file_name(*count - 1);
+    write_snapshot_file(context, path);
+    index.add_snapshot(path);
+    if (context.simulation->has_tracers()) append_tracer_budget(context);
+    write_averages(context);
+    context.logs.flush();
+  };
+  writer.write_at_end = [&context] {
+    write_snapshot_file(context, context.out / "final.h5");
+    write_averages(context);
+  };
+  writer.resume = [&context, &index, count] {
+    std::vector<std::filesystem::path> kept;
+    for (std::int64_t k = 0; k < *count; ++k) {
+      const auto path = context.out / io::particle_snapshot_file_name(k);
+      if (std::filesystem::exists(path)) kept.push_back(path);
+    }
+    if (!kept.empty()) index.rebuild(kept);
+  };
+  return writer;
+}
+
+}  // namespace freeboard::run
