@@ -4,9 +4,9 @@
 // OUT/checkpoint.h5 with --resume; then step to run.end_time (or until the on-the-fly eruption analysis
 // has [eruptions] stop_after eruptions) writing
 //   - a snapshot particles_NNNNNN.h5 every output.snapshot_interval (particles, and /gas for the
-//     coupled model) with the XDMF index particles.xmf rewritten after each;
+//     coupled model) with the XDMF index particles.xmf appended after each;
 //   - with output.gas_frame_interval > 0 (coupled), a gas frame gas_NNNNNN.h5 (/gas with the cell
-//     particle velocity, and the tracers; no particles) at every multiple of it;
+//     particle velocity, and the tracers; no particles) at every multiple of it, indexed in gas.xmf;
 //   - the full-state checkpoint checkpoint.h5 every output.checkpoint_interval (run/run_checkpoint.hpp);
 //   - for the coupled model, one line per gas step in flow_steps.csv (outer iterations, residuals,
 //     Courant number, wall time of DEM, coupling and gas, and the tracer integrator's statistics);
@@ -22,7 +22,9 @@
 // session: final.h5 (a snapshot that later cases can start from via particles.initial_bed) and
 // checkpoint.h5. A step that fails its health checks (NaN, overlap, a diverging gas solve) stops the
 // run with the error and leaves the last good checkpoint in place. Every file is written to a
-// temporary name and renamed. Prints key=value lines with the totals when done.
+// temporary name and renamed (the XDMF indexes and logs grow in place). run.log records each start of
+// the run: banner, progress, warnings and the stop reason (run/run_journal.hpp). Prints key=value
+// lines with the totals when done. The writers and their timing: run/output_schedule.hpp.
 #pragma once
 
 #include <cstdint>

@@ -2,7 +2,8 @@
 //
 // Shows simulated time, steps per second, particle-steps per second and the estimated time to the end,
 // at most a few times per second so that printing never costs measurable time. Silent when quiet or
-// when stderr is not a terminal (logs and scripts get the final key=value summary instead).
+// when stderr is not a terminal: there run/progress_report.hpp writes one plain line per interval
+// instead, and run.log has those lines either way.
 #pragma once
 
 #include <chrono>
