@@ -35,7 +35,7 @@ void AppendedTextFile::append(const std::string& entry) {
   std::error_code error;
   const std::uintmax_t size = std::filesystem::file_size(m_path, error);
   FREEBOARD_CHECK(!error && size == m_tail_offset + m_tail.size(), IoError,
-                  "'" << m_path.string() << "' is " << (error ? std::string("missing") : std::to_string(size) + " bytes")
+                  "'" << m_path.string() << "' is " << (error ? error.message() : std::to_string(size) + " bytes")
                       << ", not the " << m_tail_offset + m_tail.size() << " bytes last written: cannot append to it");
   std::fstream file(m_path, std::ios::in | std::ios::out | std::ios::binary);
   file.seekp(std::streamoff(m_tail_offset));

@@ -47,7 +47,7 @@ name = "jet"
   to = [0.0214, 0.0, 0.0096]
 )";
 
-int run(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
+int run_in(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
   run::RunOptions options{out, 2, true, "compact_resume_test", resume, max_steps};
   return run::run_case(config, options);
 }
@@ -71,8 +71,8 @@ TEST_CASE("a run resumed from its compact checkpoint continues the same state", 
   const casefile::CaseConfig config = casefile::read_case_text(case_text, "compact_resume_test.toml");
   const auto base = std::filesystem::temp_directory_path() / "freeboard_compact_resume_test";
   std::filesystem::remove_all(base);
-  REQUIRE(run(config, base / "whole", false, 0) == 0);
-  REQUIRE(run(config, base / "half", false, 100) == 0);
+  REQUIRE(run_in(config, base / "whole", false, 0) == 0);
+  REQUIRE(run_in(config, base / "half", false, 100) == 0);
   std::filesystem::create_directories(base / "carried");
   io::write_compact_checkpoint(base / "half" / "checkpoint.h5", base / "carried" / "checkpoint.h5");
 
@@ -112,7 +112,7 @@ TEST_CASE("a run resumed from its compact checkpoint continues the same state", 
   }
 
   {   // it runs to the end beside the uninterrupted run, numbering its outputs on
-    REQUIRE(run(config, base / "carried", true, 0) == 0);
+    REQUIRE(run_in(config, base / "carried", true, 0) == 0);
     const io::DemCheckpoint whole = io::read_dem_checkpoint_file(base / "whole" / "checkpoint.h5");
     const io::DemCheckpoint carried = io::read_dem_checkpoint_file(base / "carried" / "checkpoint.h5");
     CHECK(carried.loop.step == whole.loop.step);

@@ -57,7 +57,7 @@ initial_mass_fraction = 0.5
   stop_time = 0.0075
 )";
 
-int run(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
+int run_in(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
   run::RunOptions options{out, 2, true, "coupled_restart_test", resume, max_steps};
   return run::run_case(config, options);
 }
@@ -69,10 +69,10 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
   const casefile::CaseConfig config = casefile::read_case_text(case_text, "coupled_restart_test.toml");
   const auto base = std::filesystem::temp_directory_path() / "freeboard_coupled_restart_test";
   std::filesystem::remove_all(base);
-  REQUIRE(run(config, base / "whole", false, 0) == 0);
-  REQUIRE(run(config, base / "pieces", false, 80) == 0);
-  REQUIRE(run(config, base / "pieces", true, 70) == 0);
-  REQUIRE(run(config, base / "pieces", true, 0) == 0);
+  REQUIRE(run_in(config, base / "whole", false, 0) == 0);
+  REQUIRE(run_in(config, base / "pieces", false, 80) == 0);
+  REQUIRE(run_in(config, base / "pieces", true, 70) == 0);
+  REQUIRE(run_in(config, base / "pieces", true, 0) == 0);
 
   const io::File whole_file = io::File::open_read_only(base / "whole" / "checkpoint.h5");
   const io::File pieces_file = io::File::open_read_only(base / "pieces" / "checkpoint.h5");
