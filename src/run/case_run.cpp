@@ -118,10 +118,10 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   schedule.add(gas_frame_writer(context, gas_index));
   schedule.add(checkpoint_writer(context));
   const double h = simulation.step_length();
+  install_stop_handlers();   // from here a signal finishes the current output or step, then stops
   schedule.start(options.resume, simulation.time(), h);
 
   // 4. The time loop: step, report progress, write what is due, until a stop reason holds.
-  install_stop_handlers();
   const auto n_steps = std::int64_t(std::llround(config.run.end_time / h));
   context.start_loop_steps = context.loop_steps();
   context.progress = std::make_unique<ProgressReport>(*context.journal, !options.quiet && !isatty(fileno(stderr)),
