@@ -16,6 +16,17 @@ namespace freeboard::app {
 
 namespace {
 
+// The help of `analyse DIR` and `analyse eruptions DIR`: the line in the list of commands, then the
+// paragraph of their own help.
+constexpr const char* analyse_help[] = {
+    "bubbles, bed surface, bubble tracks and time averages from the snapshots of a run",
+    "'analyse DIR' writes DIR/from-snapshots/, with the case's bubbles.threshold and averages.start_time unless "
+    "given. 'analyse vortices DIR' and 'analyse eruptions DIR' have options of their own (see their --help)."};
+constexpr const char* eruptions_help[] = {
+    "bubble eruptions and their tracer release patterns (classes P1-P5)",
+    "From the gas frames of the run in DIR (its snapshots if it wrote none), with the case's [eruptions] keys "
+    "unless given; writes OUT/eruptions.csv, release_classes.csv and eruptions.h5."};
+
 void add_run_directory(CLI::App& command, std::filesystem::path& run_directory) {
   command.add_option("DIR", run_directory, "the run directory")->required()->type_name("");
 }
@@ -44,10 +55,7 @@ void add_vortices(CLI::App& analyse, CommandTable& commands, const Invocation& i
 }
 
 void add_eruptions(CLI::App& analyse, CommandTable& commands, const Invocation& invocation) {
-  CLI::App* command = add_command(
-      analyse, "eruptions", "bubble eruptions and their tracer release patterns (classes P1-P5)",
-      "From the gas frames of the run in DIR (its snapshots if it wrote none), with the case's [eruptions] keys "
-      "unless given; writes OUT/eruptions.csv, release_classes.csv and eruptions.h5.");
+  CLI::App* command = add_command(analyse, "eruptions", eruptions_help[0], eruptions_help[1]);
   auto options = std::make_shared<analyse::EruptionAnalysisOptions>();
   options->command_line = invocation.command_line;
   add_run_directory(*command, options->run_directory);
@@ -69,25 +77,31 @@ void add_pool_tables(CLI::App& command, analyse::PoolOptions& options, const std
       ->capture_default_str();
 }
 
+// The pool commands' help: the line in the list of commands, then the paragraph of their own help.
+constexpr const char* pool_eruptions_help[] = {
+    "the eruptions of several eruptions.csv as one sample",
+    "The tables of segments of a carried run, or of realizations. Keeps the rows whose release window was complete "
+    "and t_e >= T; writes them to OUT/eruptions.csv, and their class frequencies with Wilson 95 % intervals and "
+    "mean alpha to OUT/release_classes.csv."};
+constexpr const char* pool_vortices_help[] = {
+    "the eruptions of several eruption_vortices.csv as one sample",
+    "The tables of 'analyse vortices --eruptions'; keeps the rows 'pool eruptions' keeps. Writes them to "
+    "OUT/eruption_vortices.csv and prints the fraction with a toroidal pair, its Wilson 95 % interval, the mean "
+    "delay and the count of each status."};
+
 void add_pool_eruptions(CLI::App& pool, CommandTable& commands) {
-  CLI::App* command = add_command(
-      pool, "eruptions", "the eruptions of several eruptions.csv as one sample",
-      "The tables of segments of a carried run, or of realizations. Keeps the rows whose release window was complete "
-      "and t_e >= T; writes them to OUT/eruptions.csv, and their class frequencies with Wilson 95 % intervals and "
-      "mean alpha to OUT/release_classes.csv.");
+  CLI::App* command = add_command(pool, "eruptions", pool_eruptions_help[0], pool_eruptions_help[1]);
   auto options = std::make_shared<analyse::EruptionPoolOptions>();
   add_pool_tables(*command, *options, "eruptions.csv files");
-  add_checked_option(*command, "--interstitial-velocity", options->interstitial_minimum_fluidisation_velocity, "interstitial velocity at minimum fluidisation U [m/s] for alpha (0: unknown)", "U", non_negative())
+  add_checked_option(*command, "--interstitial-velocity", options->interstitial_minimum_fluidisation_velocity,
+                     "interstitial velocity at minimum fluidisation U [m/s] for alpha (0: unknown)", "U",
+                     non_negative())
       ->capture_default_str();
   commands.push_back({command, [options] { return analyse::pool_eruptions(*options); }});
 }
 
 void add_pool_vortices(CLI::App& pool, CommandTable& commands) {
-  CLI::App* command = add_command(
-      pool, "vortices", "the eruptions of several eruption_vortices.csv as one sample",
-      "The tables of 'analyse vortices --eruptions'; keeps the rows 'pool eruptions' keeps. Writes them to "
-      "OUT/eruption_vortices.csv and prints the fraction with a toroidal pair, its Wilson 95 % interval, the mean "
-      "delay and the count of each status.");
+  CLI::App* command = add_command(pool, "vortices", pool_vortices_help[0], pool_vortices_help[1]);
   auto options = std::make_shared<analyse::VortexPoolOptions>();
   add_pool_tables(*command, *options, "eruption_vortices.csv files");
   commands.push_back({command, [options] { return analyse::pool_vortices(*options); }});
@@ -96,10 +110,7 @@ void add_pool_vortices(CLI::App& pool, CommandTable& commands) {
 }  // namespace
 
 void add_analyse_commands(CLI::App& freeboard, CommandTable& commands, const Invocation& invocation) {
-  CLI::App* command = add_command(
-      freeboard, "analyse", "bubbles, bed surface, bubble tracks and time averages from the snapshots of a run",
-      "'analyse DIR' writes DIR/from-snapshots/, with the case's bubbles.threshold and averages.start_time unless "
-      "given. 'analyse vortices DIR' and 'analyse eruptions DIR' have options of their own (see their --help).");
+  CLI::App* command = add_command(freeboard, "analyse", analyse_help[0], analyse_help[1]);
   auto options = std::make_shared<analyse::AnalysisOptions>();
   options->command_line = invocation.command_line;
   command->add_option("DIR", options->run_directory, "the run directory")->type_name("");

@@ -2,7 +2,9 @@
 #include "io/xdmf_series.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
+#include <string_view>
 #include <type_traits>
 #include <ostream>
 #include <sstream>
@@ -27,16 +29,14 @@ std::string exact_decimal(double value) {
 }
 
 std::string xml_escaped(const std::string& text) {
+  static constexpr std::array<std::pair<char, std::string_view>, 5> entities = {
+      {{'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}, {'\'', "&apos;"}}};
   std::string escaped;
   for (const char character : text) {
-    switch (character) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&apos;"; break;
-      default: escaped += character;
-    }
+    const auto entity = std::find_if(entities.begin(), entities.end(),
+                                     [character](const auto& pair) { return pair.first == character; });
+    if (entity == entities.end()) escaped += character;
+    else escaped += entity->second;
   }
   return escaped;
 }
@@ -217,6 +217,16 @@ void XdmfSeries::rebuild(std::span<const std::filesystem::path> file_paths) {
   for (const std::filesystem::path& file_path : file_paths) entries.push_back(entry_text(file_path));
   m_file.rewrite(entries);
   m_n_entries = entries.size();
+}
+
+void XdmfSeries::rebuild_from_numbered(const std::filesystem::path& directory, std::int64_t n_files,
+                                       std::string (*file_name)(std::int64_t)) {
+  std::vector<std::filesystem::path> kept;
+  for (std::int64_t k = 0; k < n_files; ++k) {
+    const auto path = directory / file_name(k);
+    if (std::filesystem::exists(path)) kept.push_back(path);
+  }
+  if (!kept.empty()) rebuild(kept);
 }
 
 }  // namespace freeboard::io

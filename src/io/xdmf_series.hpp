@@ -53,6 +53,11 @@ class XdmfSeries {
   // Writes the index whole with the entries of `file_paths`, in order, replacing what is on disk.
   void rebuild(std::span<const std::filesystem::path> file_paths);
 
+  // `rebuild` from the files of `directory` numbered 0 .. n_files - 1 by `file_name` that exist (a
+  // resumed run's snapshots or gas frames up to its checkpoint); nothing when none exists.
+  void rebuild_from_numbered(const std::filesystem::path& directory, std::int64_t n_files,
+                             std::string (*file_name)(std::int64_t));
+
   const std::filesystem::path& path() const { return m_file.path(); }
   std::size_t n_snapshots() const { return m_n_entries; }
   // Bytes written to the index so far (the cost of the appends).

@@ -49,12 +49,7 @@ OutputWriter gas_frame_writer(RunContext& context, io::XdmfSeries& index) {
     if (context.eruptions) context.eruptions->add_frame(path);
   };
   writer.resume = [&context, &index, count] {
-    std::vector<std::filesystem::path> kept;
-    for (std::int64_t k = 0; k < *count; ++k) {
-      const auto path = context.out / io::gas_frame_file_name(k);
-      if (std::filesystem::exists(path)) kept.push_back(path);
-    }
-    if (!kept.empty()) index.rebuild(kept);
+    index.rebuild_from_numbered(context.out, *count, io::gas_frame_file_name);
     if (!context.eruptions) return;
     const auto first = context.loop.counters.find("first_gas_frame");
     for (std::int64_t k = first == context.loop.counters.end() ? 0 : first->second; k < *count; ++k)

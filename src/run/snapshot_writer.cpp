@@ -53,12 +53,7 @@ OutputWriter snapshot_writer(RunContext& context, io::XdmfSeries& index) {
     write_averages(context);
   };
   writer.resume = [&context, &index, count] {
-    std::vector<std::filesystem::path> kept;
-    for (std::int64_t k = 0; k < *count; ++k) {
-      const auto path = context.out / io::particle_snapshot_file_name(k);
-      if (std::filesystem::exists(path)) kept.push_back(path);
-    }
-    if (!kept.empty()) index.rebuild(kept);
+    index.rebuild_from_numbered(context.out, *count, io::particle_snapshot_file_name);
   };
   return writer;
 }
