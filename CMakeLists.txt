@@ -14,6 +14,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
+# FREEBOARD_WERROR and FREEBOARD_SANITIZE: the variants CI builds (docs/house-checks.md).
+include(cmake/house_checks.cmake)
 # sqrt never needs to set errno here (arguments are non-negative by construction); without this flag
 # every square root in the contact loop carries a compare-and-branch to a library call.
 add_compile_options(-fno-math-errno)
