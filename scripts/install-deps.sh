@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Freeboard builds, tests and plots with, only those that are missing.
 # Idempotent and silent when everything is present; needs root (or sudo) only when something is missing.
+# --ci adds the linters of the house checks (clang-format and clang-tidy, 14 on Debian 12; docs/house-checks.md),
+# which `make demo` and `make test` do not need.
 set -euo pipefail
 
 packages=(
@@ -8,6 +10,9 @@ packages=(
   libeigen3-dev libsundials-dev libhdf5-dev catch2 libtomlplusplus-dev libomp-dev
   python3-numpy python3-h5py python3-matplotlib
 )
+if [ "${1:-}" = "--ci" ]; then
+  packages+=(clang-format clang-tidy)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

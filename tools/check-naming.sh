@@ -3,7 +3,7 @@
 # every source file of src/ in a build's compilation database, headers under src/ included through
 # them, and lists each misnamed identifier once.
 #
-# Usage: tools/check-naming.sh [BUILD_DIR]     (default: build)
+# Usage: tools/check-naming.sh [BUILD_DIR [FILE...]]   (default: build, every source file of src/)
 # BUILD_DIR must have been configured with -DCMAKE_EXPORT_COMPILE_COMMANDS=ON; the generated header
 # core/git_hash.hpp must exist (cmake --build BUILD_DIR --target freeboard_git_hash makes it alone).
 # CLANG_TIDY (default clang-tidy) names the binary, JOBS (default 2) files at a time. Exit status: 0
@@ -13,6 +13,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 build=${1:-build}
+[ $# -gt 0 ] && shift
 clang_tidy=${CLANG_TIDY:-clang-tidy}
 jobs=${JOBS:-2}
 
@@ -26,8 +27,13 @@ if [ ! -f "$database" ]; then
   exit 2
 fi
 
-mapfile -t sources < <(grep -oE '"file": *"[^"]*"' "$database" | sed -E 's/"file": *"(.*)"/\1/' |
-                         grep -E "^$root/src/" | sort -u)
+if [ $# -gt 0 ]; then
+  sources=()
+  for file in "$@"; do sources+=("$(cd "$(dirname "$file")" && pwd)/$(basename "$file")"); done
+else
+  mapfile -t sources < <(grep -oE '"file": *"[^"]*"' "$database" | sed -E 's/"file": *"(.*)"/\1/' |
+                           grep -E "^$root/src/" | sort -u)
+fi
 if [ ${#sources[@]} -eq 0 ]; then
   echo "check-naming: $database lists no file under $root/src" >&2
   exit 2
