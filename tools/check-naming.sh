@@ -49,6 +49,11 @@ printf '%s\0' "${sources[@]}" |
   xargs -0 -P "$jobs" -n 4 "$clang_tidy" -p "$build" --quiet > "$log" 2> /dev/null || status=$?
 findings=$(grep -E '^/.*:[0-9]+:[0-9]+: (error|warning):' "$log" | sed "s|^$root/||" | sort -u || true)
 
+if grep -q 'clang-diagnostic-error' <<< "$findings"; then
+  grep 'clang-diagnostic-error' <<< "$findings"
+  echo "check-naming: clang-tidy could not compile the files above (see $build/compile_commands.json)" >&2
+  exit 2
+fi
 if [ -n "$findings" ]; then
   echo "$findings"
   echo "check-naming: $(wc -l <<< "$findings") name(s) break the house naming rules (.clang-tidy), over ${#sources[@]} files"
