@@ -15,18 +15,22 @@
 
 namespace freeboard::analyse {
 
-inline constexpr io::LogColumn bubbles_log_columns[] = {
-    {"time_s", io::ColumnKind::time},         {"track", io::ColumnKind::integer},
-    {"n_cells", io::ColumnKind::integer},     {"area", io::ColumnKind::real},
-    {"equivalent_diameter_m", io::ColumnKind::real},
-    {"centroid_x_m", io::ColumnKind::real},   {"centroid_y_m", io::ColumnKind::real},
-    {"centroid_z_m", io::ColumnKind::real},   {"lowest_m", io::ColumnKind::real},
-    {"highest_m", io::ColumnKind::real}};
+inline constexpr io::LogColumn bubbles_log_columns[] = {{"time_s", io::ColumnKind::time},
+                                                        {"track", io::ColumnKind::integer},
+                                                        {"n_cells", io::ColumnKind::integer},
+                                                        {"area", io::ColumnKind::real},
+                                                        {"equivalent_diameter_m", io::ColumnKind::real},
+                                                        {"centroid_x_m", io::ColumnKind::real},
+                                                        {"centroid_y_m", io::ColumnKind::real},
+                                                        {"centroid_z_m", io::ColumnKind::real},
+                                                        {"lowest_m", io::ColumnKind::real},
+                                                        {"highest_m", io::ColumnKind::real}};
 
-inline constexpr io::LogColumn bed_surface_log_columns[] = {
-    {"time_s", io::ColumnKind::time},         {"n_bubbles", io::ColumnKind::integer},
-    {"mean_height_m", io::ColumnKind::real},  {"lowest_m", io::ColumnKind::real},
-    {"highest_m", io::ColumnKind::real}};
+inline constexpr io::LogColumn bed_surface_log_columns[] = {{"time_s", io::ColumnKind::time},
+                                                            {"n_bubbles", io::ColumnKind::integer},
+                                                            {"mean_height_m", io::ColumnKind::real},
+                                                            {"lowest_m", io::ColumnKind::real},
+                                                            {"highest_m", io::ColumnKind::real}};
 
 // Appends the frame's bubble rows to `bubbles_log` and its surface row to `surface_log`.
 void append_bubble_frame(std::ostream& bubbles_log, std::ostream& surface_log, const diagnostics::BubbleFrame& frame);

@@ -11,22 +11,24 @@
 
 namespace freeboard::analyse {
 
-std::string eruption_tracer(const casefile::CaseConfig& config, const std::string& requested, const std::string& command,
-                            const std::filesystem::path& run_directory) {
+std::string eruption_tracer(const casefile::CaseConfig& config, const std::string& requested,
+                            const std::string& command, const std::filesystem::path& run_directory) {
   FREEBOARD_CHECK(!config.tracers.empty(), CaseError,
                   command << ": the case of '" << run_directory.string() << "' has no [[tracer]] to follow");
-  const std::string tracer = !requested.empty() ? requested : !config.eruptions.tracer.empty() ? config.eruptions.tracer
-                                                                                              : config.tracers.front().name;
+  const std::string tracer = !requested.empty()                 ? requested
+                             : !config.eruptions.tracer.empty() ? config.eruptions.tracer
+                                                                : config.tracers.front().name;
   const bool is_known = std::any_of(config.tracers.begin(), config.tracers.end(),
                                     [&](const casefile::TracerConfig& entry) { return entry.name == tracer; });
   FREEBOARD_CHECK(is_known, CaseError,
                   command << ": " << (requested.empty() ? "[eruptions] tracer" : "--tracer") << " = '" << tracer
-                          << "' is not a tracer of the case (it has '"
-                          << config.tracers.front().name << "'" << (config.tracers.size() > 1 ? ", ..." : "") << ")");
+                          << "' is not a tracer of the case (it has '" << config.tracers.front().name << "'"
+                          << (config.tracers.size() > 1 ? ", ..." : "") << ")");
   return tracer;
 }
 
-EruptionMonitor::EruptionMonitor(const diagnostics::EruptionSettings& settings, double particle_diameter, std::string tracer)
+EruptionMonitor::EruptionMonitor(const diagnostics::EruptionSettings& settings, double particle_diameter,
+                                 std::string tracer)
     : m_settings(settings), m_analysis(settings, particle_diameter), m_tracer(std::move(tracer)) {}
 
 void EruptionMonitor::add_frame(const std::filesystem::path& path, bool is_particle_snapshot) {

@@ -25,8 +25,8 @@ namespace freeboard::analyse {
 // The tracer the analysis of `config` follows: `requested` when given, else [eruptions] tracer, else the
 // first [[tracer]]. Throws CaseError, naming `command` and the run directory, when the case has no
 // tracer or `requested` is not one of them.
-std::string eruption_tracer(const casefile::CaseConfig& config, const std::string& requested, const std::string& command,
-                            const std::filesystem::path& run_directory);
+std::string eruption_tracer(const casefile::CaseConfig& config, const std::string& requested,
+                            const std::string& command, const std::filesystem::path& run_directory);
 
 class EruptionMonitor {
  public:

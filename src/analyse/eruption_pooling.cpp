@@ -30,7 +30,8 @@ int pool_eruptions(const EruptionPoolOptions& options) {
   io::write_text_atomically(options.output_directory / "release_classes.csv",
                             [&](std::ostream& out) { io::write_csv(out, class_table(report)); });
   print_selection_lines(pooled, options.tables.size(), options.from_time);
-  std::printf("interstitial_minimum_fluidisation_velocity_m_per_s=%.6g\n", options.interstitial_minimum_fluidisation_velocity);
+  std::printf("interstitial_minimum_fluidisation_velocity_m_per_s=%.6g\n",
+              options.interstitial_minimum_fluidisation_velocity);
   print_class_lines(report);
   std::printf("output=%s\n", options.output_directory.string().c_str());
   return 0;

@@ -19,7 +19,7 @@ namespace freeboard::analyse {
 
 // The tables are eruptions.csv files.
 struct EruptionPoolOptions : PoolOptions {
-  double interstitial_minimum_fluidisation_velocity = 0.0;   // u_i [m/s] for alpha; 0: unknown
+  double interstitial_minimum_fluidisation_velocity = 0.0;  // u_i [m/s] for alpha; 0: unknown
 };
 
 // Returns 0; throws CaseError for a missing table, IoError for a table that is not an eruption table

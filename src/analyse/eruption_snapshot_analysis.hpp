@@ -24,13 +24,13 @@ namespace freeboard::analyse {
 
 struct EruptionAnalysisOptions {
   std::filesystem::path run_directory;
-  std::optional<double> void_threshold;     // eps_b [-], in (0, 1)
-  std::optional<double> tracer_threshold;   // c_th / max c in the bubble [-], in (0, 1]
-  std::optional<double> interstitial_minimum_fluidisation_velocity;   // u_i [m/s], >= 0
-  std::string tracer;                       // empty: [eruptions] tracer, else the case's first
+  std::optional<double> void_threshold;                              // eps_b [-], in (0, 1)
+  std::optional<double> tracer_threshold;                            // c_th / max c in the bubble [-], in (0, 1]
+  std::optional<double> interstitial_minimum_fluidisation_velocity;  // u_i [m/s], >= 0
+  std::string tracer;                                                // empty: [eruptions] tracer, else the case's first
   bool quiet = false;
   std::string command_line;
-  std::filesystem::path output_directory;   // empty: DIR/from-snapshots
+  std::filesystem::path output_directory;  // empty: DIR/from-snapshots
 };
 
 // Returns 0; throws CaseError for a directory without frames, a case without the tracer or an option

@@ -36,28 +36,35 @@ const std::vector<Column>& numeric_columns() {
       {"apex_x_m", "m", ColumnKind::real, [](const EruptionEvent& e, double) { return e.apex_x; }},
       {"apex_height_m", "m", ColumnKind::real, [](const EruptionEvent& e, double) { return e.apex_height; }},
       {"half_width_m", "m", ColumnKind::real, [](const EruptionEvent& e, double) { return e.half_width; }},
-      {"minimum_thickness_m", "m", ColumnKind::real, [](const EruptionEvent& e, double) { return e.minimum_thickness; }},
+      {"minimum_thickness_m", "m", ColumnKind::real,
+       [](const EruptionEvent& e, double) { return e.minimum_thickness; }},
       {"bubble_diameter_m", "m", ColumnKind::real, [](const EruptionEvent& e, double) { return e.bubble_diameter; }},
-      {"rise_velocity_m_per_s", "m/s", ColumnKind::real, [](const EruptionEvent& e, double) { return e.rise_velocity; }},
+      {"rise_velocity_m_per_s", "m/s", ColumnKind::real,
+       [](const EruptionEvent& e, double) { return e.rise_velocity; }},
       {"track_frames", "1", ColumnKind::integer, [](const EruptionEvent& e, double) { return double(e.track_frames); }},
       {"alpha", "1", ColumnKind::real, [](const EruptionEvent&, double regime) { return regime; }},
       {"pre_window_s", "s", ColumnKind::real, [](const EruptionEvent& e, double) { return e.pre_window; }},
       {"post_window_s", "s", ColumnKind::real, [](const EruptionEvent& e, double) { return e.post_window; }},
-      {"window_complete", "1", ColumnKind::integer, [](const EruptionEvent& e, double) { return e.is_window_complete ? 1.0 : 0.0; }},
+      {"window_complete", "1", ColumnKind::integer,
+       [](const EruptionEvent& e, double) { return e.is_window_complete ? 1.0 : 0.0; }},
       {"tracer_threshold", "1", ColumnKind::real, [](const EruptionEvent& e, double) { return e.tracer_threshold; }},
-      {"peak_release_time_s", "s", ColumnKind::time, [](const EruptionEvent& e, double) { return e.peak_release_time; }},
-      {"total_release", "kg/m^2", ColumnKind::real, [](const EruptionEvent& e, double) { return e.features.total_release; }},
+      {"peak_release_time_s", "s", ColumnKind::time,
+       [](const EruptionEvent& e, double) { return e.peak_release_time; }},
+      {"total_release", "kg/m^2", ColumnKind::real,
+       [](const EruptionEvent& e, double) { return e.features.total_release; }},
       {"R", "1", ColumnKind::real, [](const EruptionEvent& e, double) { return e.features.centroid_index; }},
       {"F_c", "1", ColumnKind::real, [](const EruptionEvent& e, double) { return e.features.central_fraction; }},
       {"F_m", "1", ColumnKind::real, [](const EruptionEvent& e, double) { return e.features.middle_fraction; }},
       {"F_s", "1", ColumnKind::real, [](const EruptionEvent& e, double) { return e.features.side_fraction; }},
       {"H", "1", ColumnKind::real, [](const EruptionEvent& e, double) { return e.features.entropy; }},
-      {"n_peaks", "1", ColumnKind::integer, [](const EruptionEvent& e, double) { return double(e.features.n_peaks()); }},
+      {"n_peaks", "1", ColumnKind::integer,
+       [](const EruptionEvent& e, double) { return double(e.features.n_peaks()); }},
       {"A", "1", ColumnKind::real, [](const EruptionEvent& e, double) { return e.features.asymmetry; }},
       {"F_pre", "1", ColumnKind::real, [](const EruptionEvent& e, double) { return e.features.pre_eruption_fraction; }},
       {"apex_velocity_at_peak_release_m_per_s", "m/s", ColumnKind::real,
        [](const EruptionEvent& e, double) { return e.features.apex_velocity_at_peak_release; }},
-      {"pocket", "1", ColumnKind::integer, [](const EruptionEvent& e, double) { return e.features.has_pocket ? 1.0 : 0.0; }},
+      {"pocket", "1", ColumnKind::integer,
+       [](const EruptionEvent& e, double) { return e.features.has_pocket ? 1.0 : 0.0; }},
   };
   return columns;
 }
@@ -76,7 +83,8 @@ double class_mean_regime(const EruptionReport& report, diagnostics::ReleaseClass
 
 }  // namespace
 
-EruptionReport eruption_report(std::vector<diagnostics::EruptionEvent> events, double interstitial_minimum_fluidisation_velocity) {
+EruptionReport eruption_report(std::vector<diagnostics::EruptionEvent> events,
+                               double interstitial_minimum_fluidisation_velocity) {
   EruptionReport report;
   report.regimes = diagnostics::bubble_regimes(events, interstitial_minimum_fluidisation_velocity);
   report.frequencies = diagnostics::class_frequencies(events);
@@ -104,22 +112,23 @@ io::ColumnTable eruption_table(const EruptionReport& report) {
     label_column.texts.emplace_back(label(event.release_class));
     name_column.texts.emplace_back(name(event.release_class));
   }
-  for (io::TableColumn* column : {&cause, &apex_source, &label_column, &name_column}) table.columns.push_back(std::move(*column));
+  for (io::TableColumn* column : {&cause, &apex_source, &label_column, &name_column})
+    table.columns.push_back(std::move(*column));
   return table;
 }
 
 io::ColumnTable class_table(const EruptionReport& report) {
   io::ColumnTable table;
-  table.columns = {{"class", "1", ColumnKind::text, {}, {}},         {"class_name", "1", ColumnKind::text, {}, {}},
-                   {"count", "1", ColumnKind::integer, {}, {}},      {"n", "1", ColumnKind::integer, {}, {}},
-                   {"fraction", "1", ColumnKind::real, {}, {}},      {"lower_95", "1", ColumnKind::real, {}, {}},
-                   {"upper_95", "1", ColumnKind::real, {}, {}},      {"mean_alpha", "1", ColumnKind::real, {}, {}}};
+  table.columns = {{"class", "1", ColumnKind::text, {}, {}},    {"class_name", "1", ColumnKind::text, {}, {}},
+                   {"count", "1", ColumnKind::integer, {}, {}}, {"n", "1", ColumnKind::integer, {}, {}},
+                   {"fraction", "1", ColumnKind::real, {}, {}}, {"lower_95", "1", ColumnKind::real, {}, {}},
+                   {"upper_95", "1", ColumnKind::real, {}, {}}, {"mean_alpha", "1", ColumnKind::real, {}, {}}};
   for (const diagnostics::ClassFrequency& frequency : report.frequencies) {
     table.columns[0].texts.emplace_back(label(frequency.release_class));
     table.columns[1].texts.emplace_back(name(frequency.release_class));
-    const double numbers[] = {double(frequency.count), double(report.events.size()), frequency.fraction,
-                              frequency.interval.lower, frequency.interval.upper,
-                              class_mean_regime(report, frequency.release_class)};
+    const double numbers[] = {double(frequency.count),  double(report.events.size()),
+                              frequency.fraction,       frequency.interval.lower,
+                              frequency.interval.upper, class_mean_regime(report, frequency.release_class)};
     for (std::size_t c = 0; c < 6; ++c) table.columns[2 + c].values.push_back(numbers[c]);
   }
   return table;
@@ -128,8 +137,9 @@ io::ColumnTable class_table(const EruptionReport& report) {
 void print_class_lines(const EruptionReport& report) {
   for (const diagnostics::ClassFrequency& frequency : report.frequencies) {
     const std::string key = "class_" + std::string(label(frequency.release_class));
-    std::printf("%s=%d\n%s_fraction=%.6g\n%s_lower_95=%.6g\n%s_upper_95=%.6g\n", key.c_str(), frequency.count, key.c_str(),
-                frequency.fraction, key.c_str(), frequency.interval.lower, key.c_str(), frequency.interval.upper);
+    std::printf("%s=%d\n%s_fraction=%.6g\n%s_lower_95=%.6g\n%s_upper_95=%.6g\n", key.c_str(), frequency.count,
+                key.c_str(), frequency.fraction, key.c_str(), frequency.interval.lower, key.c_str(),
+                frequency.interval.upper);
   }
   double regime_sum = 0.0;
   std::size_t n_regimes = 0;
@@ -142,7 +152,8 @@ void print_class_lines(const EruptionReport& report) {
               n_regimes == 0 ? std::nan("") : regime_sum / double(n_regimes));
 }
 
-void write_eruption_files(const std::filesystem::path& directory, const EruptionReport& report, const io::RunProvenance& provenance) {
+void write_eruption_files(const std::filesystem::path& directory, const EruptionReport& report,
+                          const io::RunProvenance& provenance) {
   const io::ColumnTable eruptions = eruption_table(report), classes = class_table(report);
   io::write_text_atomically(directory / "eruptions.csv", [&](std::ostream& out) { io::write_csv(out, eruptions); });
   io::write_text_atomically(directory / "release_classes.csv", [&](std::ostream& out) { io::write_csv(out, classes); });
@@ -165,7 +176,8 @@ void write_eruption_files(const std::filesystem::path& directory, const Eruption
       for (const EruptionEvent& event : report.events)
         for (const diagnostics::ReleaseSegment& segment : event.profile.segments) values.push_back(segment.*member);
       const bool is_release = dataset[0] == 'q';
-      io::write_shaped_dataset(group, dataset, values, shape, {.unit = is_release ? "kg/m^2" : "1", .location = "eruption_column"});
+      io::write_shaped_dataset(group, dataset, values, shape,
+                               {.unit = is_release ? "kg/m^2" : "1", .location = "eruption_column"});
     }
     io::write_table_group(group, "classes", classes, "class");
   });

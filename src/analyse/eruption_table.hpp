@@ -34,12 +34,13 @@ namespace freeboard::analyse {
 
 struct EruptionReport {
   std::vector<diagnostics::EruptionEvent> events;
-  std::vector<double> regimes;   // alpha of each event [-]
+  std::vector<double> regimes;  // alpha of each event [-]
   std::vector<diagnostics::ClassFrequency> frequencies;
 };
 
 // The report of `events` with u_i [m/s] (0: unknown).
-EruptionReport eruption_report(std::vector<diagnostics::EruptionEvent> events, double interstitial_minimum_fluidisation_velocity);
+EruptionReport eruption_report(std::vector<diagnostics::EruptionEvent> events,
+                               double interstitial_minimum_fluidisation_velocity);
 
 // The two tables: one row per eruption, and one per class (io/column_table.hpp).
 io::ColumnTable eruption_table(const EruptionReport& report);
@@ -51,6 +52,7 @@ io::ColumnTable class_table(const EruptionReport& report);
 void print_class_lines(const EruptionReport& report);
 
 // eruptions.csv, release_classes.csv and eruptions.h5 into `directory`.
-void write_eruption_files(const std::filesystem::path& directory, const EruptionReport& report, const io::RunProvenance& provenance);
+void write_eruption_files(const std::filesystem::path& directory, const EruptionReport& report,
+                          const io::RunProvenance& provenance);
 
 }  // namespace freeboard::analyse

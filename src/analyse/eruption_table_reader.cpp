@@ -16,16 +16,17 @@ std::vector<diagnostics::EruptionEvent> read_eruption_table(const std::filesyste
   const std::string source = "eruption table '" + path.string() + "'";
   const io::ColumnTable table = io::read_csv(file, source);
   using Member = double diagnostics::EruptionEvent::*;
-  const std::pair<const char*, Member> numbers[] = {
-      {"eruption_time_s", &diagnostics::EruptionEvent::eruption_time},
-      {"apex_x_m", &diagnostics::EruptionEvent::apex_x},
-      {"apex_height_m", &diagnostics::EruptionEvent::apex_height},
-      {"half_width_m", &diagnostics::EruptionEvent::half_width},
-      {"minimum_thickness_m", &diagnostics::EruptionEvent::minimum_thickness},
-      {"bubble_diameter_m", &diagnostics::EruptionEvent::bubble_diameter},
-      {"rise_velocity_m_per_s", &diagnostics::EruptionEvent::rise_velocity},
-      {"pre_window_s", &diagnostics::EruptionEvent::pre_window},
-      {"post_window_s", &diagnostics::EruptionEvent::post_window}};
+  const std::pair<const char*, Member> numbers[] = {{"eruption_time_s", &diagnostics::EruptionEvent::eruption_time},
+                                                    {"apex_x_m", &diagnostics::EruptionEvent::apex_x},
+                                                    {"apex_height_m", &diagnostics::EruptionEvent::apex_height},
+                                                    {"half_width_m", &diagnostics::EruptionEvent::half_width},
+                                                    {"minimum_thickness_m",
+                                                     &diagnostics::EruptionEvent::minimum_thickness},
+                                                    {"bubble_diameter_m", &diagnostics::EruptionEvent::bubble_diameter},
+                                                    {"rise_velocity_m_per_s",
+                                                     &diagnostics::EruptionEvent::rise_velocity},
+                                                    {"pre_window_s", &diagnostics::EruptionEvent::pre_window},
+                                                    {"post_window_s", &diagnostics::EruptionEvent::post_window}};
   std::vector<diagnostics::EruptionEvent> events(table.n_rows());
   for (const auto& [name, member] : numbers) {
     const io::TableColumn& column = io::find_column(table, name, source);
@@ -45,13 +46,16 @@ std::vector<diagnostics::EruptionEvent> read_eruption_table(const std::filesyste
     events[e].track_frames = int(track_frames.values[e]);
     events[e].is_window_complete = complete.values[e] != 0.0;
     const std::string label = release_class.kind == io::ColumnKind::text ? release_class.texts[e] : std::string();
-    const auto labelled = std::find(diagnostics::release_class_labels.begin(), diagnostics::release_class_labels.end(), label);
+    const auto labelled =
+        std::find(diagnostics::release_class_labels.begin(), diagnostics::release_class_labels.end(), label);
     FREEBOARD_CHECK(labelled != diagnostics::release_class_labels.end(), IoError,
                     source << ", eruption " << e << ": class '" << label << "' is not one of P1-P5, "
                            << "unclassified-intermediate or no-release");
-    events[e].release_class = static_cast<diagnostics::ReleaseClass>(labelled - diagnostics::release_class_labels.begin());
+    events[e].release_class =
+        static_cast<diagnostics::ReleaseClass>(labelled - diagnostics::release_class_labels.begin());
     const std::string text = cause.kind == io::ColumnKind::text ? cause.texts[e] : std::string();
-    const auto known = std::find(diagnostics::eruption_cause_names.begin(), diagnostics::eruption_cause_names.end(), text);
+    const auto known =
+        std::find(diagnostics::eruption_cause_names.begin(), diagnostics::eruption_cause_names.end(), text);
     FREEBOARD_CHECK(known != diagnostics::eruption_cause_names.end(), IoError,
                     source << ", eruption " << e << ": cause '" << text << "' is not connected or thin-dome");
     events[e].cause = static_cast<diagnostics::EruptionCause>(known - diagnostics::eruption_cause_names.begin());

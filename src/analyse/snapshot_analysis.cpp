@@ -25,9 +25,10 @@ void write_track_table(std::ostream& out, const std::vector<diagnostics::BubbleT
   char line[256];
   for (const diagnostics::BubbleTrack& track : tracks) {
     double diameter = 0.0;
-    for (const diagnostics::Bubble& state : track.states) diameter += state.equivalent_diameter / double(track.states.size());
-    std::snprintf(line, sizeof(line), "%d,%zu,%.17g,%.17g,%.9g,%.9g\n", track.id, track.times.size(), track.times.front(),
-                  track.times.back(), diameter, diagnostics::rise_velocity(track));
+    for (const diagnostics::Bubble& state : track.states)
+      diameter += state.equivalent_diameter / double(track.states.size());
+    std::snprintf(line, sizeof(line), "%d,%zu,%.17g,%.17g,%.9g,%.9g\n", track.id, track.times.size(),
+                  track.times.front(), track.times.back(), diameter, diagnostics::rise_velocity(track));
     out << line;
   }
 }
@@ -70,7 +71,8 @@ int analyse_snapshots(const AnalysisOptions& options) {
   std::filesystem::create_directories(out);
   io::write_text_atomically(out / "bubbles.csv", [&](std::ostream& file) { file << bubbles_log.str(); });
   io::write_text_atomically(out / "bed_surface.csv", [&](std::ostream& file) { file << surface_log.str(); });
-  io::write_text_atomically(out / "bubble_tracks.csv", [&](std::ostream& file) { write_track_table(file, tracker.tracks()); });
+  io::write_text_atomically(out / "bubble_tracks.csv",
+                            [&](std::ostream& file) { write_track_table(file, tracker.tracks()); });
   const io::RunProvenance provenance{case_text, paths.front().string(), 1, options.command_line};
   if (averages->has_samples()) io::write_average_file(out / "averages.h5", *averages, provenance);
   std::printf("snapshots=%zu\nthreshold=%.6g\nbubble_tracks=%zu\naverages_start_s=%.9g\naveraged_s=%.9g\noutput=%s\n",

@@ -21,8 +21,8 @@ namespace freeboard::analyse {
 
 struct AnalysisOptions {
   std::filesystem::path run_directory;
-  std::optional<double> threshold;        // void fraction above which a cell is bubble [-]
-  std::optional<double> averages_start;   // [s]
+  std::optional<double> threshold;       // void fraction above which a cell is bubble [-]
+  std::optional<double> averages_start;  // [s]
   bool quiet = false;
   std::string command_line;
 };

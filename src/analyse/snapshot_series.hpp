@@ -20,15 +20,15 @@ namespace freeboard::analyse {
 
 struct SnapshotSeries {
   std::vector<std::filesystem::path> paths;
-  bool is_gas_frames = false;   // gas_NNNNNN.h5 rather than particles_NNNNNN.h5
+  bool is_gas_frames = false;  // gas_NNNNNN.h5 rather than particles_NNNNNN.h5
   std::string case_text;
   casefile::CaseConfig config;
 };
 
 // Which files a series is made of.
 enum class SeriesSource {
-  particle_snapshots,    // particles_NNNNNN.h5 (particles and gas)
-  gas_frames_if_any,     // gas_NNNNNN.h5 when gas_000000.h5 exists, else the particle snapshots
+  particle_snapshots,  // particles_NNNNNN.h5 (particles and gas)
+  gas_frames_if_any,   // gas_NNNNNN.h5 when gas_000000.h5 exists, else the particle snapshots
 };
 
 // `command` names the command in messages ("analyse", "analyse vortices").

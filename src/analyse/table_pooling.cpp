@@ -10,8 +10,10 @@
 namespace freeboard::analyse {
 
 PooledRows select_pooled_rows(const std::vector<std::filesystem::path>& tables,
-                              const std::vector<std::vector<PoolingRow>>& rows, double from_time, const std::string& what) {
-  FREEBOARD_CHECK(rows.size() == tables.size(), IoError, what << " pooling: " << rows.size() << " readings for " << tables.size() << " tables");
+                              const std::vector<std::vector<PoolingRow>>& rows, double from_time,
+                              const std::string& what) {
+  FREEBOARD_CHECK(rows.size() == tables.size(), IoError,
+                  what << " pooling: " << rows.size() << " readings for " << tables.size() << " tables");
   PooledRows pooled;
   for (std::size_t t = 0; t < tables.size(); ++t) {
     const std::filesystem::path& path = tables[t];
@@ -26,7 +28,8 @@ PooledRows select_pooled_rows(const std::vector<std::filesystem::path>& tables,
     for (std::string line; std::getline(file, line);)
       if (!line.empty()) lines.push_back(line);
     FREEBOARD_CHECK(lines.size() == rows[t].size(), IoError,
-                    what << " '" << path.string() << "': " << lines.size() << " lines for " << rows[t].size() << " rows");
+                    what << " '" << path.string() << "': " << lines.size() << " lines for " << rows[t].size()
+                         << " rows");
     for (std::size_t r = 0; r < lines.size(); ++r) {
       ++pooled.n_rows;
       if (!rows[t][r].is_window_complete) {

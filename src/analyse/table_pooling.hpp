@@ -17,22 +17,22 @@ namespace freeboard::analyse {
 // What every pool command takes: OUT, the tables and T.
 struct PoolOptions {
   std::filesystem::path output_directory;
-  std::vector<std::filesystem::path> tables;   // all with the same columns
-  double from_time = 0.0;                      // T [s], >= 0
+  std::vector<std::filesystem::path> tables;  // all with the same columns
+  double from_time = 0.0;                     // T [s], >= 0
 };
 
 // What a table's reader makes of one row, for the selection.
 struct PoolingRow {
   bool is_window_complete = false;
-  double eruption_time = 0.0;   // t_e [s]
+  double eruption_time = 0.0;  // t_e [s]
 };
 
 // The selection over all tables: which rows were kept (table index, row index), and why the rest
 // were not.
 struct PooledRows {
-  std::string header;                                          // the tables' common header line
-  std::vector<std::pair<std::size_t, std::size_t>> kept;       // (table, row), in input order
-  std::vector<std::string> kept_lines;                         // "table,<the row as written>"
+  std::string header;                                     // the tables' common header line
+  std::vector<std::pair<std::size_t, std::size_t>> kept;  // (table, row), in input order
+  std::vector<std::string> kept_lines;                    // "table,<the row as written>"
   std::size_t n_rows = 0, n_incomplete = 0, n_before = 0;
 };
 
@@ -40,7 +40,8 @@ struct PooledRows {
 // header, and keeps rows by the rule above; rows[t] is table t's rows as its reader saw them. Throws
 // CaseError for a table that cannot be read, IoError for one with other columns or another row count.
 PooledRows select_pooled_rows(const std::vector<std::filesystem::path>& tables,
-                              const std::vector<std::vector<PoolingRow>>& rows, double from_time, const std::string& what);
+                              const std::vector<std::vector<PoolingRow>>& rows, double from_time,
+                              const std::string& what);
 
 // Writes OUT (a pooled table: header "table,<header>", then the kept lines) atomically.
 void write_pooled_rows(const std::filesystem::path& path, const PooledRows& pooled);

@@ -130,7 +130,8 @@ void write_results(const std::filesystem::path& out, const VortexResults& result
   const bool is_matching = !eruption_table.empty();
   std::filesystem::create_directories(out);
   io::write_text_atomically(out / "vortex_cores.csv", [&](std::ostream& file) { io::write_csv(file, results.cores); });
-  io::write_text_atomically(out / "vortex_tracks.csv", [&](std::ostream& file) { io::write_csv(file, results.tracks); });
+  io::write_text_atomically(out / "vortex_tracks.csv",
+                            [&](std::ostream& file) { io::write_csv(file, results.tracks); });
   io::write_text_atomically(out / "vortex_pairs.csv", [&](std::ostream& file) { io::write_csv(file, results.pairs); });
   if (is_matching)
     io::write_text_atomically(out / "eruption_vortices.csv",
@@ -144,8 +145,7 @@ void write_results(const std::filesystem::path& out, const VortexResults& result
     io::write_table_group(group, "pairs", results.pairs, "vortex_pair");
     if (!is_matching) return;
     io::write_table_group(group, "eruptions", results.eruption_vortices, "eruption");
-    write_match_attributes(group.open_group("eruptions"), match_parameters, results.frequency,
-                           eruption_table.string());
+    write_match_attributes(group.open_group("eruptions"), match_parameters, results.frequency, eruption_table.string());
   });
 }
 
@@ -153,17 +153,19 @@ void write_results(const std::filesystem::path& out, const VortexResults& result
 void print_summary(const VortexResults& results, const diagnostics::VortexParameters& parameters,
                    std::size_t n_snapshots, const std::filesystem::path& out,
                    const std::filesystem::path& eruption_table) {
-  std::printf("snapshots=%zu\nvoid_threshold=%.6g\nsurface_threshold=%.6g\ngamma_radius=%d\nmin_core_cells=%d\n"
-              "vortex_cores=%zu\nvortex_tracks=%zu\nvortex_pairs=%zu\noutput=%s\n",
-              n_snapshots, parameters.void_threshold, parameters.surface_threshold.value_or(NAN),
-              parameters.criteria.gamma_radius, parameters.cores.min_core_cells, results.cores.n_rows(),
-              results.tracks.n_rows(), results.pairs.n_rows(), out.string().c_str());
+  std::printf(
+      "snapshots=%zu\nvoid_threshold=%.6g\nsurface_threshold=%.6g\ngamma_radius=%d\nmin_core_cells=%d\n"
+      "vortex_cores=%zu\nvortex_tracks=%zu\nvortex_pairs=%zu\noutput=%s\n",
+      n_snapshots, parameters.void_threshold, parameters.surface_threshold.value_or(NAN),
+      parameters.criteria.gamma_radius, parameters.cores.min_core_cells, results.cores.n_rows(),
+      results.tracks.n_rows(), results.pairs.n_rows(), out.string().c_str());
   if (eruption_table.empty()) return;
   const diagnostics::SignatureFrequency& frequency = results.frequency;
-  std::printf("eruption_table=%s\neruptions=%d\neruptions_with_toroidal_pair=%d\ntoroidal_pair_fraction=%.6g\n"
-              "toroidal_pair_lower_95=%.6g\ntoroidal_pair_upper_95=%.6g\n",
-              eruption_table.string().c_str(), frequency.n_eruptions, frequency.n_with_signature, frequency.fraction,
-              frequency.interval.lower, frequency.interval.upper);
+  std::printf(
+      "eruption_table=%s\neruptions=%d\neruptions_with_toroidal_pair=%d\ntoroidal_pair_fraction=%.6g\n"
+      "toroidal_pair_lower_95=%.6g\ntoroidal_pair_upper_95=%.6g\n",
+      eruption_table.string().c_str(), frequency.n_eruptions, frequency.n_with_signature, frequency.fraction,
+      frequency.interval.lower, frequency.interval.upper);
   // Whether and when each eruption left a signature; the rest is in eruption_vortices.csv.
   for (const diagnostics::EruptionVortexMatch& match : results.matches) {
     std::printf("eruption_%zu_status=%s\n", match.eruption, std::string(name(match.status)).c_str());
@@ -176,7 +178,8 @@ void print_summary(const VortexResults& results, const diagnostics::VortexParame
 int analyse_vortices(const VortexAnalysisOptions& options) {
   // 1. The parameters, the snapshots and the eruptions to match.
   const diagnostics::VortexParameters parameters = parameters_from(options);
-  const SnapshotSeries series = read_snapshot_series(options.run_directory, "analyse vortices", SeriesSource::gas_frames_if_any);
+  const SnapshotSeries series =
+      read_snapshot_series(options.run_directory, "analyse vortices", SeriesSource::gas_frames_if_any);
   const bool is_matching = !options.eruption_table.empty();
   const std::vector<diagnostics::EruptionEvent> eruptions =
       is_matching ? read_eruption_table(options.eruption_table) : std::vector<diagnostics::EruptionEvent>{};
@@ -200,7 +203,8 @@ int analyse_vortices(const VortexAnalysisOptions& options) {
   results.eruption_vortices = eruption_vortex_table(results.matches, eruptions);
 
   // 4. The files and the summary.
-  const auto out = options.output_directory.empty() ? options.run_directory / "from-snapshots" : options.output_directory;
+  const auto out =
+      options.output_directory.empty() ? options.run_directory / "from-snapshots" : options.output_directory;
   const io::RunProvenance provenance{series.case_text, series.paths.front().string(), 1, options.command_line};
   write_results(out, results, provenance, parameters, frames.size(), match_parameters, options.eruption_table);
   print_summary(results, parameters, series.paths.size(), out, options.eruption_table);

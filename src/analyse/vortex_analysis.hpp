@@ -29,10 +29,10 @@ namespace freeboard::analyse {
 
 struct VortexAnalysisOptions {
   std::filesystem::path run_directory;
-  std::optional<double> void_threshold;   // a cell is gas above it [-], in (0, 1)
-  std::optional<int> gamma_radius;        // half-width of the Graftieaux window [cells], >= 1
-  std::optional<int> min_core_cells;      // >= 1
-  std::filesystem::path eruption_table;   // an eruptions.csv to match the pairs to; empty: none
+  std::optional<double> void_threshold;  // a cell is gas above it [-], in (0, 1)
+  std::optional<int> gamma_radius;       // half-width of the Graftieaux window [cells], >= 1
+  std::optional<int> min_core_cells;     // >= 1
+  std::filesystem::path eruption_table;  // an eruptions.csv to match the pairs to; empty: none
   bool quiet = false;
   std::string command_line;
   std::filesystem::path output_directory;  // empty: DIR/from-snapshots

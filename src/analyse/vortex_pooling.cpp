@@ -18,7 +18,7 @@ namespace {
 struct VortexTableRows {
   std::vector<PoolingRow> selection;
   std::vector<bool> has_pair;
-  std::vector<double> delay;          // [s], NaN without a pair
+  std::vector<double> delay;  // [s], NaN without a pair
   std::vector<std::string> status;
 };
 
@@ -54,7 +54,8 @@ VortexTableRows read_vortex_table(const std::filesystem::path& path) {
 }  // namespace
 
 VortexPool pool_vortex_tables(const VortexPoolOptions& options) {
-  FREEBOARD_CHECK(!options.tables.empty(), CaseError, "pool vortices: no eruption-vortex table given; see freeboard --help");
+  FREEBOARD_CHECK(!options.tables.empty(), CaseError,
+                  "pool vortices: no eruption-vortex table given; see freeboard --help");
   std::vector<VortexTableRows> tables;
   std::vector<std::vector<PoolingRow>> selection;
   for (const std::filesystem::path& path : options.tables) {
@@ -85,10 +86,11 @@ VortexPool pool_vortex_tables(const VortexPoolOptions& options) {
 int pool_vortices(const VortexPoolOptions& options) {
   const VortexPool pool = pool_vortex_tables(options);
   print_selection_lines(pool.rows, options.tables.size(), options.from_time);
-  std::printf("eruptions_with_toroidal_pair=%d\ntoroidal_pair_fraction=%.6g\ntoroidal_pair_lower_95=%.6g\n"
-              "toroidal_pair_upper_95=%.6g\nmean_delay_s=%.6g\n",
-              pool.frequency.n_with_signature, pool.frequency.fraction, pool.frequency.interval.lower,
-              pool.frequency.interval.upper, pool.mean_delay);
+  std::printf(
+      "eruptions_with_toroidal_pair=%d\ntoroidal_pair_fraction=%.6g\ntoroidal_pair_lower_95=%.6g\n"
+      "toroidal_pair_upper_95=%.6g\nmean_delay_s=%.6g\n",
+      pool.frequency.n_with_signature, pool.frequency.fraction, pool.frequency.interval.lower,
+      pool.frequency.interval.upper, pool.mean_delay);
   for (std::size_t s = 0; s < pool.status_counts.size(); ++s)
     std::printf("status_%s=%zu\n", std::string(diagnostics::signature_status_names[s]).c_str(), pool.status_counts[s]);
   std::printf("output=%s\n", options.output_directory.string().c_str());

@@ -38,7 +38,8 @@ io::ColumnTable vortex_core_table(const std::vector<diagnostics::VortexFrame>& f
   };
   std::vector<Row> rows;
   for (const diagnostics::VortexFrame& frame : frames)
-    for (std::size_t c = 0; c < frame.cores.size(); ++c) rows.push_back({frame.time, frame.track_ids[c], &frame.cores[c]});
+    for (std::size_t c = 0; c < frame.cores.size(); ++c)
+      rows.push_back({frame.time, frame.track_ids[c], &frame.cores[c]});
   return build({{"time_s", "s", ColumnKind::time},
                 {"track", "1", ColumnKind::integer},
                 {"sense", "1", ColumnKind::integer},
@@ -55,10 +56,20 @@ io::ColumnTable vortex_core_table(const std::vector<diagnostics::VortexFrame>& f
                 {"peak_swirling_strength_per_s", "1/s", ColumnKind::real}},
                rows.size(), [&](std::size_t k) {
                  const diagnostics::VortexCore& core = *rows[k].core;
-                 return std::vector<double>{rows[k].time, double(rows[k].track), double(core.sense),
-                                            double(core.n_cells), core.area, core.equivalent_radius, core.centre[0],
-                                            core.centre[1], core.velocity[0], core.velocity[1], core.circulation,
-                                            core.peak_gamma1, core.swirling_fraction, core.peak_swirling_strength};
+                 return std::vector<double>{rows[k].time,
+                                            double(rows[k].track),
+                                            double(core.sense),
+                                            double(core.n_cells),
+                                            core.area,
+                                            core.equivalent_radius,
+                                            core.centre[0],
+                                            core.centre[1],
+                                            core.velocity[0],
+                                            core.velocity[1],
+                                            core.circulation,
+                                            core.peak_gamma1,
+                                            core.swirling_fraction,
+                                            core.peak_swirling_strength};
                });
 }
 
@@ -78,9 +89,17 @@ io::ColumnTable vortex_track_table(const std::vector<diagnostics::VortexTrack>& 
                  const diagnostics::VortexTrack& track = tracks[k];
                  const diagnostics::PlaneVector& start = track.states.front().centre;
                  const diagnostics::PlaneVector& end = track.states.back().centre;
-                 return std::vector<double>{double(track.id), double(track.sense), double(track.times.size()),
-                                            track.times.front(), track.times.back(), track.is_open ? 1.0 : 0.0,
-                                            diagnostics::mean_circulation(track), start[0], start[1], end[0], end[1]};
+                 return std::vector<double>{double(track.id),
+                                            double(track.sense),
+                                            double(track.times.size()),
+                                            track.times.front(),
+                                            track.times.back(),
+                                            track.is_open ? 1.0 : 0.0,
+                                            diagnostics::mean_circulation(track),
+                                            start[0],
+                                            start[1],
+                                            end[0],
+                                            end[1]};
                });
 }
 
@@ -104,12 +123,21 @@ io::ColumnTable vortex_pair_table(const std::vector<diagnostics::VortexPairRecor
                  const diagnostics::VortexPairRecord& record = records[k];
                  const diagnostics::PlaneVector velocity = diagnostics::midpoint_velocity(record);
                  const std::size_t last = record.n_frames() - 1;
-                 return std::vector<double>{double(record.id), double(record.left_track), double(record.right_track),
-                                            double(record.times.size()), record.times.front(), record.times.back(),
-                                            record.separation(0), record.separation(last),
-                                            record.midpoint(0)[0], record.midpoint(0)[1],
-                                            record.midpoint(last)[0], record.midpoint(last)[1],
-                                            diagnostics::separation_rate(record), velocity[0], velocity[1]};
+                 return std::vector<double>{double(record.id),
+                                            double(record.left_track),
+                                            double(record.right_track),
+                                            double(record.times.size()),
+                                            record.times.front(),
+                                            record.times.back(),
+                                            record.separation(0),
+                                            record.separation(last),
+                                            record.midpoint(0)[0],
+                                            record.midpoint(0)[1],
+                                            record.midpoint(last)[0],
+                                            record.midpoint(last)[1],
+                                            diagnostics::separation_rate(record),
+                                            velocity[0],
+                                            velocity[1]};
                });
 }
 
@@ -138,14 +166,26 @@ io::ColumnTable eruption_vortex_table(const std::vector<diagnostics::EruptionVor
                                 matches.size(), [&](std::size_t k) {
                                   const diagnostics::EruptionVortexMatch& match = matches[k];
                                   const diagnostics::EruptionEvent& event = events[match.eruption];
-                                  return std::vector<double>{
-                                      double(match.eruption), double(event.track_id), event.eruption_time,
-                                      event.apex_x, event.bubble_diameter, match.window_start, match.window_end,
-                                      match.is_window_complete ? 1.0 : 0.0, match.has_signature() ? 1.0 : 0.0,
-                                      double(match.pair), match.delay, match.axis_offset, match.height_difference,
-                                      double(match.n_frames), match.wall_phase_duration, match.separation_rate,
-                                      match.upward_phase_duration, match.rise_velocity, match.left_circulation,
-                                      match.right_circulation};
+                                  return std::vector<double>{double(match.eruption),
+                                                             double(event.track_id),
+                                                             event.eruption_time,
+                                                             event.apex_x,
+                                                             event.bubble_diameter,
+                                                             match.window_start,
+                                                             match.window_end,
+                                                             match.is_window_complete ? 1.0 : 0.0,
+                                                             match.has_signature() ? 1.0 : 0.0,
+                                                             double(match.pair),
+                                                             match.delay,
+                                                             match.axis_offset,
+                                                             match.height_difference,
+                                                             double(match.n_frames),
+                                                             match.wall_phase_duration,
+                                                             match.separation_rate,
+                                                             match.upward_phase_duration,
+                                                             match.rise_velocity,
+                                                             match.left_circulation,
+                                                             match.right_circulation};
                                 });
   io::TableColumn status{"status", "1", ColumnKind::text, {}, {}};
   for (const diagnostics::EruptionVortexMatch& match : matches) status.texts.emplace_back(name(match.status));

@@ -40,15 +40,19 @@ void add_flow(CLI::App& bench, CommandTable& commands) {
                                   "The void fraction is bed-like and changes every step, the jet is on.");
   auto options = std::make_shared<bench::FlowBenchmarkOptions>();
   add_steps(*command, options->steps, "timed gas steps");
-  command->add_option("--linear-solver", options->linear_solver,
-                      "the linear solver of the pressure correction (default automatic)")
+  command
+      ->add_option("--linear-solver", options->linear_solver,
+                   "the linear solver of the pressure correction (default automatic)")
       ->check(CLI::IsMember({"automatic", "direct", "iterative"}));
   command->add_option("--coupling", options->coupling, "the pressure-velocity coupling (default simplec)")
       ->check(CLI::IsMember({"simple", "simplec"}));
-  add_checked_option(*command, "--velocity-relaxation", options->velocity_relaxation, "alpha_u of the momentum predictor (default 0.9)", "A", fraction());
-  add_checked_option(*command, "--pressure-relaxation", options->pressure_relaxation, "alpha_p of p = p* + alpha_p p' (default 1)", "A", fraction());
-  command->add_option("--freeze-pressure-matrix", options->freeze_pressure_matrix,
-                      "factorise the pressure-correction matrix once per step (default on)")
+  add_checked_option(*command, "--velocity-relaxation", options->velocity_relaxation,
+                     "alpha_u of the momentum predictor (default 0.9)", "A", fraction());
+  add_checked_option(*command, "--pressure-relaxation", options->pressure_relaxation,
+                     "alpha_p of p = p* + alpha_p p' (default 1)", "A", fraction());
+  command
+      ->add_option("--freeze-pressure-matrix", options->freeze_pressure_matrix,
+                   "factorise the pressure-correction matrix once per step (default on)")
       ->check(CLI::IsMember({"on", "off"}));
   command->add_flag("--log", options->log_steps, "print the outer iterations and residuals of every step");
   add_quiet_flag(*command, options->quiet);
@@ -56,14 +60,16 @@ void add_flow(CLI::App& bench, CommandTable& commands) {
 }
 
 void add_coupled(CLI::App& bench, CommandTable& commands) {
-  CLI::App* command = add_command(
-      bench, "coupled", "time coupled flow steps against the DEM alone on the same particles",
-      "The steps of a cfd-dem case (--case), or of the reference case on a settled bed (--bed); one of the two is "
-      "needed.");
+  CLI::App* command =
+      add_command(bench, "coupled", "time coupled flow steps against the DEM alone on the same particles",
+                  "The steps of a cfd-dem case (--case), or of the reference case on a settled bed (--bed); one of the "
+                  "two is "
+                  "needed.");
   auto options = std::make_shared<bench::CoupledBenchmarkOptions>();
   CLI::Option* case_file =
       add_checked_option(*command, "--case", options->case_file, "a cfd-dem case", "FILE", existing_file());
-  add_checked_option(*command, "--bed", options->bed, "a settled bed file ('bench dem --bed FILE') for the reference case", "FILE", existing_file())
+  add_checked_option(*command, "--bed", options->bed,
+                     "a settled bed file ('bench dem --bed FILE') for the reference case", "FILE", existing_file())
       ->excludes(case_file);
   add_steps(*command, options->flow_steps, "timed flow steps");
   add_threads(*command, options->threads);

@@ -42,9 +42,9 @@ CLI::Validator integer_in(std::int64_t low, std::int64_t high);
 
 // Real-number rules: the text must parse entirely to a finite number inside the interval; the message
 // names the value and the interval (CLI11 prefixes the option's name).
-CLI::Validator fraction_open();     // (0, 1)
-CLI::Validator fraction();          // (0, 1]
-CLI::Validator non_negative();      // [0, inf)
+CLI::Validator fraction_open();  // (0, 1)
+CLI::Validator fraction();       // (0, 1]
+CLI::Validator non_negative();   // [0, inf)
 
 // CLI::ExistingFile and CLI::ExistingDirectory without their word in the help (the option's type name
 // says FILE or DIR already).

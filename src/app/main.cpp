@@ -25,13 +25,13 @@ using AddCommands = void (*)(CLI::App&, CommandTable&, const Invocation&);
 
 // The table of commands, in the order of `freeboard --help`.
 constexpr AddCommands command_groups[] = {
-    add_run_command,           // run CASE, run [CASE] --resume DIR
-    add_check_command,         // check CASE
-    add_defaults_command,      // defaults
-    add_analyse_commands,      // analyse DIR, analyse eruptions DIR, analyse vortices DIR
-    add_pool_commands,         // pool eruptions OUT TABLE..., pool vortices OUT TABLE...
-    add_checkpoint_commands,   // checkpoint compact DIR OUT.h5
-    add_bench_commands,        // bench dem, bench flow, bench coupled
+    add_run_command,          // run CASE, run [CASE] --resume DIR
+    add_check_command,        // check CASE
+    add_defaults_command,     // defaults
+    add_analyse_commands,     // analyse DIR, analyse eruptions DIR, analyse vortices DIR
+    add_pool_commands,        // pool eruptions OUT TABLE..., pool vortices OUT TABLE...
+    add_checkpoint_commands,  // checkpoint compact DIR OUT.h5
+    add_bench_commands,       // bench dem, bench flow, bench coupled
 };
 
 std::string joined(int argc, char** argv) {
@@ -45,15 +45,16 @@ std::string joined(int argc, char** argv) {
 
 void declare(CLI::App& freeboard, CommandTable& commands, const Invocation& invocation) {
   const auto& build = freeboard::build_info();
-  freeboard.set_version_flag("--version", "freeboard " + build.version + " (git " + build.git_hash + "; " +
-                                              build.build_flags + ")");
+  freeboard.set_version_flag("--version",
+                             "freeboard " + build.version + " (git " + build.git_hash + "; " + build.build_flags + ")");
   freeboard.require_subcommand(1);
   freeboard.get_formatter()->column_width(32);
   freeboard.get_formatter()->label("SUBCOMMAND", "COMMAND");
   for (AddCommands add : command_groups) add(freeboard, commands, invocation);
   // After the commands, which would otherwise inherit it.
-  freeboard.footer("'freeboard COMMAND --help' shows the options of one.\n"
-                   "exit codes: 0 success, 1 runtime failure, 2 bad input, 130 stopped by a signal");
+  freeboard.footer(
+      "'freeboard COMMAND --help' shows the options of one.\n"
+      "exit codes: 0 success, 1 runtime failure, 2 bad input, 130 stopped by a signal");
 }
 
 // The deepest command the parser selected (`freeboard` itself when none).
@@ -103,7 +104,7 @@ std::string refusal(const CLI::App& command, const CLI::ParseError& error) {
 }
 
 int refuse(const CLI::App& freeboard, const CLI::ParseError& error) {
-  if (error.get_exit_code() == 0) return freeboard.exit(error);   // --help, --version
+  if (error.get_exit_code() == 0) return freeboard.exit(error);  // --help, --version
   const CLI::App* command = given_command(freeboard);
   std::cerr << "error: command line: " << refusal(*command, error) << "; see '" << command_path(command)
             << " --help'\n";

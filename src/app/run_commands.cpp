@@ -21,11 +21,11 @@ namespace freeboard::app {
 namespace {
 
 struct RunArguments {
-  std::string case_file;                  // optional with --resume
-  std::filesystem::path out;              // empty: the case's output.directory
-  std::filesystem::path resume;           // empty: a fresh run
-  std::optional<int> threads;             // unset: OpenMP's default, or the checkpoint's with --resume
-  std::int64_t max_steps = 0;             // 0: no limit
+  std::string case_file;         // optional with --resume
+  std::filesystem::path out;     // empty: the case's output.directory
+  std::filesystem::path resume;  // empty: a fresh run
+  std::optional<int> threads;    // unset: OpenMP's default, or the checkpoint's with --resume
+  std::int64_t max_steps = 0;    // 0: no limit
   bool quiet = false;
 };
 
@@ -38,8 +38,10 @@ int resume_run(const RunArguments& arguments, const std::string& command_line) {
   const casefile::CaseConfig config = run::case_to_resume(checkpoint, origin, given ? &*given : nullptr);
   const int threads = arguments.threads.value_or(int(origin.threads));
   if (threads != origin.threads)
-    std::fprintf(stderr, "warning: resuming with %d threads, the checkpoint was written with %lld: the run continues, "
-                         "but not bit for bit\n", threads, static_cast<long long>(origin.threads));
+    std::fprintf(stderr,
+                 "warning: resuming with %d threads, the checkpoint was written with %lld: the run continues, "
+                 "but not bit for bit\n",
+                 threads, static_cast<long long>(origin.threads));
   omp_set_num_threads(threads);
   run::RunOptions options;
   options.output_directory = arguments.resume;
@@ -101,13 +103,17 @@ void add_run_command(CLI::App& freeboard, CommandTable& commands, const Invocati
       "averages.start_time (averages then begin afresh), neighbour.skin (round-off differences from there) and the "
       "[eruptions] keys (the analysis replays the run's gas frames) only.");
   auto arguments = std::make_shared<RunArguments>();
-  add_checked_option(*command, "CASE.toml", arguments->case_file, "the case file; optional with --resume", "", existing_file());
+  add_checked_option(*command, "CASE.toml", arguments->case_file, "the case file; optional with --resume", "",
+                     existing_file());
   CLI::Option* out =
       command->add_option("--out", arguments->out, "output directory (default: the case's output.directory)")
           ->type_name("DIR");
   command->add_option("--resume", arguments->resume, "continue the run in DIR")->type_name("DIR")->excludes(out);
-  add_checked_option(*command, "--threads", arguments->threads, "OpenMP threads (default: OpenMP's, or the checkpoint's)", "N", integer_in(1, 1024));
-  add_checked_option(*command, "--max-steps", arguments->max_steps, "stop cleanly with a checkpoint after N time-loop steps (gas steps of a cfd-dem case)", "N", integer_in(1, 1000000000000));
+  add_checked_option(*command, "--threads", arguments->threads,
+                     "OpenMP threads (default: OpenMP's, or the checkpoint's)", "N", integer_in(1, 1024));
+  add_checked_option(*command, "--max-steps", arguments->max_steps,
+                     "stop cleanly with a checkpoint after N time-loop steps (gas steps of a cfd-dem case)", "N",
+                     integer_in(1, 1000000000000));
   add_quiet_flag(*command, arguments->quiet);
   commands.push_back({command, [arguments, invocation] {
                         if (!arguments->resume.empty()) return resume_run(*arguments, invocation.command_line);
@@ -130,10 +136,12 @@ void add_defaults_command(CLI::App& freeboard, CommandTable& commands, const Inv
   CLI::App* command =
       add_command(freeboard, "defaults", "print a fully commented template case with every key and its default");
   auto markdown = std::make_shared<bool>(false);
-  command->add_flag("--markdown", *markdown, "print the table of keys (section, key, type, default, range, unit, help) in "
-                                             "Markdown instead, as in src/casefile/README.md");
-  commands.push_back(
-      {command, [markdown] { return print(*markdown ? casefile::key_table_markdown() : casefile::defaults_template()); }});
+  command->add_flag("--markdown", *markdown,
+                    "print the table of keys (section, key, type, default, range, unit, help) in "
+                    "Markdown instead, as in src/casefile/README.md");
+  commands.push_back({command, [markdown] {
+                        return print(*markdown ? casefile::key_table_markdown() : casefile::defaults_template());
+                      }});
 }
 
 void add_checkpoint_commands(CLI::App& freeboard, CommandTable& commands, const Invocation&) {

@@ -27,8 +27,8 @@ casefile::CaseConfig reference_case(const std::filesystem::path& bed) {
                   "command line: --bed '" << bed.string()
                                           << "': a settled bed file is required; make one with "
                                              "'freeboard bench dem --particles 250000 --bed FILE'");
-  casefile::CaseConfig config = casefile::read_case_text("[particles]\ninitial_bed = \"" + bed.string() + "\"\n",
-                                                         "bench coupled reference case");
+  casefile::CaseConfig config =
+      casefile::read_case_text("[particles]\ninitial_bed = \"" + bed.string() + "\"\n", "bench coupled reference case");
   config.boundaries.at(Axis::y, flow::Side::low).segments.at(1).ramp_time = 5e-3;
   return config;
 }

@@ -17,8 +17,8 @@
 namespace freeboard::bench {
 
 struct CoupledBenchmarkOptions {
-  std::filesystem::path case_file;     // a cfd-dem case; or
-  std::filesystem::path bed;           // a settled bed file for the reference case
+  std::filesystem::path case_file;  // a cfd-dem case; or
+  std::filesystem::path bed;        // a settled bed file for the reference case
   std::int64_t flow_steps = 10;
   int threads = 1;
   bool quiet = false;

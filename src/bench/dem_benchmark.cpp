@@ -86,7 +86,8 @@ int run_dem_benchmark(const DemBenchmarkOptions& options) {
     for (std::size_t i = 0; i < bed.size(); ++i) bed.mass[i] = dem::sphere_mass(bed.radius[i], density);
   } else {
     bed = settled_bed(options.particles, height, options.quiet, settle_seconds);
-    if (!options.bed_cache.empty()) io::write_particle_snapshot(options.bed_cache, bed, 0.0, 0, {"", "", options.threads, "bench dem"});
+    if (!options.bed_cache.empty())
+      io::write_particle_snapshot(options.bed_cache, bed, 0.0, 0, {"", "", options.threads, "bench dem"});
   }
   const dem::BedMeasures measures = dem::measure_bed(bed, bench_settings(height).domain_size, 5.0 * diameter);
 

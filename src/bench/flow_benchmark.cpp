@@ -15,10 +15,10 @@ namespace freeboard::bench {
 namespace {
 
 constexpr double width = 0.2001, height = 0.5328, depth = 0.0096;
-constexpr double minimum_fluidisation_velocity = 0.665;   // superficial [m/s], docs/model.md §23
+constexpr double minimum_fluidisation_velocity = 0.665;  // superficial [m/s], docs/model.md §23
 constexpr double bed_void_fraction = 0.42, bed_height = 0.2, bubble_radius = 0.025, bubble_speed = 0.5;
 constexpr double particle_diameter = 1.2e-3;
-constexpr double time_step = 1e-4;                        // docs/model.md §18
+constexpr double time_step = 1e-4;  // docs/model.md §18
 constexpr int warm_up_steps = 50;
 
 // The case files' default set (the reference bed's distributor, orifice, outlet and walls), with the
@@ -119,10 +119,11 @@ struct FlowTotals {
 };
 
 void print_step(std::int64_t step, const flow::FlowStepReport& report) {
-  std::printf("flow_step=%lld time_s=%.6g outer_iterations=%d mass_residual=%.3g momentum_residual=%.3g "
-              "final_mass_residual=%.3g courant=%.3f ms=%.3f\n",
-              static_cast<long long>(step), step * time_step, report.outer_iterations, report.mass_residual,
-              report.momentum_residual, report.final_mass_residual, report.courant_number, 1e3 * report.total_seconds);
+  std::printf(
+      "flow_step=%lld time_s=%.6g outer_iterations=%d mass_residual=%.3g momentum_residual=%.3g "
+      "final_mass_residual=%.3g courant=%.3f ms=%.3f\n",
+      static_cast<long long>(step), step * time_step, report.outer_iterations, report.mass_residual,
+      report.momentum_residual, report.final_mass_residual, report.courant_number, 1e3 * report.total_seconds);
 }
 
 // The key=value record: the build, the problem, the settings and the per-step averages.

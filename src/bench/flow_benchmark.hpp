@@ -18,12 +18,12 @@ namespace freeboard::bench {
 struct FlowBenchmarkOptions {
   std::int64_t steps = 200;
   // Empty strings and zero relaxations keep the FlowSettings defaults.
-  std::string linear_solver;              // "automatic", "direct" or "iterative"
-  std::string coupling;                   // "simple" or "simplec"
-  std::string freeze_pressure_matrix;     // "on" or "off"
+  std::string linear_solver;           // "automatic", "direct" or "iterative"
+  std::string coupling;                // "simple" or "simplec"
+  std::string freeze_pressure_matrix;  // "on" or "off"
   double velocity_relaxation = 0.0;
   double pressure_relaxation = 0.0;
-  bool log_steps = false;   // one key=value line per timed step on stdout
+  bool log_steps = false;  // one key=value line per timed step on stdout
   bool quiet = false;
 };
 

@@ -35,7 +35,8 @@ std::array<const ResolvedValues*, 6> entries_by_side(const ResolvedValues& value
     const BoundaryPlace place = boundary_place(side_text(*entry));
     const ResolvedValues*& earlier = by_side[2 * index(place.axis) + static_cast<int>(place.side)];
     if (earlier != nullptr) {
-      problems.push_back({entry->line(boundary, "side"), entry->label + " side = " + quote_toml_string(side_text(*entry)),
+      problems.push_back({entry->line(boundary, "side"),
+                          entry->label + " side = " + quote_toml_string(side_text(*entry)),
                           "each side at most once, and " + earlier->label + " (line " +
                               std::to_string(earlier->line(boundary, "side")) + ") already sets it"});
     }
@@ -44,7 +45,8 @@ std::array<const ResolvedValues*, 6> entries_by_side(const ResolvedValues& value
   return by_side;
 }
 
-void check_periodic_pairs(const CaseConfig& config, const std::array<const ResolvedValues*, 6>& by_side, Problems& problems) {
+void check_periodic_pairs(const CaseConfig& config, const std::array<const ResolvedValues*, 6>& by_side,
+                          Problems& problems) {
   for (const Axis axis : all_axes) {
     const bool is_low_periodic = config.boundaries.at(axis, flow::Side::low).kind == flow::BoundaryKind::periodic;
     const bool is_high_periodic = config.boundaries.at(axis, flow::Side::high).kind == flow::BoundaryKind::periodic;
@@ -78,12 +80,14 @@ void check_wall_velocity(const ResolvedValues& entry, Problems& problems) {
   const std::string subject = entry.label + " wall_velocity = " + format_toml_vector(velocity);
   const int line = entry.line(boundary, "wall_velocity");
   if (velocity[index(normal)] != 0.0) {
-    problems.push_back({line, subject, "a wall moves only along itself: the " + std::string(freeboard::name(normal)) +
-                                           " component, normal to the " + side_text(entry) + " side, must be 0"});
+    problems.push_back({line, subject,
+                        "a wall moves only along itself: the " + std::string(freeboard::name(normal)) +
+                            " component, normal to the " + side_text(entry) + " side, must be 0"});
   }
   if (entry.text(boundary, "slip") == name(flow::WallSlip::free_slip)) {
-    problems.push_back({line, subject, "a moving wall must be no-slip; with slip = \"free-slip\" the wall exerts no "
-                                       "tangential stress and its velocity has no effect"});
+    problems.push_back({line, subject,
+                        "a moving wall must be no-slip; with slip = \"free-slip\" the wall exerts no "
+                        "tangential stress and its velocity has no effect"});
   }
 }
 

@@ -46,7 +46,8 @@ void drop_keys_of_other_kinds(ResolvedValues& entry) {
 
 }  // namespace
 
-std::vector<ResolvedValues> boundary_entries(const flow::BoundarySet& boundaries, const std::vector<KeyDeclaration>& keys) {
+std::vector<ResolvedValues> boundary_entries(const flow::BoundarySet& boundaries,
+                                             const std::vector<KeyDeclaration>& keys) {
   std::vector<ResolvedValues> entries;
   for (const Axis axis : all_axes) {
     for (const flow::Side side : {flow::Side::low, flow::Side::high}) {
@@ -64,8 +65,9 @@ std::vector<ResolvedValues> boundary_entries(const flow::BoundarySet& boundaries
         continue;
       }
       for (const flow::InflowSegment& segment : boundary.segments) {
-        ResolvedValues segment_entry = empty_entry(
-            "boundary.segment", entry.label + " [[boundary.segment]] " + std::to_string(entry.entries.size() + 1), keys);
+        ResolvedValues segment_entry =
+            empty_entry("boundary.segment",
+                        entry.label + " [[boundary.segment]] " + std::to_string(entry.entries.size() + 1), keys);
         set(segment_entry, "from", segment.from);
         set(segment_entry, "to", segment.to);
         set(segment_entry, "superficial_velocity", segment.superficial_velocity);

@@ -15,6 +15,7 @@
 namespace freeboard::casefile {
 
 // The six entries of `boundaries`, their keys pointing into `keys` (the declarations of case_schema.cpp).
-std::vector<ResolvedValues> boundary_entries(const flow::BoundarySet& boundaries, const std::vector<KeyDeclaration>& keys);
+std::vector<ResolvedValues> boundary_entries(const flow::BoundarySet& boundaries,
+                                             const std::vector<KeyDeclaration>& keys);
 
 }  // namespace freeboard::casefile

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <utility>
 
 #include "casefile/default_boundaries.hpp"
 
@@ -11,42 +12,40 @@ namespace freeboard::casefile {
 
 namespace {
 
-// The real keys `names` of an entry into the members `fields` of its struct, pairwise.
-template <typename Entry, std::size_t n>
-void read_reals(const ResolvedValues& entry, const std::string& section, const std::array<const char*, n>& names,
-                const std::array<double Entry::*, n>& fields, Entry& target) {
-  for (std::size_t i = 0; i < n; ++i) target.*fields[i] = entry.real(section, names[i]);
-}
-
-// The corners `from` and `to` of a patch on a side (an inflow segment, a tracer injection).
+// The real keys of a patch entry and the members of its struct that they fill.
 template <typename Entry>
-void read_corners(const ResolvedValues& entry, const std::string& section, Entry& target) {
+using RealKey = std::pair<const char*, double Entry::*>;
+
+constexpr std::array<RealKey<flow::InflowSegment>, 3> segment_reals = {
+    {{"superficial_velocity", &flow::InflowSegment::superficial_velocity},
+     {"start_time", &flow::InflowSegment::start_time},
+     {"ramp_time", &flow::InflowSegment::ramp_time}}};
+constexpr std::array<RealKey<scalar::TracerInjection>, 3> injection_reals = {
+    {{"mass_fraction", &scalar::TracerInjection::mass_fraction},
+     {"start_time", &scalar::TracerInjection::start_time},
+     {"stop_time", &scalar::TracerInjection::stop_time}}};
+
+// A patch on a side (an inflow segment, a tracer injection): its corners `from` and `to`, and its real keys.
+template <typename Entry, std::size_t n>
+void read_patch(const ResolvedValues& entry, const std::string& section, const std::array<RealKey<Entry>, n>& reals,
+                Entry& target) {
   target.from = entry.vector(section, "from");
   target.to = entry.vector(section, "to");
+  for (const auto& [name, member] : reals) target.*member = entry.real(section, name);
 }
 
 flow::InflowSegment build_segment(const ResolvedValues& entry) {
-  using flow::InflowSegment;
-  const std::string section = "boundary.segment";
-  InflowSegment segment;
-  read_corners(entry, section, segment);
-  read_reals<InflowSegment, 3>(entry, section, {"superficial_velocity", "start_time", "ramp_time"},
-                               {&InflowSegment::superficial_velocity, &InflowSegment::start_time, &InflowSegment::ramp_time},
-                               segment);
+  flow::InflowSegment segment;
+  read_patch(entry, "boundary.segment", segment_reals, segment);
   return segment;
 }
 
 scalar::TracerInjection build_injection(const ResolvedValues& entry) {
-  using scalar::TracerInjection;
-  const std::string section = "tracer.injection";
-  const BoundaryPlace place = boundary_place(entry.text(section, "side"));
-  TracerInjection injection;
+  const BoundaryPlace place = boundary_place(entry.text("tracer.injection", "side"));
+  scalar::TracerInjection injection;
   injection.axis = place.axis;
   injection.is_high_side = place.side == flow::Side::high;
-  read_corners(entry, section, injection);
-  read_reals<TracerInjection, 3>(entry, section, {"mass_fraction", "start_time", "stop_time"},
-                                 {&TracerInjection::mass_fraction, &TracerInjection::start_time, &TracerInjection::stop_time},
-                                 injection);
+  read_patch(entry, "tracer.injection", injection_reals, injection);
   return injection;
 }
 
@@ -55,7 +54,8 @@ TracerConfig build_tracer(const ResolvedValues& entry) {
   tracer.name = entry.text("tracer", "name");
   tracer.diffusivity = entry.real("tracer", "diffusivity");
   tracer.initial_mass_fraction = entry.real("tracer", "initial_mass_fraction");
-  for (const ResolvedValues* injection : entry.entries_of("tracer.injection")) tracer.injections.push_back(build_injection(*injection));
+  for (const ResolvedValues* injection : entry.entries_of("tracer.injection"))
+    tracer.injections.push_back(build_injection(*injection));
   return tracer;
 }
 
@@ -70,7 +70,8 @@ flow::BoundaryCondition build_boundary(const ResolvedValues& entry) {
     boundary.wall_velocity = entry.vector(section, "wall_velocity");
   }
   if (boundary.kind == flow::BoundaryKind::outlet) boundary.pressure = entry.real(section, "pressure");
-  for (const ResolvedValues* segment : entry.entries_of("boundary.segment")) boundary.segments.push_back(build_segment(*segment));
+  for (const ResolvedValues* segment : entry.entries_of("boundary.segment"))
+    boundary.segments.push_back(build_segment(*segment));
   return boundary;
 }
 

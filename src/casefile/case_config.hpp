@@ -48,25 +48,40 @@ enum class Model { cfd_dem, dem };
 // schema's allowed choices, the reading of a choice (enum_from_name) and its echo (name) all use it.
 template <typename Enum>
 inline constexpr std::array<std::string_view, 0> spellings = {};
-template <> inline constexpr std::array<std::string_view, 2> spellings<Model> = {"cfd-dem", "dem"};
-template <> inline constexpr std::array<std::string_view, 2> spellings<dem::IntegratorKind> = {"adams-bashforth-3", "velocity-verlet"};
-template <> inline constexpr std::array<std::string_view, 2> spellings<dem::FillPattern> = {"lattice", "random"};
-template <> inline constexpr std::array<std::string_view, 2> spellings<flow::EquationOfState> = {"ideal-gas", "incompressible"};
-template <> inline constexpr std::array<std::string_view, 2> spellings<flow::TimeScheme> = {"backward-euler", "bdf2"};
-template <> inline constexpr std::array<std::string_view, 2> spellings<flow::PressureCoupling> = {"simple", "simplec"};
-template <> inline constexpr std::array<std::string_view, 3> spellings<TvdLimiter> = {"upwind", "van-leer", "barton"};
-template <> inline constexpr std::array<std::string_view, 3> spellings<coupling::DragLaw> = {"beetstra", "gidaspow", "di-felice"};
-template <> inline constexpr std::array<std::string_view, 3> spellings<scalar::TracerIntegrator> = {"ssp-rk3", "heun", "imex"};
-template <> inline constexpr std::array<std::string_view, 3> spellings<flow::LinearSolverKind> = {"automatic", "direct", "iterative"};
-template <> inline constexpr std::array<std::string_view, 4> spellings<flow::BoundaryKind> = {"wall", "inflow", "outlet", "periodic"};
-template <> inline constexpr std::array<std::string_view, 2> spellings<flow::WallSlip> = {"no-slip", "free-slip"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<Model> = {"cfd-dem", "dem"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<dem::IntegratorKind> = {"adams-bashforth-3",
+                                                                                   "velocity-verlet"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<dem::FillPattern> = {"lattice", "random"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<flow::EquationOfState> = {"ideal-gas", "incompressible"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<flow::TimeScheme> = {"backward-euler", "bdf2"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<flow::PressureCoupling> = {"simple", "simplec"};
+template <>
+inline constexpr std::array<std::string_view, 3> spellings<TvdLimiter> = {"upwind", "van-leer", "barton"};
+template <>
+inline constexpr std::array<std::string_view, 3> spellings<coupling::DragLaw> = {"beetstra", "gidaspow", "di-felice"};
+template <>
+inline constexpr std::array<std::string_view, 3> spellings<scalar::TracerIntegrator> = {"ssp-rk3", "heun", "imex"};
+template <>
+inline constexpr std::array<std::string_view, 3> spellings<flow::LinearSolverKind> = {"automatic", "direct",
+                                                                                      "iterative"};
+template <>
+inline constexpr std::array<std::string_view, 4> spellings<flow::BoundaryKind> = {"wall", "inflow", "outlet",
+                                                                                  "periodic"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<flow::WallSlip> = {"no-slip", "free-slip"};
 // Indexed by 2 * axis + side (flow::Side: low = 0, high = 1).
-inline constexpr std::array<std::string_view, 6> boundary_side_names = {"x-low", "x-high", "y-low",
-                                                                        "y-high", "z-low", "z-high"};
+inline constexpr std::array<std::string_view, 6> boundary_side_names = {"x-low",  "x-high", "y-low",
+                                                                        "y-high", "z-low",  "z-high"};
 
 // The case-file name of an enum value.
 template <typename Enum>
-  requires std::is_enum_v<Enum>
+requires std::is_enum_v<Enum>
 constexpr std::string_view name(Enum value) {
   static_assert(spellings<Enum>.size() > 0, "an enum a key chooses needs its spellings");
   return spellings<Enum>[static_cast<std::size_t>(value)];
@@ -86,51 +101,51 @@ Enum enum_from_name(std::string_view text) {
 }
 
 struct RunConfig {
-  double end_time = 0.1;                    // simulated time span [s]
-  double time_step = dem::DemSettings{}.time_step;   // DEM time step [s]
+  double end_time = 0.1;                            // simulated time span [s]
+  double time_step = dem::DemSettings{}.time_step;  // DEM time step [s]
   Model model = Model::cfd_dem;
   dem::IntegratorKind integrator = dem::DemSettings{}.integrator;
-  bool force_time_step = false;             // accept a time step above t_c/10
-  std::int64_t seed = 1;                    // random number seed for fill and jitter
+  bool force_time_step = false;  // accept a time step above t_c/10
+  std::int64_t seed = 1;         // random number seed for fill and jitter
   friend bool operator==(const RunConfig&, const RunConfig&) = default;
 };
 
 struct DomainConfig {
-  Vec3 size = dem::DemSettings{}.domain_size;       // box edge lengths [m]
-  Vec3 gravity = dem::DemSettings{}.gravity;        // gravitational acceleration [m/s^2]
-  bool lid = dem::DemSettings{}.lid;                // a wall at the top (y = size[y])
+  Vec3 size = dem::DemSettings{}.domain_size;  // box edge lengths [m]
+  Vec3 gravity = dem::DemSettings{}.gravity;   // gravitational acceleration [m/s^2]
+  bool lid = dem::DemSettings{}.lid;           // a wall at the top (y = size[y])
   friend bool operator==(const DomainConfig&, const DomainConfig&) = default;
 };
 
 // The particles and how the initial bed is made (dem/filling.hpp, or a saved bed).
 struct ParticlesConfig {
   std::int64_t count = 20000;
-  double diameter = 1.2e-3;         // [m]
-  double density = 2600.0;          // solid density [kg/m^3]
-  std::string initial_bed;          // path of a saved bed file; empty means fill the box
+  double diameter = 1.2e-3;  // [m]
+  double density = 2600.0;   // solid density [kg/m^3]
+  std::string initial_bed;   // path of a saved bed file; empty means fill the box
   dem::FillPattern fill = dem::FillPattern::lattice;
-  Vec3 fill_box_min{};              // [m]
-  Vec3 fill_box_max = DomainConfig{}.size;   // [m]; the case file's default is its domain.size
-  double fill_jitter = 0.1;         // lattice gap and random offset as a fraction of the diameter [-]
+  Vec3 fill_box_min{};                      // [m]
+  Vec3 fill_box_max = DomainConfig{}.size;  // [m]; the case file's default is its domain.size
+  double fill_jitter = 0.1;                 // lattice gap and random offset as a fraction of the diameter [-]
   friend bool operator==(const ParticlesConfig&, const ParticlesConfig&) = default;
 };
 
 struct OutputConfig {
-  double snapshot_interval = 0.01;     // [s]; 0 = final state only
-  double checkpoint_interval = 0.1;    // [s]; 0 = at the end and on a stop only
-  double gas_frame_interval = 0.0;     // [s]; 0 = no gas frames
+  double snapshot_interval = 0.01;   // [s]; 0 = final state only
+  double checkpoint_interval = 0.1;  // [s]; 0 = at the end and on a stop only
+  double gas_frame_interval = 0.0;   // [s]; 0 = no gas frames
   std::string directory = "output";
   friend bool operator==(const OutputConfig&, const OutputConfig&) = default;
 };
 
 struct AveragesConfig {
-  double start_time = 1e4;      // [s]; averaging starts after it; 1e4 = never
+  double start_time = 1e4;  // [s]; averaging starts after it; 1e4 = never
   friend bool operator==(const AveragesConfig&, const AveragesConfig&) = default;
 };
 
 struct BubblesConfig {
-  double interval = 0.0;        // [s] between frames; 0 = off
-  double threshold = 0.8;       // void fraction [-]
+  double interval = 0.0;   // [s] between frames; 0 = off
+  double threshold = 0.8;  // void fraction [-]
   friend bool operator==(const BubblesConfig&, const BubblesConfig&) = default;
 };
 
@@ -139,15 +154,15 @@ struct BubblesConfig {
 struct EruptionsConfig {
   diagnostics::EruptionSettings settings;
   std::string tracer;
-  bool on_the_fly = false;   // analyse at every gas frame of the run (analyse/eruption_monitor.hpp)
-  std::int64_t stop_after = 0;   // end the run once the on-the-fly analysis has this many eruptions; 0: never
+  bool on_the_fly = false;      // analyse at every gas frame of the run (analyse/eruption_monitor.hpp)
+  std::int64_t stop_after = 0;  // end the run once the on-the-fly analysis has this many eruptions; 0: never
   friend bool operator==(const EruptionsConfig&, const EruptionsConfig&) = default;
 };
 
 // The gas grid and the numerics of the gas solver.
 struct FlowConfig {
-  Index3 cells{61, 148, 1};     // gas cells along x, y, z; z = 1 is the pseudo-2D slab
-  double time_step = 1e-4;      // gas time step [s], a whole number of DEM steps
+  Index3 cells{61, 148, 1};  // gas cells along x, y, z; z = 1 is the pseudo-2D slab
+  double time_step = 1e-4;   // gas time step [s], a whole number of DEM steps
   flow::FlowSettings settings;
   friend bool operator==(const FlowConfig&, const FlowConfig&) = default;
 };
@@ -156,15 +171,15 @@ struct FlowConfig {
 // fraction everywhere, and the patches of inflow sides through which it enters.
 struct TracerConfig {
   std::string name;
-  double diffusivity = 1.1e-5;        // [m^2/s]
-  double initial_mass_fraction = 0.0; // [-]
+  double diffusivity = 1.1e-5;         // [m^2/s]
+  double initial_mass_fraction = 0.0;  // [-]
   std::vector<scalar::TracerInjection> injections;
   friend bool operator==(const TracerConfig&, const TracerConfig&) = default;
 };
 
 struct CaseConfig {
-  std::string source_path;      // the file (or name) the case was read from
-  std::string resolved_text;    // TOML text of every resolved value, stored in the output files
+  std::string source_path;    // the file (or name) the case was read from
+  std::string resolved_text;  // TOML text of every resolved value, stored in the output files
   RunConfig run;
   DomainConfig domain;
   flow::GasProperties gas;
@@ -172,7 +187,7 @@ struct CaseConfig {
   coupling::CouplingSettings coupling;
   // Every side: the [[boundary]] entries of the file over the default set (default_boundaries.hpp).
   flow::BoundarySet boundaries;
-  scalar::TracerSettings tracer_settings;   // [tracers]
+  scalar::TracerSettings tracer_settings;  // [tracers]
   std::vector<TracerConfig> tracers;       // [[tracer]] entries, in file order
   ParticlesConfig particles;
   // [contact]: the stiffnesses, tangential damping and limit_force are shared; restitution and

@@ -95,9 +95,10 @@ void print_entries(const ResolvedValues& owner, const SectionDeclaration& sectio
 std::string case_text(const ResolvedValues& values, const std::vector<SectionDeclaration>& sections, TextStyle style) {
   Printer out{sections, style == TextStyle::commented_template, {}, {}};
   if (out.is_template) {
-    out.text += "# Freeboard case file: every key at its default value (written by `freeboard defaults`).\n"
-                "# SI units throughout. Vectors are [x, y, z] arrays: y vertical, x the bed width, z the slab\n"
-                "# thickness. Keys left out of a case file take the default shown here.\n";
+    out.text +=
+        "# Freeboard case file: every key at its default value (written by `freeboard defaults`).\n"
+        "# SI units throughout. Vectors are [x, y, z] arrays: y vertical, x the bed width, z the slab\n"
+        "# thickness. Keys left out of a case file take the default shown here.\n";
   }
   for (const SectionDeclaration& section : sections) {
     if (!parent_section(section.name).empty()) continue;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <initializer_list>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <utility>
 
@@ -18,12 +19,12 @@ namespace freeboard::casefile {
 
 namespace {
 
-using KeyName = std::pair<const char*, const char*>;
-
-// The line of the first of `keys` that the file writes, so the message points at what the user set.
-int first_line(const ResolvedValues& values, std::initializer_list<KeyName> keys) {
-  for (const auto& [section, name] : keys) {
-    if (const int line = values.line(section, name); line > 0) return line;
+// The line of the first of `keys` ("section.name") that the file writes, so the message points at what
+// the user set.
+int first_line(const ResolvedValues& values, std::initializer_list<std::string_view> keys) {
+  for (const std::string_view key : keys) {
+    const std::size_t dot = key.rfind('.');
+    if (const int line = values.line(key.substr(0, dot), key.substr(dot + 1)); line > 0) return line;
   }
   return 0;
 }
@@ -57,9 +58,8 @@ void check_time_step(const CaseConfig& config, const ResolvedValues& values, Pro
             " s from contact.tangential_stiffness = " + format_shortest(contact.tangential_stiffness) + " N/m";
   }
   rule += "); set run.force_time_step = true to allow";
-  const int line = first_line(values, {{"run", "time_step"}, {"contact", "normal_stiffness"},
-                                       {"contact", "tangential_stiffness"}, {"contact", "restitution"},
-                                       {"particles", "diameter"}, {"particles", "density"}});
+  const int line = first_line(values, {"run.time_step", "contact.normal_stiffness", "contact.tangential_stiffness",
+                                       "contact.restitution", "particles.diameter", "particles.density"});
   problems.push_back({line, "[run] time_step = " + format_toml_real(config.run.time_step), rule});
 }
 
@@ -70,8 +70,8 @@ bool check_fill_box(const CaseConfig& config, const ResolvedValues& values, Prob
   const std::string domain_text = " (domain.size = " + format_toml_vector(size) + ")";
   const std::string box_text = "[particles] fill_box_min = " + format_toml_vector(particles.fill_box_min) +
                                ", fill_box_max = " + format_toml_vector(particles.fill_box_max);
-  const int line = first_line(values, {{"particles", "fill_box_max"}, {"particles", "fill_box_min"},
-                                       {"domain", "size"}, {"particles", "diameter"}});
+  const int line =
+      first_line(values, {"particles.fill_box_max", "particles.fill_box_min", "domain.size", "particles.diameter"});
   std::string outside;
   std::string too_thin;
   for (int axis = 0; axis < 3; ++axis) {
@@ -84,17 +84,16 @@ bool check_fill_box(const CaseConfig& config, const ResolvedValues& values, Prob
                  format_shortest(upper) + " m is not inside [0, " + format_shortest(size[axis]) + "] m";
     }
     if (!(upper - lower >= particles.diameter)) {
-      too_thin += std::string(too_thin.empty() ? "" : "; ") + axis_name + " width " +
-                  significant(upper - lower) + " m";
+      too_thin += std::string(too_thin.empty() ? "" : "; ") + axis_name + " width " + significant(upper - lower) + " m";
     }
   }
   if (!outside.empty()) {
     problems.push_back({line, box_text, "the fill box must lie inside the domain: " + outside + domain_text});
   }
   if (!too_thin.empty()) {
-    problems.push_back({line, box_text, "the fill box must be at least particles.diameter = " +
-                                            format_shortest(particles.diameter) + " m wide along every axis: " +
-                                            too_thin});
+    problems.push_back({line, box_text,
+                        "the fill box must be at least particles.diameter = " + format_shortest(particles.diameter) +
+                            " m wide along every axis: " + too_thin});
   }
   return outside.empty() && too_thin.empty();
 }
@@ -112,21 +111,22 @@ void check_fill_capacity(const CaseConfig& config, const ResolvedValues& values,
     per_axis += (axis > 0 ? " x " : "") + whole_number(n_along_axis);
   }
   if (static_cast<double>(particles.count) <= capacity) return;
-  const int line = first_line(values, {{"particles", "count"}, {"particles", "fill_box_max"}, {"particles", "fill_box_min"},
-                                       {"particles", "diameter"}, {"particles", "fill_jitter"}, {"domain", "size"}});
+  const int line = first_line(values, {"particles.count", "particles.fill_box_max", "particles.fill_box_min",
+                                       "particles.diameter", "particles.fill_jitter", "domain.size"});
   problems.push_back({line, "[particles] count = " + std::to_string(particles.count),
                       "more than the fill box holds: " + whole_number(capacity) + " (" + per_axis +
                           ") on a simple cubic lattice of spacing particles.diameter * (1 + particles.fill_jitter) = " +
-                          significant(spacing) + " m between particles.fill_box_min = " +
-                          format_toml_vector(particles.fill_box_min) + " and particles.fill_box_max = " +
-                          format_toml_vector(particles.fill_box_max)});
+                          significant(spacing) +
+                          " m between particles.fill_box_min = " + format_toml_vector(particles.fill_box_min) +
+                          " and particles.fill_box_max = " + format_toml_vector(particles.fill_box_max)});
 }
 
 void check_skin(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   if (config.neighbour.skin < config.particles.diameter) return;
-  const int line = first_line(values, {{"neighbour", "skin"}, {"particles", "diameter"}});
-  problems.push_back({line, "[neighbour] skin = " + format_toml_real(config.neighbour.skin),
-                      "must be smaller than particles.diameter = " + format_shortest(config.particles.diameter) + " m"});
+  const int line = first_line(values, {"neighbour.skin", "particles.diameter"});
+  problems.push_back(
+      {line, "[neighbour] skin = " + format_toml_real(config.neighbour.skin),
+       "must be smaller than particles.diameter = " + format_shortest(config.particles.diameter) + " m"});
 }
 
 // "33.3333": a number of steps as a reader counts them.
@@ -143,7 +143,7 @@ void check_flow_time_step(const CaseConfig& config, const ResolvedValues& values
   const double whole_steps = std::round(steps);
   // The tolerance absorbs decimal steps that are not exact in binary (1e-4 / 2.5e-6 is 40 to 1 ulp).
   if (whole_steps >= 1.0 && std::fabs(steps - whole_steps) <= 1e-9 * steps) return;
-  const int line = first_line(values, {{"flow", "time_step"}, {"run", "time_step"}});
+  const int line = first_line(values, {"flow.time_step", "run.time_step"});
   problems.push_back({line, "[flow] time_step = " + format_toml_real(config.flow.time_step),
                       "must be a whole multiple of run.time_step = " + format_shortest(config.run.time_step) +
                           " s (the DEM step), within 1e-9 relative; it is " + step_count(steps) + " DEM steps"});
@@ -162,29 +162,31 @@ void check_flow_cells(const CaseConfig& config, const ResolvedValues& values, Pr
   if (too_few.empty()) return;
   problems.push_back({values.line("flow", "cells"), "[flow] cells = " + format_toml_integer_vector(cells),
                       "the gas grid needs at least 2 cells along x and along y (one along z, the pseudo-2D slab, is "
-                      "allowed); " + too_few + (too_few.size() > 1 ? " have 1" : " has 1")});
+                      "allowed); " +
+                          too_few + (too_few.size() > 1 ? " have 1" : " has 1")});
 }
 
 // The eruption thresholds that bound one another: each pair (lower, upper) must be in order, or a band
 // or a class would be empty; a named tracer must be one of the [[tracer]] entries.
 void check_eruption_thresholds(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   const diagnostics::EruptionSettings& eruptions = config.eruptions.settings;
-  const std::initializer_list<std::tuple<const char*, double, const char*, double>> pairs = {
-      {"pocket_aspect_min", eruptions.pocket_aspect_min, "pocket_aspect_max", eruptions.pocket_aspect_max},
-      {"central_band", eruptions.central_band, "side_band_inner", eruptions.side_band_inner},
-      {"side_band_inner", eruptions.side_band_inner, "side_band_outer", eruptions.side_band_outer},
-      {"pocket_centroid", eruptions.pocket_centroid, "central_centroid", eruptions.central_centroid},
-      {"central_centroid", eruptions.central_centroid, "lateral_centroid", eruptions.lateral_centroid}};
+  const std::initializer_list<std::tuple<const char*, double, const char*, double>> pairs =
+      {{"pocket_aspect_min", eruptions.pocket_aspect_min, "pocket_aspect_max", eruptions.pocket_aspect_max},
+       {"central_band", eruptions.central_band, "side_band_inner", eruptions.side_band_inner},
+       {"side_band_inner", eruptions.side_band_inner, "side_band_outer", eruptions.side_band_outer},
+       {"pocket_centroid", eruptions.pocket_centroid, "central_centroid", eruptions.central_centroid},
+       {"central_centroid", eruptions.central_centroid, "lateral_centroid", eruptions.lateral_centroid}};
   for (const auto& [lower, lower_value, upper, upper_value] : pairs) {
     if (lower_value <= upper_value) continue;
-    problems.push_back({first_line(values, {{"eruptions", lower}, {"eruptions", upper}}),
+    problems.push_back({first_line(values, {std::string("eruptions.") + lower, std::string("eruptions.") + upper}),
                         std::string("[eruptions] ") + lower + " = " + format_toml_real(lower_value),
                         std::string("must not exceed eruptions.") + upper + " = " + format_shortest(upper_value)});
   }
   if (config.eruptions.on_the_fly) {
     std::string missing;
     if (config.run.model != Model::cfd_dem) missing = "run.model = \"cfd-dem\"";
-    else if (!(config.output.gas_frame_interval > 0.0)) missing = "output.gas_frame_interval > 0 (the frames it analyses)";
+    else if (!(config.output.gas_frame_interval > 0.0))
+      missing = "output.gas_frame_interval > 0 (the frames it analyses)";
     else if (config.tracers.empty()) missing = "a [[tracer]] (the gas whose release it classifies)";
     if (!missing.empty())
       problems.push_back({values.line("eruptions", "on_the_fly"), "[eruptions] on_the_fly = true", "needs " + missing});

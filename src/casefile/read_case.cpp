@@ -43,8 +43,8 @@ CaseConfig read_case_text(const std::string& text, const std::string& source_nam
     document = toml::parse(std::string_view(text), std::string_view(source_name));
   } catch (const toml::parse_error& error) {
     throw CaseError(source_name + ":" + std::to_string(error.source().begin.line) + ":" +
-                    std::to_string(error.source().begin.column) + ": TOML syntax error: " +
-                    std::string(error.description()));
+                    std::to_string(error.source().begin.column) +
+                    ": TOML syntax error: " + std::string(error.description()));
   }
 
   // 2. Per-key rules and defaults.

@@ -59,9 +59,7 @@ std::string node_text(const toml::node& node) {
   return stream.str();
 }
 
-std::string in_unit(const KeyDeclaration& key) {
-  return key.unit.empty() || key.unit == "-" ? "" : " in " + key.unit;
-}
+std::string in_unit(const KeyDeclaration& key) { return key.unit.empty() || key.unit == "-" ? "" : " in " + key.unit; }
 
 std::string quoted_list(const std::vector<std::string>& names) {
   std::string list;
@@ -98,8 +96,8 @@ Conversion convert_number(const toml::node& node, const KeyDeclaration& key) {
 // as for an integer key).
 Conversion convert_vector(const toml::node& node, const KeyDeclaration& key) {
   const bool is_integer = key.type == ValueType::integer_vector;
-  const std::string expected = std::string(is_integer ? "expected an array of 3 integers" : "expected an array of 3 numbers") +
-                               in_unit(key);
+  const std::string expected =
+      std::string(is_integer ? "expected an array of 3 integers" : "expected an array of 3 numbers") + in_unit(key);
   const toml::array* array = node.as_array();
   if (array == nullptr) return broken(expected + ", got " + node_description(node));
   if (array->size() != 3) return broken(expected + ", got " + std::to_string(array->size()) + " elements");
@@ -128,7 +126,8 @@ Conversion convert_vector(const toml::node& node, const KeyDeclaration& key) {
     return broken("each component must be in " + format_range(*range, key.type) + " (" + outside +
                   (n_outside == 1 ? " is not)" : " are not)"));
   }
-  if (is_integer) return {Index3{static_cast<int>(vector[0]), static_cast<int>(vector[1]), static_cast<int>(vector[2])}, ""};
+  if (is_integer)
+    return {Index3{static_cast<int>(vector[0]), static_cast<int>(vector[1]), static_cast<int>(vector[2])}, ""};
   return {vector, ""};
 }
 
@@ -145,7 +144,8 @@ Conversion convert(const toml::node& node, const KeyDeclaration& key) {
       if (!node.is_string()) return broken("expected a string, got " + node_description(node));
       return {node.as_string()->get(), ""};
     case ValueType::choice: {
-      if (!node.is_string()) return broken("expected one of " + quoted_list(key.choices) + ", got " + node_description(node));
+      if (!node.is_string())
+        return broken("expected one of " + quoted_list(key.choices) + ", got " + node_description(node));
       const std::string& text = node.as_string()->get();
       for (const std::string& choice : key.choices) {
         if (text == choice) return {text, ""};
@@ -188,7 +188,8 @@ std::vector<std::string> key_names(const std::vector<KeyDeclaration>& keys, cons
   return names;
 }
 
-const KeyDeclaration* find_key(const std::vector<KeyDeclaration>& keys, std::string_view section, std::string_view name) {
+const KeyDeclaration* find_key(const std::vector<KeyDeclaration>& keys, std::string_view section,
+                               std::string_view name) {
   for (const KeyDeclaration& key : keys) {
     if (key.section == section && key.name == name) return &key;
   }
@@ -212,8 +213,8 @@ std::string key_suggestion(const std::vector<SectionDeclaration>& sections, cons
   return "";
 }
 
-void report_unknown_section(const std::string& name, const toml::node& node, const std::vector<SectionDeclaration>& sections,
-                            Problems& problems) {
+void report_unknown_section(const std::string& name, const toml::node& node,
+                            const std::vector<SectionDeclaration>& sections, Problems& problems) {
   std::string rule = "unknown section";
   std::vector<std::string> names;
   std::string list;
@@ -229,7 +230,8 @@ void report_unknown_section(const std::string& name, const toml::node& node, con
   problems.push_back({line_of(node.source()), "[" + name + "]", rule});
 }
 
-void report_key_outside_section(const std::string& name, const toml::node& node, const std::vector<SectionDeclaration>& sections,
+void report_key_outside_section(const std::string& name, const toml::node& node,
+                                const std::vector<SectionDeclaration>& sections,
                                 const std::vector<KeyDeclaration>& keys, Problems& problems) {
   std::string rule = "key outside any section";
   for (const KeyDeclaration& key : keys) {
@@ -251,7 +253,8 @@ Applicability applicability(const std::optional<Condition>& condition, const Res
     if (key.declaration->name != condition->key) continue;
     const std::string* text = std::get_if<std::string>(&key.value);
     if (text == nullptr) return Applicability::unknown;
-    const bool is_listed = std::find(condition->choices.begin(), condition->choices.end(), *text) != condition->choices.end();
+    const bool is_listed =
+        std::find(condition->choices.begin(), condition->choices.end(), *text) != condition->choices.end();
     return is_listed ? Applicability::applies : Applicability::does_not_apply;
   }
   throw std::logic_error("applicability: the condition key '" + condition->key + "' is not in the entry");
@@ -261,14 +264,18 @@ Applicability applicability(const std::optional<Condition>& condition, const Res
 std::string not_applicable_rule(const Condition& condition, const ResolvedValues& entry) {
   std::string allowed;
   for (std::size_t i = 0; i < condition.choices.size(); ++i) {
-    allowed += (i == 0 ? "" : i + 1 == condition.choices.size() ? " or " : ", ") + quote_toml_string(condition.choices[i]);
+    allowed += (i == 0                              ? ""
+                : i + 1 == condition.choices.size() ? " or "
+                                                    : ", ") +
+               quote_toml_string(condition.choices[i]);
   }
   return "only for " + condition.key + " = " + allowed + "; this entry has " + condition.key + " = " +
          quote_toml_string(entry.text(entry.section, condition.key));
 }
 
 // Converts the written value of `slot`'s key, or reports why it is rejected.
-void resolve_written_key(const toml::node& node, int line, const std::string& subject, ResolvedKey& slot, Problems& problems) {
+void resolve_written_key(const toml::node& node, int line, const std::string& subject, ResolvedKey& slot,
+                         Problems& problems) {
   Conversion conversion = convert(node, *slot.declaration);
   slot.line = line;
   if (conversion.rule.empty()) {
@@ -282,8 +289,9 @@ void resolve_written_key(const toml::node& node, int line, const std::string& su
 // order so that a default taken from another key sees that key resolved. `where` supplies the defaults
 // taken from other keys; `is_applicable` says whether a key belongs here at all.
 template <typename IsApplicable, typename LineOfSection>
-void resolve_left_out_keys(ResolvedValues& values, const ResolvedValues& where, const std::vector<SectionDeclaration>& sections,
-                           IsApplicable is_applicable, LineOfSection line_of_section, Problems& problems) {
+void resolve_left_out_keys(ResolvedValues& values, const ResolvedValues& where,
+                           const std::vector<SectionDeclaration>& sections, IsApplicable is_applicable,
+                           LineOfSection line_of_section, Problems& problems) {
   for (ResolvedKey& slot : values.keys) {
     if (slot.line > 0) continue;
     const KeyDeclaration& key = *slot.declaration;
@@ -385,7 +393,8 @@ std::vector<ResolvedValues> resolve_entries(const toml::node& node, const Sectio
   }
   std::vector<ResolvedValues> entries;
   for (std::size_t i = 0; i < array->size(); ++i) {
-    entries.push_back(resolve_entry(*array->get(i)->as_table(), section, prefix + " " + std::to_string(i + 1), schema, problems));
+    entries.push_back(
+        resolve_entry(*array->get(i)->as_table(), section, prefix + " " + std::to_string(i + 1), schema, problems));
   }
   return entries;
 }
@@ -428,8 +437,9 @@ ResolvedValues resolve_document(const toml::table& document, const std::vector<S
     }
     const toml::table* table = section_node.as_table();
     if (table == nullptr) {
-      problems.push_back({line_of(section_node.source()), section_name + " = " + node_text(section_node),
-                          "expected the section [" + section_name + "] (a table), got " + node_description(section_node)});
+      problems.push_back(
+          {line_of(section_node.source()), section_name + " = " + node_text(section_node),
+           "expected the section [" + section_name + "] (a table), got " + node_description(section_node)});
       continue;
     }
     for (const auto& [key_name_view, value_node] : *table) {
@@ -440,7 +450,8 @@ ResolvedValues resolve_document(const toml::table& document, const std::vector<S
                             "unknown key" + key_suggestion(sections, keys, section_name, key_name)});
         continue;
       }
-      resolve_written_key(value_node, line_of(key_name_view.source()), "[" + section_name + "]", slot_of(*key), problems);
+      resolve_written_key(value_node, line_of(key_name_view.source()), "[" + section_name + "]", slot_of(*key),
+                          problems);
     }
   }
 

@@ -36,7 +36,8 @@ const ResolvedKey& ResolvedValues::find(std::string_view section, std::string_vi
 
 const ResolvedKey& ResolvedValues::find(std::string_view dotted_name) const {
   const std::size_t dot = dotted_name.find('.');
-  if (dot == std::string_view::npos) throw std::logic_error("ResolvedValues: '" + std::string(dotted_name) + "' has no section");
+  if (dot == std::string_view::npos)
+    throw std::logic_error("ResolvedValues: '" + std::string(dotted_name) + "' has no section");
   return find(dotted_name.substr(0, dot), dotted_name.substr(dot + 1));
 }
 
@@ -61,8 +62,6 @@ Index3 ResolvedValues::integer_vector(std::string_view section, std::string_view
 bool ResolvedValues::has_value(std::string_view section, std::string_view name) const {
   return !std::holds_alternative<std::monostate>(find(section, name).value);
 }
-int ResolvedValues::line(std::string_view section, std::string_view name) const {
-  return find(section, name).line;
-}
+int ResolvedValues::line(std::string_view section, std::string_view name) const { return find(section, name).line; }
 
 }  // namespace freeboard::casefile

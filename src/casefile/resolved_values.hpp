@@ -27,10 +27,10 @@ struct ResolvedKey {
 };
 
 struct ResolvedValues {
-  std::string section;  // of an entry: its repeated section ("boundary"); empty for the whole document
-  std::string label;    // of an entry: "[[boundary]] 2", "[[boundary]] 2 [[boundary.segment]] 1"
-  int header_line = 0;  // of an entry: the line of its header; 0 for an entry made from defaults
-  std::vector<ResolvedKey> keys;      // declaration order
+  std::string section;                  // of an entry: its repeated section ("boundary"); empty for the whole document
+  std::string label;                    // of an entry: "[[boundary]] 2", "[[boundary]] 2 [[boundary.segment]] 1"
+  int header_line = 0;                  // of an entry: the line of its header; 0 for an entry made from defaults
+  std::vector<ResolvedKey> keys;        // declaration order
   std::vector<ResolvedValues> entries;  // entries of the repeated sections directly inside, in file order
 
   // The entries of repeated section `section` ("boundary", "boundary.segment"), in file order.

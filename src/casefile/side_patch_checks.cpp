@@ -26,11 +26,13 @@ void check_patch_on_side(const ResolvedValues& patch, const std::string& section
   const std::string subject = patch.label + " from = " + format_toml_vector(from) + ", to = " + format_toml_vector(to);
   const int line = patch.line(section, "from") > 0 ? patch.line(section, "from") : patch.header_line;
   if (!outside.empty()) {
-    problems.push_back({line, subject, "the " + what + " must lie on the " + side + " side of the domain: " + outside +
-                                           " (domain.size = " + format_toml_vector(domain_size) + ")"});
+    problems.push_back({line, subject,
+                        "the " + what + " must lie on the " + side + " side of the domain: " + outside +
+                            " (domain.size = " + format_toml_vector(domain_size) + ")"});
   }
   if (!reversed.empty()) {
-    problems.push_back({line, subject, "from must be below to along the axes tangential to the " + side + " side: " + reversed});
+    problems.push_back(
+        {line, subject, "from must be below to along the axes tangential to the " + side + " side: " + reversed});
   }
 }
 

@@ -18,7 +18,8 @@ const std::string injection_section = "tracer.injection";
 bool is_identifier(const std::string& text) {
   if (text.empty() || !(text[0] >= 'a' && text[0] <= 'z')) return false;
   for (const char character : text)
-    if (!((character >= 'a' && character <= 'z') || (character >= '0' && character <= '9') || character == '_')) return false;
+    if (!((character >= 'a' && character <= 'z') || (character >= '0' && character <= '9') || character == '_'))
+      return false;
   return true;
 }
 
@@ -29,16 +30,17 @@ void check_injection(const CaseConfig& config, const ResolvedValues& injection, 
   if (kind != flow::BoundaryKind::inflow) {
     const int line = injection.line(injection_section, "side") > 0 ? injection.line(injection_section, "side")
                                                                    : injection.header_line;
-    problems.push_back({line, injection.label + " side = " + quote_toml_string(side),
-                        "a tracer enters with the gas, through an inflow side, but " + side + " is a " +
-                            std::string(name(kind))});
+    problems.push_back(
+        {line, injection.label + " side = " + quote_toml_string(side),
+         "a tracer enters with the gas, through an inflow side, but " + side + " is a " + std::string(name(kind))});
   }
   check_patch_on_side(injection, injection_section, side, config.domain.size, "injection", problems);
   const double start = injection.real(injection_section, "start_time");
   const double stop = injection.real(injection_section, "stop_time");
   if (!(stop > start)) {
-    problems.push_back({injection.line(injection_section, "stop_time") > 0 ? injection.line(injection_section, "stop_time")
-                                                                           : injection.header_line,
+    problems.push_back({injection.line(injection_section, "stop_time") > 0
+                            ? injection.line(injection_section, "stop_time")
+                            : injection.header_line,
                         injection.label + " stop_time = " + format_shortest(stop),
                         "the injection must stop after it starts (start_time = " + format_shortest(start) + ")"});
   }
@@ -58,15 +60,17 @@ void check_tracer_entries(const CaseConfig& config, const ResolvedValues& values
                               std::string(name(config.run.model)) + "\""});
     }
     if (!is_identifier(tracer_name)) {
-      problems.push_back({line, subject, "a tracer name is lower-case letters, digits and underscores, starting with a letter"});
+      problems.push_back(
+          {line, subject, "a tracer name is lower-case letters, digits and underscores, starting with a letter"});
     }
     const auto [earlier, is_new] = by_name.emplace(tracer_name, tracer);
     if (!is_new) {
-      problems.push_back({line, subject, "each tracer name at most once, and " + earlier->second->label + " (line " +
-                                             std::to_string(earlier->second->line(tracer_section, "name")) +
-                                             ") already has it"});
+      problems.push_back({line, subject,
+                          "each tracer name at most once, and " + earlier->second->label + " (line " +
+                              std::to_string(earlier->second->line(tracer_section, "name")) + ") already has it"});
     }
-    for (const ResolvedValues* injection : tracer->entries_of(injection_section)) check_injection(config, *injection, problems);
+    for (const ResolvedValues* injection : tracer->entries_of(injection_section))
+      check_injection(config, *injection, problems);
   }
 }
 

@@ -28,13 +28,13 @@ struct IoError : Error {
 }  // namespace freeboard
 
 // Throws `ErrorType` with a message built by streaming: FREEBOARD_CHECK(x > 0, SolverError, "x = " << x).
-#define FREEBOARD_CHECK(condition, ErrorType, message)                                \
-  do {                                                                               \
-    if (!(condition)) {                                                              \
-      std::ostringstream freeboard_check_stream;                                     \
-      freeboard_check_stream << message;                                             \
-      throw ErrorType(freeboard_check_stream.str());                                 \
-    }                                                                                \
+#define FREEBOARD_CHECK(condition, ErrorType, message) \
+  do {                                                 \
+    if (!(condition)) {                                \
+      std::ostringstream freeboard_check_stream;       \
+      freeboard_check_stream << message;               \
+      throw ErrorType(freeboard_check_stream.str());   \
+    }                                                  \
   } while (false)
 
 #ifdef NDEBUG

@@ -25,8 +25,8 @@ constexpr Index3 shifted(Index3 index, Axis axis, int steps) {
 
 struct StaggeredGrid {
   Index3 n_cells = {1, 1, 1};
-  Vec3 origin;     // lower corner of cell (0, 0, 0) [m]
-  Vec3 spacing;    // cell edge lengths [m]
+  Vec3 origin;   // lower corner of cell (0, 0, 0) [m]
+  Vec3 spacing;  // cell edge lengths [m]
 
   // A grid of `n_cells` covering the box [origin, origin + size].
   static StaggeredGrid box(Index3 n_cells, Vec3 size, Vec3 origin = {});
@@ -35,7 +35,9 @@ struct StaggeredGrid {
   double spacing_along(Axis axis) const { return spacing[index(axis)]; }
   long n_cells_total() const { return long(n_cells[0]) * n_cells[1] * n_cells[2]; }
   // Position of interior cell `cell` in a flat array of the interior cells, x fastest.
-  long linear_index(const Index3& cell) const { return cell[0] + long(n_cells[0]) * (cell[1] + long(n_cells[1]) * cell[2]); }
+  long linear_index(const Index3& cell) const {
+    return cell[0] + long(n_cells[0]) * (cell[1] + long(n_cells[1]) * cell[2]);
+  }
   double cell_volume() const { return spacing[0] * spacing[1] * spacing[2]; }
   // Area of a face normal to `axis` [m^2].
   double face_area(Axis axis) const { return cell_volume() / spacing_along(axis); }

@@ -15,9 +15,24 @@ struct Vec3 {
   constexpr double& operator[](int axis) { return c[axis]; }
   constexpr double operator[](int axis) const { return c[axis]; }
 
-  constexpr Vec3& operator+=(const Vec3& o) { c[0] += o.c[0]; c[1] += o.c[1]; c[2] += o.c[2]; return *this; }
-  constexpr Vec3& operator-=(const Vec3& o) { c[0] -= o.c[0]; c[1] -= o.c[1]; c[2] -= o.c[2]; return *this; }
-  constexpr Vec3& operator*=(double s) { c[0] *= s; c[1] *= s; c[2] *= s; return *this; }
+  constexpr Vec3& operator+=(const Vec3& o) {
+    c[0] += o.c[0];
+    c[1] += o.c[1];
+    c[2] += o.c[2];
+    return *this;
+  }
+  constexpr Vec3& operator-=(const Vec3& o) {
+    c[0] -= o.c[0];
+    c[1] -= o.c[1];
+    c[2] -= o.c[2];
+    return *this;
+  }
+  constexpr Vec3& operator*=(double s) {
+    c[0] *= s;
+    c[1] *= s;
+    c[2] *= s;
+    return *this;
+  }
   friend constexpr bool operator==(const Vec3&, const Vec3&) = default;
 };
 

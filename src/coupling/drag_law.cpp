@@ -43,24 +43,24 @@ double particle_drag_coefficient(DragLaw law, double void_fraction, double slip_
       return 3.0 * std::numbers::pi * gas_viscosity * diameter * eps * beetstra_normalised_drag(phi, reynolds);
     case DragLaw::gidaspow: {
       // beta / (1 - eps) of Ergun or Wen-Yu, times V_p.
-      const double per_solid = eps <= 0.8 ? 150.0 * phi * gas_viscosity / (eps * diameter * diameter) +
-                                                1.75 * gas_density * slip / diameter
-                                          : 0.75 * wen_yu_drag_coefficient(reynolds) * eps * gas_density * slip *
-                                                std::pow(eps, -2.65) / diameter;
+      const double per_solid =
+          eps <= 0.8
+              ? 150.0 * phi * gas_viscosity / (eps * diameter * diameter) + 1.75 * gas_density * slip / diameter
+              : 0.75 * wen_yu_drag_coefficient(reynolds) * eps * gas_density * slip * std::pow(eps, -2.65) / diameter;
       return per_solid * sphere_volume(0.5 * diameter);
     }
     case DragLaw::di_felice: {
       const double drag_coefficient = std::pow(0.63 + 4.8 / std::sqrt(reynolds), 2);
       const double chi = 3.7 - 0.65 * std::exp(-0.5 * std::pow(1.5 - std::log10(reynolds), 2));
-      return 0.125 * drag_coefficient * gas_density * std::numbers::pi * diameter * diameter * std::pow(eps, 2.0 - chi) *
-             slip;
+      return 0.125 * drag_coefficient * gas_density * std::numbers::pi * diameter * diameter *
+             std::pow(eps, 2.0 - chi) * slip;
     }
   }
   return 0.0;
 }
 
-double interphase_coefficient(DragLaw law, double void_fraction, double slip_speed, double diameter,
-                              double gas_density, double gas_viscosity) {
+double interphase_coefficient(DragLaw law, double void_fraction, double slip_speed, double diameter, double gas_density,
+                              double gas_viscosity) {
   return particle_drag_coefficient(law, void_fraction, slip_speed, diameter, gas_density, gas_viscosity) *
          (1.0 - void_fraction) / sphere_volume(0.5 * diameter);
 }

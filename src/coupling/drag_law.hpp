@@ -27,7 +27,7 @@ double particle_drag_coefficient(DragLaw law, double void_fraction, double slip_
                                  double gas_density, double gas_viscosity);
 
 // beta [kg/(m^3 s)] of the gas equation, from the same arguments.
-double interphase_coefficient(DragLaw law, double void_fraction, double slip_speed, double diameter,
-                              double gas_density, double gas_viscosity);
+double interphase_coefficient(DragLaw law, double void_fraction, double slip_speed, double diameter, double gas_density,
+                              double gas_viscosity);
 
 }  // namespace freeboard::coupling

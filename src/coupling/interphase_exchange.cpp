@@ -42,7 +42,9 @@ double interpolate(const NodeWeights& weights, const std::vector<double>& values
 
 InterphaseExchange::InterphaseExchange(const StaggeredGrid& grid, const flow::BoundarySet& boundaries,
                                        const CouplingSettings& settings)
-    : m_grid(grid), m_settings(settings), m_cells(KernelWeights::for_cells(grid, boundaries)),
+    : m_grid(grid),
+      m_settings(settings),
+      m_cells(KernelWeights::for_cells(grid, boundaries)),
       m_faces{KernelWeights::for_faces(grid, boundaries, Axis::x), KernelWeights::for_faces(grid, boundaries, Axis::y),
               KernelWeights::for_faces(grid, boundaries, Axis::z)} {}
 
@@ -79,8 +81,8 @@ void InterphaseExchange::gas_to_particles(const flow::FlowState& gas, const flow
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& position = particles.position[i];
     const NodeWeights cell_weights = m_cells.at(position);
-    const double void_fraction = std::clamp(interpolate(cell_weights, gas.void_fraction.values),
-                                            m_settings.minimum_drag_void_fraction, 1.0);
+    const double void_fraction =
+        std::clamp(interpolate(cell_weights, gas.void_fraction.values), m_settings.minimum_drag_void_fraction, 1.0);
     const double density = interpolate(cell_weights, gas.density.values);
     Vec3 gas_velocity, gradient;
     for (Axis axis : all_axes) {

@@ -23,7 +23,7 @@ namespace freeboard::coupling {
 // The weights of one particle on one grid location: storage offsets in its layout and weights.
 struct NodeWeights {
   int n_nodes = 0;
-  std::array<long, 27> offset;    // only the first n_nodes entries are set
+  std::array<long, 27> offset;  // only the first n_nodes entries are set
   std::array<double, 27> weight;
 };
 
@@ -43,11 +43,11 @@ class KernelWeights {
 
  private:
   struct AxisNodes {
-    double first_node = 0.0;   // position of node 0 [m]
-    double spacing = 1.0;      // [m]
-    int lowest = 0;            // unknown node range (inclusive)
+    double first_node = 0.0;  // position of node 0 [m]
+    double spacing = 1.0;     // [m]
+    int lowest = 0;           // unknown node range (inclusive)
     int highest = -1;
-    int period = 0;            // > 0: periodic with this many nodes
+    int period = 0;  // > 0: periodic with this many nodes
   };
   KernelWeights(const StaggeredGrid& grid, const flow::BoundarySet& boundaries, int normal_axis);
 

@@ -73,7 +73,8 @@ class RowForces {
       partner_radius = rj;
       relative_velocity = m_vi - m_velocity[j] + cross(m_ri * m_wi + rj * m_angular_velocity[j], normal);
       const double mj = m_mass[j];
-      normal_damping = mj == m_mi ? m_equal_mass_damping : m_laws.particle_particle.normal_damping(m_mi * mj / (m_mi + mj));
+      normal_damping =
+          mj == m_mi ? m_equal_mass_damping : m_laws.particle_particle.normal_damping(m_mi * mj / (m_mi + mj));
       law = &m_laws.particle_particle;
     }
 

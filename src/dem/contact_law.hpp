@@ -90,8 +90,8 @@ struct LinearSpringDashpot {
   // torque, R_i n × F_t). `normal` points from i to its partner; `overlap` [m] > 0; `normal_damping`
   // is η_n of the pair (normal_damping(m_eff), hoisted out so the pair loop can reuse it);
   // `relative_velocity` [m/s] is v_ij at the contact point; `displacement` [m] is updated in place.
-  Vec3 force(double overlap, const Vec3& normal, const Vec3& relative_velocity, double normal_damping,
-             double time_step, bool is_new_contact, Vec3& displacement, Vec3& tangential_force) const {
+  Vec3 force(double overlap, const Vec3& normal, const Vec3& relative_velocity, double normal_damping, double time_step,
+             bool is_new_contact, Vec3& displacement, Vec3& tangential_force) const {
     const double normal_speed = dot(relative_velocity, normal);
     const Vec3 tangential_velocity = relative_velocity - normal_speed * normal;
 
@@ -120,10 +120,11 @@ struct LinearSpringDashpot {
     tangential_force = (-tangential_stiffness) * displacement +
                        (tangential_stiffness * lag_time - tangential_damping) * tangential_velocity;
     if (cap_at_coulomb_limit(tangential_force, normal_component)) {
-      displacement = tangential_stiffness > 0.0 ? (-1.0 / tangential_stiffness) *
-                                                      (tangential_force + tangential_damping * tangential_velocity) +
-                                                  lag_time * tangential_velocity
-                                                : Vec3{};
+      displacement =
+          tangential_stiffness > 0.0
+              ? (-1.0 / tangential_stiffness) * (tangential_force + tangential_damping * tangential_velocity) +
+                    lag_time * tangential_velocity
+              : Vec3{};
     }
     return normal_force + tangential_force;
   }

@@ -87,9 +87,9 @@ void DemSolver::evaluate_forces(const ContactLaws& laws) {
   const bool is_forced = !forcing.coefficient.empty();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    m_particles.force[i] = is_forced ? forcing.coefficient[i] * (forcing.velocity[i] - m_particles.velocity[i]) +
-                                           forcing.force[i]
-                                     : Vec3{};
+    m_particles.force[i] =
+        is_forced ? forcing.coefficient[i] * (forcing.velocity[i] - m_particles.velocity[i]) + forcing.force[i]
+                  : Vec3{};
     m_particles.torque[i] = Vec3{};
   }
   if (m_external_forces) m_external_forces(m_particles);
@@ -110,8 +110,8 @@ void DemSolver::step() {
       // h/2 at its own velocities, which is Heun's trapezoid for ξ; the first reads ξ^n (lag 1), the
       // second the predicted spring (lag 0).
       ContactLaws first = m_laws, second = m_laws;
-      for (LinearSpringDashpot* law : {&first.particle_particle, &first.particle_wall, &second.particle_particle,
-                                       &second.particle_wall})
+      for (LinearSpringDashpot* law :
+           {&first.particle_particle, &first.particle_wall, &second.particle_particle, &second.particle_wall})
         law->spring_step_fraction = 0.5;
       first.particle_particle.spring_lag = first.particle_wall.spring_lag = 1.0;
       second.particle_particle.spring_lag = second.particle_wall.spring_lag = 0.0;
@@ -144,10 +144,12 @@ std::size_t DemSolver::bytes() const {
   std::size_t total = p.id.capacity() * sizeof(ParticleId) + p.species.capacity() * sizeof(std::uint16_t) +
                       (p.radius.capacity() + p.mass.capacity()) * sizeof(double) +
                       (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
-                       p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
+                       p.force.capacity() + p.torque.capacity()) *
+                          sizeof(Vec3);
   for (int level = 0; level < 2; ++level)
     total += (p.history.velocity[level].capacity() + p.history.acceleration[level].capacity() +
-              p.history.angular_acceleration[level].capacity()) * sizeof(Vec3);
+              p.history.angular_acceleration[level].capacity()) *
+             sizeof(Vec3);
   return total + m_list.bytes();
 }
 

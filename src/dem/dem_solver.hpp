@@ -28,8 +28,8 @@ namespace freeboard::dem {
 
 // The Verlet list and the re-sorting of the particles by cell.
 struct NeighbourSettings {
-  double skin = 2.4e-4;                // Verlet list skin distance [m]
-  std::int64_t sort_interval = 2000;   // steps between re-sorts by cell; 0 = never
+  double skin = 2.4e-4;               // Verlet list skin distance [m]
+  std::int64_t sort_interval = 2000;  // steps between re-sorts by cell; 0 = never
   friend bool operator==(const NeighbourSettings&, const NeighbourSettings&) = default;
 };
 
@@ -39,9 +39,9 @@ struct DemSettings {
   ContactParameters particle_contact;
   ContactParameters wall_contact;
   Vec3 domain_size{{0.2001, 0.5328, 0.0096}};  // [m]
-  Vec3 gravity{{0.0, -9.81, 0.0}};              // [m/s^2]
+  Vec3 gravity{{0.0, -9.81, 0.0}};             // [m/s^2]
   bool lid = true;
-  double time_step = 2.5e-6;                   // [s]
+  double time_step = 2.5e-6;  // [s]
   IntegratorKind integrator = IntegratorKind::adams_bashforth_3;
   NeighbourSettings neighbour;
   friend bool operator==(const DemSettings&, const DemSettings&) = default;
@@ -71,8 +71,8 @@ class DemSolver {
   // Restores a checkpointed state: particles in their saved slot order, springs, the neighbour list's
   // reference positions, clock and counters; the run then continues bit for bit.
   void restore(Particles particles, const std::vector<ContactRecord>& history,
-               std::span<const float> reference_position, double time, std::int64_t step,
-               std::int64_t steps_since_sort, bool forces_are_current);
+               std::span<const float> reference_position, double time, std::int64_t step, std::int64_t steps_since_sort,
+               bool forces_are_current);
   bool forces_are_current() const { return m_forces_are_current; }
 
   // Heap bytes of particles, list and cell arrays (for the memory report).

@@ -86,7 +86,8 @@ void heun_correct(Particles& particles, const Vec3& gravity, double time_step) {
     // y* = y^n + h f^n, so y^{n+1} = y* + (h/2) (f* - f^n).
     const Vec3 predicted_velocity = particles.velocity[i];
     particles.position[i] += half * (predicted_velocity - history.velocity[0][i]);
-    particles.velocity[i] = history.velocity[0][i] + half * (history.acceleration[0][i] + acceleration(particles, i, gravity));
+    particles.velocity[i] =
+        history.velocity[0][i] + half * (history.acceleration[0][i] + acceleration(particles, i, gravity));
     particles.angular_velocity[i] += half * (angular_acceleration(particles, i) - history.angular_acceleration[0][i]);
   }
   if (particles.n_history_levels < 2) ++particles.n_history_levels;

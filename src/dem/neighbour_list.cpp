@@ -33,14 +33,14 @@ void NeighbourList::build(const Particles& particles, std::span<const Wall> wall
 void NeighbourList::restore(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
                             std::span<const ContactRecord> history, std::span<const float> reference_position) {
   FREEBOARD_CHECK(reference_position.size() == 3 * particles.size(), SolverError,
-                  "neighbour list: " << reference_position.size() / 3 << " reference positions for "
-                                     << particles.size() << " particles");
+                  "neighbour list: " << reference_position.size() / 3 << " reference positions for " << particles.size()
+                                     << " particles");
   m_reference_position.assign(reference_position.begin(), reference_position.end());
   build_from_reference(particles, walls, grid, history);
 }
 
-void NeighbourList::build_from_reference(const Particles& particles, std::span<const Wall> walls,
-                                         const CellGrid& grid, std::span<const ContactRecord> history) {
+void NeighbourList::build_from_reference(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
+                                         std::span<const ContactRecord> history) {
   std::vector<Vec3> reference(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i)
     for (int a = 0; a < 3; ++a) reference[i][a] = double(m_reference_position[3 * i + a]);
@@ -226,8 +226,7 @@ std::vector<ContactRecord> NeighbourList::export_history(const Particles& partic
 std::size_t NeighbourList::bytes() const {
   return m_row_start.capacity() * sizeof(std::uint32_t) + m_partner.capacity() * sizeof(std::uint32_t) +
          m_displacement.capacity() * sizeof(SpringStore) + m_in_contact.capacity() +
-         m_contact_count.capacity() * sizeof(std::uint32_t) +
-         m_reference_position.capacity() * sizeof(float) +
+         m_contact_count.capacity() * sizeof(std::uint32_t) + m_reference_position.capacity() * sizeof(float) +
          m_block_start.capacity() * sizeof(std::uint32_t);
 }
 

@@ -105,7 +105,7 @@ class NeighbourList {
   std::vector<SpringStore> m_displacement;
   std::vector<std::uint8_t> m_in_contact;
   std::vector<std::uint32_t> m_contact_count;  // entries in contact per row
-  std::vector<float> m_reference_position;  // x, y, z per slot at the build; float suffices for skin/2
+  std::vector<float> m_reference_position;     // x, y, z per slot at the build; float suffices for skin/2
   std::vector<std::uint32_t> m_block_start;
   bool m_blocks_are_independent = false;
   std::int64_t m_n_builds = 0;

@@ -30,9 +30,9 @@ struct MultistepHistory {
 // c = V_p beta / (1 - eps) [kg/s], u the interpolated gas velocity [m/s], F0 = -V_p grad p [N]) and held
 // while the DEM sub-steps run, with v the particle's own current velocity. Empty when nothing sets it.
 struct LinearForcing {
-  std::vector<double> coefficient;   // c [kg/s]
-  std::vector<Vec3> velocity;        // u [m/s]
-  std::vector<Vec3> force;           // F0 [N]
+  std::vector<double> coefficient;  // c [kg/s]
+  std::vector<Vec3> velocity;       // u [m/s]
+  std::vector<Vec3> force;          // F0 [N]
 };
 
 struct Particles {
@@ -53,8 +53,8 @@ struct Particles {
   std::size_t size() const { return id.size(); }
 
   // Appends one particle at rest; returns its slot.
-  std::size_t add(ParticleId particle_id, std::uint16_t particle_species, double particle_radius,
-                  double particle_mass, const Vec3& particle_position);
+  std::size_t add(ParticleId particle_id, std::uint16_t particle_species, double particle_radius, double particle_mass,
+                  const Vec3& particle_position);
 
   // Reorders every per-particle array so that new slot k holds old slot order[k].
   void permute(std::span<const std::uint32_t> order);

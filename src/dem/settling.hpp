@@ -15,9 +15,9 @@ namespace freeboard::dem {
 
 struct SettleReport {
   bool has_settled = false;
-  double settle_time = 0.0;                // simulated [s]
-  double largest_speed = 0.0;              // at the end [m/s]
-  double rms_speed = 0.0;                  // at the end [m/s]
+  double settle_time = 0.0;                  // simulated [s]
+  double largest_speed = 0.0;                // at the end [m/s]
+  double rms_speed = 0.0;                    // at the end [m/s]
   double kinetic_energy_per_particle = 0.0;  // at the end [J]
 };
 

@@ -15,10 +15,10 @@
 namespace freeboard::diagnostics {
 
 struct BubbleFrame {
-  double time = 0.0;   // [s]
+  double time = 0.0;  // [s]
   std::vector<Bubble> bubbles;
   std::vector<int> track_ids;
-  std::vector<double> surface_heights;   // [m], one per column
+  std::vector<double> surface_heights;  // [m], one per column
 };
 
 // Finds the bubbles of `void_fraction` at `time` [s], adds them to `tracker` and measures the surface.

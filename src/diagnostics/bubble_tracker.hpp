@@ -17,9 +17,9 @@ namespace freeboard::diagnostics {
 
 struct BubbleTrack {
   int id = 0;
-  std::vector<double> times;     // [s]
-  std::vector<Bubble> states;    // the bubble at each time
-  bool is_open = true;           // continued in the latest frame
+  std::vector<double> times;   // [s]
+  std::vector<Bubble> states;  // the bubble at each time
+  bool is_open = true;         // continued in the latest frame
 };
 
 class BubbleTracker {

@@ -12,8 +12,8 @@ Bubble bubble_of(const StaggeredGrid& grid, const CellRegion& region) {
   bubble.n_cells = int(region.cells.size());
   const double cell_measure = is_slab ? grid.spacing[0] * grid.spacing[1] : grid.cell_volume();
   bubble.area = bubble.n_cells * cell_measure;
-  bubble.equivalent_diameter = is_slab ? std::sqrt(4.0 * bubble.area / std::numbers::pi)
-                                       : std::cbrt(6.0 * bubble.area / std::numbers::pi);
+  bubble.equivalent_diameter =
+      is_slab ? std::sqrt(4.0 * bubble.area / std::numbers::pi) : std::cbrt(6.0 * bubble.area / std::numbers::pi);
   bubble.lowest = grid.cell_centre(region.cells.front())[1];
   bubble.highest = bubble.lowest;
   for (const Index3& cell : region.cells) {

@@ -20,9 +20,9 @@ namespace freeboard::diagnostics {
 
 struct Bubble {
   int n_cells = 0;
-  double area = 0.0;                 // [m^2] in a slab (x-y), [m^3] (volume) in 3D
-  double equivalent_diameter = 0.0;  // [m]
-  Vec3 centroid;                     // [m]
+  double area = 0.0;                   // [m^2] in a slab (x-y), [m^3] (volume) in 3D
+  double equivalent_diameter = 0.0;    // [m]
+  Vec3 centroid;                       // [m]
   double lowest = 0.0, highest = 0.0;  // cell-centre heights [m]
 };
 

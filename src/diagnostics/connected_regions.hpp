@@ -15,8 +15,8 @@
 namespace freeboard::diagnostics {
 
 struct CellRegion {
-  std::vector<Index3> cells;   // in flood-fill order, the seed (the region's first cell) first
-  bool reaches_top = false;    // a cell in the top row of the domain
+  std::vector<Index3> cells;  // in flood-fill order, the seed (the region's first cell) first
+  bool reaches_top = false;   // a cell in the top row of the domain
 };
 
 // The regions of interior cells of `field` with value > `threshold`.

@@ -39,7 +39,8 @@ Dome measure_dome(const StaggeredGrid& grid, const CellField& void_fraction, dou
 
   // The apex: the highest surface over the dome, a flat top by its middle.
   double highest_surface = surface_heights[std::size_t(dome.first_column)];
-  for (int i = dome.first_column; i <= dome.last_column; ++i) highest_surface = std::max(highest_surface, surface_heights[std::size_t(i)]);
+  for (int i = dome.first_column; i <= dome.last_column; ++i)
+    highest_surface = std::max(highest_surface, surface_heights[std::size_t(i)]);
   double x_sum = 0.0;
   int n_top = 0;
   for (int i = dome.first_column; i <= dome.last_column; ++i)
@@ -49,10 +50,11 @@ Dome measure_dome(const StaggeredGrid& grid, const CellField& void_fraction, dou
     }
   dome.apex_x = x_sum / n_top;
   dome.apex_height = highest_surface;
-  dome.apex_column = std::clamp(int(std::floor((dome.apex_x - grid.origin[0]) / grid.spacing[0])), 0, grid.n_cells[0] - 1);
+  dome.apex_column =
+      std::clamp(int(std::floor((dome.apex_x - grid.origin[0]) / grid.spacing[0])), 0, grid.n_cells[0] - 1);
 
   // The half-width: the widest row (j, k) of bubble cells, end to end.
-  std::map<std::pair<int, int>, std::pair<int, int>> rows;   // (j, k) -> lowest and highest i
+  std::map<std::pair<int, int>, std::pair<int, int>> rows;  // (j, k) -> lowest and highest i
   for (const Index3& cell : cells) {
     const auto [entry, is_new] = rows.try_emplace({cell[1], cell[2]}, cell[0], cell[0]);
     if (!is_new) {

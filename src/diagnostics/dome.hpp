@@ -22,14 +22,14 @@
 namespace freeboard::diagnostics {
 
 struct Dome {
-  int first_column = 0, last_column = 0;   // the bubble's columns i, inclusive
-  std::vector<double> roof_heights;        // y_r of each dome column [m]
-  std::vector<double> thickness;           // delta of each dome column [m]
-  double minimum_thickness = 0.0;          // [m]
-  double apex_x = 0.0;                     // x_0 [m]
-  int apex_column = 0;                     // the column nearest x_0
-  double apex_height = 0.0;                // y_s(x_0) [m]
-  double half_width = 0.0;                 // w [m]
+  int first_column = 0, last_column = 0;  // the bubble's columns i, inclusive
+  std::vector<double> roof_heights;       // y_r of each dome column [m]
+  std::vector<double> thickness;          // delta of each dome column [m]
+  double minimum_thickness = 0.0;         // [m]
+  double apex_x = 0.0;                    // x_0 [m]
+  int apex_column = 0;                    // the column nearest x_0
+  double apex_height = 0.0;               // y_s(x_0) [m]
+  double half_width = 0.0;                // w [m]
 };
 
 // The dome over the bubble made of `cells` (interior cells with void_fraction > void_threshold);

@@ -72,7 +72,8 @@ namespace {
 
 // The entry of column i's surface cell: the highest cell with solids (and a particle velocity) at or
 // below y_s + dy/2, the cell the surface lies in; none when the column has no such cell.
-std::optional<std::size_t> surface_cell(const StaggeredGrid& grid, const SolidsColumns& solids, int i, double surface_height) {
+std::optional<std::size_t> surface_cell(const StaggeredGrid& grid, const SolidsColumns& solids, int i,
+                                        double surface_height) {
   const double top = surface_height + 0.5 * grid.spacing[1];
   for (int j = solids.n_rows - 1; j >= 0; --j) {
     const std::size_t entry = std::size_t(i) + std::size_t(solids.n_columns) * std::size_t(j);

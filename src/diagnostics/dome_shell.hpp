@@ -42,8 +42,8 @@ namespace freeboard::diagnostics {
 // exceed the threshold left at zero.
 struct SolidsColumns {
   int n_columns = 0, n_rows = 0;
-  std::vector<double> solids;              // sum over z of 1 - eps [-]
-  std::vector<double> vertical_momentum;   // sum over z of (1 - eps) v_p,y [m/s]
+  std::vector<double> solids;             // sum over z of 1 - eps [-]
+  std::vector<double> vertical_momentum;  // sum over z of (1 - eps) v_p,y [m/s]
 };
 
 // `void_fraction` at cell centres of `grid`; `particle_velocity` 3 per interior cell (x-fastest) [m/s],
@@ -53,8 +53,8 @@ SolidsColumns solids_columns(const StaggeredGrid& grid, const CellField& void_fr
 
 // The columns a shell is made of and the roof under each.
 struct DomeShell {
-  std::vector<int> columns;           // i, increasing
-  std::vector<double> roof_heights;   // y_r of each column in the last closed frame [m]
+  std::vector<int> columns;          // i, increasing
+  std::vector<double> roof_heights;  // y_r of each column in the last closed frame [m]
 };
 
 // The central columns of `dome` (the dome of the last closed frame): centres within central_band x w of

@@ -37,7 +37,8 @@ void EruptionAnalysis::check_frame(const StaggeredGrid& grid, double time) {
   if (m_n_frames == 0) {
     m_grid = grid;
     // The largest bubble the domain can hold, rising at the floor velocity, sets how far back a window reaches.
-    const double largest_diameter = std::sqrt(4.0 * grid.length_along(Axis::x) * grid.length_along(Axis::y) / std::numbers::pi);
+    const double largest_diameter =
+        std::sqrt(4.0 * grid.length_along(Axis::x) * grid.length_along(Axis::y) / std::numbers::pi);
     m_longest_pre_window = m_settings.pre_window * largest_diameter / m_settings.minimum_rise_velocity;
   }
   FREEBOARD_CHECK(grid.n_cells == m_grid.n_cells, CaseError,
@@ -51,11 +52,13 @@ std::vector<double> EruptionAnalysis::record_frame(const StaggeredGrid& grid, co
                                                    const CellField& tracer,
                                                    const std::vector<double>& particle_velocity) {
   const double time = gas.time;
-  const std::vector<double> surface = bed_surface_heights(grid, gas.void_fraction, 1.0 - m_settings.surface_solids_fraction);
+  const std::vector<double> surface =
+      bed_surface_heights(grid, gas.void_fraction, 1.0 - m_settings.surface_solids_fraction);
   std::vector<double> surface_velocities(surface.size(), 0.0);
   if (!m_history.empty()) {
     const double interval = time - m_history.back().time;
-    for (std::size_t i = 0; i < surface.size(); ++i) surface_velocities[i] = (surface[i] - m_previous_surface[i]) / interval;
+    for (std::size_t i = 0; i < surface.size(); ++i)
+      surface_velocities[i] = (surface[i] - m_previous_surface[i]) / interval;
   }
   // The solids a dome shell can be made of, and the flux through the sampling line, which moves with
   // the surface's solids where the frame has their velocity (dome_shell.hpp) and at dy_s/dt elsewhere.
@@ -102,7 +105,8 @@ void EruptionAnalysis::find_eruptions(const StaggeredGrid& grid, const flow::Flo
 
   // A bubble of the previous frame whose track ended and whose cells now lie in the freeboard has connected to it.
   for (const ClosedBubble& previous : m_previous_bubbles) {
-    if (m_tracker.tracks()[std::size_t(previous.track_id)].is_open || m_erupted_tracks.count(previous.track_id)) continue;
+    if (m_tracker.tracks()[std::size_t(previous.track_id)].is_open || m_erupted_tracks.count(previous.track_id))
+      continue;
     const bool is_connected = std::any_of(previous.cells.begin(), previous.cells.end(), [&](const Index3& cell) {
       const int label = labels[std::size_t(grid.linear_index(cell))];
       return label >= 0 && regions[std::size_t(label)].reaches_top;
@@ -112,7 +116,8 @@ void EruptionAnalysis::find_eruptions(const StaggeredGrid& grid, const flow::Flo
   std::vector<ClosedBubble> current;
   for (std::size_t b = 0; b < closed.size(); ++b) {
     ClosedBubble bubble{track_ids[b], closed[b]->cells,
-                        measure_dome(grid, gas.void_fraction, m_settings.void_threshold, closed[b]->cells, surface), 0.0};
+                        measure_dome(grid, gas.void_fraction, m_settings.void_threshold, closed[b]->cells, surface),
+                        0.0};
     for (const Index3& cell : bubble.cells) bubble.largest_tracer = std::max(bubble.largest_tracer, tracer(cell));
     if (bubble.dome.minimum_thickness <= m_settings.eruption_thickness * m_particle_diameter &&
         !m_erupted_tracks.count(bubble.track_id))
@@ -133,7 +138,7 @@ void EruptionAnalysis::mark_reclosings(const std::vector<const CellRegion*>& clo
   std::erase_if(m_recent, [&](const RecentEruption& recent) { return time >= recent.window_end; });
   if (m_recent.empty()) return;
   for (std::size_t b = 0; b < closed.size(); ++b) {
-    if (m_tracker.tracks()[std::size_t(track_ids[b])].times.size() != 1) continue;   // born in an earlier frame
+    if (m_tracker.tracks()[std::size_t(track_ids[b])].times.size() != 1) continue;  // born in an earlier frame
     const bool is_reclosing = std::any_of(m_recent.begin(), m_recent.end(), [&](const RecentEruption& recent) {
       return std::any_of(closed[b]->cells.begin(), closed[b]->cells.end(), [&](const Index3& cell) {
         return std::binary_search(recent.cells.begin(), recent.cells.end(), m_grid.linear_index(cell));
@@ -155,7 +160,8 @@ void EruptionAnalysis::open_eruption(const ClosedBubble& bubble, EruptionCause c
   event.apex_height = bubble.dome.apex_height;
   event.half_width = bubble.dome.half_width;
   event.minimum_thickness = bubble.dome.minimum_thickness;
-  for (const Bubble& state : track.states) event.bubble_diameter += state.equivalent_diameter / double(track.states.size());
+  for (const Bubble& state : track.states)
+    event.bubble_diameter += state.equivalent_diameter / double(track.states.size());
   event.rise_velocity = rise_velocity(track);
   event.track_frames = int(track.states.size());
   const double rise_time = event.bubble_diameter / std::max(event.rise_velocity, m_settings.minimum_rise_velocity);
@@ -238,10 +244,9 @@ std::vector<EruptionAnalysis::ReleaseInterval> EruptionAnalysis::release_interva
   return intervals;
 }
 
-const EruptionAnalysis::ReleaseInterval* EruptionAnalysis::release_profile(const std::vector<ReleaseInterval>& intervals,
-                                                                           const ColumnSpans& columns,
-                                                                           double eruption_time, double window_end,
-                                                                           ReleaseProfile& profile) const {
+const EruptionAnalysis::ReleaseInterval* EruptionAnalysis::release_profile(
+    const std::vector<ReleaseInterval>& intervals, const ColumnSpans& columns, double eruption_time, double window_end,
+    ReleaseProfile& profile) const {
   const int nx = m_grid.n_cells[0];
   std::vector<ReleaseSegment> segments(columns.weight.size());
   for (int i = 0; i < nx; ++i)
@@ -283,7 +288,8 @@ void EruptionAnalysis::finish() {
 
 void EruptionAnalysis::drop_old_frames() {
   double keep_from = m_history.back().time - m_longest_pre_window;
-  for (const OpenEruption& eruption : m_open) keep_from = std::min(keep_from, eruption.event.eruption_time - eruption.event.pre_window);
+  for (const OpenEruption& eruption : m_open)
+    keep_from = std::min(keep_from, eruption.event.eruption_time - eruption.event.pre_window);
   // The frame before keep_from holds its flux into the kept span.
   while (m_history.size() > 1 && m_history[1].time <= keep_from) m_history.pop_front();
 }

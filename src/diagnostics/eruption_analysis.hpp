@@ -85,27 +85,27 @@ class EruptionAnalysis {
  private:
   struct FrameRecord {
     double time;
-    std::vector<double> surface_heights;      // y_s per column [m]
-    std::vector<double> surface_velocities;   // dy_s/dt per column [m/s]
-    std::vector<double> upward_fluxes;        // f_i per column [kg/(m^2 s)]
-    std::optional<SolidsColumns> solids;      // for the shell velocity; none without particle velocities
+    std::vector<double> surface_heights;     // y_s per column [m]
+    std::vector<double> surface_velocities;  // dy_s/dt per column [m/s]
+    std::vector<double> upward_fluxes;       // f_i per column [kg/(m^2 s)]
+    std::optional<SolidsColumns> solids;     // for the shell velocity; none without particle velocities
   };
   struct ClosedBubble {
     int track_id;
     std::vector<Index3> cells;
     Dome dome;
-    double largest_tracer;    // max c over its cells [-]
+    double largest_tracer;  // max c over its cells [-]
   };
   struct RecentEruption {
-    double window_end;                // t_e + reclosing_time x d_b/u_b [s]
-    std::vector<long> cells;          // linear indices of the bubble's cells in its last closed frame, sorted
+    double window_end;        // t_e + reclosing_time x d_b/u_b [s]
+    std::vector<long> cells;  // linear indices of the bubble's cells in its last closed frame, sorted
   };
   struct OpenEruption {
     EruptionEvent event;
     int apex_column;
-    DomeShell shell;                                 // of the last closed frame's dome
-    double cap_time;                                 // t_e + the cap of tau_2 [s]
-    std::vector<std::pair<double, bool>> pockets;    // (frame time, pocket found) after t_e
+    DomeShell shell;                               // of the last closed frame's dome
+    double cap_time;                               // t_e + the cap of tau_2 [s]
+    std::vector<std::pair<double, bool>> pockets;  // (frame time, pocket found) after t_e
   };
 
   // Opens the eruption of `bubble` at `time` unless it has fewer than minimum_bubble_cells cells.
@@ -116,9 +116,9 @@ class EruptionAnalysis {
   void open_eruption(const ClosedBubble& bubble, EruptionCause cause, double time);
   // The frame release over one interval between frames, clipped to the window.
   struct ReleaseInterval {
-    std::size_t frame;   // the frame whose flux holds over the interval
-    double from, to;     // [s]
-    double rate;         // sum over columns of f_i x weight_i
+    std::size_t frame;  // the frame whose flux holds over the interval
+    double from, to;    // [s]
+    double rate;        // sum over columns of f_i x weight_i
   };
   // Per column: its xi-interval and its length inside [-X, X], the weight of its flux in the totals.
   struct ColumnSpans {
@@ -148,14 +148,14 @@ class EruptionAnalysis {
   double m_particle_diameter;
   BubbleTracker m_tracker;
   int m_n_frames = 0;
-  StaggeredGrid m_grid;                // the first frame's; every frame must have its cells
-  double m_first_frame_time = 0.0;     // of the first frame fed [s]
-  double m_longest_pre_window = 0.0;   // tau_1 of the largest bubble the domain holds at the slowest rise [s]
+  StaggeredGrid m_grid;               // the first frame's; every frame must have its cells
+  double m_first_frame_time = 0.0;    // of the first frame fed [s]
+  double m_longest_pre_window = 0.0;  // tau_1 of the largest bubble the domain holds at the slowest rise [s]
   std::vector<double> m_previous_surface;
   std::deque<FrameRecord> m_history;
   std::vector<ClosedBubble> m_previous_bubbles;
   std::vector<OpenEruption> m_open;
-  std::vector<RecentEruption> m_recent;   // eruptions whose re-closing window is open
+  std::vector<RecentEruption> m_recent;  // eruptions whose re-closing window is open
   std::set<int> m_erupted_tracks;
   std::vector<EruptionEvent> m_events;
 };

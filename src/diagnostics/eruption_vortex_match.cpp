@@ -15,7 +15,8 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 // The sum of squared residuals of value(k) about the line of slope `slope` through the mean of frames
 // first..last (the least-squares line when `slope` is the fitted one) [m^2].
 template <class Value>
-double squared_residual(const VortexPairRecord& pair, std::size_t first, std::size_t last, double slope, Value&& value) {
+double squared_residual(const VortexPairRecord& pair, std::size_t first, std::size_t last, double slope,
+                        Value&& value) {
   double mean_time = 0.0, mean_value = 0.0;
   const double n = double(last - first + 1);
   for (std::size_t k = first; k <= last; ++k) {
@@ -40,8 +41,9 @@ PhaseFit fit_phase(const VortexPairRecord& pair, std::size_t first, std::size_t 
   PhaseFit fit;
   fit.separation_rate = separation_rate(pair, first, last);
   fit.rise_velocity = midpoint_velocity(pair, first, last)[1];
-  fit.residual = squared_residual(pair, first, last, fit.separation_rate, [&](std::size_t k) { return pair.separation(k); }) +
-                 squared_residual(pair, first, last, fit.rise_velocity, [&](std::size_t k) { return pair.midpoint(k)[1]; });
+  fit.residual =
+      squared_residual(pair, first, last, fit.separation_rate, [&](std::size_t k) { return pair.separation(k); }) +
+      squared_residual(pair, first, last, fit.rise_velocity, [&](std::size_t k) { return pair.midpoint(k)[1]; });
   return fit;
 }
 
@@ -57,11 +59,11 @@ EruptionVortexMatch unmatched(const EruptionEvent& event, std::size_t index, con
   // frames began inside (a carried run's segment, io/compact_checkpoint.hpp) might have missed a pair
   // born before them, so it is as incomplete as one they ended inside.
   const double slack = 0.5 * extent.frame_interval;
-  match.is_window_complete = extent.first_frame_time <= match.window_start + slack &&
-                             extent.last_frame_time >= match.window_end - slack;
-  for (double* unknown : {&match.delay, &match.axis_offset, &match.height_difference, &match.wall_phase_duration,
-                          &match.separation_rate, &match.upward_phase_duration, &match.rise_velocity,
-                          &match.left_circulation, &match.right_circulation})
+  match.is_window_complete =
+      extent.first_frame_time <= match.window_start + slack && extent.last_frame_time >= match.window_end - slack;
+  for (double* unknown :
+       {&match.delay, &match.axis_offset, &match.height_difference, &match.wall_phase_duration, &match.separation_rate,
+        &match.upward_phase_duration, &match.rise_velocity, &match.left_circulation, &match.right_circulation})
     *unknown = nan;
   return match;
 }
@@ -85,7 +87,8 @@ EruptionVortexMatch evaluate(const EruptionEvent& event, const VortexPairRecord&
     ++n_used;
   match.n_frames = int(n_used);
   match.height_difference = height_difference(0);
-  for (std::size_t k = 0; k < n_used; ++k) match.height_difference = std::max(match.height_difference, height_difference(k));
+  for (std::size_t k = 0; k < n_used; ++k)
+    match.height_difference = std::max(match.height_difference, height_difference(k));
   if (n_used > 0) {
     match.left_circulation = match.right_circulation = 0.0;
     for (std::size_t k = 0; k < n_used; ++k) {
@@ -172,7 +175,8 @@ std::vector<EruptionVortexMatch> match_eruptions_to_vortex_pairs(const std::vect
     const EruptionVortexMatch* best = nullptr;
     for (const EruptionVortexMatch& candidate : candidates[e]) {
       if (is_taken[pair_index(candidate.pair)]) continue;
-      if (!best || candidate.status > best->status || (candidate.status == best->status && candidate.delay < best->delay))
+      if (!best || candidate.status > best->status ||
+          (candidate.status == best->status && candidate.delay < best->delay))
         best = &candidate;
     }
     if (best) matches[e] = *best;

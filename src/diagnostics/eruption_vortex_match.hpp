@@ -51,11 +51,11 @@ struct MatchParameters {
   // ... and closes window_ratio tau after t_e: a ring rolls up while the bubble's gas leaves, which takes
   // about the time the bubble needs to rise its own diameter; later pairs are not its gas.
   double window_ratio = 1.0;
-  double minimum_rise_velocity = 0.05;     // u_min, the floor on u_b in tau [m/s] (EruptionSettings')
-  double max_axis_offset_ratio = 0.25;     // a: midpoint from the apex [d_b] (docs/model.md §22)
-  double max_height_difference_ratio = 0.25;   // b: |y_L - y_R| [d_b] (docs/model.md §22)
-  double wall_band_ratio = 0.2;            // c: the cores' distance to their walls ending phase 1 [W] (notes)
-  int min_phase_frames = 2;                // m: frames per phase; a slope needs two
+  double minimum_rise_velocity = 0.05;        // u_min, the floor on u_b in tau [m/s] (EruptionSettings')
+  double max_axis_offset_ratio = 0.25;        // a: midpoint from the apex [d_b] (docs/model.md §22)
+  double max_height_difference_ratio = 0.25;  // b: |y_L - y_R| [d_b] (docs/model.md §22)
+  double wall_band_ratio = 0.2;               // c: the cores' distance to their walls ending phase 1 [W] (notes)
+  int min_phase_frames = 2;                   // m: frames per phase; a slope needs two
   // n_c: the centres are good to about a tenth of a cell (docs/vortex-detection.md, 3), so a cell of
   // motion in a phase is resolved, and the noise of a still pair is not taken for one.
   double min_phase_displacement_cells = 1.0;
@@ -68,32 +68,42 @@ struct VortexSeriesExtent {
   double last_frame_time = 0.0;   // [s]
   double left_wall = 0.0;         // x of the walls [m]
   double right_wall = 0.0;
-  PlaneVector cell_size = {0.0, 0.0};   // dx, dy [m]
+  PlaneVector cell_size = {0.0, 0.0};  // dx, dy [m]
 };
 
 // How far an eruption's best pair came through the steps of the rule, in that order.
-enum class SignatureStatus { no_pair_in_window, off_axis, not_level, too_short, no_wall_phase, no_upward_phase, toroidal_pair };
-inline constexpr std::array<std::string_view, 7> signature_status_names = {
-    "no-pair-in-window", "off-axis", "not-level", "too-short", "no-wall-phase", "no-upward-phase", "toroidal-pair"};
+enum class SignatureStatus {
+  no_pair_in_window,
+  off_axis,
+  not_level,
+  too_short,
+  no_wall_phase,
+  no_upward_phase,
+  toroidal_pair
+};
+inline constexpr std::array<std::string_view, 7> signature_status_names = {"no-pair-in-window", "off-axis",
+                                                                           "not-level",         "too-short",
+                                                                           "no-wall-phase",     "no-upward-phase",
+                                                                           "toroidal-pair"};
 constexpr std::string_view name(SignatureStatus status) { return signature_status_names[static_cast<int>(status)]; }
 
 // One eruption's answer. NaN stands for what the status leaves unknown.
 struct EruptionVortexMatch {
-  std::size_t eruption = 0;         // index into the events
+  std::size_t eruption = 0;  // index into the events
   SignatureStatus status = SignatureStatus::no_pair_in_window;
-  int pair = -1;                    // the pair record's id, -1 without one
-  double window_start = 0.0, window_end = 0.0;   // [s]
-  bool is_window_complete = true;   // false when the frames began after window_start or ended before window_end
-  double delay = 0.0;               // t_0 - t_e [s]
-  double axis_offset = 0.0;         // (x_L + x_R)/2 - x_0 at t_0 [m]
-  double height_difference = 0.0;   // max |y_L - y_R| over the frames used [m]
-  int n_frames = 0;                 // frames used
-  double wall_phase_duration = 0.0;      // phase 1 [s]
-  double separation_rate = 0.0;          // ds/dt in phase 1 [m/s]
-  double upward_phase_duration = 0.0;    // phase 2 [s]
-  double rise_velocity = 0.0;            // dy/dt of the midpoint in phase 2 [m/s]
-  double left_circulation = 0.0;         // mean over the frames used [m^2/s], > 0
-  double right_circulation = 0.0;        // [m^2/s], < 0
+  int pair = -1;                                // the pair record's id, -1 without one
+  double window_start = 0.0, window_end = 0.0;  // [s]
+  bool is_window_complete = true;      // false when the frames began after window_start or ended before window_end
+  double delay = 0.0;                  // t_0 - t_e [s]
+  double axis_offset = 0.0;            // (x_L + x_R)/2 - x_0 at t_0 [m]
+  double height_difference = 0.0;      // max |y_L - y_R| over the frames used [m]
+  int n_frames = 0;                    // frames used
+  double wall_phase_duration = 0.0;    // phase 1 [s]
+  double separation_rate = 0.0;        // ds/dt in phase 1 [m/s]
+  double upward_phase_duration = 0.0;  // phase 2 [s]
+  double rise_velocity = 0.0;          // dy/dt of the midpoint in phase 2 [m/s]
+  double left_circulation = 0.0;       // mean over the frames used [m^2/s], > 0
+  double right_circulation = 0.0;      // [m^2/s], < 0
   bool has_signature() const { return status == SignatureStatus::toroidal_pair; }
 };
 
@@ -112,6 +122,6 @@ struct SignatureFrequency {
   ProportionInterval interval;
 };
 SignatureFrequency signature_frequency(const std::vector<EruptionVortexMatch>& matches);
-SignatureFrequency signature_frequency(int n_with_signature, int n_eruptions);   // of counts (pooled tables)
+SignatureFrequency signature_frequency(int n_with_signature, int n_eruptions);  // of counts (pooled tables)
 
 }  // namespace freeboard::diagnostics

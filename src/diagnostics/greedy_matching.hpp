@@ -15,7 +15,7 @@
 namespace freeboard::diagnostics {
 
 struct GreedyMatching {
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;   // (track, object), cheapest first
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;  // (track, object), cheapest first
   std::vector<bool> is_track_matched;
   std::vector<bool> is_object_matched;
 };

@@ -28,13 +28,17 @@ enum class ReleaseClass { nose_pocket, apex_biased, homogeneous, flank, side_col
 
 inline constexpr int n_release_classes = 7;
 // The labels written to the tables, indexed by the enum value.
-inline constexpr std::array<std::string_view, n_release_classes> release_class_labels = {
-    "P1", "P2", "P3", "P4", "P5", "unclassified-intermediate", "no-release"};
-inline constexpr std::array<std::string_view, n_release_classes> release_class_names = {
-    "nose-pocket", "apex-biased", "homogeneous", "flank", "side-collapse", "unclassified-intermediate", "no-release"};
+inline constexpr std::array<std::string_view, n_release_classes> release_class_labels =
+    {"P1", "P2", "P3", "P4", "P5", "unclassified-intermediate", "no-release"};
+inline constexpr std::array<std::string_view, n_release_classes> release_class_names =
+    {"nose-pocket", "apex-biased", "homogeneous", "flank", "side-collapse", "unclassified-intermediate", "no-release"};
 
-constexpr std::string_view label(ReleaseClass release_class) { return release_class_labels[static_cast<int>(release_class)]; }
-constexpr std::string_view name(ReleaseClass release_class) { return release_class_names[static_cast<int>(release_class)]; }
+constexpr std::string_view label(ReleaseClass release_class) {
+  return release_class_labels[static_cast<int>(release_class)];
+}
+constexpr std::string_view name(ReleaseClass release_class) {
+  return release_class_names[static_cast<int>(release_class)];
+}
 
 ReleaseClass classify_release(const ReleaseFeatures& features, const EruptionSettings& settings);
 

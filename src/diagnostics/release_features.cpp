@@ -59,14 +59,17 @@ ReleaseFeatures release_features(const ReleaseProfile& profile, const DomeKinema
   }
   const double central = settings.central_band, inner = settings.side_band_inner;
   // A band |xi| in (a, b] is two intervals, one each side of the apex.
-  auto band = [&](double a, double b) { return (released_between(profile, -b, -a) + released_between(profile, a, b)) / total; };
+  auto band = [&](double a, double b) {
+    return (released_between(profile, -b, -a) + released_between(profile, a, b)) / total;
+  };
   features.centroid_index = absolute_moment_between(profile, -outer, outer) / total;
   features.central_fraction = released_between(profile, -central, central) / total;
   features.middle_fraction = band(central, inner);
   features.side_fraction = band(inner, outer);
   features.entropy = bin_entropy(profile, settings.entropy_bins);
   const double dome_mean = released_between(profile, -1.0, 1.0) / 2.0;
-  features.peak_positions = smoothed_peaks(profile, outer, settings.smoothing_width, settings.peak_threshold * dome_mean);
+  features.peak_positions =
+      smoothed_peaks(profile, outer, settings.smoothing_width, settings.peak_threshold * dome_mean);
   features.asymmetry = (released_between(profile, -outer, 0.0) - released_between(profile, 0.0, outer)) / total;
   features.pre_eruption_fraction = released_between(profile, -outer, outer, ReleasePart::before) / total;
   return features;

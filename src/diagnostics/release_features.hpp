@@ -27,21 +27,21 @@ namespace freeboard::diagnostics {
 
 // What the field-based part of the analysis measured around the eruption.
 struct DomeKinematics {
-  double apex_velocity_at_peak_release = 0.0;   // the dome's vertical velocity when the release rate peaks [m/s]
-  bool has_pocket = false;                      // a compact tracer blob above the apex after t_e
+  double apex_velocity_at_peak_release = 0.0;  // the dome's vertical velocity when the release rate peaks [m/s]
+  bool has_pocket = false;                     // a compact tracer blob above the apex after t_e
 };
 
 struct ReleaseFeatures {
-  double total_release = 0.0;          // Q(-X, X) [kg/m^2 x xi]
-  double centroid_index = 0.0;         // R [-]
-  double central_fraction = 0.0;       // F_c [-]
-  double middle_fraction = 0.0;        // F_m [-]
-  double side_fraction = 0.0;          // F_s [-]
-  double entropy = 0.0;                // H [-]
-  std::vector<double> peak_positions;  // xi of the counted peaks, increasing
-  double asymmetry = 0.0;              // A [-]
-  double pre_eruption_fraction = 0.0;  // F_pre [-]
-  double apex_velocity_at_peak_release = 0.0;   // [m/s]
+  double total_release = 0.0;                  // Q(-X, X) [kg/m^2 x xi]
+  double centroid_index = 0.0;                 // R [-]
+  double central_fraction = 0.0;               // F_c [-]
+  double middle_fraction = 0.0;                // F_m [-]
+  double side_fraction = 0.0;                  // F_s [-]
+  double entropy = 0.0;                        // H [-]
+  std::vector<double> peak_positions;          // xi of the counted peaks, increasing
+  double asymmetry = 0.0;                      // A [-]
+  double pre_eruption_fraction = 0.0;          // F_pre [-]
+  double apex_velocity_at_peak_release = 0.0;  // [m/s]
   bool has_pocket = false;
   int n_peaks() const { return int(peak_positions.size()); }
 };

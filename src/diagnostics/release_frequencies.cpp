@@ -31,10 +31,12 @@ std::vector<ClassFrequency> class_frequencies(const std::vector<EruptionEvent>& 
   return frequencies;
 }
 
-std::vector<double> bubble_regimes(const std::vector<EruptionEvent>& events, double interstitial_minimum_fluidisation_velocity) {
+std::vector<double> bubble_regimes(const std::vector<EruptionEvent>& events,
+                                   double interstitial_minimum_fluidisation_velocity) {
   std::vector<double> regimes;
   for (const EruptionEvent& event : events)
-    regimes.push_back(interstitial_minimum_fluidisation_velocity > 0.0 && event.track_frames >= minimum_regime_track_frames
+    regimes.push_back(interstitial_minimum_fluidisation_velocity > 0.0 &&
+                              event.track_frames >= minimum_regime_track_frames
                           ? event.rise_velocity / interstitial_minimum_fluidisation_velocity
                           : std::numeric_limits<double>::quiet_NaN());
   return regimes;

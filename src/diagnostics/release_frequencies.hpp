@@ -18,7 +18,7 @@
 namespace freeboard::diagnostics {
 
 struct ProportionInterval {
-  double lower = 0.0, upper = 0.0;   // [-]
+  double lower = 0.0, upper = 0.0;  // [-]
 };
 
 // The Wilson score interval of k successes in n trials (n > 0) at normal quantile z.
@@ -27,8 +27,8 @@ ProportionInterval wilson_interval(int k, int n, double z = 1.959964);
 struct ClassFrequency {
   ReleaseClass release_class = ReleaseClass::no_release;
   int count = 0;
-  double fraction = 0.0;          // count / n [-]; NaN without eruptions
-  ProportionInterval interval;    // 95 %; NaN without eruptions
+  double fraction = 0.0;        // count / n [-]; NaN without eruptions
+  ProportionInterval interval;  // 95 %; NaN without eruptions
 };
 
 // One entry per class (in enum order), over all `events`.
@@ -40,6 +40,7 @@ inline constexpr int minimum_regime_track_frames = 3;
 
 // alpha = u_b / u_i of each event; NaN when u_i <= 0 (unknown) or the track has fewer than
 // minimum_regime_track_frames frames.
-std::vector<double> bubble_regimes(const std::vector<EruptionEvent>& events, double interstitial_minimum_fluidisation_velocity);
+std::vector<double> bubble_regimes(const std::vector<EruptionEvent>& events,
+                                   double interstitial_minimum_fluidisation_velocity);
 
 }  // namespace freeboard::diagnostics

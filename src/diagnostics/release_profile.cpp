@@ -20,7 +20,7 @@ double part_of(const ReleaseSegment& segment, ReleasePart part) {
 
 // The integral of |xi| over [a, b], a <= b: split at 0, where |xi| has its kink.
 double integral_of_absolute_xi(double a, double b) {
-  auto signed_half_square = [](double x) { return 0.5 * x * std::abs(x); };   // an antiderivative of |x|
+  auto signed_half_square = [](double x) { return 0.5 * x * std::abs(x); };  // an antiderivative of |x|
   return signed_half_square(b) - signed_half_square(a);
 }
 

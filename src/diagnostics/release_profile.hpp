@@ -17,9 +17,9 @@
 namespace freeboard::diagnostics {
 
 struct ReleaseSegment {
-  double xi_low = 0.0, xi_high = 0.0;    // the segment [xi_low, xi_high] [-]
-  double before = 0.0;                   // q released before t_e [kg/m^2]
-  double after = 0.0;                    // q released from t_e on [kg/m^2]
+  double xi_low = 0.0, xi_high = 0.0;  // the segment [xi_low, xi_high] [-]
+  double before = 0.0;                 // q released before t_e [kg/m^2]
+  double after = 0.0;                  // q released from t_e on [kg/m^2]
 };
 
 struct ReleaseProfile {

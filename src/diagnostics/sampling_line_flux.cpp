@@ -26,7 +26,7 @@ std::vector<double> upward_tracer_flux(const StaggeredGrid& grid, const flow::Fl
     const int above = std::min(below + 1, ny - 1);
     double flux = 0.0;
     for (int k = 0; k < nz; ++k) {
-      auto tracer_density = [&](int j) {   // eps c rho [kg/m^3]
+      auto tracer_density = [&](int j) {  // eps c rho [kg/m^3]
         const Index3 cell = {i, j, k};
         return gas.void_fraction(cell) * tracer(cell) * gas.density(cell);
       };

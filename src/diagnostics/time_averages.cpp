@@ -20,7 +20,8 @@ TimeAverages::TimeAverages(const StaggeredGrid& grid, double start_time) : m_gri
   m_sums.particle_volume.assign(n, 0.0);
 }
 
-void TimeAverages::add_sample(double time, double time_step, const flow::FlowState& gas, const dem::Particles& particles) {
+void TimeAverages::add_sample(double time, double time_step, const flow::FlowState& gas,
+                              const dem::Particles& particles) {
   if (!(time > m_sums.start_time)) return;
   for_each_interior(gas.pressure.layout, [&](const Index3& cell) {
     const long k = m_grid.linear_index(cell);
@@ -45,9 +46,9 @@ void TimeAverages::restore(TimeAverageSums sums) {
   FREEBOARD_CHECK(sums.void_fraction.size() == n && sums.interstitial_velocity.size() == 3 * n &&
                       sums.superficial_velocity.size() == 3 * n && sums.particle_momentum.size() == 3 * n &&
                       sums.particle_volume.size() == n,
-                  IoError, "time averages: the checkpointed sums do not fit the case's " << m_grid.n_cells[0] << " x "
-                                                                                      << m_grid.n_cells[1] << " x "
-                                                                                      << m_grid.n_cells[2] << " cells");
+                  IoError,
+                  "time averages: the checkpointed sums do not fit the case's "
+                      << m_grid.n_cells[0] << " x " << m_grid.n_cells[1] << " x " << m_grid.n_cells[2] << " cells");
   m_sums = std::move(sums);
 }
 

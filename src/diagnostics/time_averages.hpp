@@ -22,11 +22,11 @@ namespace freeboard::diagnostics {
 
 // The running sums, as plain numbers: interior cells in x-fastest order, vectors as 3 per cell.
 struct TimeAverageSums {
-  double start_time = 0.0;          // [s] samples after this time count
-  double sampled_time = 0.0;        // sum dt [s]
+  double start_time = 0.0;    // [s] samples after this time count
+  double sampled_time = 0.0;  // sum dt [s]
   long n_samples = 0;
-  double first_sample_time = 0.0;   // [s] end time of the first sample
-  double last_sample_time = 0.0;    // [s] end time of the last sample
+  double first_sample_time = 0.0;             // [s] end time of the first sample
+  double last_sample_time = 0.0;              // [s] end time of the last sample
   std::vector<double> void_fraction;          // sum eps dt [s]
   std::vector<double> interstitial_velocity;  // sum u dt [m]
   std::vector<double> superficial_velocity;   // sum U dt [m]

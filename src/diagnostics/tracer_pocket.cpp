@@ -25,7 +25,8 @@ bool has_tracer_pocket(const StaggeredGrid& grid, const CellField& tracer, doubl
     const double width = (high[0] - low[0] + 1) * grid.spacing[0], height = (high[1] - low[1] + 1) * grid.spacing[1];
     const double aspect = height / width;
     const double xi = (centroid[0] - dome.apex_x) / dome.half_width;
-    if (aspect >= settings.pocket_aspect_min && aspect <= settings.pocket_aspect_max && std::abs(xi) < settings.pocket_offset &&
+    if (aspect >= settings.pocket_aspect_min && aspect <= settings.pocket_aspect_max &&
+        std::abs(xi) < settings.pocket_offset &&
         centroid[1] >= dome.apex_height + settings.pocket_rise * dome.half_width)
       return true;
   }

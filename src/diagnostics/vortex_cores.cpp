@@ -20,7 +20,8 @@ double parabola_vertex(double low, double middle, double high) {
 using PlaneCell = std::array<int, 2>;
 
 // +1 or -1 where Gamma2 exceeds the core threshold with that sign in a gas cell, 0 elsewhere.
-int core_sign(const VortexPlane& plane, const VortexCriteria& criteria, const CoreParameters& parameters, int i, int j) {
+int core_sign(const VortexPlane& plane, const VortexCriteria& criteria, const CoreParameters& parameters, int i,
+              int j) {
   if (!plane.is_gas_cell(i, j)) return 0;
   const double gamma2 = criteria.gamma2[plane.at(i, j)];
   return gamma2 > parameters.gamma2_threshold ? 1 : gamma2 < -parameters.gamma2_threshold ? -1 : 0;

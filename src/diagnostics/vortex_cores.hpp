@@ -29,7 +29,7 @@ namespace freeboard::diagnostics {
 enum class CentreFrame { core, lab };
 
 struct CoreParameters {
-  double gamma2_threshold = 2.0 / std::numbers::pi;   // Graftieaux's core boundary [-]
+  double gamma2_threshold = 2.0 / std::numbers::pi;  // Graftieaux's core boundary [-]
   // Fewest cells of a core: 9, a 3 x 3 block, the least that the central differences of lambda_ci and
   // the three-point centre fit resolve. ASDA's r_e >= 4 cells (about 50 cells) suits PIV fields hundreds
   // of vectors wide; the paper's bed is 61 cells wide.
@@ -40,16 +40,16 @@ struct CoreParameters {
 };
 
 struct VortexCore {
-  int sense = 0;                          // +1 counter-clockwise, -1 clockwise (seen from +z)
+  int sense = 0;  // +1 counter-clockwise, -1 clockwise (seen from +z)
   int n_cells = 0;
-  double area = 0.0;                      // [m^2]
-  double equivalent_radius = 0.0;         // sqrt(area / pi) [m]
-  PlaneVector centre = {0.0, 0.0};        // [m]
-  PlaneVector velocity = {0.0, 0.0};      // u_c [m/s]
-  double circulation = 0.0;               // [m^2/s], > 0 counter-clockwise
-  double peak_gamma1 = 0.0;               // |Gamma1| at the centre cell, in the centre frame [-]
-  double peak_swirling_strength = 0.0;    // [1/s]
-  double swirling_fraction = 0.0;         // of the cells with lambda_ci > 0 [-]
+  double area = 0.0;                    // [m^2]
+  double equivalent_radius = 0.0;       // sqrt(area / pi) [m]
+  PlaneVector centre = {0.0, 0.0};      // [m]
+  PlaneVector velocity = {0.0, 0.0};    // u_c [m/s]
+  double circulation = 0.0;             // [m^2/s], > 0 counter-clockwise
+  double peak_gamma1 = 0.0;             // |Gamma1| at the centre cell, in the centre frame [-]
+  double peak_swirling_strength = 0.0;  // [1/s]
+  double swirling_fraction = 0.0;       // of the cells with lambda_ci > 0 [-]
 };
 
 // The cores of `plane` with its `criteria` (computed with `criteria_parameters`).

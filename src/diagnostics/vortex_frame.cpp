@@ -20,8 +20,8 @@ VortexFrame measure_vortex_frame(double time, const VortexPlane& plane, const Vo
 VortexFrame measure_vortex_frame(double time, const StaggeredGrid& grid, const flow::FlowState& state,
                                  const VortexParameters& parameters, VortexTracker& tracker,
                                  VortexPairHistory& pair_history) {
-  return measure_vortex_frame(time, gas_plane(grid, state, parameters.void_threshold, parameters.surface_threshold), parameters, tracker,
-                              pair_history);
+  return measure_vortex_frame(time, gas_plane(grid, state, parameters.void_threshold, parameters.surface_threshold),
+                              parameters, tracker, pair_history);
 }
 
 }  // namespace freeboard::diagnostics

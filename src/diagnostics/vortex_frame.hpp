@@ -32,9 +32,9 @@ struct VortexParameters {
 };
 
 struct VortexFrame {
-  double time = 0.0;                 // [s]
+  double time = 0.0;  // [s]
   std::vector<VortexCore> cores;
-  std::vector<int> track_ids;        // one per core
+  std::vector<int> track_ids;  // one per core
   std::vector<VortexPair> pairs;
 };
 

@@ -28,14 +28,14 @@
 namespace freeboard::diagnostics {
 
 struct PairParameters {
-  double max_height_difference_ratio = 0.25;   // |y_L - y_R| / (x_R - x_L) [-]
-  double max_circulation_imbalance = 0.3;      // docs/model.md §22 [-]
+  double max_height_difference_ratio = 0.25;  // |y_L - y_R| / (x_R - x_L) [-]
+  double max_circulation_imbalance = 0.3;     // docs/model.md §22 [-]
 };
 
 // Indices into one frame's cores.
 struct VortexPair {
-  std::size_t left = 0;    // counter-clockwise
-  std::size_t right = 0;   // clockwise
+  std::size_t left = 0;   // counter-clockwise
+  std::size_t right = 0;  // clockwise
 };
 
 std::vector<VortexPair> find_vortex_pairs(const std::vector<VortexCore>& cores, const PairParameters& parameters);
@@ -43,11 +43,11 @@ std::vector<VortexPair> find_vortex_pairs(const std::vector<VortexCore>& cores, 
 struct VortexPairRecord {
   int id = 0;
   int left_track = 0, right_track = 0;
-  std::vector<double> times;                 // [s]
-  std::vector<PlaneVector> left_centres;     // the counter-clockwise core [m]
-  std::vector<PlaneVector> right_centres;    // the clockwise core [m]
-  std::vector<double> left_circulations;     // [m^2/s], > 0
-  std::vector<double> right_circulations;    // [m^2/s], < 0
+  std::vector<double> times;               // [s]
+  std::vector<PlaneVector> left_centres;   // the counter-clockwise core [m]
+  std::vector<PlaneVector> right_centres;  // the clockwise core [m]
+  std::vector<double> left_circulations;   // [m^2/s], > 0
+  std::vector<double> right_circulations;  // [m^2/s], < 0
 
   std::size_t n_frames() const { return times.size(); }
   // x_R - x_L of frame k [m].

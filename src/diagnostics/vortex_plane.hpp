@@ -22,7 +22,7 @@
 
 namespace freeboard::diagnostics {
 
-using PlaneVector = std::array<double, 2>;   // (x, y) components
+using PlaneVector = std::array<double, 2>;  // (x, y) components
 
 struct VortexPlane {
   int n_x = 0, n_y = 0;
@@ -34,7 +34,10 @@ struct VortexPlane {
   VortexPlane() = default;
   // An n_x x n_y plane at rest, every cell gas.
   VortexPlane(int cells_x, int cells_y, PlaneVector lower_corner, PlaneVector cell_size)
-      : n_x(cells_x), n_y(cells_y), origin(lower_corner), spacing(cell_size),
+      : n_x(cells_x),
+        n_y(cells_y),
+        origin(lower_corner),
+        spacing(cell_size),
         velocity(std::size_t(cells_x) * std::size_t(cells_y), PlaneVector{0.0, 0.0}),
         is_gas(std::size_t(cells_x) * std::size_t(cells_y), 1) {}
 

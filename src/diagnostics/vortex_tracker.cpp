@@ -32,15 +32,14 @@ std::vector<int> VortexTracker::add_frame(double time, const std::vector<VortexC
     const VortexCore& last = track.states.back();
     const double elapsed = time - track.times.back();
     const double drift = std::hypot(last.velocity[0], last.velocity[1]) * elapsed;
-    const double search_radius =
-        std::max(last.equivalent_radius, drift) + m_parameters.search_margin_cells * cell_size;
+    const double search_radius = std::max(last.equivalent_radius, drift) + m_parameters.search_margin_cells * cell_size;
     for (std::size_t c = 0; c < cores.size(); ++c) {
       if (cores[c].sense != track.sense) continue;
       const double distance = std::hypot(cores[c].centre[0] - (last.centre[0] + last.velocity[0] * elapsed),
                                          cores[c].centre[1] - (last.centre[1] + last.velocity[1] * elapsed));
       if (distance > search_radius) continue;
-      const double cost =
-          distance / search_radius + m_parameters.strength_weight * strength_jump(cores[c].circulation, last.circulation);
+      const double cost = distance / search_radius +
+                          m_parameters.strength_weight * strength_jump(cores[c].circulation, last.circulation);
       candidates.emplace_back(cost, t, c);
     }
   }

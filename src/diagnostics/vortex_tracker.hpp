@@ -22,18 +22,18 @@
 namespace freeboard::diagnostics {
 
 struct TrackingParameters {
-  int max_missed_frames = 2;          // frames in a row a track may miss and go on (docs/model.md §22)
-  double search_margin_cells = 2.0;   // m in R_s [cells]
-  double strength_weight = 0.5;       // w in the cost [-]
+  int max_missed_frames = 2;         // frames in a row a track may miss and go on (docs/model.md §22)
+  double search_margin_cells = 2.0;  // m in R_s [cells]
+  double strength_weight = 0.5;      // w in the cost [-]
 };
 
 struct VortexTrack {
   int id = 0;
-  int sense = 0;                     // +1 counter-clockwise, -1 clockwise
-  std::vector<double> times;         // [s], the frames the core was seen
-  std::vector<VortexCore> states;    // the core at each of them
-  int missed_frames = 0;             // frames missed since it was last seen
-  bool is_open = true;               // may still be continued
+  int sense = 0;                   // +1 counter-clockwise, -1 clockwise
+  std::vector<double> times;       // [s], the frames the core was seen
+  std::vector<VortexCore> states;  // the core at each of them
+  int missed_frames = 0;           // frames missed since it was last seen
+  bool is_open = true;             // may still be continued
 };
 
 class VortexTracker {

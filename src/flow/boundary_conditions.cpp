@@ -20,7 +20,8 @@ double BoundaryCondition::inflow_velocity(const Vec3& point, int normal_axis, do
   double velocity = 0.0;
   for (const InflowSegment& segment : segments) {
     if (!segment.covers(point, normal_axis) || time < segment.start_time) continue;
-    const double fraction = segment.ramp_time > 0.0 ? std::min(1.0, (time - segment.start_time) / segment.ramp_time) : 1.0;
+    const double fraction =
+        segment.ramp_time > 0.0 ? std::min(1.0, (time - segment.start_time) / segment.ramp_time) : 1.0;
     velocity += fraction * (segment.superficial_velocity - velocity);
   }
   return velocity;

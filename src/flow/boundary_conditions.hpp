@@ -39,10 +39,10 @@ struct InflowSegment {
 struct BoundaryCondition {
   BoundaryKind kind = BoundaryKind::wall;
   WallSlip slip = WallSlip::no_slip;
-  Vec3 wall_velocity;                  // tangential velocity of a moving no-slip wall [m/s]
-  double pressure = 101325.0;          // outlet pressure [Pa], held at the centre of the ghost cell beyond
-                                       // the outlet face (the MFiX pressure-outlet convention)
-  std::vector<InflowSegment> segments; // inflow profile; faces no segment covers are closed
+  Vec3 wall_velocity;                   // tangential velocity of a moving no-slip wall [m/s]
+  double pressure = 101325.0;           // outlet pressure [Pa], held at the centre of the ghost cell beyond
+                                        // the outlet face (the MFiX pressure-outlet convention)
+  std::vector<InflowSegment> segments;  // inflow profile; faces no segment covers are closed
 
   // Superficial inflow velocity at `point` on the side (normal axis `normal_axis`) at `time`.
   double inflow_velocity(const Vec3& point, int normal_axis, double time) const;

@@ -68,7 +68,8 @@ void fill_cell_ghosts(CellField& field, const BoundarySet& boundaries, OutletGho
         field.layout, axis, [&](int ghost) { return ghost_source(ghost, n, period); },
         [&](const Index3& at, const Index3& from, Side side) {
           const BoundaryCondition& condition = boundaries.at(axis, side);
-          if (condition.kind != BoundaryKind::outlet || at_outlets == OutletGhost::zero_gradient) field(at) = field(from);
+          if (condition.kind != BoundaryKind::outlet || at_outlets == OutletGhost::zero_gradient)
+            field(at) = field(from);
           else field(at) = at_outlets == OutletGhost::outlet_pressure ? condition.pressure : 0.0;
         });
   }

@@ -17,8 +17,8 @@ namespace freeboard::flow {
 
 // How a tangential ghost of a velocity component relates to its interior neighbour.
 struct TangentialClosure {
-  bool is_dirichlet = false;   // true: mirror about `value`; false: zero gradient
-  double value = 0.0;          // boundary value of the component [m/s]
+  bool is_dirichlet = false;  // true: mirror about `value`; false: zero gradient
+  double value = 0.0;         // boundary value of the component [m/s]
 };
 
 // The closure of velocity component `component` at side (`across`, `side`), for a tangential axis.
@@ -26,9 +26,9 @@ TangentialClosure tangential_closure(const BoundarySet& boundaries, Axis compone
 
 // What a cell field holds in the ghosts beyond a pressure outlet.
 enum class OutletGhost {
-  zero_gradient,     // a copy of the interior neighbour (void fraction)
-  outlet_pressure,   // the outlet's own pressure (pressure)
-  zero,              // zero (the pressure correction: p' = 0 at a fixed pressure)
+  zero_gradient,    // a copy of the interior neighbour (void fraction)
+  outlet_pressure,  // the outlet's own pressure (pressure)
+  zero,             // zero (the pressure correction: p' = 0 at a fixed pressure)
 };
 
 // Fills the ghost layer of a cell field: periodic images, the outlet rule at outlets, zero gradient

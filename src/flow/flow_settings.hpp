@@ -22,15 +22,15 @@ enum class LinearSolverKind { automatic, direct, iterative };
 struct FlowSettings {
   TimeScheme time_scheme = TimeScheme::backward_euler;
   PressureCoupling coupling = PressureCoupling::simplec;
-  TvdLimiter convection = TvdLimiter::van_leer;   // upwind = first order only
-  double velocity_relaxation = 0.9;               // alpha_u of the momentum predictor
-  double pressure_relaxation = 1.0;               // alpha_p of p = p* + alpha_p p'
-  double mass_tolerance = 1e-6;                   // normalised mass residual for convergence
-  double momentum_tolerance = 1e-5;               // normalised momentum residual for convergence
+  TvdLimiter convection = TvdLimiter::van_leer;  // upwind = first order only
+  double velocity_relaxation = 0.9;              // alpha_u of the momentum predictor
+  double pressure_relaxation = 1.0;              // alpha_p of p = p* + alpha_p p'
+  double mass_tolerance = 1e-6;                  // normalised mass residual for convergence
+  double momentum_tolerance = 1e-5;              // normalised momentum residual for convergence
   int max_outer_iterations = 200;
   LinearSolverKind linear_solver = LinearSolverKind::automatic;
-  double linear_tolerance = 1e-10;                // relative, for the iterative solvers
-  double cfl_limit = 1.0;                         // a step above this Courant number is an error
+  double linear_tolerance = 1e-10;  // relative, for the iterative solvers
+  double cfl_limit = 1.0;           // a step above this Courant number is an error
   // Factorise the pressure-correction matrix once per step and reuse it in the later outer iterations
   // (their matrices differ only through rho_f d_f; the converged solution does not depend on it).
   bool freeze_pressure_matrix = true;

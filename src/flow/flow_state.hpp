@@ -25,25 +25,32 @@ struct FlowState {
   FaceVector previous_velocity;
   FaceVector before_previous_velocity;
 
-  double time = 0.0;       // [s]
-  long n_steps = 0;        // completed flow steps
+  double time = 0.0;  // [s]
+  long n_steps = 0;   // completed flow steps
 
   FlowState() = default;
   FlowState(const StaggeredGrid& grid, double pressure_value, double density_value)
-      : pressure(grid, pressure_value), density(grid, density_value), void_fraction(grid, 1.0),
-        void_density(grid, density_value), velocity(grid, 0.0), mass_flux(grid, 0.0),
-        previous_void_density(grid, density_value), before_previous_void_density(grid, density_value),
-        previous_velocity(grid, 0.0), before_previous_velocity(grid, 0.0) {}
+      : pressure(grid, pressure_value),
+        density(grid, density_value),
+        void_fraction(grid, 1.0),
+        void_density(grid, density_value),
+        velocity(grid, 0.0),
+        mass_flux(grid, 0.0),
+        previous_void_density(grid, density_value),
+        before_previous_void_density(grid, density_value),
+        previous_velocity(grid, 0.0),
+        before_previous_velocity(grid, 0.0) {}
 };
 
 // The interphase momentum exchange as the gas sees it, on the velocity faces of each axis: the
 // momentum equation gains  - beta (u - v_p)  =  - implicit_coefficient * u + explicit_source.
 struct InterphaseMomentum {
-  FaceVector implicit_coefficient;   // beta projected to the face [kg/(m^3 s)]
-  FaceVector explicit_source;        // beta v_p projected to the face [N/m^3]
+  FaceVector implicit_coefficient;  // beta projected to the face [kg/(m^3 s)]
+  FaceVector explicit_source;       // beta v_p projected to the face [N/m^3]
 
   InterphaseMomentum() = default;
-  explicit InterphaseMomentum(const StaggeredGrid& grid) : implicit_coefficient(grid, 0.0), explicit_source(grid, 0.0) {}
+  explicit InterphaseMomentum(const StaggeredGrid& grid)
+      : implicit_coefficient(grid, 0.0), explicit_source(grid, 0.0) {}
 };
 
 }  // namespace freeboard::flow

@@ -13,10 +13,10 @@ enum class EquationOfState { ideal_gas, incompressible };
 
 struct GasProperties {
   EquationOfState equation_of_state = EquationOfState::ideal_gas;
-  double temperature = 298.15;       // [K]
-  double molar_mass = 0.028;         // M [kg/mol]
-  double viscosity = 1.8e-5;         // mu [Pa s]
-  double density = 1.1445;           // [kg/m^3], used by the incompressible gas only
+  double temperature = 298.15;  // [K]
+  double molar_mass = 0.028;    // M [kg/mol]
+  double viscosity = 1.8e-5;    // mu [Pa s]
+  double density = 1.1445;      // [kg/m^3], used by the incompressible gas only
 
   // d rho / d p [s^2/m^2]: M/(RT) for the ideal gas, zero when incompressible.
   double compressibility() const {

@@ -31,7 +31,11 @@ std::string index_text(const Index3& at) {
 
 GasSolver::GasSolver(const StaggeredGrid& grid, const GasProperties& gas, const BoundarySet& boundaries,
                      const FlowSettings& settings, const Vec3& gravity)
-    : m_grid(grid), m_gas(gas), m_boundaries(boundaries), m_settings(settings), m_gravity(gravity),
+    : m_grid(grid),
+      m_gas(gas),
+      m_boundaries(boundaries),
+      m_settings(settings),
+      m_gravity(gravity),
       m_state(grid, 101325.0, gas.density_at(101325.0)),
       m_momentum_solvers{LinearSolver(settings.linear_solver, false, settings.linear_tolerance),
                          LinearSolver(settings.linear_solver, false, settings.linear_tolerance),
@@ -98,7 +102,7 @@ std::string GasSolver::step_label() const {
 // The working arrays of the outer iterations of one step.
 struct GasSolver::OuterIterationWork {
   std::array<MomentumCoefficients, 3> momentum;
-  std::array<std::vector<double>, 3> correction;   // velocity-correction coefficients per component
+  std::array<std::vector<double>, 3> correction;  // velocity-correction coefficients per component
   Eigen::VectorXd solution;
 };
 
@@ -111,8 +115,8 @@ FlowStepReport GasSolver::step(double time_step, const CellField& void_fraction,
   const double new_time = m_state.time + time_step;
   advance_time_levels(void_fraction, new_time);
 
-  const MomentumContext momentum_context{m_grid,        m_boundaries, m_gas,     m_settings, m_state,
-                                         interphase,    m_gravity,    time_step, derivative};
+  const MomentumContext momentum_context{m_grid,     m_boundaries, m_gas,     m_settings, m_state,
+                                         interphase, m_gravity,    time_step, derivative};
   FlowStepReport report;
   OuterIterationWork work;
   MassResidual mass;
@@ -123,8 +127,8 @@ FlowStepReport GasSolver::step(double time_step, const CellField& void_fraction,
     const MomentumResidual momentum = predict_momentum(momentum_context, work, report);
     // 3. Pressure correction from the mass imbalance of the predicted fluxes.
     mass = assemble_pressure_step(derivative, time_step, momentum, work, report);
-    has_converged = report.mass_residual <= m_settings.mass_tolerance &&
-                    report.momentum_residual <= m_settings.momentum_tolerance;
+    has_converged =
+        report.mass_residual <= m_settings.mass_tolerance && report.momentum_residual <= m_settings.momentum_tolerance;
     // 4. Correct pressure, velocity and density.
     correct_pressure(work, report);
   }
@@ -136,7 +140,8 @@ FlowStepReport GasSolver::step(double time_step, const CellField& void_fraction,
                                << "); largest cell imbalance " << mass.largest << " kg/s in cell "
                                << index_text(mass.largest_cell));
   compute_mass_fluxes(m_state, m_grid, m_boundaries);
-  report.final_mass_residual = normalised_mass_residual(mass_residual(m_state, m_grid, derivative, time_step), time_step);
+  report.final_mass_residual =
+      normalised_mass_residual(mass_residual(m_state, m_grid, derivative, time_step), time_step);
   check_health(report, time_step);
   report.total_seconds = seconds_since(step_start);
   m_state.time = new_time;
@@ -268,7 +273,7 @@ CellField hydrostatic_pressure(const StaggeredGrid& grid, const GasProperties& g
   };
   std::vector<double> column(n);
   if (from_top) {
-    double p = reference_pressure;   // in the outlet ghost above cell n-1
+    double p = reference_pressure;  // in the outlet ghost above cell n-1
     for (int k = n - 1; k >= 0; --k) column[k] = p = step_down(p);
   } else {
     double p = from_bottom ? step_up(reference_pressure) : reference_pressure;

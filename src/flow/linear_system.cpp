@@ -13,7 +13,8 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 struct LinearSolver::Backends {
   Eigen::SimplicialLDLT<SparseMatrix> cholesky;
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
-  Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> conjugate_gradient;
+  Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>
+      conjugate_gradient;
   Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> bicgstab;
 };
 
@@ -27,7 +28,8 @@ void LinearSolver::solve(const LinearSystem& system, Eigen::VectorXd& solution, 
                          bool reuse_factorisation) {
   m_last_iterations = 0;
   if (system.n_rows == 0) return;
-  const bool is_direct = m_kind == LinearSolverKind::direct || (m_kind == LinearSolverKind::automatic && m_is_symmetric);
+  const bool is_direct =
+      m_kind == LinearSolverKind::direct || (m_kind == LinearSolverKind::automatic && m_is_symmetric);
   if (is_direct && reuse_factorisation && m_pattern_analysed) {
     solution = m_is_symmetric ? Eigen::VectorXd(m_backends->cholesky.solve(system.right_hand_side))
                               : Eigen::VectorXd(m_backends->lu.solve(system.right_hand_side));

@@ -22,7 +22,7 @@ namespace freeboard::flow {
 
 struct LinearSystem {
   int n_rows = 0;
-  std::vector<Eigen::Triplet<double>> entries;   // diagonal and off-diagonal coefficients
+  std::vector<Eigen::Triplet<double>> entries;  // diagonal and off-diagonal coefficients
   Eigen::VectorXd right_hand_side;
 
   void reset(int rows) {

@@ -26,12 +26,11 @@ void compute_mass_fluxes(FlowState& state, const StaggeredGrid& grid, const Boun
 
 double cell_mass_imbalance(const FlowState& state, const StaggeredGrid& grid, const TimeDerivative& derivative,
                            double time_step, const Index3& cell) {
-  double imbalance = (derivative.current * state.void_density(cell) -
-                      derivative.previous * state.previous_void_density(cell) +
-                      derivative.before_previous * state.before_previous_void_density(cell)) *
-                     grid.cell_volume() / time_step;
-  for (Axis axis : all_axes)
-    imbalance += state.mass_flux[axis](shifted(cell, axis, 1)) - state.mass_flux[axis](cell);
+  double imbalance =
+      (derivative.current * state.void_density(cell) - derivative.previous * state.previous_void_density(cell) +
+       derivative.before_previous * state.before_previous_void_density(cell)) *
+      grid.cell_volume() / time_step;
+  for (Axis axis : all_axes) imbalance += state.mass_flux[axis](shifted(cell, axis, 1)) - state.mass_flux[axis](cell);
   return imbalance;
 }
 

@@ -15,13 +15,13 @@ constexpr Side side_of(int direction) { return direction < 0 ? Side::low : Side:
 // reads: the stencil walks by strides instead of rebuilding index triples (the assembly is the
 // solver's hottest loop after the pressure factorisation).
 struct ControlVolume {
-  long face[3];        // offset of index I in the face layout of each axis
-  long cell;           // offset of cell I (above the face) in the cell layout
-  long cell_below;     // offset of cell I - e_a
+  long face[3];     // offset of index I in the face layout of each axis
+  long cell;        // offset of cell I (above the face) in the cell layout
+  long cell_below;  // offset of cell I - e_a
 };
 
 struct Strides {
-  long face[3][3];     // face[d][b]: stride along b in the face layout of axis d
+  long face[3][3];  // face[d][b]: stride along b in the face layout of axis d
   long cell[3];
 };
 
@@ -59,17 +59,17 @@ struct ComponentStencil {
   Axis axis;
   int a;
   Strides strides;
-  const FieldLayout& layout;                  // of the faces normal to a
-  const std::vector<double>& velocity;        // u_a on those faces [m/s]
-  const std::vector<double>& void_fraction;   // eps at cell centres
-  double volume;                              // of one control volume [m^3]
+  const FieldLayout& layout;                 // of the faces normal to a
+  const std::vector<double>& velocity;       // u_a on those faces [m/s]
+  const std::vector<double>& void_fraction;  // eps at cell centres
+  double volume;                             // of one control volume [m^3]
 };
 
 // The coefficients of one row as they accumulate: a_P [kg/s], b [N] and sum a_nb u_nb [N].
 struct RowTerms {
   double diagonal = 0.0;
   double source = 0.0;
-  double neighbour_product = 0.0;   // at the latest iterate, for the residual
+  double neighbour_product = 0.0;  // at the latest iterate, for the residual
 };
 
 // The two body forces of a row [N], which also scale its residual.
@@ -80,8 +80,8 @@ struct BodyForces {
 
 // The flux and void fraction on one face of a control volume.
 struct ControlVolumeFace {
-  double flux;            // outward mass flux [kg/s]
-  double void_fraction;   // eps on that face
+  double flux;           // outward mass flux [kg/s]
+  double void_fraction;  // eps on that face
 };
 
 // A face beside the control volume along b: its storage offset, its row (negative for a fixed or
@@ -119,7 +119,9 @@ BodyForces add_transient_and_body_forces(const ComponentStencil& stencil, const 
   const long here = cv.face[stencil.a];
   const double face_void_fraction = 0.5 * (stencil.void_fraction[cv.cell_below] + stencil.void_fraction[cv.cell]);
   const double face_density = 0.5 * (state.density.values[cv.cell_below] + state.density.values[cv.cell]);
-  auto face_average = [&](const CellField& field) { return 0.5 * (field.values[cv.cell_below] + field.values[cv.cell]); };
+  auto face_average = [&](const CellField& field) {
+    return 0.5 * (field.values[cv.cell_below] + field.values[cv.cell]);
+  };
 
   terms.diagonal = context.derivative.current * face_average(state.void_density) * volume / context.time_step;
   terms.source = (context.derivative.previous * face_average(state.previous_void_density) *
@@ -127,9 +129,10 @@ BodyForces add_transient_and_body_forces(const ComponentStencil& stencil, const 
                   context.derivative.before_previous * face_average(state.before_previous_void_density) *
                       state.before_previous_velocity[axis].values[here]) *
                  volume / context.time_step;
-  const BodyForces forces{
-      -face_void_fraction * (state.pressure.values[cv.cell] - state.pressure.values[cv.cell_below]) * grid.face_area(axis),
-      face_void_fraction * face_density * context.gravity[stencil.a] * volume};
+  const BodyForces forces{-face_void_fraction *
+                              (state.pressure.values[cv.cell] - state.pressure.values[cv.cell_below]) *
+                              grid.face_area(axis),
+                          face_void_fraction * face_density * context.gravity[stencil.a] * volume};
   terms.source += forces.pressure + forces.gravity;
   terms.diagonal += context.interphase.implicit_coefficient[axis].values[here] * volume;
   terms.source += context.interphase.explicit_source[axis].values[here] * volume;
@@ -172,9 +175,9 @@ void add_deferred_correction(const ComponentStencil& stencil, const Index3& face
   if (context.boundaries.is_periodic(all_axes[b]) && (far_coordinate < -1 || far_coordinate > last))
     far_coordinate += far_coordinate < 0 ? context.grid.n_cells[b] : -context.grid.n_cells[b];
   if (far_coordinate >= -1 && far_coordinate <= last)
-    terms.source -= flux * tvd_face_correction(context.settings.convection,
-                                               velocity[here + (far_coordinate - face[b]) * step], velocity[upwind],
-                                               velocity[downwind]);
+    terms.source -=
+        flux * tvd_face_correction(context.settings.convection, velocity[here + (far_coordinate - face[b]) * step],
+                                   velocity[upwind], velocity[downwind]);
 }
 
 // Upwind convection and diffusion to a neighbour that is an unknown (a matrix link) or a fixed
@@ -197,8 +200,8 @@ void add_neighbour_link(const ComponentStencil& stencil, const Index3& face, int
 
 // A ghost neighbour: beyond an outlet face along a (zero gradient), or across a side wall, inflow or
 // outlet (the same closure the ghost fill uses).
-void add_ghost_neighbour(const ComponentStencil& stencil, int b, int direction, double flux, double diffusion,
-                         double u, RowTerms& terms) {
+void add_ghost_neighbour(const ComponentStencil& stencil, int b, int direction, double flux, double diffusion, double u,
+                         RowTerms& terms) {
   const TangentialClosure closure =
       b == stencil.a ? TangentialClosure{}
                      : tangential_closure(stencil.context.boundaries, stencil.axis, all_axes[b], side_of(direction));
@@ -208,7 +211,7 @@ void add_ghost_neighbour(const ComponentStencil& stencil, int b, int direction, 
   } else if (flux > 0.0) {
     terms.diagonal += flux;
   } else {
-    terms.source -= flux * u;   // inflow through a zero-gradient side carries the lagged value
+    terms.source -= flux * u;  // inflow through a zero-gradient side carries the lagged value
   }
 }
 
@@ -239,13 +242,12 @@ void assemble_row(const ComponentStencil& stencil, const UnknownNumbering& numbe
 
       const long neighbour_offset = here + direction * step;
       const Neighbour neighbour{neighbour_offset, numbering.row_at_offset(neighbour_offset), face[b] + direction};
-      const bool is_fixed_boundary_face = b == a && neighbour.row < 0 &&
-                                          (neighbour.coordinate == 0 || neighbour.coordinate == grid.n_cells[a]);
+      const bool is_fixed_boundary_face =
+          b == a && neighbour.row < 0 && (neighbour.coordinate == 0 || neighbour.coordinate == grid.n_cells[a]);
       if (neighbour.row >= 0 || is_fixed_boundary_face)
         add_neighbour_link(stencil, face, row, here, neighbour, b, direction, cv_face, diffusion, terms, system,
                            coefficients);
-      else
-        add_ghost_neighbour(stencil, b, direction, cv_face.flux, diffusion, u, terms);
+      else add_ghost_neighbour(stencil, b, direction, cv_face.flux, diffusion, u, terms);
     }
   }
 

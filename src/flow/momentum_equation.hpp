@@ -35,8 +35,8 @@ struct MomentumContext {
   const FlowSettings& settings;
   const FlowState& state;
   const InterphaseMomentum& interphase;
-  Vec3 gravity;                 // [m/s^2]
-  double time_step;             // [s]
+  Vec3 gravity;      // [m/s^2]
+  double time_step;  // [s]
   TimeDerivative derivative;
 };
 
@@ -48,8 +48,8 @@ struct MomentumCoefficients {
 
 // Residual of the unrelaxed equation at the latest iterate, and the scale it is normalised by.
 struct MomentumResidual {
-  double absolute = 0.0;   // sum |b - A u| [N]
-  double scale = 0.0;      // sum (|a_P u| + |pressure force| + |gravity|) [N]
+  double absolute = 0.0;  // sum |b - A u| [N]
+  double scale = 0.0;     // sum (|a_P u| + |pressure force| + |gravity|) [N]
 };
 
 // Assembles the relaxed momentum equation of the component along `axis` into `system`.

@@ -13,8 +13,7 @@ std::vector<double> velocity_correction_coefficients(const FlowState& state, con
   std::vector<double> d(numbering.n_rows(), 0.0);
   for (int row = 0; row < numbering.n_rows(); ++row) {
     const Index3 face = numbering.index_of_row(row);
-    const double face_void_fraction =
-        0.5 * (state.void_fraction(shifted(face, axis, -1)) + state.void_fraction(face));
+    const double face_void_fraction = 0.5 * (state.void_fraction(shifted(face, axis, -1)) + state.void_fraction(face));
     double diagonal = coefficients.relaxed_diagonal[row];
     if (settings.coupling == PressureCoupling::simplec) diagonal -= coefficients.neighbour_sum[row];
     d[row] = face_void_fraction * grid.face_area(axis) / diagonal;
@@ -67,7 +66,7 @@ MassResidual assemble_pressure_correction(const FlowState& state, const Staggere
       for (int direction : {-1, 1}) {
         const Index3 face = direction > 0 ? shifted(cell, axis, 1) : cell;
         const int face_row = numbering.faces[index(axis)].row_of(face);
-        if (face_row < 0) continue;   // a wall or inflow face: its flux is fixed
+        if (face_row < 0) continue;  // a wall or inflow face: its flux is fixed
         const double link = face_void_density(state.void_density, axis, face) *
                             correction_coefficients[index(axis)][face_row] * grid.face_area(axis);
         diagonal += link;
@@ -103,14 +102,15 @@ void apply_pressure_correction(FlowState& state, const StaggeredGrid& grid, cons
     FaceField& velocity = state.velocity[axis];
     for (int row = 0; row < faces.n_rows(); ++row) {
       const Index3 face = faces.index_of_row(row);
-      velocity(face) += correction_coefficients[index(axis)][row] *
-                        (correction(shifted(face, axis, -1)) - correction(face));
+      velocity(face) +=
+          correction_coefficients[index(axis)][row] * (correction(shifted(face, axis, -1)) - correction(face));
     }
   }
   fill_velocity_ghosts(state.velocity, boundaries);
 
-  for_each_interior(state.pressure.layout,
-                    [&](const Index3& cell) { state.pressure(cell) += settings.pressure_relaxation * correction(cell); });
+  for_each_interior(state.pressure.layout, [&](const Index3& cell) {
+    state.pressure(cell) += settings.pressure_relaxation * correction(cell);
+  });
   fill_cell_ghosts(state.pressure, boundaries, OutletGhost::outlet_pressure);
   update_density(state, gas);
 }

@@ -29,7 +29,7 @@ namespace freeboard::flow {
 struct FlowNumbering {
   UnknownNumbering cells;
   std::array<UnknownNumbering, 3> faces;
-  int pinned_cell_row = -1;   // row fixed at p' = 0, or -1 when the system is definite without it
+  int pinned_cell_row = -1;  // row fixed at p' = 0, or -1 when the system is definite without it
 };
 
 // d_f of every unknown face of axis `axis`, by row [m^3 s/kg... = m s]: eps_f A_f over the momentum diagonal.
@@ -39,8 +39,8 @@ std::vector<double> velocity_correction_coefficients(const FlowState& state, con
                                                      const MomentumCoefficients& coefficients);
 
 struct MassResidual {
-  double absolute = 0.0;         // sum over cells |imbalance| [kg/s]
-  double largest = 0.0;          // the largest |imbalance| [kg/s]
+  double absolute = 0.0;  // sum over cells |imbalance| [kg/s]
+  double largest = 0.0;   // the largest |imbalance| [kg/s]
   Index3 largest_cell = {0, 0, 0};
 };
 

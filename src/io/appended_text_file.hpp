@@ -33,7 +33,7 @@ class AppendedTextFile {
   std::filesystem::path m_path;
   std::string m_head, m_tail;
   bool m_has_written = false;
-  std::uintmax_t m_tail_offset = 0;   // where the tail starts
+  std::uintmax_t m_tail_offset = 0;  // where the tail starts
   std::uintmax_t m_bytes_written = 0;
 };
 

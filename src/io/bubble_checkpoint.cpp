@@ -66,8 +66,8 @@ std::vector<diagnostics::BubbleTrack> read_bubble_checkpoint(const Group& checkp
   }
   for (std::size_t k = 0; k < rows; ++k) {
     FREEBOARD_CHECK(track_of_row[k] >= 0 && std::size_t(track_of_row[k]) < tracks.size(), IoError,
-                    "HDF5 " << group.describe("track") << " row " << k << " names track " << track_of_row[k]
-                            << " of " << tracks.size());
+                    "HDF5 " << group.describe("track") << " row " << k << " names track " << track_of_row[k] << " of "
+                            << tracks.size());
     diagnostics::BubbleTrack& track = tracks[std::size_t(track_of_row[k])];
     track.times.push_back(time[k]);
     track.states.push_back({int(n_cells[k]), area[k], diameter[k], centroid[k], lowest[k], highest[k]});

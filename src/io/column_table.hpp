@@ -34,10 +34,10 @@ enum class ColumnKind { integer, real, time, text, scientific, exact };
 
 struct TableColumn {
   std::string name;
-  std::string unit;            // SI, "1" for dimensionless numbers, ids and counts
+  std::string unit;  // SI, "1" for dimensionless numbers, ids and counts
   ColumnKind kind = ColumnKind::real;
-  std::vector<double> values;        // every kind but text
-  std::vector<std::string> texts;    // text
+  std::vector<double> values;      // every kind but text
+  std::vector<std::string> texts;  // text
   std::size_t n_rows() const { return kind == ColumnKind::text ? texts.size() : values.size(); }
 };
 

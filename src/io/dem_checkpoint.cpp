@@ -97,8 +97,8 @@ void write_vec3s(const Group& group, const std::string& name, std::span<const Ve
 }
 
 std::vector<Vec3> read_vec3s(const Group& group, const std::string& name, Storage storage, std::size_t count) {
-  std::vector<Vec3> values = storage == Storage::exact ? read_vec3_dataset(group, name)
-                                                       : read_single_precision_vec3_dataset(group, name);
+  std::vector<Vec3> values =
+      storage == Storage::exact ? read_vec3_dataset(group, name) : read_single_precision_vec3_dataset(group, name);
   check_rows(values.size(), count, group, name);
   return values;
 }

@@ -55,7 +55,7 @@ struct DemCheckpoint {
   // The neighbour list's reference positions (x, y, z per slot, float): restoring them makes the
   // restarted run rebuild its list at the same steps as the uninterrupted one (dem/neighbour_list.hpp).
   std::vector<float> neighbour_reference_position;
-  bool is_compact = false;   // read from a compact checkpoint: forces and histories are empty
+  bool is_compact = false;  // read from a compact checkpoint: forces and histories are empty
 };
 
 // Writes group /checkpoint (particles, contacts, loop state) into an open file.

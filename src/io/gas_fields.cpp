@@ -56,14 +56,17 @@ void write_gas_fields(const File& file, const StaggeredGrid& grid, const flow::F
     write_interior_field(gas, "velocity_" + suffix, velocity, {.unit = "m/s", .location = "face_" + suffix});
   }
   write_shaped_dataset(gas, "interstitial_velocity",
-                       cell_vectors(layout, [&](const Index3& cell) { return flow::interstitial_velocity_at(state, cell); }),
+                       cell_vectors(layout,
+                                    [&](const Index3& cell) { return flow::interstitial_velocity_at(state, cell); }),
                        interior_shape(layout, true), {.unit = "m/s", .location = "cell"});
   write_shaped_dataset(gas, "superficial_velocity",
-                       cell_vectors(layout, [&](const Index3& cell) { return flow::superficial_velocity_at(state, cell); }),
+                       cell_vectors(layout,
+                                    [&](const Index3& cell) { return flow::superficial_velocity_at(state, cell); }),
                        interior_shape(layout, true), {.unit = "m/s", .location = "cell"});
 }
 
-void write_particle_velocity(const File& file, const StaggeredGrid& grid, const std::vector<double>& particle_velocity) {
+void write_particle_velocity(const File& file, const StaggeredGrid& grid,
+                             const std::vector<double>& particle_velocity) {
   FREEBOARD_CHECK(particle_velocity.size() == 3 * std::size_t(grid.n_cells_total()), IoError,
                   "gas fields: a particle velocity of " << particle_velocity.size() << " values for "
                                                         << grid.n_cells_total() << " cells (3 per cell)");
@@ -87,9 +90,11 @@ SnapshotGas read_gas_fields(const File& file) {
   copy_interior_into_ghosts(state.void_fraction);
   read_interior_field(gas, "pressure", state.pressure);
   read_interior_field(gas, "density", state.density);
-  for (const Axis axis : all_axes) read_interior_field(gas, "velocity_" + std::string(name(axis)), state.velocity[axis]);
+  for (const Axis axis : all_axes)
+    read_interior_field(gas, "velocity_" + std::string(name(axis)), state.velocity[axis]);
   if (gas.has("particle_velocity"))
-    snapshot.particle_velocity = read_shaped_dataset(gas, "particle_velocity", interior_shape(FieldLayout(grid.n_cells), true));
+    snapshot.particle_velocity =
+        read_shaped_dataset(gas, "particle_velocity", interior_shape(FieldLayout(grid.n_cells), true));
   return snapshot;
 }
 

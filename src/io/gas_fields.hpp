@@ -40,7 +40,7 @@ void write_particle_velocity(const File& file, const StaggeredGrid& grid, const 
 struct SnapshotGas {
   StaggeredGrid grid;
   flow::FlowState state;
-  std::vector<double> particle_velocity;   // 3 per cell [m/s]; empty when the file has none
+  std::vector<double> particle_velocity;  // 3 per cell [m/s]; empty when the file has none
 };
 
 // Reads group /gas of an open snapshot or gas frame; throws IoError when it is missing or malformed

@@ -23,8 +23,8 @@ StaggeredGrid read_grid_description(const Group& group) {
   StaggeredGrid grid;
   for (int a = 0; a < 3; ++a) {
     FREEBOARD_CHECK(cells[a] >= 1 && spacing[a] > 0.0, IoError,
-                    "the grid description in " << group.describe("cells") << " has " << cells[a]
-                                               << " cells of " << spacing[a] << " m along axis " << a);
+                    "the grid description in " << group.describe("cells") << " has " << cells[a] << " cells of "
+                                               << spacing[a] << " m along axis " << a);
     grid.n_cells[a] = int(cells[a]);
     grid.origin[a] = origin[a];
     grid.spacing[a] = spacing[a];

@@ -26,7 +26,8 @@ std::vector<std::size_t> interior_shape(const FieldLayout& layout, bool is_vecto
 
 // Writes the interior values of a cell or face field as a shaped dataset.
 template <class Field>
-void write_interior_field(const Group& group, const std::string& name, const Field& field, const Annotation& annotation) {
+void write_interior_field(const Group& group, const std::string& name, const Field& field,
+                          const Annotation& annotation) {
   std::vector<double> values;
   values.reserve(std::size_t(field.layout.interior()[0]) * field.layout.interior()[1] * field.layout.interior()[2]);
   for_each_interior(field.layout, [&](const Index3& at) { values.push_back(field(at)); });

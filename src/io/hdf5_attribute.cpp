@@ -15,9 +15,9 @@ std::string attribute_description(const std::string& where, const std::string& n
 void write_scalar(hid_t object, const std::string& where, const std::string& name, hid_t type, const void* value) {
   const std::string what = attribute_description(where, name);
   const Handle space(checked_id(H5Screate(H5S_SCALAR), "create the dataspace of", what), H5Sclose);
-  const Handle attribute(
-      checked_id(H5Acreate2(object, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT), "create", what),
-      H5Aclose);
+  const Handle attribute(checked_id(H5Acreate2(object, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                                    "create", what),
+                         H5Aclose);
   check_hdf5(H5Awrite(attribute.get(), type, value), "write", what);
 }
 
@@ -50,8 +50,7 @@ void write_int64_attribute(hid_t object, const std::string& where, const std::st
   write_scalar(object, where, name, H5T_NATIVE_INT64, &value);
 }
 
-void write_string_attribute(hid_t object, const std::string& where, const std::string& name,
-                            const std::string& value) {
+void write_string_attribute(hid_t object, const std::string& where, const std::string& name, const std::string& value) {
   const Handle type = fixed_string_type(value.size(), attribute_description(where, name));
   // The type is at least one byte long, so an empty value is written as one null byte.
   const std::string padded = value.empty() ? std::string(1, '\0') : value;

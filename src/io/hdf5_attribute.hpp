@@ -19,8 +19,7 @@ namespace freeboard::io {
 
 void write_double_attribute(hid_t object, const std::string& where, const std::string& name, double value);
 void write_int64_attribute(hid_t object, const std::string& where, const std::string& name, std::int64_t value);
-void write_string_attribute(hid_t object, const std::string& where, const std::string& name,
-                            const std::string& value);
+void write_string_attribute(hid_t object, const std::string& where, const std::string& name, const std::string& value);
 
 double read_double_attribute(hid_t object, const std::string& where, const std::string& name);
 std::int64_t read_int64_attribute(hid_t object, const std::string& where, const std::string& name);

@@ -35,8 +35,7 @@ constexpr hsize_t rows_per_chunk = 65536;
 Handle create_array(const Group& group, const std::string& name, hid_t type, const void* data, int rank,
                     std::array<hsize_t, 4> dims, Layout layout, hid_t file_type = H5I_INVALID_HID) {
   const std::string where = group.describe(name);
-  const Handle properties(checked_id(H5Pcreate(H5P_DATASET_CREATE), "create dataset properties for", where),
-                          H5Pclose);
+  const Handle properties(checked_id(H5Pcreate(H5P_DATASET_CREATE), "create dataset properties for", where), H5Pclose);
   check_hdf5(H5Pset_obj_track_times(properties.get(), false), "disable time tracking for", where);
   // An empty selection needs no buffer, and an empty std::vector may not have one.
   const bool is_empty = rank > 0 && std::find(dims.begin(), dims.begin() + rank, hsize_t(0)) != dims.begin() + rank;
@@ -52,9 +51,9 @@ Handle create_array(const Group& group, const std::string& name, hid_t type, con
                      H5Sclose);
   const hid_t stored_type = file_type == H5I_INVALID_HID ? type : file_type;
   Handle dataset(checked_id(H5Dcreate2(group.id(), name.c_str(), stored_type, space.get(), H5P_DEFAULT,
-                                             properties.get(), H5P_DEFAULT),
-                                  "create dataset", where),
-                       H5Dclose);
+                                       properties.get(), H5P_DEFAULT),
+                            "create dataset", where),
+                 H5Dclose);
   if (!is_empty) {
     check_hdf5(H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write dataset", where);
   }
@@ -87,7 +86,8 @@ herr_t copy_attribute(hid_t from, const char* name, const H5A_info_t*, void* to)
 }
 
 void copy_attributes(hid_t from, hid_t to, const std::string& where) {
-  check_hdf5(H5Aiterate2(from, H5_INDEX_NAME, H5_ITER_INC, nullptr, copy_attribute, &to), "copy the attributes of", where);
+  check_hdf5(H5Aiterate2(from, H5_INDEX_NAME, H5_ITER_INC, nullptr, copy_attribute, &to), "copy the attributes of",
+             where);
 }
 
 // The names of the links directly below a group, in name order.
@@ -112,8 +112,7 @@ OpenDataset open_dataset(const Group& group, const std::string& name, int rank, 
   const std::string where = group.describe(name);
   FREEBOARD_CHECK(group.has(name), IoError, "HDF5 dataset " << where << " does not exist");
   OpenDataset opened;
-  opened.dataset = Handle(checked_id(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), "open dataset", where),
-                          H5Dclose);
+  opened.dataset = Handle(checked_id(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), "open dataset", where), H5Dclose);
   opened.type = Handle(checked_id(H5Dget_type(opened.dataset.get()), "get the type of", where), H5Tclose);
   const Handle space(checked_id(H5Dget_space(opened.dataset.get()), "get the dataspace of", where), H5Sclose);
   const int stored_rank = H5Sget_simple_extent_ndims(space.get());
@@ -215,7 +214,8 @@ void copy_compressed(const Group& source, const std::string& name, const Group& 
   const Handle type(checked_id(H5Dget_type(object.get()), "get the type of", where), H5Tclose);
   const Handle space(checked_id(H5Dget_space(object.get()), "get the dataspace of", where), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.get());
-  FREEBOARD_CHECK(rank >= 0 && rank <= 4, IoError, "HDF5 dataset " << where << " has rank " << rank << ", expected 0 to 4");
+  FREEBOARD_CHECK(rank >= 0 && rank <= 4, IoError,
+                  "HDF5 dataset " << where << " has rank " << rank << ", expected 0 to 4");
   std::array<hsize_t, 4> dims = {0, 0, 0, 0};
   if (rank > 0) check_hdf5(H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr), "get the shape of", where);
   const hssize_t n_values = H5Sget_simple_extent_npoints(space.get());
@@ -266,7 +266,8 @@ std::vector<double> read_double_dataset(const Group& group, const std::string& n
   return read_rows<double>(group, name, H5T_NATIVE_DOUBLE);
 }
 
-std::vector<double> read_shaped_dataset(const Group& group, const std::string& name, std::span<const std::size_t> shape) {
+std::vector<double> read_shaped_dataset(const Group& group, const std::string& name,
+                                        std::span<const std::size_t> shape) {
   const std::string where = group.describe(name);
   FREEBOARD_CHECK(group.has(name), IoError, "HDF5 dataset " << where << " does not exist");
   const Handle dataset(checked_id(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), "open dataset", where), H5Dclose);
@@ -287,7 +288,8 @@ std::vector<double> read_shaped_dataset(const Group& group, const std::string& n
   FREEBOARD_CHECK(matches, IoError, "HDF5 dataset " << where << " does not have the shape " << expected.str());
   std::vector<double> values(n_values);
   if (n_values > 0)
-    check_hdf5(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "read dataset", where);
+    check_hdf5(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "read dataset",
+               where);
   return values;
 }
 
@@ -346,8 +348,7 @@ std::string read_string_dataset(const Group& group, const std::string& name) {
 Annotation read_annotation(const Group& group, const std::string& name) {
   const std::string where = group.describe(name);
   FREEBOARD_CHECK(group.has(name), IoError, "HDF5 dataset " << where << " does not exist");
-  const Handle dataset(checked_id(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), "open dataset", where),
-                       H5Dclose);
+  const Handle dataset(checked_id(H5Dopen2(group.id(), name.c_str(), H5P_DEFAULT), "open dataset", where), H5Dclose);
   return {read_string_attribute(dataset.get(), where, "unit"), read_string_attribute(dataset.get(), where, "location")};
 }
 

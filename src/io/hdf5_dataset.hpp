@@ -81,7 +81,8 @@ void copy_compressed(const Group& source, const std::string& name, const Group& 
 
 std::vector<double> read_double_dataset(const Group& group, const std::string& name);
 // Reads a dataset written by write_shaped_dataset; throws IoError unless its shape is `shape`.
-std::vector<double> read_shaped_dataset(const Group& group, const std::string& name, std::span<const std::size_t> shape);
+std::vector<double> read_shaped_dataset(const Group& group, const std::string& name,
+                                        std::span<const std::size_t> shape);
 std::vector<std::int32_t> read_int32_dataset(const Group& group, const std::string& name);
 std::vector<std::uint32_t> read_uint32_dataset(const Group& group, const std::string& name);
 std::vector<std::uint16_t> read_uint16_dataset(const Group& group, const std::string& name);

@@ -37,8 +37,8 @@ std::string file_description(const std::filesystem::path& path) { return "file '
 
 }  // namespace
 
-Handle::Handle(Handle&& other) noexcept : m_id(std::exchange(other.m_id, H5I_INVALID_HID)),
-                                          m_closer(std::exchange(other.m_closer, nullptr)) {}
+Handle::Handle(Handle&& other) noexcept
+    : m_id(std::exchange(other.m_id, H5I_INVALID_HID)), m_closer(std::exchange(other.m_closer, nullptr)) {}
 
 Handle& Handle::operator=(Handle&& other) noexcept {
   if (this != &other) {
@@ -90,11 +90,10 @@ std::string Group::describe(const std::string& child_name) const {
 }
 
 Group Group::create_group(const std::string& name) const {
-  Handle properties(checked_id(H5Pcreate(H5P_GROUP_CREATE), "create group properties for", describe(name)),
-                    H5Pclose);
+  Handle properties(checked_id(H5Pcreate(H5P_GROUP_CREATE), "create group properties for", describe(name)), H5Pclose);
   check_hdf5(H5Pset_obj_track_times(properties.get(), false), "disable time tracking for", describe(name));
-  Handle group(checked_id(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
-                          "create group", describe(name)),
+  Handle group(checked_id(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, properties.get(), H5P_DEFAULT), "create group",
+                          describe(name)),
                H5Gclose);
   return Group(std::move(group), m_file_path, child_path(name));
 }
@@ -118,8 +117,7 @@ void copy_object(const Group& source, const std::string& name, const Group& dest
 }
 
 File::File(Handle file, std::filesystem::path path) : m_file(std::move(file)), m_path(std::move(path)) {
-  Handle root(checked_id(H5Gopen2(m_file.get(), "/", H5P_DEFAULT), "open the root group of",
-                         file_description(m_path)),
+  Handle root(checked_id(H5Gopen2(m_file.get(), "/", H5P_DEFAULT), "open the root group of", file_description(m_path)),
               H5Gclose);
   m_root = Group(std::move(root), m_path, "/");
 }
@@ -127,8 +125,7 @@ File::File(Handle file, std::filesystem::path path) : m_file(std::move(file)), m
 File File::create(const std::filesystem::path& path) {
   silence_hdf5_error_printing();
   const Handle access = file_access_properties(path);
-  Handle creation(checked_id(H5Pcreate(H5P_FILE_CREATE), "create file creation properties for",
-                             file_description(path)),
+  Handle creation(checked_id(H5Pcreate(H5P_FILE_CREATE), "create file creation properties for", file_description(path)),
                   H5Pclose);
   check_hdf5(H5Pset_obj_track_times(creation.get(), false), "disable time tracking for", file_description(path));
   Handle file(checked_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, creation.get(), access.get()), "create",

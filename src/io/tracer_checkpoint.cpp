@@ -32,13 +32,13 @@ scalar::TracerCheckpoint read_tracer_checkpoint(const Group& checkpoint, const s
                   "HDF5 " << checkpoint.describe("tracers") << " does not exist, but the case has tracers");
   const Group group = checkpoint.open_group("tracers");
   const std::vector<std::string> stored = read_string_array_dataset(group, "names");
-  FREEBOARD_CHECK(stored == names, IoError,
-                  "HDF5 " << group.describe("names") << " lists other tracers than the case");
+  FREEBOARD_CHECK(stored == names, IoError, "HDF5 " << group.describe("names") << " lists other tracers than the case");
   scalar::TracerCheckpoint state;
   state.time = read_double_attribute(group, "time");
   state.n_steps = long(read_int64_attribute(group, "n_steps"));
   state.carrier_density = read_double_dataset(group, "carrier_density");
-  for (const std::string& name : names) state.mass_fraction.push_back(read_double_dataset(group, "mass_fraction_" + name));
+  for (const std::string& name : names)
+    state.mass_fraction.push_back(read_double_dataset(group, "mass_fraction_" + name));
   state.injected = read_double_dataset(group, "injected");
   state.outflow = read_double_dataset(group, "outflow");
   return state;

@@ -70,9 +70,9 @@ std::string reversed_triple(const std::vector<Value>& xyz) {
 
 // What one entry describes, read from its file.
 struct EntryData {
-  double time = 0.0;        // [s]
-  std::string file_name;    // relative to the index file's directory
-  std::int64_t count = 0;   // particles; 0 for a gas frame
+  double time = 0.0;       // [s]
+  std::string file_name;   // relative to the index file's directory
+  std::int64_t count = 0;  // particles; 0 for a gas frame
   bool has_gas = false;
   XdmfSeries::GasGrid gas;
 };
@@ -107,8 +107,8 @@ void write_particle_grid(std::ostream& out, const std::string& indent, const std
 }
 
 // The gas grid of a file, with the same indent and time conventions.
-void write_gas_grid(std::ostream& out, const std::string& indent, const std::string& grid_name,
-                    const std::string& time, const EntryData& entry) {
+void write_gas_grid(std::ostream& out, const std::string& indent, const std::string& grid_name, const std::string& time,
+                    const EntryData& entry) {
   const XdmfSeries::GasGrid& gas = entry.gas;
   const std::vector<std::int64_t> nodes = {gas.cells[0] + 1, gas.cells[1] + 1, gas.cells[2] + 1};
   const std::string cell_dimensions = reversed_triple(gas.cells);
@@ -143,8 +143,11 @@ void write_gas_grid(std::ostream& out, const std::string& indent, const std::str
 // The /gas grid description of an open file.
 XdmfSeries::GasGrid read_gas_grid(const File& file) {
   const Group gas = file.root().open_group("gas");
-  XdmfSeries::GasGrid grid{read_int64_dataset(gas, "cells"), read_double_dataset(gas, "origin"),
-                           read_double_dataset(gas, "spacing"), {}, gas.has("particle_velocity")};
+  XdmfSeries::GasGrid grid{read_int64_dataset(gas, "cells"),
+                           read_double_dataset(gas, "origin"),
+                           read_double_dataset(gas, "spacing"),
+                           {},
+                           gas.has("particle_velocity")};
   if (gas.has("tracer_names")) grid.tracers = read_string_array_dataset(gas, "tracer_names");
   FREEBOARD_CHECK(grid.cells.size() == 3 && grid.origin.size() == 3 && grid.spacing.size() == 3, IoError,
                   "HDF5 " << gas.describe() << " does not describe a 3D grid (cells, origin, spacing)");

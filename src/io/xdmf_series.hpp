@@ -38,9 +38,9 @@ class XdmfSeries {
 
   // The gas grid of a file, as /gas describes it.
   struct GasGrid {
-    std::vector<std::int64_t> cells;           // nx, ny, nz
-    std::vector<double> origin, spacing;       // x, y, z [m]
-    std::vector<std::string> tracers;          // names of the tracer_<name> fields
+    std::vector<std::int64_t> cells;      // nx, ny, nz
+    std::vector<double> origin, spacing;  // x, y, z [m]
+    std::vector<std::string> tracers;     // names of the tracer_<name> fields
     bool has_particle_velocity = false;
   };
 

@@ -39,8 +39,9 @@ void resume_simulation(RunContext& context, std::vector<std::string>& warnings) 
   context.simulation = std::move(resumed.simulation);
   context.loop = std::move(resumed.loop);
   if (resumed.is_from_compact_checkpoint) {
-    const std::string note = "resuming from a compact checkpoint (io/compact_checkpoint.hpp): the run continues "
-                             "its state rounded to single precision, not bit for bit";
+    const std::string note =
+        "resuming from a compact checkpoint (io/compact_checkpoint.hpp): the run continues "
+        "its state rounded to single precision, not bit for bit";
     std::fprintf(stderr, "note: %s\n", note.c_str());
     warnings.push_back(note);
   }
@@ -73,8 +74,9 @@ LoopStepReport checked_step(RunContext& context, ProgressLine& progress_line) {
     progress_line.finish();
     const bool has_checkpoint = std::filesystem::exists(context.checkpoint_path());
     const std::string message =
-        std::string(error.what()) + (has_checkpoint ? "\nthe last good checkpoint is kept: " + context.checkpoint_path().string()
-                                                    : std::string("\nno checkpoint was written before the failure"));
+        std::string(error.what()) + (has_checkpoint
+                                         ? "\nthe last good checkpoint is kept: " + context.checkpoint_path().string()
+                                         : std::string("\nno checkpoint was written before the failure"));
     context.journal->stop("solver error: " + message);
     throw SolverError(message);
   }
@@ -86,7 +88,8 @@ ProgressTarget progress_target(const RunContext& context) {
   ProgressTarget target{context.config.run.end_time, simulation.dem().particles().size(),
                         std::llround(simulation.step_length() / context.config.run.time_step)};
   if (context.options.max_steps > 0)
-    target.end_time = std::min(target.end_time, simulation.time() + double(context.options.max_steps) * simulation.step_length());
+    target.end_time =
+        std::min(target.end_time, simulation.time() + double(context.options.max_steps) * simulation.step_length());
   return target;
 }
 
@@ -118,7 +121,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   schedule.add(gas_frame_writer(context, gas_index));
   schedule.add(checkpoint_writer(context));
   const double h = simulation.step_length();
-  install_stop_handlers();   // from here a signal finishes the current output or step, then stops
+  install_stop_handlers();  // from here a signal finishes the current output or step, then stops
   schedule.start(options.resume, simulation.time(), h);
 
   // 4. The time loop: step, report progress, write what is due, until a stop reason holds.
@@ -148,7 +151,9 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   const bool stopped_by_signal = reason->starts_with("stopped");
   const bool paused = reason->starts_with("paused");
   print_summary(context, seconds,
-                {stopped_by_signal ? "stopped" : paused ? "paused" : "finished",
+                {stopped_by_signal ? "stopped"
+                 : paused          ? "paused"
+                                   : "finished",
                  reason->starts_with("finished by eruptions"), session_steps, wall_seconds, schedule.output_seconds()});
   return stopped_by_signal ? 130 : 0;
 }

@@ -27,10 +27,10 @@ dem::Particles initial_particles(const casefile::CaseConfig& config) {
       bed.particles.mass[i] = dem::sphere_mass(bed.particles.radius[i], config.particles.density);
     return std::move(bed.particles);
   }
-  const auto centres = dem::fill_positions({config.particles.fill_box_min, config.particles.fill_box_max},
-                                           config.particles.count, config.particles.diameter,
-                                           config.particles.fill_jitter, config.particles.fill,
-                                           std::uint64_t(config.run.seed));
+  const auto centres =
+      dem::fill_positions({config.particles.fill_box_min, config.particles.fill_box_max}, config.particles.count,
+                          config.particles.diameter, config.particles.fill_jitter, config.particles.fill,
+                          std::uint64_t(config.run.seed));
   dem::Particles particles;
   const double mass = dem::sphere_mass(radius, config.particles.density);
   for (std::size_t i = 0; i < centres.size(); ++i) particles.add(dem::ParticleId(i), 0, radius, mass, centres[i]);

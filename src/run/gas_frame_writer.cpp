@@ -32,8 +32,9 @@ void write_gas_frame(const RunContext& context, const std::filesystem::path& pat
 void start_eruption_monitor(RunContext& context) {
   const casefile::CaseConfig& config = context.config;
   if (config.eruptions.on_the_fly && gas_frame_interval(context) > 0.0)
-    context.eruptions = std::make_unique<analyse::EruptionMonitor>(
-        config.eruptions.settings, config.particles.diameter, analyse::eruption_tracer(config, "", "run", context.out));
+    context.eruptions =
+        std::make_unique<analyse::EruptionMonitor>(config.eruptions.settings, config.particles.diameter,
+                                                   analyse::eruption_tracer(config, "", "run", context.out));
 }
 
 OutputWriter gas_frame_writer(RunContext& context, io::XdmfSeries& index) {

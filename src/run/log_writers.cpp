@@ -54,8 +54,8 @@ void append_tracer_budget(RunContext& context) {
   const scalar::TracerTransport& tracers = context.simulation->tracers();
   for (int k = 0; k < tracers.n_tracers(); ++k) {
     const scalar::TracerBudget budget = tracers.budget(k);
-    context.logs.tracer_budget.append(
-        {context.simulation->time(), std::string_view(tracers.names()[k]), budget.in_domain, budget.injected, budget.outflow});
+    context.logs.tracer_budget.append({context.simulation->time(), std::string_view(tracers.names()[k]),
+                                       budget.in_domain, budget.injected, budget.outflow});
   }
   context.logs.tracer_budget.flush();
 }

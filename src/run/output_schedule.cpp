@@ -13,8 +13,7 @@ bool is_due(const Cadence& cadence, double time, double step_length) {
     case Cadence::Kind::nth_multiple:
       return cadence.interval > 0.0 &&
              time >= double(*cadence.count + cadence.first_multiple) * cadence.interval - 0.5 * step_length;
-    case Cadence::Kind::next_multiple:
-      return cadence.interval > 0.0 && time >= cadence.next_time - 0.5 * step_length;
+    case Cadence::Kind::next_multiple: return cadence.interval > 0.0 && time >= cadence.next_time - 0.5 * step_length;
     case Cadence::Kind::at_end: return false;
   }
   return false;

@@ -29,10 +29,10 @@ namespace freeboard::run {
 struct Cadence {
   enum class Kind { every_step, nth_multiple, next_multiple, at_end };
   Kind kind = Kind::at_end;
-  double interval = 0.0;            // [s]
-  std::int64_t* count = nullptr;    // nth_multiple
-  int first_multiple = 0;           // nth_multiple: 0 when an output falls on t = 0
-  double next_time = 0.0;           // next_multiple [s]
+  double interval = 0.0;          // [s]
+  std::int64_t* count = nullptr;  // nth_multiple
+  int first_multiple = 0;         // nth_multiple: 0 when an output falls on t = 0
+  double next_time = 0.0;         // next_multiple [s]
 };
 
 // Whether an output is due at `time` [s] with steps of `step_length` [s].
@@ -45,11 +45,11 @@ double next_multiple_after(double time, double interval, double step_length);
 struct OutputWriter {
   std::string name;
   Cadence cadence;
-  bool writes_at_start = false;                              // a fresh run writes it before its first step
-  std::function<void(const LoopStepReport&)> write;          // a due step (an empty report at the start)
-  std::function<void()> write_at_end;                        // may be empty
-  std::function<void()> resume;                              // may be empty
-  bool is_timed = true;                                      // counts as output wall time
+  bool writes_at_start = false;                      // a fresh run writes it before its first step
+  std::function<void(const LoopStepReport&)> write;  // a due step (an empty report at the start)
+  std::function<void()> write_at_end;                // may be empty
+  std::function<void()> resume;                      // may be empty
+  bool is_timed = true;                              // counts as output wall time
 };
 
 class OutputSchedule {

@@ -8,8 +8,11 @@
 namespace freeboard::run {
 
 ProgressLine::ProgressLine(bool quiet, double end_time, std::size_t n_particles)
-    : m_quiet(quiet || !isatty(fileno(stderr))), m_end_time(end_time), m_n_particles(n_particles),
-      m_start(std::chrono::steady_clock::now()), m_last_print(m_start) {}
+    : m_quiet(quiet || !isatty(fileno(stderr))),
+      m_end_time(end_time),
+      m_n_particles(n_particles),
+      m_start(std::chrono::steady_clock::now()),
+      m_last_print(m_start) {}
 
 void ProgressLine::update(double time, std::int64_t step) {
   if (m_quiet) return;

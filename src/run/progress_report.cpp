@@ -7,8 +7,13 @@ namespace freeboard::run {
 
 ProgressReport::ProgressReport(RunJournal& journal, bool to_stderr, ProgressTarget target, double start_time,
                                std::chrono::duration<double> interval)
-    : m_journal(journal), m_to_stderr(to_stderr), m_target(target), m_start_time(start_time), m_interval(interval),
-      m_start(std::chrono::steady_clock::now()), m_last(m_start) {}
+    : m_journal(journal),
+      m_to_stderr(to_stderr),
+      m_target(target),
+      m_start_time(start_time),
+      m_interval(interval),
+      m_start(std::chrono::steady_clock::now()),
+      m_last(m_start) {}
 
 std::string ProgressReport::line(double time, std::int64_t loop_steps_done, double elapsed) const {
   const double seconds = std::max(elapsed, 1e-9);

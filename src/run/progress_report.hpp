@@ -19,7 +19,7 @@
 namespace freeboard::run {
 
 struct ProgressTarget {
-  double end_time = 0.0;        // where this start of the run ends [s]
+  double end_time = 0.0;  // where this start of the run ends [s]
   std::size_t n_particles = 0;
   std::int64_t dem_steps_per_loop_step = 1;
 };

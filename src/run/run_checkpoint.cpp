@@ -17,7 +17,8 @@ void write_run_checkpoint(const std::filesystem::path& path, const Simulation& s
   const dem::DemSolver& dem = simulation.dem();
   io::write_hdf5_atomically(path, [&](const io::File& file) {
     io::write_run_provenance(file, provenance);
-    io::write_dem_checkpoint(file, dem.particles(), dem.contact_history(), loop, dem.neighbour_list().reference_position());
+    io::write_dem_checkpoint(file, dem.particles(), dem.contact_history(), loop,
+                             dem.neighbour_list().reference_position());
     if (simulation.has_gas()) io::write_gas_checkpoint(file.root().open_group("checkpoint"), simulation.gas().state());
     if (simulation.has_bubble_tracker())
       io::write_bubble_checkpoint(file.root().open_group("checkpoint"), simulation.bubble_tracker().tracks());
@@ -31,7 +32,8 @@ void write_run_checkpoint(const std::filesystem::path& path, const Simulation& s
 
 CheckpointOrigin read_checkpoint_origin(const std::filesystem::path& path) {
   FREEBOARD_CHECK(std::filesystem::exists(path), CaseError,
-                  "--resume: no checkpoint '" << path.string() << "' (a run writes it at output.checkpoint_interval, "
+                  "--resume: no checkpoint '" << path.string()
+                                              << "' (a run writes it at output.checkpoint_interval, "
                                                  "at its end and when stopped)");
   const io::File file = io::File::open_read_only(path);
   const io::Group run = file.root().open_group("run");
@@ -57,9 +59,11 @@ casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const Che
   comparable.source_path = stored.source_path;
   comparable.resolved_text = stored.resolved_text;
   FREEBOARD_CHECK(comparable == stored, CaseError,
-                  given->source_path << ": differs from the case of checkpoint '" << path.string()
-                                     << "' in more than run.end_time, output.gas_frame_interval, averages.start_time, neighbour.skin and [eruptions]; resume with 'freeboard run --resume DIR' alone, "
-                                        "or start a new run in another directory");
+                  given->source_path
+                      << ": differs from the case of checkpoint '" << path.string()
+                      << "' in more than run.end_time, output.gas_frame_interval, averages.start_time, neighbour.skin "
+                         "and [eruptions]; resume with 'freeboard run --resume DIR' alone, "
+                         "or start a new run in another directory");
   return *given;
 }
 
@@ -78,7 +82,8 @@ ResumedRun resume_from_checkpoint(const std::filesystem::path& path, const casef
                                     saved.loop.counters.count("forces_are_current") &&
                                         saved.loop.counters.at("forces_are_current") != 0);
   if (has_gas)
-    resumed.simulation->restore_gas(io::read_gas_checkpoint(file.root().open_group("checkpoint"), gas_grid_from(config)));
+    resumed.simulation->restore_gas(
+        io::read_gas_checkpoint(file.root().open_group("checkpoint"), gas_grid_from(config)));
   if (has_gas && saved.is_compact) resumed.simulation->refresh_particle_forcing();
   if (resumed.simulation->has_bubble_tracker())
     resumed.simulation->restore_bubble_tracks(io::read_bubble_checkpoint(file.root().open_group("checkpoint")));

@@ -36,10 +36,10 @@ struct RunContext {
   std::unique_ptr<Simulation> simulation;
   io::TimeLoopState loop;
   RunLogs logs;
-  std::unique_ptr<analyse::EruptionMonitor> eruptions;   // with [eruptions] on_the_fly and gas frames
+  std::unique_ptr<analyse::EruptionMonitor> eruptions;  // with [eruptions] on_the_fly and gas frames
   std::unique_ptr<RunJournal> journal;
   std::unique_ptr<ProgressReport> progress;
-  std::int64_t start_loop_steps = 0;   // loop steps done when this start of the run began
+  std::int64_t start_loop_steps = 0;  // loop steps done when this start of the run began
 
   std::filesystem::path checkpoint_path() const { return out / "checkpoint.h5"; }
   // Time-loop steps done: gas steps of the coupled model, DEM steps of the particle-only one.

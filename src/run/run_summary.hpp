@@ -17,9 +17,9 @@ struct PhaseSeconds {
 };
 
 struct RunEnd {
-  const char* status;            // finished, paused or stopped
+  const char* status;  // finished, paused or stopped
   bool ended_by_eruptions;
-  std::int64_t session_steps;    // loop steps of this start
+  std::int64_t session_steps;  // loop steps of this start
   double wall_seconds;
   double output_seconds;
 };

@@ -62,7 +62,7 @@ Simulation::Simulation(const casefile::CaseConfig& config, dem::Particles partic
   const std::array<bool, 3> periodic = {config.boundaries.is_periodic(Axis::x), config.boundaries.is_periodic(Axis::y),
                                         config.boundaries.is_periodic(Axis::z)};
   m_tracers = std::make_unique<scalar::TracerTransport>(grid, periodic, config.tracer_settings, std::move(names),
-                                                         std::move(diffusivities));
+                                                        std::move(diffusivities));
   m_tracers->initialise(m_coupled->gas().state().void_density, initial);
 }
 

@@ -31,7 +31,7 @@ struct LoopStepReport {
   std::optional<diagnostics::BubbleFrame> bubbles;
   std::optional<CoupledStepReport> coupled;
   std::optional<scalar::TracerStepReport> tracers;
-  double tracer_seconds = 0.0;   // wall time of the tracer step
+  double tracer_seconds = 0.0;  // wall time of the tracer step
 };
 
 class Simulation {
@@ -52,7 +52,9 @@ class Simulation {
   // Bubble tracking: cfd-dem cases with bubbles.interval > 0.
   bool has_bubble_tracker() const { return m_bubble_tracker != nullptr; }
   const diagnostics::BubbleTracker& bubble_tracker() const { return *m_bubble_tracker; }
-  void restore_bubble_tracks(std::vector<diagnostics::BubbleTrack> tracks) { m_bubble_tracker->restore(std::move(tracks)); }
+  void restore_bubble_tracks(std::vector<diagnostics::BubbleTrack> tracks) {
+    m_bubble_tracker->restore(std::move(tracks));
+  }
   dem::DemSolver& dem() { return m_coupled ? m_coupled->dem() : *m_dem_only; }
   const dem::DemSolver& dem() const { return m_coupled ? m_coupled->dem() : *m_dem_only; }
   // The gas solver; only when has_gas().
@@ -76,8 +78,8 @@ class Simulation {
   std::unique_ptr<diagnostics::TimeAverages> m_averages;
   std::unique_ptr<diagnostics::BubbleTracker> m_bubble_tracker;
   double m_bubble_interval = 0.0, m_bubble_threshold = 0.8;
-  std::vector<std::vector<scalar::TracerInjection>> m_injections;   // per tracer
-  std::vector<FaceVector> m_inflow_mass_fraction;                   // per tracer, rewritten every step
+  std::vector<std::vector<scalar::TracerInjection>> m_injections;  // per tracer
+  std::vector<FaceVector> m_inflow_mass_fraction;                  // per tracer, rewritten every step
   double m_step_length = 0.0;
 };
 

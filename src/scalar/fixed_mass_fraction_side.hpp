@@ -18,9 +18,9 @@
 namespace freeboard::scalar {
 
 struct FixedMassFractionSide {
-  Axis axis = Axis::x;        // normal of the side
-  bool is_high_side = false;  // the side at the upper end of `axis` (false: the lower end)
-  double mass_fraction = 0.0; // c_w [-]
+  Axis axis = Axis::x;         // normal of the side
+  bool is_high_side = false;   // the side at the upper end of `axis` (false: the lower end)
+  double mass_fraction = 0.0;  // c_w [-]
   friend bool operator==(const FixedMassFractionSide&, const FixedMassFractionSide&) = default;
 };
 

@@ -39,9 +39,9 @@ SubStepPlan plan_sub_steps(const TracerTopology& topology, const FaceVector& mas
   const double courant_per_second = largest_outflow_rate(topology, mass_flux, start_density, end_density);
   const bool explicit_diffusion = settings.integrator != TracerIntegrator::imex;
   const double diffusion_per_second =
-      explicit_diffusion
-          ? largest_diffusivity * largest_diffusion_number_per_diffusivity(topology, start_density, end_density, fixed_sides)
-          : 0.0;
+      explicit_diffusion ? largest_diffusivity * largest_diffusion_number_per_diffusivity(topology, start_density,
+                                                                                          end_density, fixed_sides)
+                         : 0.0;
   // Courant and diffusion numbers are proportional to h, so the bound fixes N directly.
   const double demand =
       time_step * (courant_per_second / settings.courant_limit + diffusion_per_second / settings.diffusion_limit);

@@ -21,7 +21,8 @@ SundialsContext::~SundialsContext() { SUNContext_Free(&m_context); }
 
 SerialVector::SerialVector(long length, const SundialsContext& context)
     : m_vector(N_VNew_Serial(sunindextype(length), context.get())) {
-  FREEBOARD_CHECK(m_vector != nullptr, SolverError, "tracer integrator: SUNDIALS N_VNew_Serial(" << length << ") failed");
+  FREEBOARD_CHECK(m_vector != nullptr, SolverError,
+                  "tracer integrator: SUNDIALS N_VNew_Serial(" << length << ") failed");
 }
 
 SerialVector::~SerialVector() { N_VDestroy(m_vector); }
@@ -32,10 +33,8 @@ ArkodeMemory::ArkodeMemory(void* memory, Module module, const char* create_funct
 }
 
 ArkodeMemory::~ArkodeMemory() {
-  if (m_module == Module::erk_step)
-    ERKStepFree(&m_memory);
-  else
-    ARKStepFree(&m_memory);
+  if (m_module == Module::erk_step) ERKStepFree(&m_memory);
+  else ARKStepFree(&m_memory);
 }
 
 }  // namespace freeboard::scalar

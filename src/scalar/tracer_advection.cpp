@@ -36,14 +36,10 @@ BoundaryFlow add_advection_rate(const TracerTopology& topology, TvdLimiter limit
         // Plain upwind: the inflow value (held in the ghost) or the outgoing interior value.
         const double tracer_flow = flux * face_value;
         const bool low_side = face[index(axis)] == 0;
-        if (low_side == positive)
-          boundary.inflow += std::fabs(tracer_flow);
-        else
-          boundary.outflow += std::fabs(tracer_flow);
-        if (low_side)
-          rate(above) += tracer_flow * inverse_volume;
-        else
-          rate(below) -= tracer_flow * inverse_volume;
+        if (low_side == positive) boundary.inflow += std::fabs(tracer_flow);
+        else boundary.outflow += std::fabs(tracer_flow);
+        if (low_side) rate(above) += tracer_flow * inverse_volume;
+        else rate(below) -= tracer_flow * inverse_volume;
         return;
       }
       const Index3& downwind = positive ? above : below;

@@ -11,11 +11,11 @@
 namespace freeboard::scalar {
 
 struct TracerCheckpoint {
-  std::vector<double> carrier_density;              // m [kg/m^3], one per interior cell
-  std::vector<std::vector<double>> mass_fraction;   // c [-], per tracer, one per interior cell
-  std::vector<double> injected;                     // cumulative tracer mass in through the boundary [kg]
-  std::vector<double> outflow;                      // cumulative tracer mass out [kg]
-  double time = 0.0;                                // [s]
+  std::vector<double> carrier_density;             // m [kg/m^3], one per interior cell
+  std::vector<std::vector<double>> mass_fraction;  // c [-], per tracer, one per interior cell
+  std::vector<double> injected;                    // cumulative tracer mass in through the boundary [kg]
+  std::vector<double> outflow;                     // cumulative tracer mass out [kg]
+  double time = 0.0;                               // [s]
   long n_steps = 0;
 };
 

@@ -60,8 +60,8 @@ double largest_diffusion_number_per_diffusivity(const TracerTopology& topology, 
   for (Axis axis : all_axes) {
     const double spacing = grid.spacing_along(axis);
     for_each_diffusive_face(topology, axis, [&](const Index3& below, const Index3& above) {
-      const double face_density = 0.5 * std::max(start_density(below) + start_density(above),
-                                                 end_density(below) + end_density(above));
+      const double face_density =
+          0.5 * std::max(start_density(below) + start_density(above), end_density(below) + end_density(above));
       conductance(below) += face_density / (spacing * spacing);
       conductance(above) += face_density / (spacing * spacing);
     });

@@ -7,13 +7,14 @@ namespace freeboard::scalar {
 
 void fill_inflow_mass_fraction(const StaggeredGrid& grid, const std::vector<TracerInjection>& injections, double time,
                                FaceVector& inflow_mass_fraction) {
-  for (const Axis axis : all_axes) std::fill(inflow_mass_fraction[axis].values.begin(), inflow_mass_fraction[axis].values.end(), 0.0);
+  for (const Axis axis : all_axes)
+    std::fill(inflow_mass_fraction[axis].values.begin(), inflow_mass_fraction[axis].values.end(), 0.0);
   for (const TracerInjection& injection : injections) {
     if (!(time >= injection.start_time && time < injection.stop_time)) continue;
     const Axis normal = injection.axis;
     FaceField& faces = inflow_mass_fraction[normal];
     Index3 first = {0, 0, 0};
-    Index3 last = grid.n_cells;   // exclusive, along the tangential axes
+    Index3 last = grid.n_cells;  // exclusive, along the tangential axes
     first[index(normal)] = injection.is_high_side ? grid.cells_along(normal) : 0;
     last[index(normal)] = first[index(normal)] + 1;
     for (int k = first[2]; k < last[2]; ++k)

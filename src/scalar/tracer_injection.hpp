@@ -16,13 +16,13 @@
 namespace freeboard::scalar {
 
 struct TracerInjection {
-  Axis axis = Axis::y;        // normal of the side
-  bool is_high_side = false;  // the side at the upper end of `axis` (false: the lower end)
-  Vec3 from;                  // lower corner of the patch [m]; the component along `axis` is ignored
-  Vec3 to;                    // upper corner [m]
-  double mass_fraction = 1.0; // c_b [-]
-  double start_time = 0.0;    // [s]
-  double stop_time = 1e4;     // [s]
+  Axis axis = Axis::y;         // normal of the side
+  bool is_high_side = false;   // the side at the upper end of `axis` (false: the lower end)
+  Vec3 from;                   // lower corner of the patch [m]; the component along `axis` is ignored
+  Vec3 to;                     // upper corner [m]
+  double mass_fraction = 1.0;  // c_b [-]
+  double start_time = 0.0;     // [s]
+  double stop_time = 1e4;      // [s]
   friend bool operator==(const TracerInjection&, const TracerInjection&) = default;
 };
 

@@ -22,16 +22,18 @@ TracerStepIntegrator::TracerStepIntegrator(const TracerSettings& settings, Trace
     : m_settings(settings), m_rates(rates), m_state(rates.layout().size(), m_context) {
   N_VConst(0.0, m_state.get());
   if (settings.integrator == TracerIntegrator::imex) {
-    m_memory = std::make_unique<ArkodeMemory>(ARKStepCreate(explicit_rhs, implicit_rhs, 0.0, m_state.get(), m_context.get()),
-                                              ArkodeMemory::Module::ark_step, "ARKStepCreate");
+    m_memory =
+        std::make_unique<ArkodeMemory>(ARKStepCreate(explicit_rhs, implicit_rhs, 0.0, m_state.get(), m_context.get()),
+                                       ArkodeMemory::Module::ark_step, "ARKStepCreate");
     void* memory = m_memory->get();
     check_sundials(ARKStepSetUserData(memory, this), "ARKStepSetUserData");
     check_sundials(ARKStepSetTableNum(memory, ARKODE_ARK324L2SA_DIRK_4_2_3, ARKODE_ARK324L2SA_ERK_4_2_3),
                    "ARKStepSetTableNum");
     check_sundials(ARKStepSStolerances(memory, settings.imex_relative_tolerance, settings.imex_absolute_tolerance),
                    "ARKStepSStolerances");
-    m_linear_solver = std::make_unique<LinearSolver>(
-        SUNLinSol_SPGMR(m_state.get(), SUN_PREC_NONE, settings.krylov_max_dimension, m_context.get()), "SUNLinSol_SPGMR");
+    m_linear_solver = std::make_unique<LinearSolver>(SUNLinSol_SPGMR(m_state.get(), SUN_PREC_NONE,
+                                                                     settings.krylov_max_dimension, m_context.get()),
+                                                     "SUNLinSol_SPGMR");
     check_sundials(ARKStepSetLinearSolver(memory, m_linear_solver->get(), nullptr), "ARKStepSetLinearSolver");
     check_sundials(ARKStepSetJacTimes(memory, nullptr, jacobian_times), "ARKStepSetJacTimes");
     // Diffusion is affine in q (one Newton iteration solves it); its Jacobian changes in time with m.
@@ -144,7 +146,7 @@ IntegratorStatistics TracerStepIntegrator::advance(std::vector<double>& state, i
     for (long entry = 0; entry < m_rates.layout().size(); ++entry)
       FREEBOARD_CHECK(std::isfinite(values[entry]), SolverError,
                       "tracer integrator: non-finite tracer state at entry " << entry << " after sub-step " << step + 1
-                                                                               << " at tau = " << reached << " s");
+                                                                             << " at tau = " << reached << " s");
     m_rates.mass_fraction_range(reached, values, statistics.smallest_mass_fraction, statistics.largest_mass_fraction);
   }
 

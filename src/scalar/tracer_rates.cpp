@@ -9,9 +9,14 @@
 namespace freeboard::scalar {
 
 TracerRates::TracerRates(const TracerTopology& topology, TvdLimiter limiter, std::vector<double> diffusivities)
-    : m_topology(topology), m_limiter(limiter), m_diffusivities(std::move(diffusivities)),
-      m_fixed_sides(m_diffusivities.size()), m_layout{topology.grid.n_cells_total(), int(m_diffusivities.size())}, m_density(topology.grid, 0.0),
-      m_mass_fraction(topology.grid, 0.0), m_rate(topology.grid, 0.0) {}
+    : m_topology(topology),
+      m_limiter(limiter),
+      m_diffusivities(std::move(diffusivities)),
+      m_fixed_sides(m_diffusivities.size()),
+      m_layout{topology.grid.n_cells_total(), int(m_diffusivities.size())},
+      m_density(topology.grid, 0.0),
+      m_mass_fraction(topology.grid, 0.0),
+      m_rate(topology.grid, 0.0) {}
 
 void TracerRates::load_density(double tau) {
   carrier_density_at(*m_inputs.start_density, *m_inputs.density_rate, tau, m_density);
@@ -49,12 +54,14 @@ void TracerRates::add_rates(double tau, const double* state, double* rate, bool 
     load_mass_fraction(tracer, state);
     BoundaryFlow boundary;
     if (with_advection) {
-      fill_mass_fraction_ghosts(m_topology, *m_inputs.mass_flux, (*m_inputs.inflow_mass_fraction)[tracer], m_mass_fraction);
+      fill_mass_fraction_ghosts(m_topology, *m_inputs.mass_flux, (*m_inputs.inflow_mass_fraction)[tracer],
+                                m_mass_fraction);
       boundary = add_advection_rate(m_topology, m_limiter, *m_inputs.mass_flux, m_mass_fraction, m_rate);
     }
-    const double diffused_in = diffusion ? add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density,
-                                                              m_mass_fraction, m_fixed_sides[tracer], *diffusion, m_rate)
-                                         : 0.0;
+    const double diffused_in = diffusion
+                                   ? add_diffusion_rate(m_topology, m_diffusivities[tracer], m_density, m_mass_fraction,
+                                                        m_fixed_sides[tracer], *diffusion, m_rate)
+                                   : 0.0;
     store_rate(tracer, rate);
     // Without advection the diffused mass alone, so that its sign of zero is kept.
     rate[m_layout.injected_entry(tracer)] = with_advection ? boundary.inflow + diffused_in : diffused_in;

@@ -39,10 +39,10 @@ struct TracerStateLayout {
 
 // The inputs that stay fixed over one flow step.
 struct TracerStepInputs {
-  const FaceVector* mass_flux = nullptr;                       // F [kg/s]
+  const FaceVector* mass_flux = nullptr;                          // F [kg/s]
   const std::vector<FaceVector>* inflow_mass_fraction = nullptr;  // c_b per tracer [-]
-  const CellField* start_density = nullptr;                    // m^n [kg/m^3]
-  const CellField* density_rate = nullptr;                     // dm/dt [kg/(m^3 s)]
+  const CellField* start_density = nullptr;                       // m^n [kg/m^3]
+  const CellField* density_rate = nullptr;                        // dm/dt [kg/(m^3 s)]
 };
 
 class TracerRates {
@@ -52,7 +52,9 @@ class TracerRates {
   const TracerStateLayout& layout() const { return m_layout; }
   void set_step(const TracerStepInputs& inputs) { m_inputs = inputs; }
   // The sides on which `tracer` has a fixed mass fraction for diffusion (none by default).
-  void set_fixed_sides(int tracer, std::vector<FixedMassFractionSide> sides) { m_fixed_sides.at(tracer) = std::move(sides); }
+  void set_fixed_sides(int tracer, std::vector<FixedMassFractionSide> sides) {
+    m_fixed_sides.at(tracer) = std::move(sides);
+  }
 
   // Advective rate and boundary flows at tau [s] after the start of the step.
   void advection(double tau, const double* state, double* rate);

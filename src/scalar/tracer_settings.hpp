@@ -17,20 +17,20 @@
 namespace freeboard::scalar {
 
 enum class TracerIntegrator {
-  ssp_rk3,   // Shu-Osher SSP-RK3, explicit advection and diffusion, bounded
-  heun,      // Heun (SSP-RK2, ARKODE_HEUN_EULER_2_1_2's coefficients), explicit, bounded
-  imex       // ARK324L2SA: explicit advection, implicit diffusion (SPGMR); bounded only to solver tolerance
+  ssp_rk3,  // Shu-Osher SSP-RK3, explicit advection and diffusion, bounded
+  heun,     // Heun (SSP-RK2, ARKODE_HEUN_EULER_2_1_2's coefficients), explicit, bounded
+  imex      // ARK324L2SA: explicit advection, implicit diffusion (SPGMR); bounded only to solver tolerance
 };
 
 struct TracerSettings {
   TracerIntegrator integrator = TracerIntegrator::ssp_rk3;
   TvdLimiter limiter = TvdLimiter::van_leer;
-  double courant_limit = 0.5;        // largest advective Courant number of a sub-step [-]
-  double diffusion_limit = 0.5;      // largest explicit diffusion number of a sub-step [-], half the FE bound
-  int max_sub_steps = 100000;        // more sub-steps in one flow step is treated as a solver failure
-  double imex_relative_tolerance = 1e-10;   // Newton / Krylov tolerance of the implicit stages [-]
-  double imex_absolute_tolerance = 1e-14;   // same, absolute, in tracer density m c [kg/m^3]
-  int krylov_max_dimension = 50;     // SPGMR subspace size before a restart
+  double courant_limit = 0.5;              // largest advective Courant number of a sub-step [-]
+  double diffusion_limit = 0.5;            // largest explicit diffusion number of a sub-step [-], half the FE bound
+  int max_sub_steps = 100000;              // more sub-steps in one flow step is treated as a solver failure
+  double imex_relative_tolerance = 1e-10;  // Newton / Krylov tolerance of the implicit stages [-]
+  double imex_absolute_tolerance = 1e-14;  // same, absolute, in tracer density m c [kg/m^3]
+  int krylov_max_dimension = 50;           // SPGMR subspace size before a restart
   friend bool operator==(const TracerSettings&, const TracerSettings&) = default;
 };
 

@@ -36,10 +36,14 @@ std::string cell_name(const Index3& cell) {
 
 }  // namespace
 
-TracerTransport::TracerTransport(const StaggeredGrid& grid, std::array<bool, 3> periodic, const TracerSettings& settings,
-                                 std::vector<std::string> names, std::vector<double> diffusivities)
-    : m_topology{grid, periodic}, m_settings(settings), m_names(std::move(names)),
-      m_diffusivities(std::move(diffusivities)), m_carrier_density(grid, 0.0) {
+TracerTransport::TracerTransport(const StaggeredGrid& grid, std::array<bool, 3> periodic,
+                                 const TracerSettings& settings, std::vector<std::string> names,
+                                 std::vector<double> diffusivities)
+    : m_topology{grid, periodic},
+      m_settings(settings),
+      m_names(std::move(names)),
+      m_diffusivities(std::move(diffusivities)),
+      m_carrier_density(grid, 0.0) {
   FREEBOARD_CHECK(!m_names.empty(), CaseError, "tracer: at least one tracer name is needed");
   FREEBOARD_CHECK(m_names.size() == m_diffusivities.size(), CaseError,
                   "tracer: " << m_names.size() << " names but " << m_diffusivities.size() << " diffusivities");
@@ -87,7 +91,8 @@ void TracerTransport::fix_mass_fraction_on_side(int tracer, const FixedMassFract
                              << " side, but that axis is periodic");
   FREEBOARD_CHECK(side.mass_fraction >= 0.0 && side.mass_fraction <= 1.0, CaseError,
                   "tracer '" << m_names[tracer] << "': fixed mass fraction " << side.mass_fraction << " on the "
-                             << (side.is_high_side ? "high " : "low ") << name(side.axis) << " side, must be in [0, 1]");
+                             << (side.is_high_side ? "high " : "low ") << name(side.axis)
+                             << " side, must be in [0, 1]");
   std::vector<FixedMassFractionSide>& sides = m_fixed_sides[tracer];
   std::erase_if(sides, [&](const FixedMassFractionSide& held) { return is_same_side(held, side); });
   sides.push_back(side);
@@ -126,7 +131,8 @@ void TracerTransport::initialise(const CellField& void_density, const std::vecto
   m_n_steps = 0;
 }
 
-void TracerTransport::check_step_inputs(double time_step, const FaceVector& mass_flux, const CellField& new_void_density,
+void TracerTransport::check_step_inputs(double time_step, const FaceVector& mass_flux,
+                                        const CellField& new_void_density,
                                         const std::vector<FaceVector>& inflow_mass_fraction) const {
   const StaggeredGrid& grid = m_topology.grid;
   FREEBOARD_CHECK(std::isfinite(time_step) && time_step > 0.0, SolverError,
@@ -145,8 +151,8 @@ void TracerTransport::check_step_inputs(double time_step, const FaceVector& mass
     m_topology.for_each_face(axis, [&](const Index3& face) {
       const double flux = mass_flux[axis](face);
       FREEBOARD_CHECK(std::isfinite(flux), SolverError,
-                      "tracer step " << m_n_steps + 1 << ": mass flux " << flux << " kg/s on " << name(axis)
-                                     << " face " << cell_name(face));
+                      "tracer step " << m_n_steps + 1 << ": mass flux " << flux << " kg/s on " << name(axis) << " face "
+                                     << cell_name(face));
       if (!m_topology.is_boundary_face(axis, face)) return;
       for (int tracer = 0; tracer < n_tracers(); ++tracer) {
         const double inflow = inflow_mass_fraction[tracer][axis](face);
@@ -230,7 +236,8 @@ TracerStepReport TracerTransport::step(double time_step, const FaceVector& mass_
 TracerBudget TracerTransport::budget(int tracer) const {
   TracerBudget budget;
   const CellField& fraction = m_mass_fraction.at(tracer);
-  for_each_interior(fraction.layout, [&](const Index3& cell) { budget.in_domain += m_carrier_density(cell) * fraction(cell); });
+  for_each_interior(fraction.layout,
+                    [&](const Index3& cell) { budget.in_domain += m_carrier_density(cell) * fraction(cell); });
   budget.in_domain *= m_topology.grid.cell_volume();
   budget.injected = m_injected[tracer];
   budget.outflow = m_outflow[tracer];
@@ -245,7 +252,8 @@ TracerCheckpoint TracerTransport::checkpoint() const {
   for_each_interior(m_carrier_density.layout, [&](const Index3& cell) {
     const long at = m_topology.linear_index(cell);
     checkpoint.carrier_density[at] = m_carrier_density(cell);
-    for (int tracer = 0; tracer < n_tracers(); ++tracer) checkpoint.mass_fraction[tracer][at] = m_mass_fraction[tracer](cell);
+    for (int tracer = 0; tracer < n_tracers(); ++tracer)
+      checkpoint.mass_fraction[tracer][at] = m_mass_fraction[tracer](cell);
   });
   checkpoint.injected = m_injected;
   checkpoint.outflow = m_outflow;
@@ -268,7 +276,8 @@ void TracerTransport::restore(const TracerCheckpoint& checkpoint) {
   for_each_interior(m_carrier_density.layout, [&](const Index3& cell) {
     const long at = m_topology.linear_index(cell);
     m_carrier_density(cell) = checkpoint.carrier_density[at];
-    for (int tracer = 0; tracer < n_tracers(); ++tracer) m_mass_fraction[tracer](cell) = checkpoint.mass_fraction[tracer][at];
+    for (int tracer = 0; tracer < n_tracers(); ++tracer)
+      m_mass_fraction[tracer](cell) = checkpoint.mass_fraction[tracer][at];
   });
   m_injected = checkpoint.injected;
   m_outflow = checkpoint.outflow;

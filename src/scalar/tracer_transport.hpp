@@ -30,9 +30,9 @@ class TracerStepIntegrator;
 
 // Tracer mass bookkeeping [kg]: in_domain = initial + injected - outflow.
 struct TracerBudget {
-  double in_domain = 0.0;   // sum m c V
-  double injected = 0.0;    // cumulative, through inflow faces and (signed) by diffusion through fixed sides
-  double outflow = 0.0;     // cumulative, through outflow faces
+  double in_domain = 0.0;  // sum m c V
+  double injected = 0.0;   // cumulative, through inflow faces and (signed) by diffusion through fixed sides
+  double outflow = 0.0;    // cumulative, through outflow faces
 };
 
 class TracerTransport {

@@ -115,7 +115,8 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   CHECK_FALSE(std::filesystem::exists(stopped / "eruptions.csv"));
   // The resume takes the case with the analysis on, as `run CASE --resume DIR` would check it.
   const auto checkpoint = stopped / "checkpoint.h5";
-  const casefile::CaseConfig resumed_case = run::case_to_resume(checkpoint, run::read_checkpoint_origin(checkpoint), &config);
+  const casefile::CaseConfig resumed_case =
+      run::case_to_resume(checkpoint, run::read_checkpoint_origin(checkpoint), &config);
   REQUIRE(resumed_case.eruptions.on_the_fly);
   run::RunOptions resumed = options_for(stopped);
   resumed.resume = true;
@@ -146,7 +147,7 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   run::RunOptions again = options_for(early);
   again.resume = true;
   REQUIRE(run::run_case(stop_early, again) == 0);
-  CHECK(checkpoint_time(early / "checkpoint.h5") == stop_time);   // not one step more
+  CHECK(checkpoint_time(early / "checkpoint.h5") == stop_time);  // not one step more
   CHECK(contents(early / "eruptions.csv") == early_table);
   std::filesystem::remove_all(base);
 }

@@ -31,8 +31,9 @@ std::string case_text(double gas_frame_interval, double averages_start = 1e4, co
 [output]
 snapshot_interval = 0.0
 checkpoint_interval = 1.0
-gas_frame_interval = )" + std::to_string(gas_frame_interval) +
-         "\n[averages]\nstart_time = " + std::to_string(averages_start) + "\n[[tracer]]\nname = \"marker\"\ninitial_mass_fraction = 0.5\n";
+gas_frame_interval = )" +
+         std::to_string(gas_frame_interval) + "\n[averages]\nstart_time = " + std::to_string(averages_start) +
+         "\n[[tracer]]\nname = \"marker\"\ninitial_mass_fraction = 0.5\n";
 }
 
 double frame_time(const std::filesystem::path& path) {
@@ -86,7 +87,7 @@ TEST_CASE("gas frames come at every multiple of their interval, across a resume 
     const io::File file = io::File::open_read_only(path);
     CHECK_FALSE(file.root().has("particles"));
     CHECK(file.root().open_group("gas").has("tracer_marker"));
-    CHECK(file.root().open_group("gas").has("particle_velocity"));   // the dome's motion for the eruption analysis
+    CHECK(file.root().open_group("gas").has("particle_velocity"));  // the dome's motion for the eruption analysis
   }
   CHECK_FALSE(std::filesystem::exists(directory / io::gas_frame_file_name(std::int64_t(expected.size()))));
   std::filesystem::remove_all(directory);
@@ -95,7 +96,7 @@ TEST_CASE("gas frames come at every multiple of their interval, across a resume 
 TEST_CASE("a resume with a later averages.start_time averages afresh from it", "[regression][diagnostics]") {
   omp_set_num_threads(1);
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_resume_averages_test";
-  const run::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002));   // 3.3 ms into the first window
+  const run::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002));  // 3.3 ms into the first window
   // The command line's check: the later start time is accepted, a change to the physics is refused.
   const auto checkpoint = directory / "checkpoint.h5";
   const casefile::CaseConfig later = casefile::read_case_text(case_text(0.0, 0.008), "second.toml");
@@ -124,7 +125,8 @@ TEST_CASE("a resume with another neighbour skin goes on with the same particles 
   run_and_stop(straight, case_text(0.0), 0);
   // Stopped at 5.3 ms, resumed with twice the default skin (0.48 mm) to 12 ms.
   const run::RunOptions resume = run_and_stop(resumed, case_text(0.0));
-  const casefile::CaseConfig wider = casefile::read_case_text(case_text(0.0) + "[neighbour]\nskin = 4.8e-4\n", "wider.toml");
+  const casefile::CaseConfig wider =
+      casefile::read_case_text(case_text(0.0) + "[neighbour]\nskin = 4.8e-4\n", "wider.toml");
   REQUIRE(wider.neighbour.skin == 4.8e-4);
   REQUIRE(run::run_case(wider, resume) == 0);
 
@@ -143,7 +145,7 @@ TEST_CASE("a resume with another neighbour skin goes on with the same particles 
   CHECK(largest_difference < 1e-9);
   const io::File file = io::File::open_read_only(resumed / "final.h5");
   const std::string used = io::read_string_dataset(file.root().open_group("run"), "case_text");
-  CHECK(casefile::read_case_text(used, "final.h5").neighbour.skin == 4.8e-4);   // the wider list ran
+  CHECK(casefile::read_case_text(used, "final.h5").neighbour.skin == 4.8e-4);  // the wider list ran
   std::filesystem::remove_all(straight);
   std::filesystem::remove_all(resumed);
 }
@@ -154,7 +156,7 @@ TEST_CASE("a finished run taken to a later end time keeps the averages of the wi
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_finished_averages_test";
   const run::RunOptions run = run_and_stop(directory, case_text(0.0, 0.002), 0);
   const double first_window = sampled_time(directory / "averages.h5");
-  REQUIRE(first_window == Approx(0.010).margin(1.5e-4));   // 2-12 ms, give or take the step at 2 ms
+  REQUIRE(first_window == Approx(0.010).margin(1.5e-4));  // 2-12 ms, give or take the step at 2 ms
 
   REQUIRE(run::run_case(casefile::read_case_text(case_text(0.0, 0.002, "0.015"), "longer.toml"), run) == 0);
   const auto kept = directory / "averages-0.002-0.012s.h5";

@@ -28,7 +28,8 @@ std::string contents(const std::filesystem::path& path) {
   return text.str();
 }
 
-std::vector<double> averaged(const std::filesystem::path& path, const std::string& name, std::vector<std::size_t> shape) {
+std::vector<double> averaged(const std::filesystem::path& path, const std::string& name,
+                             std::vector<std::size_t> shape) {
   const io::File file = io::File::open_read_only(path);
   return io::read_shaped_dataset(file.root().open_group("averages"), name, shape);
 }
@@ -59,7 +60,8 @@ kind = "inflow"
   from = [0.0132, 0.0, 0.0]
   to = [0.0198, 0.0, 0.0096]
   superficial_velocity = 5.64
-)", "snapshot_analysis_test.toml");
+)",
+                                                               "snapshot_analysis_test.toml");
   run::RunOptions run;
   run.output_directory = directory;
   run.quiet = true;
@@ -76,14 +78,15 @@ kind = "inflow"
   std::string from_surface = contents(directory / "from-snapshots" / "bed_surface.csv");
   const std::size_t header_end = from_surface.find('\n') + 1;
   from_surface.erase(header_end, from_surface.find('\n', header_end) + 1 - header_end);
-  CHECK(std::count(run_bubbles.begin(), run_bubbles.end(), '\n') > 10);   // the jet's void, many frames
+  CHECK(std::count(run_bubbles.begin(), run_bubbles.end(), '\n') > 10);  // the jet's void, many frames
   CHECK(from_bubbles == run_bubbles);
   CHECK(from_surface == run_surface);
   CHECK(contents(directory / "from-snapshots" / "bubble_tracks.csv").find("\n0,") != std::string::npos);
 
   const std::vector<std::size_t> cells = {1, 17, 10}, vectors = {1, 17, 10, 3};
-  for (const auto& [name, shape] : {std::pair{"void_fraction", cells}, std::pair{"interstitial_velocity", vectors},
-                                    std::pair{"superficial_velocity", vectors}, std::pair{"particle_velocity", vectors}}) {
+  for (const auto& [name, shape] :
+       {std::pair{"void_fraction", cells}, std::pair{"interstitial_velocity", vectors},
+        std::pair{"superficial_velocity", vectors}, std::pair{"particle_velocity", vectors}}) {
     const std::vector<double> live = averaged(directory / "averages.h5", name, shape);
     const std::vector<double> from = averaged(directory / "from-snapshots" / "averages.h5", name, shape);
     REQUIRE(from.size() == live.size());

@@ -47,8 +47,9 @@ TEST_CASE("a resumed run's XDMF indexes are those written whole, a cut-off entry
   omp_set_num_threads(1);
   const auto directory = std::filesystem::temp_directory_path() / "freeboard_xdmf_resume_test";
   std::filesystem::remove_all(directory);
-  const std::string text = testing::slab_case_text({"0.004", 400, "0.02"}) +
-                           "[output]\nsnapshot_interval = 0.001\ncheckpoint_interval = 1.0\ngas_frame_interval = 0.001\n";
+  const std::string text =
+      testing::slab_case_text({"0.004", 400, "0.02"}) +
+      "[output]\nsnapshot_interval = 0.001\ncheckpoint_interval = 1.0\ngas_frame_interval = 0.001\n";
   const casefile::CaseConfig config = casefile::read_case_text(text, "slab.toml");
   run::RunOptions options;
   options.output_directory = directory;

@@ -36,7 +36,7 @@ inline flow::FlowSettings tight_settings() {
   settings.max_outer_iterations = 2000;
   settings.velocity_relaxation = 0.9;
   settings.pressure_relaxation = 0.9;
-  settings.cfl_limit = std::numeric_limits<double>::infinity();   // steady solves take huge steps
+  settings.cfl_limit = std::numeric_limits<double>::infinity();  // steady solves take huge steps
   // Huge steps remove the transient term that makes momentum diagonally dominant: factorise.
   settings.linear_solver = flow::LinearSolverKind::direct;
   return settings;

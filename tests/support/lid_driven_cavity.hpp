@@ -13,9 +13,9 @@
 
 namespace freeboard::testing {
 
-constexpr double lid_speed = 1.0;     // U [m/s]
-constexpr double cavity_size = 1.0;   // L [m]
-constexpr double cavity_density = 1.0;   // rho [kg/m^3]
+constexpr double lid_speed = 1.0;       // U [m/s]
+constexpr double cavity_size = 1.0;     // L [m]
+constexpr double cavity_density = 1.0;  // rho [kg/m^3]
 
 struct CavitySolution {
   StaggeredGrid grid;
@@ -48,7 +48,7 @@ inline CavitySolution solve_lid_driven_cavity(int n, double reynolds_number) {
   // each time (frozen: 436 instead of 307 iterations at Re = 400), which also balances every cell exactly.
   settings.freeze_pressure_matrix = false;
 
-  const double viscosity = cavity_density * lid_speed * cavity_size / reynolds_number;   // mu = rho U L / Re
+  const double viscosity = cavity_density * lid_speed * cavity_size / reynolds_number;  // mu = rho U L / Re
   flow::GasSolver solver(grid, incompressible_gas(viscosity, cavity_density), boundaries, settings, Vec3{});
   solver.initialise(uniform_cells(grid, 0.0), uniform_cells(grid, 1.0));
   const flow::FlowStepReport report = solver.step(1e12, uniform_cells(grid, 1.0), flow::InterphaseMomentum(grid));

@@ -11,9 +11,9 @@
 namespace freeboard::testing {
 
 struct SlabCase {
-  std::string end_time;      // [run] end_time, s, as the case writes it
-  int particles = 400;       // [particles] count
-  std::string fill_height;   // the top of the fill box, m, as the case writes it
+  std::string end_time;     // [run] end_time, s, as the case writes it
+  int particles = 400;      // [particles] count
+  std::string fill_height;  // the top of the fill box, m, as the case writes it
 };
 
 // The [run], [domain], [flow] and [particles] tables. A test appends its own tables after them; each
@@ -23,8 +23,8 @@ inline std::string slab_case_text(const SlabCase& slab) {
          "\ntime_step = 5e-6\n"
          "[domain]\nsize = [0.033, 0.06, 0.0096]\n"
          "[flow]\ncells = [10, 17, 1]\ntime_step = 1e-4\n"
-         "[particles]\ncount = " + std::to_string(slab.particles) +
-         "\nfill_box_max = [0.033, " + slab.fill_height + ", 0.0096]\n";
+         "[particles]\ncount = " +
+         std::to_string(slab.particles) + "\nfill_box_max = [0.033, " + slab.fill_height + ", 0.0096]\n";
 }
 
 }  // namespace freeboard::testing

@@ -14,9 +14,9 @@
 namespace freeboard::testing {
 
 struct LambOseen {
-  diagnostics::PlaneVector centre;   // [m]
-  double circulation = 0.0;          // Gamma [m^2/s]
-  double core_radius = 0.0;          // r_c [m]
+  diagnostics::PlaneVector centre;  // [m]
+  double circulation = 0.0;         // Gamma [m^2/s]
+  double core_radius = 0.0;         // r_c [m]
 
   // The velocity it induces at `point` [m/s].
   diagnostics::PlaneVector velocity_at(const diagnostics::PlaneVector& point) const {
@@ -24,7 +24,8 @@ struct LambOseen {
     const double r2 = dx * dx + dy * dy;
     if (r2 == 0.0) return {0.0, 0.0};
     // v_theta / r, finite as r -> 0.
-    const double angular = circulation / (2.0 * std::numbers::pi * r2) * (1.0 - std::exp(-r2 / (core_radius * core_radius)));
+    const double angular =
+        circulation / (2.0 * std::numbers::pi * r2) * (1.0 - std::exp(-r2 / (core_radius * core_radius)));
     return {-angular * dy, angular * dx};
   }
   // The circulation inside a circle of radius `radius` about the centre [m^2/s].

@@ -47,7 +47,8 @@ name = "jet"
   to = [0.0214, 0.0, 0.0096]
 )";
 
-int run_segment(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
+int run_segment(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume,
+                std::int64_t max_steps) {
   run::RunOptions options{out, 2, true, "compact_resume_test", resume, max_steps};
   return run::run_case(config, options);
 }
@@ -60,7 +61,8 @@ double mean_height(const dem::Particles& particles) {
 
 double kinetic_energy(const dem::Particles& particles) {
   double sum = 0.0;
-  for (std::size_t i = 0; i < particles.size(); ++i) sum += 0.5 * particles.mass[i] * dot(particles.velocity[i], particles.velocity[i]);
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    sum += 0.5 * particles.mass[i] * dot(particles.velocity[i], particles.velocity[i]);
   return sum;
 }
 
@@ -76,7 +78,7 @@ TEST_CASE("a run resumed from its compact checkpoint continues the same state", 
   std::filesystem::create_directories(base / "carried");
   io::write_compact_checkpoint(base / "half" / "checkpoint.h5", base / "carried" / "checkpoint.h5");
 
-  {   // the resumed solver holds the rounded particles, the exact gas and a recomputed forcing
+  {  // the resumed solver holds the rounded particles, the exact gas and a recomputed forcing
     const run::ResumedRun exact = run::resume_from_checkpoint(base / "half" / "checkpoint.h5", config);
     const run::ResumedRun carried = run::resume_from_checkpoint(base / "carried" / "checkpoint.h5", config);
     CHECK_FALSE(exact.is_from_compact_checkpoint);
@@ -91,9 +93,10 @@ TEST_CASE("a run resumed from its compact checkpoint continues the same state", 
         CHECK(b.velocity[i][axis] == double(float(a.velocity[i][axis])));
         CHECK(b.angular_velocity[i][axis] == double(float(a.angular_velocity[i][axis])));
       }
-    CHECK(b.n_history_levels == 0);   // Adams-Bashforth starts afresh, as at t = 0
+    CHECK(b.n_history_levels == 0);  // Adams-Bashforth starts afresh, as at t = 0
     CHECK_FALSE(carried.simulation->dem().forces_are_current());
-    CHECK(same_bytes(exact.simulation->gas().state().pressure.values, carried.simulation->gas().state().pressure.values));
+    CHECK(
+        same_bytes(exact.simulation->gas().state().pressure.values, carried.simulation->gas().state().pressure.values));
     CHECK(same_bytes(exact.simulation->gas().state().velocity[Axis::y].values,
                      carried.simulation->gas().state().velocity[Axis::y].values));
     // The forcing comes from the same gas at positions and velocities changed by at most 2^-24
@@ -105,19 +108,20 @@ TEST_CASE("a run resumed from its compact checkpoint continues the same state", 
       largest_coefficient = std::max(largest_coefficient, std::abs(a.forcing.coefficient[i]));
       largest_difference = std::max(largest_difference, std::abs(a.forcing.coefficient[i] - b.forcing.coefficient[i]));
       for (int axis = 0; axis < 3; ++axis)
-        CHECK(std::abs(a.forcing.velocity[i][axis] - b.forcing.velocity[i][axis]) <= 1e-5 * (1.0 + std::abs(a.forcing.velocity[i][axis])));
+        CHECK(std::abs(a.forcing.velocity[i][axis] - b.forcing.velocity[i][axis]) <=
+              1e-5 * (1.0 + std::abs(a.forcing.velocity[i][axis])));
     }
     CHECK(largest_coefficient > 0.0);
     CHECK(largest_difference <= 1e-5 * largest_coefficient);
   }
 
-  {   // it runs to the end beside the uninterrupted run, numbering its outputs on
+  {  // it runs to the end beside the uninterrupted run, numbering its outputs on
     REQUIRE(run_segment(config, base / "carried", true, 0) == 0);
     const io::DemCheckpoint whole = io::read_dem_checkpoint_file(base / "whole" / "checkpoint.h5");
     const io::DemCheckpoint carried = io::read_dem_checkpoint_file(base / "carried" / "checkpoint.h5");
     CHECK(carried.loop.step == whole.loop.step);
     CHECK(carried.loop.counters.at("gas_frames") == whole.loop.counters.at("gas_frames"));
-    CHECK(carried.loop.counters.at("first_gas_frame") == 11);   // frames 0..10, to t = 10 ms, stayed behind
+    CHECK(carried.loop.counters.at("first_gas_frame") == 11);  // frames 0..10, to t = 10 ms, stayed behind
     // The two runs are the same bed 10 ms after the perturbation of the resume (floats and a
     // first-order start of the integrator): measured, the mean heights differ by 0.02 um and the
     // kinetic energies by 4e-5. Resetting the tangential springs instead of keeping them gave 0.26 um
@@ -126,12 +130,13 @@ TEST_CASE("a run resumed from its compact checkpoint continues the same state", 
     const double height_difference = std::abs(mean_height(carried.particles) - mean_height(whole.particles));
     const double energy_whole = kinetic_energy(whole.particles);
     UNSCOPED_INFO("mean height difference " << height_difference << " m, kinetic energy " << energy_whole << " J vs "
-                                             << kinetic_energy(carried.particles) << " J");
+                                            << kinetic_energy(carried.particles) << " J");
     CHECK(height_difference < 0.1e-6);
     CHECK(std::abs(kinetic_energy(carried.particles) - energy_whole) < 1e-3 * energy_whole);
 
     // The analyses of the carried directory start at its first frame and first snapshot.
-    const analyse::SnapshotSeries frames = analyse::read_snapshot_series(base / "carried", "test", analyse::SeriesSource::gas_frames_if_any);
+    const analyse::SnapshotSeries frames =
+        analyse::read_snapshot_series(base / "carried", "test", analyse::SeriesSource::gas_frames_if_any);
     REQUIRE(frames.is_gas_frames);
     CHECK(frames.paths.front().filename() == io::gas_frame_file_name(11));
     CHECK(frames.paths.back().filename() == io::gas_frame_file_name(20));

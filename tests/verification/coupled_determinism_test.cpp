@@ -43,7 +43,8 @@ Outcome run_jetted_box() {
   solver.initialise(flow::hydrostatic_pressure(grid, gas, boundaries, dem_settings.gravity, 101325.0));
   for (int step = 0; step < 20; ++step) solver.step();
   double largest_speed = 0.0;
-  for (const Vec3& velocity : solver.dem().particles().velocity) largest_speed = std::max(largest_speed, norm(velocity));
+  for (const Vec3& velocity : solver.dem().particles().velocity)
+    largest_speed = std::max(largest_speed, norm(velocity));
   return {solver.dem().particles().position, solver.gas().state().pressure.values, largest_speed};
 }
 
@@ -56,5 +57,5 @@ TEST_CASE("two coupled runs on two threads are bitwise identical", "[coupling][v
   CHECK(first.positions == second.positions);
   CHECK(first.pressure == second.pressure);
   // The jet and the settling have set the particles moving: the comparison is not of a resting bed.
-  CHECK(first.largest_speed > 0.005);   // free fall alone would give g t = 0.02 m/s after 2 ms
+  CHECK(first.largest_speed > 0.005);  // free fall alone would give g t = 0.02 m/s after 2 ms
 }

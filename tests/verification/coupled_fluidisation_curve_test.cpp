@@ -50,8 +50,8 @@ dem::DemSettings column_settings() {
 }
 
 dem::Particles settled_bed() {
-  const auto centres = dem::fill_positions({Vec3{}, {{width, 0.1, depth}}}, n_particles, diameter, 0.05,
-                                           dem::FillPattern::random, 3);
+  const auto centres =
+      dem::fill_positions({Vec3{}, {{width, 0.1, depth}}}, n_particles, diameter, 0.05, dem::FillPattern::random, 3);
   dem::Particles particles;
   for (std::size_t i = 0; i < centres.size(); ++i)
     particles.add(dem::ParticleId(i), 0, 0.5 * diameter, dem::sphere_mass(0.5 * diameter, solid_density), centres[i]);
@@ -102,9 +102,10 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
   // over this profile (the kernel smooths the surface over about three cells).
   std::vector<double> row_void_fraction(n_rows, 0.0);
   for (int j = 0; j < n_rows; ++j)
-    for (int i = 0; i < n_columns; ++i) row_void_fraction[j] += solver.gas().state().void_fraction({i, j, 0}) / n_columns;
+    for (int i = 0; i < n_columns; ++i)
+      row_void_fraction[j] += solver.gas().state().void_fraction({i, j, 0}) / n_columns;
 
-  const int upper_row = 25;   // 90 mm: above the bed at every velocity
+  const int upper_row = 25;  // 90 mm: above the bed at every velocity
   // drops: between the bottom cell centre (dy/2 above the distributor) and row 25; inflow_drops: the
   // same with the bottom pressure extrapolated linearly from rows 0 and 1 to the inflow face, as a
   // manometer below the distributor would read it (the gas force on the particles in the bottom half
@@ -127,9 +128,9 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
         density += state.density({i, upper_row, 0}) / n_columns;
       }
       sum += lower - upper - density * 9.81 * upper_row * grid.spacing_along(Axis::y);
-      inflow_sum += lower + 0.5 * (lower - second) - upper - density * 9.81 * (upper_row + 0.5) * grid.spacing_along(Axis::y);
+      inflow_sum +=
+          lower + 0.5 * (lower - second) - upper - density * 9.81 * (upper_row + 0.5) * grid.spacing_along(Axis::y);
       ++samples;
-
     }
     drops.push_back(sum / samples);
     inflow_drops.push_back(inflow_sum / samples);
@@ -152,7 +153,8 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
     double drop = 0.0;
     for (double eps : row_void_fraction)
       drop += coupling::interphase_coefficient(coupling::DragLaw::beetstra, eps, u / eps, diameter, gas_density,
-                                               gas.viscosity) * u * grid.spacing_along(Axis::y) / (eps * eps);
+                                               gas.viscosity) *
+              u * grid.spacing_along(Axis::y) / (eps * eps);
     return drop;
   };
   double low = 0.01, high = 5.0;
@@ -162,8 +164,8 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
   }
   const double predicted_minimum = 0.5 * (low + high);
   INFO("bed solid fraction " << measures.solid_fraction << ", height " << measures.bed_height
-                              << " m; U_mf from the curve " << measured_minimum
-                  << " m/s, from the law " << predicted_minimum << " m/s");
+                             << " m; U_mf from the curve " << measured_minimum << " m/s, from the law "
+                             << predicted_minimum << " m/s");
   // The bound; measured 1.5 %.
   CHECK(measured_minimum == approx(predicted_minimum, 0.0, 0.10));
   // The packed levels are below the weight and rise with U.

@@ -57,7 +57,8 @@ initial_mass_fraction = 0.5
   stop_time = 0.0075
 )";
 
-int run_segment(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume, std::int64_t max_steps) {
+int run_segment(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume,
+                std::int64_t max_steps) {
   run::RunOptions options{out, 2, true, "coupled_restart_test", resume, max_steps};
   return run::run_case(config, options);
 }
@@ -100,7 +101,7 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
   CHECK(same_bytes(a.forcing.velocity, b.forcing.velocity));
   CHECK(same_bytes(a.forcing.force, b.forcing.force));
   REQUIRE(whole.contacts.size() == pieces.contacts.size());
-  CHECK(whole.contacts.size() > 10);   // particles touch: their springs are part of the comparison
+  CHECK(whole.contacts.size() > 10);  // particles touch: their springs are part of the comparison
   for (std::size_t k = 0; k < whole.contacts.size(); ++k) {
     CHECK(whole.contacts[k].first == pieces.contacts[k].first);
     CHECK(whole.contacts[k].second == pieces.contacts[k].second);
@@ -126,14 +127,17 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
     CHECK(same_bytes(gas_a.before_previous_velocity[axis].values, gas_b.before_previous_velocity[axis].values));
   }
   const std::vector<std::string> names = {"jet", "pulse"};
-  const scalar::TracerCheckpoint tracers_a = io::read_tracer_checkpoint(whole_file.root().open_group("checkpoint"), names);
-  const scalar::TracerCheckpoint tracers_b = io::read_tracer_checkpoint(pieces_file.root().open_group("checkpoint"), names);
+  const scalar::TracerCheckpoint tracers_a =
+      io::read_tracer_checkpoint(whole_file.root().open_group("checkpoint"), names);
+  const scalar::TracerCheckpoint tracers_b =
+      io::read_tracer_checkpoint(pieces_file.root().open_group("checkpoint"), names);
   CHECK(tracers_b.n_steps == 200);
   CHECK(same_bytes(tracers_a.carrier_density, tracers_b.carrier_density));
-  for (std::size_t k = 0; k < names.size(); ++k) CHECK(same_bytes(tracers_a.mass_fraction[k], tracers_b.mass_fraction[k]));
+  for (std::size_t k = 0; k < names.size(); ++k)
+    CHECK(same_bytes(tracers_a.mass_fraction[k], tracers_b.mass_fraction[k]));
   CHECK(same_bytes(tracers_a.injected, tracers_b.injected));
   CHECK(same_bytes(tracers_a.outflow, tracers_b.outflow));
-  CHECK(tracers_a.injected.at(0) > 0.0);   // the jet tracer came in: its transport is part of the comparison
+  CHECK(tracers_a.injected.at(0) > 0.0);  // the jet tracer came in: its transport is part of the comparison
 
   const diagnostics::TimeAverageSums sums_a = io::read_average_checkpoint(whole_file.root().open_group("checkpoint"));
   const diagnostics::TimeAverageSums sums_b = io::read_average_checkpoint(pieces_file.root().open_group("checkpoint"));

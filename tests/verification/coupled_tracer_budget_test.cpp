@@ -19,7 +19,8 @@
 
 using namespace freeboard;
 
-TEST_CASE("the tracer budget of a coupled run closes to round-off and stays bounded", "[coupling][verification][tracer]") {
+TEST_CASE("the tracer budget of a coupled run closes to round-off and stays bounded",
+          "[coupling][verification][tracer]") {
   omp_set_num_threads(2);
   const casefile::CaseConfig config = casefile::read_case_text(testing::slab_case_text({"0.04", 400, "0.02"}) + R"(
 [[tracer]]
@@ -30,7 +31,8 @@ name = "jet"
 [[tracer]]
 name = "washed_out"
 initial_mass_fraction = 0.5
-)", "coupled_tracer_budget_test.toml");
+)",
+                                                               "coupled_tracer_budget_test.toml");
   run::Simulation simulation(config, run::initial_particles(config));
   REQUIRE(simulation.has_tracers());
   const scalar::TracerTransport& tracers = simulation.tracers();

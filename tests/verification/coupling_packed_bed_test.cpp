@@ -37,8 +37,8 @@ dem::Particles lattice_bed() {
 }
 
 struct Measurement {
-  double measured_gradient;    // (p_lower - p_upper) / distance - rho g [Pa/m]
-  double predicted_gradient;   // beta U / eps^2 at the mean eps [Pa/m]
+  double measured_gradient;   // (p_lower - p_upper) / distance - rho g [Pa/m]
+  double predicted_gradient;  // beta U / eps^2 at the mean eps [Pa/m]
   double void_fraction;
 };
 
@@ -46,7 +46,8 @@ Measurement measure(coupling::DragLaw law, double superficial_velocity) {
   const StaggeredGrid grid = StaggeredGrid::box({6, 40, 1}, Vec3{{6 * 3.3e-3, 40 * 3.6e-3, 9.6e-3}});
   flow::BoundarySet boundaries;
   for (Axis axis : {Axis::x, Axis::z})
-    for (flow::Side side : {flow::Side::low, flow::Side::high}) boundaries.at(axis, side).slip = flow::WallSlip::free_slip;
+    for (flow::Side side : {flow::Side::low, flow::Side::high})
+      boundaries.at(axis, side).slip = flow::WallSlip::free_slip;
   flow::BoundaryCondition& inflow = boundaries.at(Axis::y, flow::Side::low);
   inflow.kind = flow::BoundaryKind::inflow;
   inflow.segments.push_back({Vec3{}, Vec3{{1.0, 0.0, 1.0}}, superficial_velocity, 0.0, 0.0});

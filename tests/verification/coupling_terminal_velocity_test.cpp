@@ -51,9 +51,10 @@ double simulated_terminal_velocity(coupling::DragLaw law, double& gas_density) {
   // A DEM box just wider than the particle: its neighbour cells then number thousands, not millions
   // (the particle is alone; the gas grid, 20 mm wide, is independent of the DEM box).
   settings.domain_size = {{1e-3, column_height, 1e-3}};
-  settings.time_step = 5e-5;   // no contacts: the step only has to resolve the drag time v_t/g = 0.2 s
+  settings.time_step = 5e-5;  // no contacts: the step only has to resolve the drag time v_t/g = 0.2 s
   dem::Particles particles;
-  particles.add(0, 0, 0.5 * diameter, dem::sphere_mass(0.5 * diameter, solid_density), {{0.5e-3, column_height - 0.1, 0.5e-3}});
+  particles.add(0, 0, 0.5 * diameter, dem::sphere_mass(0.5 * diameter, solid_density),
+                {{0.5e-3, column_height - 0.1, 0.5e-3}});
   particles.allocate_history();
   dem::DemSolver dem_solver(settings, std::move(particles));
 
@@ -73,7 +74,8 @@ double simulated_terminal_velocity(coupling::DragLaw law, double& gas_density) {
 TEST_CASE("a sphere settling in still gas reaches the drag law's terminal velocity", "[coupling][verification]") {
   // One particle: OpenMP's per-step fork and join would cost more than the step itself.
   omp_set_num_threads(1);
-  for (coupling::DragLaw law : {coupling::DragLaw::beetstra, coupling::DragLaw::gidaspow, coupling::DragLaw::di_felice}) {
+  for (coupling::DragLaw law :
+       {coupling::DragLaw::beetstra, coupling::DragLaw::gidaspow, coupling::DragLaw::di_felice}) {
     double gas_density = 0.0;
     const double simulated = simulated_terminal_velocity(law, gas_density);
     const double predicted = predicted_terminal_velocity(law, flow::GasProperties{}, gas_density);
@@ -81,7 +83,7 @@ TEST_CASE("a sphere settling in still gas reaches the drag law's terminal veloci
     // The issue asks for 2 %; the laws differ by 3-8 %, so 0.5 % is used: the exponential approach
     // leaves e^-8 ~ 3e-4 and the drag coefficient held over 1 ms intervals adds less (1.5e-4 measured).
     CHECK(simulated == approx(predicted, 0.0, 0.005));
-    CHECK(predicted > 1.5);   // inertial regime: far from the 7.1 m/s of pure Stokes drag
+    CHECK(predicted > 1.5);  // inertial regime: far from the 7.1 m/s of pure Stokes drag
     CHECK(predicted < 3.0);
   }
 }

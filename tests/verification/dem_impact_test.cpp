@@ -74,8 +74,8 @@ ImpactResult particle_pair_impact(double restitution, double start_gap) {
   dem::DemSettings settings = testing::paper_settings(box);
   settings.particle_contact.restitution = restitution;
   const double centre = 0.01;
-  dem::Particles p = testing::paper_particles({{{centre - radius - 0.5 * start_gap, centre, centre}},
-                                               {{centre + radius + 0.5 * start_gap, centre, centre}}});
+  dem::Particles p = testing::paper_particles(
+      {{{centre - radius - 0.5 * start_gap, centre, centre}}, {{centre + radius + 0.5 * start_gap, centre, centre}}});
   p.velocity[0] = {{0.5, 0.0, 0.0}};
   p.velocity[1] = {{-0.5, 0.0, 0.0}};
   dem::DemSolver solver(settings, std::move(p));
@@ -118,7 +118,6 @@ TEST_CASE("normal impact: restitution and contact duration match the linear spri
     }
   }
 }
-
 
 TEST_CASE("reference contact numbers of docs/model.md §7", "[verification][dem][impact]") {
   dem::ContactParameters parameters;  // k_n 1000 N/m, e 0.94

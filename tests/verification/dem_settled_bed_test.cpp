@@ -31,7 +31,8 @@ TEST_CASE("a settled slab bed of 20,000 particles packs between 0.55 and 0.64", 
     for (int a = 0; a < 3; ++a) v[a] = random.uniform(-0.2, 0.2);
   dem::DemSolver solver(settings, std::move(particles));
   const dem::SettleReport report = dem::settle_bed(solver, 0.06, 0.15, 5e-3, 20.0);
-  INFO("settled after " << report.settle_time << " s, kinetic energy per particle " << report.kinetic_energy_per_particle);
+  INFO("settled after " << report.settle_time << " s, kinetic energy per particle "
+                        << report.kinetic_energy_per_particle);
   CHECK(report.has_settled);
 
   const dem::BedMeasures bed = dem::measure_bed(solver.particles(), size, 5.0 * d);

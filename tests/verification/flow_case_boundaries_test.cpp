@@ -58,7 +58,8 @@ kind = "inflow"
     // 22.5 mm) lie in [15, 25) mm; each inflow face carries rho_P U_s A of the cell above it.
     const double face_area = grid.face_area(Axis::y);
     double expected = 0.0;
-    for (int i = 0; i < 8; ++i) expected += solver.state().density({i, 0, 0}) * (i == 3 || i == 4 ? jet : 0.5) * face_area;
+    for (int i = 0; i < 8; ++i)
+      expected += solver.state().density({i, 0, 0}) * (i == 3 || i == 4 ? jet : 0.5) * face_area;
     INFO("t = " << time << " s, jet " << jet << " m/s");
     // Exact up to round-off of the sum.
     CHECK(boundary_inflow(solver.state(), grid, config.boundaries) == approx(expected, 0.0, 1e-12));

@@ -19,8 +19,8 @@ using freeboard::testing::approx;
 
 namespace {
 
-constexpr double channel_height = 0.01;   // H [m]
-constexpr double viscosity = 1e-3;        // mu [Pa s]
+constexpr double channel_height = 0.01;  // H [m]
+constexpr double viscosity = 1e-3;       // mu [Pa s]
 
 struct Channel {
   Axis along;
@@ -28,8 +28,8 @@ struct Channel {
 };
 
 // The three orientations: flow along x, y, z with the walls normal to the next axis.
-constexpr std::array<Channel, 3> orientations = {
-    Channel{Axis::x, Axis::y}, Channel{Axis::y, Axis::z}, Channel{Axis::z, Axis::x}};
+constexpr std::array<Channel, 3> orientations = {Channel{Axis::x, Axis::y}, Channel{Axis::y, Axis::z},
+                                                 Channel{Axis::z, Axis::x}};
 
 Axis third_axis(const Channel& channel) {
   for (Axis axis : all_axes)
@@ -73,8 +73,8 @@ double channel_error(const Channel& channel, int n_across, double wall_speed, do
 TEST_CASE("Couette flow is linear to round-off along every axis", "[flow][verification]") {
   const double wall_speed = 0.1;
   for (const Channel& channel : orientations) {
-    const double error = channel_error(channel, 10, wall_speed, 0.0,
-                                       [&](double y) { return wall_speed * y / channel_height; });
+    const double error =
+        channel_error(channel, 10, wall_speed, 0.0, [&](double y) { return wall_speed * y / channel_height; });
     INFO("flow along " << name(channel.along) << ", walls normal to " << name(channel.across));
     // The discrete solution is exact, so what remains is the outer-iteration tolerance (residuals
     // 1e-12, observed 1.3e-11 of U); a first-order wall closure would leave 1e-2 of U.
@@ -83,7 +83,7 @@ TEST_CASE("Couette flow is linear to round-off along every axis", "[flow][verifi
 }
 
 TEST_CASE("plane Poiseuille flow converges at second order, equally along every axis", "[flow][verification]") {
-  const double acceleration = 1.0;   // rho g / rho [m/s^2]
+  const double acceleration = 1.0;  // rho g / rho [m/s^2]
   const double peak = acceleration * channel_height * channel_height / (8.0 * viscosity);
   auto exact = [&](double y) { return acceleration * y * (channel_height - y) / (2.0 * viscosity); };
   std::array<std::vector<double>, 3> errors;

@@ -64,7 +64,7 @@ TEST_CASE("an incompressible gas at rest is hydrostatic through a checkerboard v
 TEST_CASE("an ideal gas at rest is barometric through a checkerboard void fraction", "[flow][verification]") {
   const StaggeredGrid grid = StaggeredGrid::box({6, 20, 1}, Vec3{{100.0, 1000.0, 10.0}});
   const BoundarySet boundaries = box_with_outlet_on_top();
-  GasProperties gas;   // air as an ideal gas at 298.15 K
+  GasProperties gas;  // air as an ideal gas at 298.15 K
   GasSolver solver(grid, gas, boundaries, testing::resting_settings(), gravity);
   const CellField void_fraction = checkerboard(grid);
   solver.initialise(hydrostatic_pressure(grid, gas, boundaries, gravity, outlet_pressure), void_fraction);

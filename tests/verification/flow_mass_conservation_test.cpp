@@ -59,7 +59,7 @@ void check_conservation(TimeScheme scheme, int n_depth) {
   // The paper's cell size (3.28 x 3.6 mm, 9.6 mm deep) on a 15 x 30 window, n_depth cells deep.
   const StaggeredGrid grid = StaggeredGrid::box({15, 30, n_depth}, Vec3{{15 * 3.2803e-3, 30 * 3.6e-3, 9.6e-3}});
   const BoundarySet boundaries = jetted_bed_boundaries(grid, n_depth == 1 ? 1.0 : 0.5);
-  FlowSettings settings;   // the defaults: mass tolerance 1e-6
+  FlowSettings settings;  // the defaults: mass tolerance 1e-6
   settings.time_scheme = scheme;
   const GasProperties gas;  // air, ideal gas
   const Vec3 gravity{{0.0, -9.81, 0.0}};
@@ -90,7 +90,8 @@ void check_conservation(TimeScheme scheme, int n_depth) {
   }
   // The test has teeth: the mass really changes, by a rate four decades above the tolerance, so a
   // solver that dropped d(eps rho)/dt from the pressure correction would fail it.
-  INFO("largest |dM/dt| / inflow " << largest_relative_rate << ", largest conservation error " << largest_relative_error);
+  INFO("largest |dM/dt| / inflow " << largest_relative_rate << ", largest conservation error "
+                                   << largest_relative_error);
   CHECK(largest_relative_rate > 1e4 * settings.mass_tolerance);
 }
 

@@ -52,5 +52,6 @@ TEST_CASE("the pressure drop across a fixed porous column is the Model A drag ba
   CHECK(drop == approx(gradient * (height - 0.5 * grid.spacing_along(Axis::y)), 1e-7, 0.0));
   CHECK(gradient * grid.length_along(Axis::y) == approx(2910.0, 0.0, 0.01));
   // Interstitial velocity in the column is U / eps.
-  CHECK(solver.state().velocity[Axis::y]({1, 10, 0}) == approx(superficial_velocity / void_fraction_value, 1e-12, 1e-12));
+  CHECK(solver.state().velocity[Axis::y]({1, 10, 0}) ==
+        approx(superficial_velocity / void_fraction_value, 1e-12, 1e-12));
 }

@@ -41,12 +41,12 @@ using freeboard::testing::approx;
 
 namespace {
 
-constexpr double box_size = 2.0 * std::numbers::pi;   // [m]
-constexpr double speed = 1.0;                         // U [m/s]
-constexpr double density = 1.0;                       // rho [kg/m^3]
-constexpr double kinematic_viscosity = 0.1;           // nu [m^2/s]
-constexpr double end_time = 1.0;                      // [s]
-constexpr int steps_on_16_cells = 6;                  // Courant number U dt / dx = 0.42, kept on every grid
+constexpr double box_size = 2.0 * std::numbers::pi;  // [m]
+constexpr double speed = 1.0;                        // U [m/s]
+constexpr double density = 1.0;                      // rho [kg/m^3]
+constexpr double kinematic_viscosity = 0.1;          // nu [m^2/s]
+constexpr double end_time = 1.0;                     // [s]
+constexpr int steps_on_16_cells = 6;                 // Courant number U dt / dx = 0.42, kept on every grid
 
 // Exact velocity component along `axis` at `point` and `time` [m/s].
 double exact_velocity(Axis axis, const Vec3& point, double time) {
@@ -84,8 +84,8 @@ double kinetic_energy(const FlowState& state, const StaggeredGrid& grid, int n) 
 }
 
 struct DecayResult {
-  std::array<double, 2> largest_error{};   // L-infinity error of u and v at end_time [m/s]
-  double energy_ratio = 0.0;               // E(end_time) / E(0)
+  std::array<double, 2> largest_error{};  // L-infinity error of u and v at end_time [m/s]
+  double energy_ratio = 0.0;              // E(end_time) / E(0)
 };
 
 // The vortex on n x n cells, marched to end_time.

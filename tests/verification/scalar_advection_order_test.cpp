@@ -13,11 +13,11 @@ using namespace freeboard::testing;
 
 namespace {
 
-constexpr double box_length = 1.0;       // [m]
-constexpr double speed = 1.0;            // [m/s]
-constexpr double initial_width = 0.05;   // sigma0 [m]
-constexpr double start_centre = 0.3;     // [m]
-constexpr double duration = 0.5;         // [s]
+constexpr double box_length = 1.0;      // [m]
+constexpr double speed = 1.0;           // [m/s]
+constexpr double initial_width = 0.05;  // sigma0 [m]
+constexpr double start_centre = 0.3;    // [m]
+constexpr double duration = 0.5;        // [s]
 
 // c(x, t) = sigma0 / sigma exp(-(x - x0 - u t)^2 / (2 sigma^2)), sigma^2 = sigma0^2 + 2 D t, with the
 // periodic images that matter.
@@ -44,11 +44,13 @@ double gaussian_error(Axis axis, int n_cells, TvdLimiter limiter, double peclet)
   TracerSettings settings;
   settings.limiter = limiter;
   TracerTransport transport(grid, periodic, settings, {"pulse"}, {diffusivity});
-  transport.initialise(CellField(grid, 1.2), {cell_field(grid, [&](const Vec3& x) { return exact(x[index(axis)], 0.0, diffusivity); })});
+  transport.initialise(CellField(grid, 1.2),
+                       {cell_field(grid, [&](const Vec3& x) { return exact(x[index(axis)], 0.0, diffusivity); })});
   const FaceVector flux = face_vector(grid, [&](Axis face_axis, const Index3&, const Vec3&) {
     return face_axis == axis ? 1.2 * speed * grid.face_area(axis) : 0.0;
   });
-  for (int step = 0; step < 5; ++step) transport.step(duration / 5, flux, CellField(grid, 1.2), {FaceVector(grid, 0.0)});
+  for (int step = 0; step < 5; ++step)
+    transport.step(duration / 5, flux, CellField(grid, 1.2), {FaceVector(grid, 0.0)});
   const CellField& fraction = transport.mass_fraction(0);
   double error = 0.0, norm = 0.0;
   for_each_interior(fraction.layout, [&](const Index3& cell) {
@@ -79,11 +81,13 @@ TEST_CASE("scalar: advection-diffusion of a Gaussian converges at the expected o
         // (numerical diffusion several times D; measured 0.81, 0.93 at Pe 100), hence 0.7..1.2.
         CHECK(order > 0.7);
         CHECK(order < 1.2);
-        WARN("upwind Pe " << peclet << ": L1 errors " << coarse << ", " << medium << ", " << fine << ", order " << order);
+        WARN("upwind Pe " << peclet << ": L1 errors " << coarse << ", " << medium << ", " << fine << ", order "
+                          << order);
       } else {
         // Second order where smooth; the limiters clip the peak to first order locally, so >= 1.5 overall.
         CHECK(order >= 1.5);
-        WARN("limiter " << int(limiter) << " Pe " << peclet << ": L1 errors " << coarse << ", " << medium << ", " << fine << ", order " << order);
+        WARN("limiter " << int(limiter) << " Pe " << peclet << ": L1 errors " << coarse << ", " << medium << ", "
+                        << fine << ", order " << order);
       }
     }
   }

@@ -14,20 +14,21 @@ using namespace freeboard::testing;
 
 namespace {
 
-constexpr double acetone_in_air = 1.1e-5;   // [m^2/s]
-constexpr double initial_width = 1e-3;      // sigma0 [m]
+constexpr double acetone_in_air = 1.1e-5;  // [m^2/s]
+constexpr double initial_width = 1e-3;     // sigma0 [m]
 
 struct Moments {
-  double variance = 0.0;   // [m^2]
-  double peak = 0.0;       // [-]
+  double variance = 0.0;  // [m^2]
+  double peak = 0.0;      // [-]
 };
 
 Moments moments(const StaggeredGrid& grid, const CellField& fraction) {
   const double mass = sum_cells(grid, [&](const Index3& cell, const Vec3&) { return fraction(cell); });
   const double mean = sum_cells(grid, [&](const Index3& cell, const Vec3& x) { return fraction(cell) * x[0]; }) / mass;
   Moments result;
-  result.variance =
-      sum_cells(grid, [&](const Index3& cell, const Vec3& x) { return fraction(cell) * (x[0] - mean) * (x[0] - mean); }) / mass;
+  result.variance = sum_cells(grid, [&](const Index3& cell,
+                                        const Vec3& x) { return fraction(cell) * (x[0] - mean) * (x[0] - mean); }) /
+                    mass;
   for_each_interior(fraction.layout, [&](const Index3& cell) { result.peak = std::max(result.peak, fraction(cell)); });
   return result;
 }
@@ -39,9 +40,8 @@ std::pair<Moments, Moments> diffuse(TracerIntegrator integrator, double duration
   TracerSettings settings;
   settings.integrator = integrator;
   TracerTransport transport(grid, {false, false, false}, settings, {"acetone"}, {acetone_in_air});
-  const CellField initial = cell_field(grid, [](const Vec3& x) {
-    return std::exp(-0.5 * std::pow((x[0] - 0.01) / initial_width, 2));
-  });
+  const CellField initial =
+      cell_field(grid, [](const Vec3& x) { return std::exp(-0.5 * std::pow((x[0] - 0.01) / initial_width, 2)); });
   transport.initialise(CellField(grid, 1.2), {initial});
   for (int step = 0; step < 10; ++step)
     transport.step(duration / 10, FaceVector(grid, 0.0), CellField(grid, 1.2), {FaceVector(grid, 0.0)});
@@ -50,15 +50,17 @@ std::pair<Moments, Moments> diffuse(TracerIntegrator integrator, double duration
 
 }  // namespace
 
-TEST_CASE("scalar: a Gaussian in still gas spreads as sigma^2 = sigma0^2 + 2 D t (explicit and IMEX)", "[scalar][verification]") {
+TEST_CASE("scalar: a Gaussian in still gas spreads as sigma^2 = sigma0^2 + 2 D t (explicit and IMEX)",
+          "[scalar][verification]") {
   // Until the variance has quadrupled: the width is 2 mm, the walls 5 widths away.
   const double duration = 3.0 * initial_width * initial_width / (2.0 * acetone_in_air);
   for (TracerIntegrator integrator : {TracerIntegrator::ssp_rk3, TracerIntegrator::imex}) {
     INFO("integrator " << int(integrator));
     const auto [start, end] = diffuse(integrator, duration);
     const double growth = 2.0 * acetone_in_air * duration;
-    WARN("integrator " << int(integrator) << ": variance growth / 2Dt - 1 = " << (end.variance - start.variance) / growth - 1.0
-                       << ", peak / analytic - 1 = " << end.peak / std::sqrt(start.variance / (start.variance + growth)) - 1.0);
+    WARN("integrator " << int(integrator) << ": variance growth / 2Dt - 1 = "
+                       << (end.variance - start.variance) / growth - 1.0 << ", peak / analytic - 1 = "
+                       << end.peak / std::sqrt(start.variance / (start.variance + growth)) - 1.0);
     // 1 %: the discrete Laplacian's second moment is exactly 2 D sum c, so what remains is the walls'
     // truncation of the tails (< 1e-6) and the implicit solver tolerance.
     CHECK(end.variance - start.variance == approx(growth, 0.0, 0.01));
@@ -70,7 +72,7 @@ TEST_CASE("scalar: a Gaussian in still gas spreads as sigma^2 = sigma0^2 + 2 D t
 
 TEST_CASE("scalar: explicit and IMEX paths agree on a diffusion-dominated problem", "[scalar][verification]") {
   const StaggeredGrid grid = StaggeredGrid::box({24, 24, 1}, Vec3{{0.012, 0.012, 1e-3}});
-  const double diffusivity = 1e-4;   // cell Peclet number u dx / D = 0.05
+  const double diffusivity = 1e-4;  // cell Peclet number u dx / D = 0.05
   const auto run = [&](TracerIntegrator integrator) {
     TracerSettings settings;
     settings.integrator = integrator;

@@ -35,13 +35,15 @@ TEST_CASE("the vortex detector finds the primary vortex of the Re = 100 cavity a
     const VortexFrame found = measure_vortex_frame(0.0, cavity.grid, cavity.state, parameters, tracker, pairs);
     REQUIRE_FALSE(found.cores.empty());
     // The primary vortex fills the middle of the cavity: the largest core.
-    const VortexCore& primary = *std::max_element(found.cores.begin(), found.cores.end(),
-        [](const VortexCore& a, const VortexCore& b) { return a.n_cells < b.n_cells; });
+    const VortexCore& primary =
+        *std::max_element(found.cores.begin(), found.cores.end(),
+                          [](const VortexCore& a, const VortexCore& b) { return a.n_cells < b.n_cells; });
     const double error = std::hypot(primary.centre[0] - ghia[0], primary.centre[1] - ghia[1]);
-    WARN((frame == CentreFrame::lab ? "lab" : "core") << "-frame centre (" << primary.centre[0] << ", "
-         << primary.centre[1] << "), " << error / cell << " cells from Ghia's; " << found.cores.size() << " cores, the primary "
-         << primary.n_cells << " cells, circulation " << primary.circulation << " m^2/s, peak |Gamma1| "
-         << primary.peak_gamma1 << ", convection (" << primary.velocity[0] << ", " << primary.velocity[1] << ") m/s");
+    WARN((frame == CentreFrame::lab ? "lab" : "core")
+         << "-frame centre (" << primary.centre[0] << ", " << primary.centre[1] << "), " << error / cell
+         << " cells from Ghia's; " << found.cores.size() << " cores, the primary " << primary.n_cells
+         << " cells, circulation " << primary.circulation << " m^2/s, peak |Gamma1| " << primary.peak_gamma1
+         << ", convection (" << primary.velocity[0] << ", " << primary.velocity[1] << ") m/s");
     CHECK(primary.sense == -1);
     CHECK(primary.circulation < 0.0);
     // The issue's requirement; the lab-frame centre is measured within half a cell (docs/vortex-detection.md).

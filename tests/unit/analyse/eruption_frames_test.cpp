@@ -80,7 +80,8 @@ void write_frames(const std::filesystem::path& directory, double dome_velocity) 
       io::write_run_provenance(file, {case_text, "case.toml", 1, "freeboard run case.toml"});
       io::write_gas_fields(file, grid, gas);
       if (!std::isnan(dome_velocity)) io::write_particle_velocity(file, grid, particle_velocity);
-      io::write_interior_field(file.root().open_group("gas"), "tracer_marker", tracer, {.unit = "1", .location = "cell"});
+      io::write_interior_field(file.root().open_group("gas"), "tracer_marker", tracer,
+                               {.unit = "1", .location = "cell"});
     });
   }
 }
@@ -128,6 +129,6 @@ TEST_CASE("analyse eruptions: older gas frames without the particle velocity fal
   CHECK(csv_column(with_particles, "apex_velocity_source") == std::vector<std::string>{"dome-particles"});
   const std::vector<std::string> apex = csv_column(with_particles, "apex_velocity_at_peak_release_m_per_s");
   REQUIRE(apex.size() == 1);
-  CHECK(std::stod(apex[0]) == approx(0.3, 1e-9, 0.0));   // equal velocities, printed with 9 significant digits
+  CHECK(std::stod(apex[0]) == approx(0.3, 1e-9, 0.0));  // equal velocities, printed with 9 significant digits
   std::filesystem::remove_all(directory);
 }

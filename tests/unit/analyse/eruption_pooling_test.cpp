@@ -15,14 +15,15 @@
 #include "support/text_lines.hpp"
 
 using namespace freeboard;
-using freeboard::testing::lines_of;
 using freeboard::testing::approx;
+using freeboard::testing::lines_of;
 
 namespace {
 
 const std::filesystem::path directory = std::filesystem::temp_directory_path() / "freeboard_eruption_pooling_test";
 
-diagnostics::EruptionEvent eruption(double time, diagnostics::ReleaseClass release_class, bool is_complete, double rise_velocity) {
+diagnostics::EruptionEvent eruption(double time, diagnostics::ReleaseClass release_class, bool is_complete,
+                                    double rise_velocity) {
   diagnostics::EruptionEvent event;
   event.eruption_time = time;
   event.release_class = release_class;
@@ -45,9 +46,10 @@ std::filesystem::path write_table(const std::string& name, std::vector<diagnosti
 TEST_CASE("pooled eruptions: complete windows after T from every table, classed together", "[unit][analyse]") {
   using diagnostics::ReleaseClass;
   std::filesystem::remove_all(directory);
-  const auto first = write_table("first.csv", {eruption(0.7, ReleaseClass::flank, true, 0.4),        // start-up: before T
-                                               eruption(1.2, ReleaseClass::apex_biased, true, 0.6),
-                                               eruption(1.5, ReleaseClass::flank, false, 0.5)});     // cut by the segment's end
+  const auto first =
+      write_table("first.csv", {eruption(0.7, ReleaseClass::flank, true, 0.4),  // start-up: before T
+                                eruption(1.2, ReleaseClass::apex_biased, true, 0.6),
+                                eruption(1.5, ReleaseClass::flank, false, 0.5)});  // cut by the segment's end
   const auto second = write_table("second.csv", {eruption(1.1, ReleaseClass::flank, true, 0.4),
                                                  eruption(2.0, ReleaseClass::flank, true, 0.8)});
   analyse::EruptionPoolOptions options{directory / "pooled", {first, second}, 1.0, 2.0};
@@ -56,7 +58,7 @@ TEST_CASE("pooled eruptions: complete windows after T from every table, classed 
   const std::vector<std::string> rows = lines_of(directory / "pooled" / "eruptions.csv");
   REQUIRE(rows.size() == 4);
   CHECK(rows[0] == "table," + lines_of(first)[0]);
-  CHECK(rows[1] == "0," + lines_of(first)[2]);   // the 1.2 s row of the first table, as written
+  CHECK(rows[1] == "0," + lines_of(first)[2]);  // the 1.2 s row of the first table, as written
   CHECK(rows[2] == "1," + lines_of(second)[1]);
   CHECK(rows[3] == "1," + lines_of(second)[2]);
 
@@ -80,7 +82,8 @@ TEST_CASE("pooled eruptions: complete windows after T from every table, classed 
 TEST_CASE("pooled eruptions: a missing table is bad input, a table of other columns an IoError", "[unit][analyse]") {
   std::filesystem::remove_all(directory);
   const auto table = write_table("table.csv", {eruption(1.2, diagnostics::ReleaseClass::homogeneous, true, 0.5)});
-  CHECK_THROWS_AS(analyse::pool_eruptions({directory / "out", {table, directory / "no-such.csv"}, 0.0, 0.0}), CaseError);
+  CHECK_THROWS_AS(analyse::pool_eruptions({directory / "out", {table, directory / "no-such.csv"}, 0.0, 0.0}),
+                  CaseError);
   std::ofstream(directory / "other.csv") << "eruption,eruption_time_s\n0,1.5\n";
   CHECK_THROWS_AS(analyse::pool_eruptions({directory / "out", {table, directory / "other.csv"}, 0.0, 0.0}), IoError);
   CHECK_FALSE(std::filesystem::exists(directory / "out" / "release_classes.csv"));

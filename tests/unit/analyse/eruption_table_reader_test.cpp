@@ -70,7 +70,7 @@ TEST_CASE("eruptions.csv reads back into the events it was written from", "[unit
     CHECK(read[e].release_class == events[e].release_class);
     CHECK(read[e].cause == events[e].cause);
     CHECK(read[e].is_window_complete == events[e].is_window_complete);
-    CHECK(read[e].eruption_time == events[e].eruption_time);   // a time column: 17 digits
+    CHECK(read[e].eruption_time == events[e].eruption_time);  // a time column: 17 digits
     // Real columns: 9 significant digits.
     CHECK(read[e].apex_x == approx(events[e].apex_x, 0.0, 1e-9));
     CHECK(read[e].apex_height == approx(events[e].apex_height, 0.0, 1e-9));

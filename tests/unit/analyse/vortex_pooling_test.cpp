@@ -53,7 +53,7 @@ std::filesystem::path write_table(const std::string& name, const std::vector<Row
 TEST_CASE("pooled vortices: complete windows after T from every table, the pair fraction of those", "[unit][analyse]") {
   using diagnostics::SignatureStatus;
   std::filesystem::remove_all(directory);
-  const auto first = write_table("first.csv", {{0.7, true, SignatureStatus::toroidal_pair, 0.05},   // before T
+  const auto first = write_table("first.csv", {{0.7, true, SignatureStatus::toroidal_pair, 0.05},  // before T
                                                {1.2, true, SignatureStatus::toroidal_pair, 0.10},
                                                {1.5, false, SignatureStatus::toroidal_pair, 0.02}});  // cut by the end
   const auto second = write_table("second.csv", {{1.1, true, SignatureStatus::off_axis, 0.03},
@@ -76,7 +76,7 @@ TEST_CASE("pooled vortices: complete windows after T from every table, the pair 
   CHECK(pool.frequency.n_with_signature == 2);
   CHECK(pool.frequency.fraction == 0.5);
   CHECK(pool.frequency.interval.lower == diagnostics::wilson_interval(2, 4).lower);
-  CHECK(pool.mean_delay == Approx(0.15).epsilon(1e-12));   // two delays written to 9+ digits and averaged
+  CHECK(pool.mean_delay == Approx(0.15).epsilon(1e-12));  // two delays written to 9+ digits and averaged
   const auto count_of = [&](SignatureStatus status) { return pool.status_counts[std::size_t(status)]; };
   CHECK(count_of(SignatureStatus::toroidal_pair) == 2);
   CHECK(count_of(SignatureStatus::off_axis) == 1);

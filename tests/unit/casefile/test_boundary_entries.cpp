@@ -16,7 +16,8 @@ using namespace freeboard::casefile;
 
 namespace {
 
-InflowSegment segment(Vec3 from, Vec3 to, double superficial_velocity, double start_time = 0.0, double ramp_time = 0.0) {
+InflowSegment segment(Vec3 from, Vec3 to, double superficial_velocity, double start_time = 0.0,
+                      double ramp_time = 0.0) {
   InflowSegment result;
   result.from = from;
   result.to = to;
@@ -53,8 +54,8 @@ BoundarySet reference_set() {
   BoundarySet set;
   set.at(Axis::x, Side::low) = wall(WallSlip::no_slip);
   set.at(Axis::x, Side::high) = wall(WallSlip::no_slip);
-  set.at(Axis::y, Side::low) = inflow({segment({{0, 0, 0}}, {{0.2001, 0, 0.0096}}, 0.665),
-                                       segment({{0.09513, 0, 0}}, {{0.10497, 0, 0.0096}}, 3.64)});
+  set.at(Axis::y, Side::low) = inflow(
+      {segment({{0, 0, 0}}, {{0.2001, 0, 0.0096}}, 0.665), segment({{0.09513, 0, 0}}, {{0.10497, 0, 0.0096}}, 3.64)});
   set.at(Axis::y, Side::high) = outlet(101325.0);
   set.at(Axis::z, Side::low) = wall(WallSlip::free_slip);
   set.at(Axis::z, Side::high) = wall(WallSlip::free_slip);
@@ -102,7 +103,8 @@ TEST_CASE("without [[boundary]] entries the reference bed's set applies", "[unit
 }
 
 TEST_CASE("the default set follows the domain size", "[unit][casefile]") {
-  const CaseConfig config = read_case_text("[domain]\nsize = [0.1, 0.3, 0.005]\n[flow]\ncells = [30, 90, 1]\n", "case.toml");
+  const CaseConfig config =
+      read_case_text("[domain]\nsize = [0.1, 0.3, 0.005]\n[flow]\ncells = [30, 90, 1]\n", "case.toml");
   const auto& segments = config.boundaries.at(Axis::y, Side::low).segments;
   REQUIRE(segments.size() == 2);
   CHECK(segments[0].to == Vec3{{0.1, 0, 0.005}});
@@ -117,8 +119,8 @@ TEST_CASE("a full [[boundary]] example parses to the expected boundary set", "[u
   BoundarySet expected = reference_set();
   expected.at(Axis::x, Side::high) = wall(WallSlip::no_slip, {{0, 0.2, 0}});
   expected.at(Axis::y, Side::high) = outlet(1e5);
-  expected.at(Axis::y, Side::low) = inflow({segment({{0, 0, 0}}, {{0.2001, 0, 0.0096}}, 0.5),
-                                            segment({{0.09, 0, 0}}, {{0.11, 0, 0.0096}}, 5.0, 0.05, 0.1)});
+  expected.at(Axis::y, Side::low) = inflow(
+      {segment({{0, 0, 0}}, {{0.2001, 0, 0.0096}}, 0.5), segment({{0.09, 0, 0}}, {{0.11, 0, 0.0096}}, 5.0, 0.05, 0.1)});
   CHECK(config.boundaries == expected);
   // Before the jet starts its faces blow with the plate; half-way up the ramp (0.1 s lies 0.05 s into
   // the 0.1 s ramp) the jet is half-way from the plate's 0.5 to its 5.0 m/s.
@@ -135,7 +137,8 @@ TEST_CASE("a full [[boundary]] example parses to the expected boundary set", "[u
 
 TEST_CASE("periodic sides in a pair are accepted", "[unit][casefile]") {
   const CaseConfig config = read_case_text(
-      "[[boundary]]\nside = \"z-low\"\nkind = \"periodic\"\n[[boundary]]\nside = \"z-high\"\nkind = \"periodic\"\n", "case.toml");
+      "[[boundary]]\nside = \"z-low\"\nkind = \"periodic\"\n[[boundary]]\nside = \"z-high\"\nkind = \"periodic\"\n",
+      "case.toml");
   CHECK(config.boundaries.is_periodic(Axis::z));
   CHECK_FALSE(config.boundaries.is_periodic(Axis::x));
 }
@@ -144,10 +147,11 @@ TEST_CASE("a periodic side without its opposite side is rejected", "[unit][casef
   CHECK(case_error_message("[[boundary]]\nside = \"x-high\"\nkind = \"periodic\"\n") ==
         "case.toml:3: [[boundary]] 1 kind = \"periodic\": periodic sides come in pairs, but the opposite side x-low is "
         "a wall (the default set)");
-  CHECK(case_error_message("[[boundary]]\nside = \"y-low\"\nkind = \"periodic\"\n"
-                           "[[boundary]]\nside = \"y-high\"\nkind = \"outlet\"\n") ==
-        "case.toml:3: [[boundary]] 1 kind = \"periodic\": periodic sides come in pairs, but the opposite side y-high is "
-        "an outlet ([[boundary]] 2)");
+  CHECK(
+      case_error_message("[[boundary]]\nside = \"y-low\"\nkind = \"periodic\"\n"
+                         "[[boundary]]\nside = \"y-high\"\nkind = \"outlet\"\n") ==
+      "case.toml:3: [[boundary]] 1 kind = \"periodic\": periodic sides come in pairs, but the opposite side y-high is "
+      "an outlet ([[boundary]] 2)");
 }
 
 TEST_CASE("a side given twice is rejected", "[unit][casefile]") {
@@ -167,9 +171,10 @@ TEST_CASE("a key of another kind of boundary is rejected", "[unit][casefile]") {
                            "[[boundary]]\nside = \"y-low\"\nkind = \"periodic\"\n") ==
         "case.toml:4: [[boundary]] 1 wall_velocity = [1, 0, 0]: only for kind = \"wall\"; this entry has kind = "
         "\"periodic\"");
-  CHECK(case_error_message("[[boundary]]\nside = \"x-low\"\nkind = \"wall\"\n"
-                           "[[boundary.segment]]\nfrom = [0, 0, 0]\nto = [0, 0.1, 0.0096]\nsuperficial_velocity = 1\n") ==
-        "case.toml:4: [[boundary]] 1 [[boundary.segment]]: only for kind = \"inflow\"; this entry has kind = \"wall\"");
+  CHECK(
+      case_error_message("[[boundary]]\nside = \"x-low\"\nkind = \"wall\"\n"
+                         "[[boundary.segment]]\nfrom = [0, 0, 0]\nto = [0, 0.1, 0.0096]\nsuperficial_velocity = 1\n") ==
+      "case.toml:4: [[boundary]] 1 [[boundary.segment]]: only for kind = \"inflow\"; this entry has kind = \"wall\"");
 }
 
 TEST_CASE("boundary values are checked like any key, with the entry named", "[unit][casefile]") {
@@ -199,7 +204,8 @@ TEST_CASE("unknown keys in entries and segments are rejected with the nearest ke
   CHECK(case_error_message("[[boundary]]\nside = \"y-low\"\nkind = \"inflow\"\n[[boundary.segment]]\n"
                            "from = [0, 0, 0]\nto = [0.1, 0, 0.0096]\nsuperficial_velocity = 1\nramp_tme = 0.1\n") ==
         "case.toml:8: [[boundary]] 1 [[boundary.segment]] 1 ramp_tme: unknown key; did you mean 'ramp_time'?");
-  CHECK(case_error_message("[[boundary]]\nside = \"y-low\"\nkind = \"inflow\"\n[[boundary.segmnt]]\nfrom = [0, 0, 0]\n") ==
+  CHECK(case_error_message(
+            "[[boundary]]\nside = \"y-low\"\nkind = \"inflow\"\n[[boundary.segmnt]]\nfrom = [0, 0, 0]\n") ==
         "case.toml:4: [[boundary]] 1 segmnt: unknown key; did you mean 'segment'?");
   // A key of a plain section written in an entry points to its section.
   CHECK(case_error_message("[[boundary]]\nside = \"y-high\"\nkind = \"outlet\"\nviscosity = 1e-5\n") ==
@@ -245,10 +251,11 @@ TEST_CASE("a segment outside its side of the domain is rejected", "[unit][casefi
 }
 
 TEST_CASE("a segment's from must be below its to along the side", "[unit][casefile]") {
-  CHECK(case_error_message("[[boundary]]\nside = \"y-low\"\nkind = \"inflow\"\n[[boundary.segment]]\n"
-                           "from = [0.1, 0, 0.0096]\nto = [0.05, 0, 0.0096]\nsuperficial_velocity = 1\n") ==
-        "case.toml:5: [[boundary]] 1 [[boundary.segment]] 1 from = [0.1, 0.0, 0.0096], to = [0.05, 0.0, 0.0096]: from "
-        "must be below to along the axes tangential to the y-low side: x from 0.1 to 0.05 m; z from 0.0096 to 0.0096 m");
+  CHECK(
+      case_error_message("[[boundary]]\nside = \"y-low\"\nkind = \"inflow\"\n[[boundary.segment]]\n"
+                         "from = [0.1, 0, 0.0096]\nto = [0.05, 0, 0.0096]\nsuperficial_velocity = 1\n") ==
+      "case.toml:5: [[boundary]] 1 [[boundary.segment]] 1 from = [0.1, 0.0, 0.0096], to = [0.05, 0.0, 0.0096]: from "
+      "must be below to along the axes tangential to the y-low side: x from 0.1 to 0.05 m; z from 0.0096 to 0.0096 m");
 }
 
 TEST_CASE("a wall moves along itself only, and only when no-slip", "[unit][casefile]") {

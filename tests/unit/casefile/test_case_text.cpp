@@ -15,8 +15,8 @@ namespace {
 // Equal typed values; source_path and resolved_text are compared separately where they matter.
 bool same_values(const CaseConfig& a, const CaseConfig& b) {
   return a.run == b.run && a.domain == b.domain && a.gas == b.gas && a.flow == b.flow && a.boundaries == b.boundaries &&
-         a.particles == b.particles && a.particle_contact == b.particle_contact &&
-         a.wall_contact == b.wall_contact && a.neighbour == b.neighbour && a.output == b.output;
+         a.particles == b.particles && a.particle_contact == b.particle_contact && a.wall_contact == b.wall_contact &&
+         a.neighbour == b.neighbour && a.output == b.output;
 }
 
 // `text` with the commented-out TOML lines of the template ("# [[boundary]]", "# side = ...") made live.
@@ -182,7 +182,8 @@ TEST_CASE("the defaults template documents every declared key", "[unit][casefile
   CHECK_THAT(text, Contains("; default: 101325.0; only for kind = \"outlet\"\n# pressure = 101325.0\n"));
 }
 
-TEST_CASE("the defaults template holds the default boundaries, commented out, and they parse back", "[unit][casefile]") {
+TEST_CASE("the defaults template holds the default boundaries, commented out, and they parse back",
+          "[unit][casefile]") {
   const std::string text = defaults_template();
   CHECK_THAT(text, Contains("\n# [[boundary]]\n# side = \"y-low\"\n# kind = \"inflow\"\n"));
   CHECK_THAT(text, Contains("\n# [[boundary.segment]]\n# from = [0.09513, 0.0, 0.0]\n# to = [0.10497, 0.0, 0.0096]\n"
@@ -195,13 +196,15 @@ TEST_CASE("the defaults template holds the default boundaries, commented out, an
 }
 
 TEST_CASE("the resolved text holds all six boundary sides", "[unit][casefile]") {
-  const CaseConfig config = read_case_text("[[boundary]]\nside = \"x-low\"\nkind = \"wall\"\nslip = \"free-slip\"\n",
-                                           "case.toml");
+  const CaseConfig config =
+      read_case_text("[[boundary]]\nside = \"x-low\"\nkind = \"wall\"\nslip = \"free-slip\"\n", "case.toml");
   CHECK_THAT(config.resolved_text, Contains("\n[[boundary]]\nside = \"x-low\"\nkind = \"wall\"\nslip = \"free-slip\"\n"
                                             "wall_velocity = [0.0, 0.0, 0.0]\n\n[[boundary]]\nside = \"x-high\"\n"));
-  CHECK_THAT(config.resolved_text, Contains("\n[[boundary]]\nside = \"y-high\"\nkind = \"outlet\"\npressure = 101325.0\n"));
-  CHECK_THAT(config.resolved_text, Contains("\n[[boundary.segment]]\nfrom = [0.0, 0.0, 0.0]\nto = [0.2001, 0.0, 0.0096]\n"
-                                            "superficial_velocity = 0.665\nstart_time = 0.0\nramp_time = 0.0\n"));
+  CHECK_THAT(config.resolved_text,
+             Contains("\n[[boundary]]\nside = \"y-high\"\nkind = \"outlet\"\npressure = 101325.0\n"));
+  CHECK_THAT(config.resolved_text,
+             Contains("\n[[boundary.segment]]\nfrom = [0.0, 0.0, 0.0]\nto = [0.2001, 0.0, 0.0096]\n"
+                      "superficial_velocity = 0.665\nstart_time = 0.0\nramp_time = 0.0\n"));
   CHECK_THAT(config.resolved_text, Contains("[flow]\ncells = [61, 148, 1]\ntime_step = 1e-04\n"));
   CHECK_THAT(config.resolved_text, Contains("[gas]\nequation_of_state = \"ideal-gas\"\ntemperature = 298.15\n"));
 }

@@ -16,8 +16,8 @@ TEST_CASE("contact times of the reference glass beads", "[unit][casefile]") {
   contact.tangential_stiffness = 500.0;
   contact.restitution = 0.94;
   const auto times = particle_contact_times(contact, 1.2e-3, 2600.0);
-  CHECK(times.normal_duration == approx(1.0776e-4, 0.0, 1e-4));     // reference given to 5 digits
-  CHECK(times.tangential_period == approx(8.1447e-5, 0.0, 1e-4));   // hand value to 5 digits
+  CHECK(times.normal_duration == approx(1.0776e-4, 0.0, 1e-4));    // reference given to 5 digits
+  CHECK(times.tangential_period == approx(8.1447e-5, 0.0, 1e-4));  // hand value to 5 digits
   CHECK(times.limiting == times.tangential_period);
 }
 
@@ -30,5 +30,5 @@ TEST_CASE("an elastic contact lasts half the undamped period", "[unit][casefile]
   contact.restitution = 1.0;
   const auto times = particle_contact_times(contact, 1e-3, 2600.0);
   CHECK(times.normal_duration == approx(3.141592653589793, 0.0, 1e-14));  // round-off of a few operations
-  CHECK(times.limiting == times.normal_duration);  // k_t = 0: no tangential limit
+  CHECK(times.limiting == times.normal_duration);                         // k_t = 0: no tangential limit
 }

@@ -32,7 +32,8 @@ TEST_CASE("a stiffer contact points the time-step message at the key the file se
 }
 
 TEST_CASE("run.force_time_step accepts a time step above t_c/10", "[unit][casefile]") {
-  const auto config = freeboard::casefile::read_case_text("[run]\ntime_step = 1e-5\nforce_time_step = true\n", "case.toml");
+  const auto config =
+      freeboard::casefile::read_case_text("[run]\ntime_step = 1e-5\nforce_time_step = true\n", "case.toml");
   CHECK(config.run.time_step == 1e-5);
   CHECK(config.run.force_time_step);
 }
@@ -76,8 +77,8 @@ TEST_CASE("a neighbour skin of a diameter or more is rejected", "[unit][casefile
 }
 
 TEST_CASE("cross-field problems are reported together", "[unit][casefile]") {
-  const std::string message = case_error_message(
-      "[run]\ntime_step = 1e-5\n[particles]\ncount = 1000000\n[neighbour]\nskin = 0.002\n");
+  const std::string message =
+      case_error_message("[run]\ntime_step = 1e-5\n[particles]\ncount = 1000000\n[neighbour]\nskin = 0.002\n");
   CHECK_THAT(message, Contains("case.toml:2: [run] time_step") && Contains("\ncase.toml:4: [particles] count") &&
                           Contains("\ncase.toml:6: [neighbour] skin"));
 }

@@ -44,7 +44,8 @@ TEST_CASE("eruptions: values out of range and unknown keys are rejected by name"
         "case.toml:2: [eruptions] void_threshold = 1.0: must be in (0, 1)");
   CHECK(case_error_message("[eruptions]\ntracer_threshold = 0\n") ==
         "case.toml:2: [eruptions] tracer_threshold = 0: must be in (0, 1]");
-  CHECK(case_error_message("[eruptions]\nentropy_bins = 1\n") == "case.toml:2: [eruptions] entropy_bins = 1: must be in [2, 1000]");
+  CHECK(case_error_message("[eruptions]\nentropy_bins = 1\n") ==
+        "case.toml:2: [eruptions] entropy_bins = 1: must be in [2, 1000]");
   CHECK(case_error_message("[eruptions]\nvoid_treshold = 0.7\n") ==
         "case.toml:2: [eruptions] void_treshold: unknown key; did you mean 'void_threshold'?");
 }
@@ -75,17 +76,20 @@ TEST_CASE("eruptions: the on-the-fly analysis needs gas frames and a tracer", "[
   CHECK_THAT(case_error_message("[run]\nmodel = \"dem\"\n[eruptions]\non_the_fly = true\n"),
              Contains("[eruptions] on_the_fly = true: needs run.model = \"cfd-dem\""));
   const casefile::CaseConfig config = casefile::read_case_text(
-      "[eruptions]\non_the_fly = true\n[output]\ngas_frame_interval = 0.005\n[[tracer]]\nname = \"acetone\"\n", "case.toml");
+      "[eruptions]\non_the_fly = true\n[output]\ngas_frame_interval = 0.005\n[[tracer]]\nname = \"acetone\"\n",
+      "case.toml");
   CHECK(config.eruptions.on_the_fly);
 }
 
 TEST_CASE("eruptions: stop_after counts eruptions of the on-the-fly analysis only", "[unit][casefile]") {
   CHECK(casefile::read_case_text("", "case.toml").eruptions.stop_after == 0);
   CHECK(case_error_message("[eruptions]\nstop_after = 20\n") ==
-        "case.toml:2: [eruptions] stop_after = 20: needs eruptions.on_the_fly = true (the analysis that counts the eruptions)");
+        "case.toml:2: [eruptions] stop_after = 20: needs eruptions.on_the_fly = true (the analysis that counts the "
+        "eruptions)");
   CHECK_THAT(case_error_message("[eruptions]\nstop_after = -1\n"), Contains("stop_after"));
   const casefile::CaseConfig config = casefile::read_case_text(
-      "[eruptions]\non_the_fly = true\nstop_after = 20\n[output]\ngas_frame_interval = 0.005\n[[tracer]]\nname = \"acetone\"\n",
+      "[eruptions]\non_the_fly = true\nstop_after = 20\n[output]\ngas_frame_interval = 0.005\n[[tracer]]\nname = "
+      "\"acetone\"\n",
       "case.toml");
   CHECK(config.eruptions.stop_after == 20);
 }

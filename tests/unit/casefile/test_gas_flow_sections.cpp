@@ -31,7 +31,8 @@ TEST_CASE("the gas and flow defaults are those of the flow module", "[unit][case
 TEST_CASE("gas and flow choices map to the flow enums", "[unit][casefile]") {
   const CaseConfig config = read_case_text(
       "[gas]\nequation_of_state = \"incompressible\"\ndensity = 1.2\n"
-      "[flow]\ntime_scheme = \"bdf2\"\ncoupling = \"simplec\"\nconvection = \"upwind\"\nlinear_solver = \"iterative\"\n",
+      "[flow]\ntime_scheme = \"bdf2\"\ncoupling = \"simplec\"\nconvection = \"upwind\"\nlinear_solver = "
+      "\"iterative\"\n",
       "case.toml");
   CHECK(config.gas.equation_of_state == freeboard::flow::EquationOfState::incompressible);
   // The incompressible gas has the given density at any pressure; the value is a decimal literal, read exactly.
@@ -47,7 +48,8 @@ TEST_CASE("gas properties outside their ranges are rejected", "[unit][casefile]"
   CHECK(case_error_message("[gas]\ntemperature = 6000.0\n") ==
         "case.toml:2: [gas] temperature = 6000.0: must be in (0, 5000]");
   CHECK(case_error_message("[gas]\nmolar_mass = 28\n") == "case.toml:2: [gas] molar_mass = 28: must be in (0, 1]");
-  CHECK(case_error_message("[gas]\nviscosity = -1.8e-5\n") == "case.toml:2: [gas] viscosity = -1.8e-05: must be in (0, 1]");
+  CHECK(case_error_message("[gas]\nviscosity = -1.8e-5\n") ==
+        "case.toml:2: [gas] viscosity = -1.8e-05: must be in (0, 1]");
   CHECK(case_error_message("[gas]\ndensity = 0.0\n") == "case.toml:2: [gas] density = 0.0: must be in (0, 1e+05]");
   CHECK(case_error_message("[gas]\nequation_of_state = \"ideal\"\n") ==
         "case.toml:2: [gas] equation_of_state = \"ideal\": must be one of 'ideal-gas', 'incompressible'");
@@ -61,7 +63,8 @@ TEST_CASE("flow settings outside their ranges are rejected", "[unit][casefile]")
   CHECK(case_error_message("[flow]\npressure_relaxation = 1.2\n") ==
         "case.toml:2: [flow] pressure_relaxation = 1.2: must be in (0, 1]");
   // Tolerances are open at both ends: 1 would accept any residual.
-  CHECK(case_error_message("[flow]\nmass_tolerance = 1\n") == "case.toml:2: [flow] mass_tolerance = 1: must be in (0, 1)");
+  CHECK(case_error_message("[flow]\nmass_tolerance = 1\n") ==
+        "case.toml:2: [flow] mass_tolerance = 1: must be in (0, 1)");
   CHECK(case_error_message("[flow]\nmomentum_tolerance = 0\n") ==
         "case.toml:2: [flow] momentum_tolerance = 0: must be in (0, 1)");
   CHECK(case_error_message("[flow]\nlinear_tolerance = 1.0\n") ==
@@ -96,9 +99,10 @@ TEST_CASE("flow cells are an array of 3 integers", "[unit][casefile]") {
 }
 
 TEST_CASE("the gas grid needs two cells across and up the bed; one through the slab is allowed", "[unit][casefile]") {
-  CHECK(case_error_message("[flow]\ncells = [1, 148, 1]\n") ==
-        "case.toml:2: [flow] cells = [1, 148, 1]: the gas grid needs at least 2 cells along x and along y (one along z, "
-        "the pseudo-2D slab, is allowed); x has 1");
+  CHECK(
+      case_error_message("[flow]\ncells = [1, 148, 1]\n") ==
+      "case.toml:2: [flow] cells = [1, 148, 1]: the gas grid needs at least 2 cells along x and along y (one along z, "
+      "the pseudo-2D slab, is allowed); x has 1");
   CHECK_THAT(case_error_message("[flow]\ncells = [1, 1, 1]\n"), Contains("; x and y have 1"));
   CHECK(case_error_message("[flow]\ncells = [2, 2, 1]\n") == "(no error)");
 }
@@ -119,7 +123,8 @@ TEST_CASE("the gas time step must be a whole number of DEM steps", "[unit][casef
 TEST_CASE("the [coupling] section: defaults from the coupling module, choices and ranges", "[unit][casefile]") {
   const CaseConfig config = read_case_text("", "case.toml");
   CHECK(config.coupling == freeboard::coupling::CouplingSettings{});
-  const CaseConfig chosen = read_case_text("[coupling]\ndrag_law = \"di-felice\"\nminimum_void_fraction = 0.3\n", "case.toml");
+  const CaseConfig chosen =
+      read_case_text("[coupling]\ndrag_law = \"di-felice\"\nminimum_void_fraction = 0.3\n", "case.toml");
   CHECK(chosen.coupling.drag_law == freeboard::coupling::DragLaw::di_felice);
   CHECK(chosen.coupling.minimum_void_fraction == 0.3);
   CHECK(case_error_message("[coupling]\ndrag_law = \"stokes\"\n") ==

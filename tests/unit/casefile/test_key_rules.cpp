@@ -21,7 +21,8 @@ TEST_CASE("an unknown section is rejected with the nearest declared section", "[
   CHECK(case_error_message("[contakt]\nfriction = 0.3\n") ==
         "case.toml:1: [contakt]: unknown section; did you mean [contact]?");
   CHECK_THAT(case_error_message("[[inlet]]\nkind = \"wall\"\n"),
-             Contains("[inlet]: unknown section; the sections are [run], [domain], [gas], [flow], [coupling], [particles]"));
+             Contains(
+                 "[inlet]: unknown section; the sections are [run], [domain], [gas], [flow], [coupling], [particles]"));
   // A repeated section is suggested with the header it is written with.
   CHECK(case_error_message("[[boundary_x]]\nkind = \"wall\"\n") ==
         "case.toml:1: [boundary_x]: unknown section; did you mean [[boundary]]?");
@@ -50,7 +51,8 @@ TEST_CASE("a real where an integer is declared is a type error, even a whole one
 }
 
 TEST_CASE("an integer where a real is declared is accepted", "[unit][casefile]") {
-  const auto config = freeboard::casefile::read_case_text("[contact]\nnormal_stiffness = 2000\nrestitution = 1\n", "case.toml");
+  const auto config =
+      freeboard::casefile::read_case_text("[contact]\nnormal_stiffness = 2000\nrestitution = 1\n", "case.toml");
   CHECK(config.particle_contact.normal_stiffness == 2000.0);
   CHECK(config.particle_contact.restitution == 1.0);
 }
@@ -98,7 +100,8 @@ TEST_CASE("an open end of a range excludes the end value itself", "[unit][casefi
 }
 
 TEST_CASE("not-a-number is outside every range", "[unit][casefile]") {
-  CHECK(case_error_message("[contact]\nfriction = nan\n") == "case.toml:2: [contact] friction = nan: must be in [0, 10]");
+  CHECK(case_error_message("[contact]\nfriction = nan\n") ==
+        "case.toml:2: [contact] friction = nan: must be in [0, 10]");
 }
 
 TEST_CASE("a bad choice is rejected with the list of allowed choices", "[unit][casefile]") {
@@ -111,7 +114,8 @@ TEST_CASE("a bad choice is rejected with the list of allowed choices", "[unit][c
 
 TEST_CASE("choices map to their enum values", "[unit][casefile]") {
   using namespace freeboard::casefile;
-  const auto config = read_case_text("[run]\nintegrator = \"velocity-verlet\"\n[particles]\nfill = \"random\"\n", "case.toml");
+  const auto config =
+      read_case_text("[run]\nintegrator = \"velocity-verlet\"\n[particles]\nfill = \"random\"\n", "case.toml");
   CHECK(config.run.integrator == freeboard::dem::IntegratorKind::velocity_verlet);
   CHECK(config.particles.fill == freeboard::dem::FillPattern::random);
 }
@@ -133,7 +137,8 @@ TEST_CASE("several problems are reported together, one per line in file order", 
         "case.toml:5: [contact] friction = -1: must be in [0, 10]\n"
         "case.toml:6: [gaz]: unknown section; did you mean [gas]?\n"
         "case.toml:8: [particles] count = 2.5: expected an integer, got a real number\n"
-        "case.toml:9: [soot]: unknown section; the sections are [run], [domain], [gas], [flow], [coupling], [particles], [contact], "
+        "case.toml:9: [soot]: unknown section; the sections are [run], [domain], [gas], [flow], [coupling], "
+        "[particles], [contact], "
         "[neighbour], [output], [averages], [bubbles], [eruptions], [[boundary]], [tracers], [[tracer]]");
 }
 

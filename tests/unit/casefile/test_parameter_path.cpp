@@ -36,12 +36,14 @@ TEST_CASE("every choice of every bound key round-trips through its member", "[un
       CHECK(std::get<std::string>(key.member.load(config)) == choice);
     }
   }
-  CHECK(n_choice_keys == 11);   // run 2, gas 1, flow 4, coupling 1, tracers 2, particles 1
+  CHECK(n_choice_keys == 11);  // run 2, gas 1, flow 4, coupling 1, tracers 2, particles 1
 }
 
 TEST_CASE("the boundary spellings round-trip", "[unit][casefile]") {
-  for (const std::string_view kind : spellings<flow::BoundaryKind>) CHECK(name(enum_from_name<flow::BoundaryKind>(kind)) == kind);
-  for (const std::string_view slip : spellings<flow::WallSlip>) CHECK(name(enum_from_name<flow::WallSlip>(slip)) == slip);
+  for (const std::string_view kind : spellings<flow::BoundaryKind>)
+    CHECK(name(enum_from_name<flow::BoundaryKind>(kind)) == kind);
+  for (const std::string_view slip : spellings<flow::WallSlip>)
+    CHECK(name(enum_from_name<flow::WallSlip>(slip)) == slip);
   CHECK_THROWS_AS(enum_from_name<flow::WallSlip>("sticky"), std::logic_error);
 }
 
@@ -70,8 +72,8 @@ TEST_CASE("an empty case resolves to the default-constructed settings structs", 
   CHECK(resolved == expected);
 
   // The DEM engine's own defaults are the case's.
-  const dem::DemSettings from_case{resolved.particle_contact, resolved.wall_contact,   resolved.domain.size,
-                                   resolved.domain.gravity,   resolved.domain.lid,     resolved.run.time_step,
+  const dem::DemSettings from_case{resolved.particle_contact, resolved.wall_contact, resolved.domain.size,
+                                   resolved.domain.gravity,   resolved.domain.lid,   resolved.run.time_step,
                                    resolved.run.integrator,   resolved.neighbour};
   CHECK(from_case == dem::DemSettings{});
 }
@@ -95,7 +97,8 @@ tangential_damping_ratio = 0.4
 wall_restitution = 0.8
 wall_friction = 0.1
 limit_force = true
-)", "contact.toml");
+)",
+                                           "contact.toml");
   // normal_stiffness, tangential_stiffness, restitution, friction, tangential_damping_ratio, limit_force
   CHECK(config.particle_contact == dem::ContactParameters{2000.0, 700.0, 0.9, 0.2, 0.4, true});
   CHECK(config.wall_contact == dem::ContactParameters{2000.0, 700.0, 0.8, 0.1, 0.4, true});
@@ -116,14 +119,16 @@ TEST_CASE("the README key table is the one the schema generates", "[unit][casefi
     ++line;
     const bool has_line = static_cast<bool>(std::getline(committed, committed_line));
     if (!has_line) committed_line.clear();
-    INFO("src/casefile/README.md key table row " << line << " differs from the schema; regenerate the table with "
-         "`freeboard defaults --markdown` and paste it over the old one\n  README: " << (has_line ? committed_line : "(end)")
-         << "\n  schema: " << generated_line);
+    INFO("src/casefile/README.md key table row "
+         << line
+         << " differs from the schema; regenerate the table with "
+            "`freeboard defaults --markdown` and paste it over the old one\n  README: "
+         << (has_line ? committed_line : "(end)") << "\n  schema: " << generated_line);
     REQUIRE(committed_line == generated_line);
   }
   // The table ends where the schema's does.
   const bool has_more = static_cast<bool>(std::getline(committed, committed_line));
-  INFO("src/casefile/README.md key table has a row the schema lacks: " << committed_line
-       << "; regenerate it with `freeboard defaults --markdown`");
+  INFO("src/casefile/README.md key table has a row the schema lacks: "
+       << committed_line << "; regenerate it with `freeboard defaults --markdown`");
   CHECK((!has_more || committed_line.rfind("|", 0) != 0));
 }

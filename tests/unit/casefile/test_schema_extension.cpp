@@ -15,12 +15,26 @@ namespace {
 
 const std::vector<SectionDeclaration> gas_sections = {{"gas", "Interstitial gas."}};
 const std::vector<KeyDeclaration> gas_keys = {
-    {.section = "gas", .name = "viscosity", .type = ValueType::real, .default_value = 1.8e-5, .is_required = true,
-     .range = open_closed(0, 1), .unit = "Pa s", .help = "Dynamic viscosity."},
-    {.section = "gas", .name = "inlet_velocity", .type = ValueType::vector, .default_value = freeboard::Vec3{{0, 1, 0}},
-     .unit = "m/s", .help = "Superficial velocity at the inlet."},
-    {.section = "gas", .name = "initial_velocity", .type = ValueType::vector, .default_from = "gas.inlet_velocity",
-     .unit = "m/s", .help = "Velocity everywhere at t = 0."},
+    {.section = "gas",
+     .name = "viscosity",
+     .type = ValueType::real,
+     .default_value = 1.8e-5,
+     .is_required = true,
+     .range = open_closed(0, 1),
+     .unit = "Pa s",
+     .help = "Dynamic viscosity."},
+    {.section = "gas",
+     .name = "inlet_velocity",
+     .type = ValueType::vector,
+     .default_value = freeboard::Vec3{{0, 1, 0}},
+     .unit = "m/s",
+     .help = "Superficial velocity at the inlet."},
+    {.section = "gas",
+     .name = "initial_velocity",
+     .type = ValueType::vector,
+     .default_from = "gas.inlet_velocity",
+     .unit = "m/s",
+     .help = "Velocity everywhere at t = 0."},
 };
 
 ResolvedValues resolve(const std::string& text, Problems& problems) {
@@ -33,7 +47,8 @@ ResolvedValues resolve(const std::string& text, Problems& problems) {
 TEST_CASE("a missing required key is reported at its section", "[unit][casefile]") {
   Problems problems;
   (void)resolve("[gas]\ninlet_velocity = [0, 2, 0]\n", problems);
-  CHECK(format_problems(problems, "gas.toml") == "gas.toml:1: [gas] viscosity: missing required key (a real number in Pa s)");
+  CHECK(format_problems(problems, "gas.toml") ==
+        "gas.toml:1: [gas] viscosity: missing required key (a real number in Pa s)");
 }
 
 TEST_CASE("a default taken from another key follows that key's resolved value", "[unit][casefile]") {

@@ -8,7 +8,7 @@ using freeboard::testing::approx;
 
 TEST_CASE("van Leer and Barton limiters take their defining values", "[core][unit]") {
   for (TvdLimiter limiter : {TvdLimiter::van_leer, TvdLimiter::barton}) {
-    CHECK(tvd_psi(limiter, 1.0) == approx(1.0, 1e-15, 0.0));   // exact by construction
+    CHECK(tvd_psi(limiter, 1.0) == approx(1.0, 1e-15, 0.0));  // exact by construction
     CHECK(tvd_psi(limiter, -0.5) == 0.0);
     CHECK(tvd_psi(limiter, 0.0) == 0.0);
     for (double r : {0.1, 0.3, 0.5, 2.0, 10.0}) {

@@ -38,7 +38,8 @@ TEST_CASE("beta and K of each law at the reference bed's conditions", "[coupling
         approx(5.356e-6, 0.0, 2e-4));
   // docs/model.md §16 cross-check: Gidaspow is Ergun at eps = 0.4; Di Felice "about 3253".
   CHECK(interphase_coefficient(DragLaw::gidaspow, 0.4, 1.7, diameter, density, viscosity) == approx(3390.0, 0.0, 1e-3));
-  CHECK(interphase_coefficient(DragLaw::di_felice, 0.4, 1.7, diameter, density, viscosity) == approx(3253.0, 0.0, 5e-3));
+  CHECK(interphase_coefficient(DragLaw::di_felice, 0.4, 1.7, diameter, density, viscosity) ==
+        approx(3253.0, 0.0, 5e-3));
 }
 
 TEST_CASE("every law tends to Stokes drag for a lone sphere at low Reynolds number", "[coupling][unit]") {

@@ -28,7 +28,8 @@ struct RandomBed {
       const Vec3 at{{random.uniform(radius, 0.033 - radius), random.uniform(radius, 0.0432 - radius),
                      random.uniform(radius, 0.0096 - radius)}};
       particles.add(dem::ParticleId(i), 0, radius, dem::sphere_mass(radius, 2600.0), at);
-      particles.velocity.back() = Vec3{{random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3), random.uniform(-0.1, 0.1)}};
+      particles.velocity.back() =
+          Vec3{{random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3), random.uniform(-0.1, 0.1)}};
       particle_volume += 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
     }
   }
@@ -46,7 +47,7 @@ TEST_CASE("the void fraction integrates to the particles' volume to round-off", 
     solid += (1.0 - void_fraction(cell)) * bed.grid.cell_volume();
     smallest = std::min(smallest, void_fraction(cell));
   });
-  REQUIRE(smallest > CouplingSettings{}.minimum_void_fraction);   // the bound is not active here
+  REQUIRE(smallest > CouplingSettings{}.minimum_void_fraction);  // the bound is not active here
   // Sum of 3000 particles times 9 weights: round-off of 1e-13 relative.
   CHECK(solid == approx(bed.particle_volume, 0.0, 1e-12));
 }
@@ -75,8 +76,8 @@ TEST_CASE("the gas receives exactly minus the particles' drag along each axis wi
     }
     const FaceField& u = gas.velocity[axis];
     for_each_interior(u.layout, [&](const Index3& face) {
-      to_gas += bed.grid.cell_volume() * (interphase.explicit_source[axis](face) -
-                                           interphase.implicit_coefficient[axis](face) * u(face));
+      to_gas += bed.grid.cell_volume() *
+                (interphase.explicit_source[axis](face) - interphase.implicit_coefficient[axis](face) * u(face));
     });
     INFO("axis " << name(axis));
     // Round-off of sums of 2000 x 9 terms: 1e-13 of the summed magnitude.

@@ -34,13 +34,13 @@ TEST_CASE("kernel weights sum to one everywhere, walls and corners included", "[
     for (double y : {0.0001, 0.0052, 0.04, 0.0799}) {
       const Vec3 at{{x, y, 0.005}};
       INFO("at (" << x << ", " << y << ")");
-      CHECK(total(cells.at(at)) == approx(1.0, 1e-15, 0.0));   // a partition of unity, to round-off
+      CHECK(total(cells.at(at)) == approx(1.0, 1e-15, 0.0));  // a partition of unity, to round-off
       CHECK(total(x_faces.at(at)) == approx(1.0, 1e-15, 0.0));
       CHECK(total(y_faces.at(at)) == approx(1.0, 1e-15, 0.0));
     }
   // The z faces of a one-cell slab between walls are not unknowns: no weights at all.
   CHECK(KernelWeights::for_faces(grid, boundaries, Axis::z).at({{0.03, 0.04, 0.005}}).n_nodes == 0);
-  CHECK(KernelWeights::for_faces(grid, boundaries, Axis::z).is_empty());   // so the exchange skips them
+  CHECK(KernelWeights::for_faces(grid, boundaries, Axis::z).is_empty());  // so the exchange skips them
   CHECK_FALSE(cells.is_empty());
   CHECK_FALSE(x_faces.is_empty());
   // Inside, a particle spreads over three by three cells.
@@ -59,7 +59,7 @@ TEST_CASE("kernel weights are continuous in the particle position", "[coupling][
     return 0.0;
   };
   const long cell = FieldLayout(grid.n_cells).offset({2, 2, 0});
-  const double boundary = 0.03;   // between cell centres 0.025 and 0.035
+  const double boundary = 0.03;  // between cell centres 0.025 and 0.035
   for (double step : {1e-6, 1e-9}) {
     const double below = weight_of({{boundary - step, 0.025, 0.005}}, cell);
     const double above = weight_of({{boundary + step, 0.025, 0.005}}, cell);

@@ -13,8 +13,8 @@ using namespace freeboard;
 namespace {
 
 struct SortOutcome {
-  int builds = 0;             // list builds seen after a step
-  int dependent_builds = 0;   // of them, with a partner beyond block b + 1
+  int builds = 0;            // list builds seen after a step
+  int dependent_builds = 0;  // of them, with a partner beyond block b + 1
 };
 
 // 3000 particles placed at random in a 0.5 m long bar of 9.6 x 9.6 mm along x, the slowest axis of the
@@ -26,7 +26,8 @@ SortOutcome run_bar(std::int64_t sort_interval) {
   const Vec3 size{{0.5, 0.0096, 0.0096}};
   dem::DemSettings settings = testing::paper_settings(size);
   settings.neighbour.sort_interval = sort_interval;
-  const auto centres = dem::fill_positions({Vec3{}, size}, 3000, testing::paper_diameter, 0.1, dem::FillPattern::random, 5);
+  const auto centres =
+      dem::fill_positions({Vec3{}, size}, 3000, testing::paper_diameter, 0.1, dem::FillPattern::random, 5);
   dem::Particles particles = testing::paper_particles(centres);
   SplitMix64 random(11);
   for (auto& v : particles.velocity)
@@ -46,8 +47,7 @@ SortOutcome run_bar(std::int64_t sort_interval) {
 
 }  // namespace
 
-TEST_CASE("a rebuilt list whose blocks are no longer independent is re-sorted, unless sorting is off",
-          "[unit][dem]") {
+TEST_CASE("a rebuilt list whose blocks are no longer independent is re-sorted, unless sorting is off", "[unit][dem]") {
   // Never sorting again: the scrambled order leaves dependent lists, so the column does what the test needs.
   const SortOutcome never = run_bar(0);
   INFO("sort_interval 0: " << never.dependent_builds << " of " << never.builds << " builds dependent");

@@ -34,8 +34,7 @@ std::set<IdPair> brute_force_contacts(const dem::Particles& p) {
   std::set<IdPair> pairs;
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = i + 1; j < p.size(); ++j)
-      if (norm(p.position[j] - p.position[i]) < p.radius[i] + p.radius[j])
-        pairs.insert(std::minmax(p.id[i], p.id[j]));
+      if (norm(p.position[j] - p.position[i]) < p.radius[i] + p.radius[j]) pairs.insert(std::minmax(p.id[i], p.id[j]));
   return pairs;
 }
 
@@ -104,7 +103,8 @@ TEST_CASE("contact springs follow their pair of ids through a rebuild with re-so
   const auto history = list.export_history(p);
 
   std::vector<std::uint32_t> order(p.size());
-  for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t(order.size() - 1 - k);  // reversal flips every pair
+  for (std::uint32_t k = 0; k < order.size(); ++k)
+    order[k] = std::uint32_t(order.size() - 1 - k);  // reversal flips every pair
   p.permute(order);
   list.build(p, walls, grid, history);
   std::size_t checked = 0;

@@ -31,7 +31,8 @@ CellField bed_with_discs(double surface, const std::vector<std::array<double, 3>
 
 }  // namespace
 
-TEST_CASE("diagnostics: a disc-shaped void in the bed is one bubble with its size and centroid", "[unit][diagnostics]") {
+TEST_CASE("diagnostics: a disc-shaped void in the bed is one bubble with its size and centroid",
+          "[unit][diagnostics]") {
   // A 40 mm bubble at (0.1, 0.08) and one that breaks through the surface at 0.2 m (erupting).
   const CellField field = bed_with_discs(0.2, {{0.1, 0.08, 0.02}, {0.05, 0.195, 0.015}});
   const std::vector<diagnostics::Bubble> bubbles = diagnostics::find_bubbles(grid, field);
@@ -68,12 +69,12 @@ TEST_CASE("diagnostics: a rising bubble is one track with its rise velocity", "[
   for (int frame = 0; frame < 6; ++frame) {
     const double time = 0.01 * frame;
     // Two bubbles 60 mm apart, rising at 0.5 and 0.3 m/s.
-    const CellField field =
-        bed_with_discs(0.3, {{0.06, 0.05 + 0.5 * time, 0.015}, {0.14, 0.05 + 0.3 * time, 0.015}});
+    const CellField field = bed_with_discs(0.3, {{0.06, 0.05 + 0.5 * time, 0.015}, {0.14, 0.05 + 0.3 * time, 0.015}});
     tracker.add_frame(time, diagnostics::find_bubbles(grid, field));
   }
   REQUIRE(tracker.tracks().size() == 2);
-  const diagnostics::BubbleTrack& left = tracker.tracks()[0].states[0].centroid[0] < 0.1 ? tracker.tracks()[0] : tracker.tracks()[1];
+  const diagnostics::BubbleTrack& left =
+      tracker.tracks()[0].states[0].centroid[0] < 0.1 ? tracker.tracks()[0] : tracker.tracks()[1];
   const diagnostics::BubbleTrack& right = &left == &tracker.tracks()[0] ? tracker.tracks()[1] : tracker.tracks()[0];
   CHECK(left.times.size() == 6);
   CHECK(right.times.size() == 6);

@@ -33,11 +33,13 @@ namespace {
 // 40 x 60 cells of 3 mm.
 const StaggeredGrid grid = StaggeredGrid::box({40, 60, 1}, {{0.12, 0.18, 0.0096}});
 const double dx = 0.003, dy = 0.003, slope = 0.1 / dy;
-constexpr double gas_density = 1.2, gas_velocity = 0.5;   // [kg/m^3], [m/s] everywhere
+constexpr double gas_density = 1.2, gas_velocity = 0.5;  // [kg/m^3], [m/s] everywhere
 
 // The surface y_s = 0.12 + 5 mm exp(-(x - x_b)^2 / (2 (20 mm)^2)) + lift, its apex on column 20.
 const double apex_x = 0.0615;
-double surface_height(double x, double lift) { return 0.12 + 0.005 * std::exp(-(x - apex_x) * (x - apex_x) / (2 * 0.02 * 0.02)) + lift; }
+double surface_height(double x, double lift) {
+  return 0.12 + 0.005 * std::exp(-(x - apex_x) * (x - apex_x) / (2 * 0.02 * 0.02)) + lift;
+}
 
 struct Disc {
   double x, y, radius;
@@ -58,7 +60,9 @@ CellField void_fraction_of(double lift, const std::optional<Disc>& bubble) {
 }
 
 // The analytic roof of a disc at a column centre [m].
-double roof_height(const Disc& bubble, double x) { return bubble.y + std::sqrt(bubble.radius * bubble.radius - (x - bubble.x) * (x - bubble.x)); }
+double roof_height(const Disc& bubble, double x) {
+  return bubble.y + std::sqrt(bubble.radius * bubble.radius - (x - bubble.x) * (x - bubble.x));
+}
 
 flow::FlowState gas_of(double time, const CellField& eps) {
   flow::FlowState gas(grid, 101325.0, gas_density);
@@ -86,14 +90,14 @@ flow::FlowState gas_of(double time, const CellField& eps) {
 // dome cells of the shell's columns (19-21) and its other solids move at that vertical velocity.
 struct Scenario {
   double c_pre = 0.05, c_post = 0.1;
-  double collapse_velocity = -0.2;   // [m/s]
+  double collapse_velocity = -0.2;  // [m/s]
   int pocket_first = 6, pocket_last = 7;
-  bool breaks_through = true;        // frame 4: the roof above the surface (else 9 - 7 = 2 mm thick)
-  bool ruptures_at_apex = false;     // frame 4: the frame-3 bubble, opened through the apex column
-  double c_at_eruption = 0.0;        // the lobes' tracer at frame 4
-  double c_in_opening = 0.0;         // with ruptures_at_apex: the tracer in the opened apex column at frame 4
-  std::optional<double> dome_velocity;   // [m/s]; none: frames without particle velocities
-  std::optional<double> dispersed_shell_velocity;   // [m/s]; none: frame 4's shell keeps its particles
+  bool breaks_through = true;           // frame 4: the roof above the surface (else 9 - 7 = 2 mm thick)
+  bool ruptures_at_apex = false;        // frame 4: the frame-3 bubble, opened through the apex column
+  double c_at_eruption = 0.0;           // the lobes' tracer at frame 4
+  double c_in_opening = 0.0;            // with ruptures_at_apex: the tracer in the opened apex column at frame 4
+  std::optional<double> dome_velocity;  // [m/s]; none: frames without particle velocities
+  std::optional<double> dispersed_shell_velocity;  // [m/s]; none: frame 4's shell keeps its particles
 };
 
 constexpr double frame_interval = 0.01, lift_velocity = 0.1, rise_per_frame = 0.008;
@@ -143,7 +147,10 @@ std::vector<double> particle_velocity_of(int frame, const CellField& eps, const 
 bool is_lobe_column(int i) { return std::abs(i - 20) >= 4 && std::abs(i - 20) <= 6; }
 
 double tracer_above_surface(int frame, const Scenario& scenario) {
-  return frame == 2 || frame == 3 ? scenario.c_pre : frame == 4 ? scenario.c_at_eruption : frame == 6 ? scenario.c_post : 0.0;
+  return frame == 2 || frame == 3 ? scenario.c_pre
+         : frame == 4             ? scenario.c_at_eruption
+         : frame == 6             ? scenario.c_post
+                                  : 0.0;
 }
 
 // Frame `frame` of the scenario, at the time of frame `time_frame` (itself unless given).
@@ -156,10 +163,12 @@ void feed(EruptionAnalysis& analysis, int frame, const Scenario& scenario, int t
     const Vec3 c = grid.cell_centre(cell);
     // The bubble holds tracer while it is closed (frames 0-3); broken through, it would release it at once.
     if (bubble && frame < 4 && std::hypot(c[0] - bubble->x, c[1] - bubble->y) < bubble->radius) tracer(cell) = 1.0;
-    if (is_lobe_column(cell[0]) && c[1] > surface_height(c[0], lift) + 0.5 * dy) tracer(cell) = tracer_above_surface(frame, scenario);
+    if (is_lobe_column(cell[0]) && c[1] > surface_height(c[0], lift) + 0.5 * dy)
+      tracer(cell) = tracer_above_surface(frame, scenario);
     if (frame == 4 && scenario.ruptures_at_apex && cell[0] == 20 && c[1] > bubble->y - bubble->radius)
       tracer(cell) = scenario.c_in_opening;
-    if (frame >= scenario.pocket_first && frame <= scenario.pocket_last && cell[0] >= 18 && cell[0] <= 21 && cell[1] >= 50 && cell[1] <= 53)
+    if (frame >= scenario.pocket_first && frame <= scenario.pocket_last && cell[0] >= 18 && cell[0] <= 21 &&
+        cell[1] >= 50 && cell[1] <= 53)
       tracer(cell) = 0.5;
   });
   analysis.add_frame(grid, gas_of((time_frame < 0 ? frame : time_frame) * frame_interval, eps), tracer,
@@ -181,7 +190,8 @@ TEST_CASE("eruptions: the dome over a disc-shaped bubble: apex, half-width and t
   const CellField eps = void_fraction_of(0.0, bubble);
   const std::vector<double> surface = bed_surface_heights(grid, eps, 0.9);
   // The surface ramp is linear over the two centres around y_s: exact to round-off.
-  for (int i = 0; i < 40; ++i) CHECK(surface[std::size_t(i)] == approx(surface_height(grid.cell_centre({i, 0, 0})[0], 0.0), 1e-12, 0.0));
+  for (int i = 0; i < 40; ++i)
+    CHECK(surface[std::size_t(i)] == approx(surface_height(grid.cell_centre({i, 0, 0})[0], 0.0), 1e-12, 0.0));
   std::vector<CellRegion> regions = connected_regions(grid, eps, 0.8);
   std::erase_if(regions, [](const CellRegion& region) { return region.reaches_top; });
   REQUIRE(regions.size() == 1);
@@ -206,7 +216,8 @@ TEST_CASE("eruptions: the dome over a disc-shaped bubble: apex, half-width and t
   CHECK(dome.minimum_thickness == approx(surface_height(x19, 0.0) - roof_height(bubble, x19), 1e-12, 0.0));
 }
 
-TEST_CASE("eruptions: the sampling-line flux counts upward flux relative to the moving surface", "[unit][diagnostics]") {
+TEST_CASE("eruptions: the sampling-line flux counts upward flux relative to the moving surface",
+          "[unit][diagnostics]") {
   const CellField eps = void_fraction_of(0.0, std::nullopt);
   const std::vector<double> surface = bed_surface_heights(grid, eps, 0.9);
   CellField tracer(grid, 0.2);
@@ -231,11 +242,11 @@ TEST_CASE("eruptions: the pocket test wants a compact blob over the apex, high e
   const EruptionSettings settings;
   // 4 x 4 cells centred on x = 60 mm, y = 144 mm (24 mm above the apex, over 0.5 w = 7.5 mm).
   CHECK(has_tracer_pocket(grid, blob(18, 21, 46, 49), 0.2, dome, settings));
-  CHECK_FALSE(has_tracer_pocket(grid, blob(18, 21, 46, 49), 0.6, dome, settings));   // below c_th
-  CHECK_FALSE(has_tracer_pocket(grid, blob(19, 20, 44, 51), 0.2, dome, settings));   // aspect 4
-  CHECK_FALSE(has_tracer_pocket(grid, blob(20, 23, 46, 49), 0.2, dome, settings));   // xi = 0.4
-  CHECK_FALSE(has_tracer_pocket(grid, blob(18, 21, 41, 42), 0.2, dome, settings));   // aspect 0.5, 6 mm up
-  CHECK(has_tracer_pocket(grid, blob(18, 21, 42, 43), 0.2, dome, settings));         // aspect 0.5, 9 mm up
+  CHECK_FALSE(has_tracer_pocket(grid, blob(18, 21, 46, 49), 0.6, dome, settings));  // below c_th
+  CHECK_FALSE(has_tracer_pocket(grid, blob(19, 20, 44, 51), 0.2, dome, settings));  // aspect 4
+  CHECK_FALSE(has_tracer_pocket(grid, blob(20, 23, 46, 49), 0.2, dome, settings));  // xi = 0.4
+  CHECK_FALSE(has_tracer_pocket(grid, blob(18, 21, 41, 42), 0.2, dome, settings));  // aspect 0.5, 6 mm up
+  CHECK(has_tracer_pocket(grid, blob(18, 21, 42, 43), 0.2, dome, settings));        // aspect 0.5, 9 mm up
 }
 
 TEST_CASE("eruptions: a bubble breaking through the surface erupts when it connects, with its last closed dome",
@@ -244,17 +255,18 @@ TEST_CASE("eruptions: a bubble breaking through the surface erupts when it conne
   REQUIRE(events.size() == 1);
   const EruptionEvent& event = events[0];
   CHECK(event.cause == EruptionCause::connected);
-  CHECK(event.eruption_time == approx(0.04, 1e-15, 0.0));   // frame 4, the frame time itself
+  CHECK(event.eruption_time == approx(0.04, 1e-15, 0.0));  // frame 4, the frame time itself
   // The dome of frame 3: apex on column 20 at 125 mm + 3 mm of lift, exact surface.
   CHECK(event.apex_x == approx(apex_x, 1e-12, 0.0));
   CHECK(event.apex_height == approx(0.128, 1e-12, 0.0));
-  CHECK(event.half_width == approx(0.015, 1e-12, 0.0));   // 10 cells whatever the disc's height (see the dome test)
+  CHECK(event.half_width == approx(0.015, 1e-12, 0.0));  // 10 cells whatever the disc's height (see the dome test)
   const Disc frame3 = *bubble_at(3, Scenario{});
   const double x19 = grid.cell_centre({19, 0, 0})[0];
-  CHECK(event.minimum_thickness == approx(surface_height(x19, lift_at(3, Scenario{})) - roof_height(frame3, x19), 1e-12, 0.0));
+  CHECK(event.minimum_thickness ==
+        approx(surface_height(x19, lift_at(3, Scenario{})) - roof_height(frame3, x19), 1e-12, 0.0));
   // The track's fitted slope of the staircase centroid, 0.8 m/s within 10 % (cells of 3 mm against 8 mm steps).
   CHECK(event.rise_velocity == approx(0.8, 0.0, 0.10));
-  CHECK(event.bubble_diameter == approx(0.03, 0.0, 0.05));   // equivalent diameter of the staircase disc
+  CHECK(event.bubble_diameter == approx(0.03, 0.0, 0.05));  // equivalent diameter of the staircase disc
   CHECK(event.is_window_complete);
 }
 
@@ -265,7 +277,8 @@ TEST_CASE("eruptions: a dome thinner than the limit erupts while the bubble is c
   CHECK(events[0].cause == EruptionCause::thin_dome);
   CHECK(events[0].eruption_time == approx(0.03, 1e-15, 0.0));
   const double x19 = grid.cell_centre({19, 0, 0})[0];
-  CHECK(events[0].minimum_thickness == approx(surface_height(x19, lift_at(3, Scenario{})) - roof_height(*bubble_at(3, Scenario{}), x19), 1e-12, 0.0));
+  CHECK(events[0].minimum_thickness ==
+        approx(surface_height(x19, lift_at(3, Scenario{})) - roof_height(*bubble_at(3, Scenario{}), x19), 1e-12, 0.0));
 }
 
 TEST_CASE("eruptions: the frame-fed analysis recovers a known release profile and classes it", "[unit][diagnostics]") {
@@ -282,8 +295,11 @@ TEST_CASE("eruptions: the frame-fed analysis recovers a known release profile an
     CHECK(segment.xi_low == approx((i * dx - apex_x) / 0.015, 1e-12, 0.0));
     CHECK(segment.xi_high == approx(((i + 1) * dx - apex_x) / 0.015, 1e-12, 0.0));
     // Before: two frames of eps c rho (v - 0.1 m/s) 10 ms; after: one frame of eps c rho (v + 0.2 m/s) 10 ms.
-    const double before = is_lobe_column(i) ? 2 * gas_density * scenario.c_pre * (gas_velocity - lift_velocity) * frame_interval : 0.0;
-    const double after = is_lobe_column(i) ? gas_density * scenario.c_post * (gas_velocity - scenario.collapse_velocity) * frame_interval : 0.0;
+    const double before =
+        is_lobe_column(i) ? 2 * gas_density * scenario.c_pre * (gas_velocity - lift_velocity) * frame_interval : 0.0;
+    const double after =
+        is_lobe_column(i) ? gas_density * scenario.c_post * (gas_velocity - scenario.collapse_velocity) * frame_interval
+                          : 0.0;
     CHECK(segment.before == approx(before, 1e-15, 1e-12));
     CHECK(segment.after == approx(after, 1e-15, 1e-12));
   }
@@ -292,28 +308,29 @@ TEST_CASE("eruptions: the frame-fed analysis recovers a known release profile an
   CHECK(event.peak_release_time == approx(0.06, 1e-15, 0.0));
   // Frames without particle velocities (older gas frames): dy_s/dt at the apex column, said so.
   CHECK(event.apex_velocity_source == ApexVelocitySource::surface_rate);
-  CHECK(event.features.apex_velocity_at_peak_release == approx(-0.2, 1e-9, 0.0));   // 1e-9: y_s differences over 10 ms
+  CHECK(event.features.apex_velocity_at_peak_release == approx(-0.2, 1e-9, 0.0));  // 1e-9: y_s differences over 10 ms
   // Lobes over |xi| in [0.7, 1.3]: R = 1, A = 0, two peaks.
   CHECK(event.features.centroid_index == approx(1.0, 1e-12, 0.0));
   CHECK(event.features.asymmetry == approx(0.0, 1e-12, 0.0));
   CHECK(event.features.n_peaks() == 2);
-  CHECK(event.tracer_threshold == approx(0.2, 1e-15, 0.0));   // 0.2 x c = 1 in the bubble
-  CHECK(event.features.has_pocket);                           // the blob at 60 and 70 ms
+  CHECK(event.tracer_threshold == approx(0.2, 1e-15, 0.0));  // 0.2 x c = 1 in the bubble
+  CHECK(event.features.has_pocket);                          // the blob at 60 and 70 ms
   CHECK(event.release_class == ReleaseClass::side_collapse);
 }
 
-TEST_CASE("eruptions: lifting at peak release, and a pocket after the window, change the outcome", "[unit][diagnostics]") {
+TEST_CASE("eruptions: lifting at peak release, and a pocket after the window, change the outcome",
+          "[unit][diagnostics]") {
   Scenario lifting;
   lifting.c_pre = 0.1;
   lifting.c_post = 0.01;
   lifting.collapse_velocity = 0.05;
-  lifting.pocket_first = lifting.pocket_last = 9;   // after t_e + tau_2
+  lifting.pocket_first = lifting.pocket_last = 9;  // after t_e + tau_2
   const std::vector<EruptionEvent> events = run(lifting);
   REQUIRE(events.size() == 1);
   // The peak release is before t_e, on the dome lifting at 0.1 m/s.
   CHECK(events[0].features.apex_velocity_at_peak_release == approx(0.1, 1e-9, 0.0));
   CHECK_FALSE(events[0].features.has_pocket);
-  CHECK(events[0].release_class == ReleaseClass::intermediate);   // side lobes without collapse
+  CHECK(events[0].release_class == ReleaseClass::intermediate);  // side lobes without collapse
 }
 
 TEST_CASE("eruptions: frames that end inside a window leave the eruption incomplete", "[unit][diagnostics]") {
@@ -357,14 +374,15 @@ TEST_CASE("eruptions: a dome that shuts for a frame and opens again is one erupt
   const std::vector<EruptionEvent> events = events_with(EruptionSettings{}.reclosing_time);
   REQUIRE(events.size() == 1);
   CHECK(events[0].eruption_time == approx(0.04, 1e-15, 0.0));
-  CHECK(events_with(3.0).size() == 1);   // the window of the next test
+  CHECK(events_with(3.0).size() == 1);  // the window of the next test
   // Without the rule the re-opening at 60 ms is a second eruption: the test sees the rule at work.
   const std::vector<EruptionEvent> unguarded = events_with(0.0);
   REQUIRE(unguarded.size() == 2);
   CHECK(unguarded[1].eruption_time == approx(0.06, 1e-15, 0.0));
 }
 
-TEST_CASE("eruptions: a bubble rising into the place of an erupted dome erupts in its own right", "[unit][diagnostics]") {
+TEST_CASE("eruptions: a bubble rising into the place of an erupted dome erupts in its own right",
+          "[unit][diagnostics]") {
   // The scenario's bubble erupts at t_e = 40 ms. A second disc of 12 mm radius rises under it at the same
   // 8 mm per frame from y = 35 mm, seen from frame `first_frame` on, and breaks through the falling
   // surface later, its apex within w of the first eruption's. With reclosing_time 3 (3 x 37.5 ms) it
@@ -404,7 +422,8 @@ TEST_CASE("eruptions: a bubble rising into the place of an erupted dome erupts i
     const double expected = first_frame == 0 ? 0.09 : 0.13;
     CHECK(std::abs(events[1].eruption_time - expected) <= 0.02 + 1e-12);
     CHECK(std::abs(events[1].apex_x - events[0].apex_x) <= events[0].half_width);
-    CHECK(events[1].eruption_time - events[0].eruption_time < 3.0 * events[0].bubble_diameter / events[0].rise_velocity);
+    CHECK(events[1].eruption_time - events[0].eruption_time <
+          3.0 * events[0].bubble_diameter / events[0].rise_velocity);
   }
 }
 
@@ -431,29 +450,32 @@ TEST_CASE("eruptions: a void smaller than minimum_bubble_cells that opens to the
   REQUIRE(events_with(1).size() == 1);
 }
 
-TEST_CASE("eruptions: the apex velocity is the dome shell's particle velocity, also where the surface drops to the bubble floor",
-          "[unit][diagnostics]") {
+TEST_CASE(
+    "eruptions: the apex velocity is the dome shell's particle velocity, also where the surface drops to the bubble "
+    "floor",
+    "[unit][diagnostics]") {
   Scenario rupture;
   rupture.ruptures_at_apex = true;
   rupture.c_pre = 0.01;
-  rupture.c_at_eruption = 0.3;   // the peak release: 0.3 x 1.2 x (0.5 - 0.1) at frame 4 against 0.1 x 1.2 x 0.7 at frame 6
+  rupture.c_at_eruption =
+      0.3;  // the peak release: 0.3 x 1.2 x (0.5 - 0.1) at frame 4 against 0.1 x 1.2 x 0.7 at frame 6
   rupture.dome_velocity = 0.3;
   const std::vector<EruptionEvent> lifting = run(rupture);
   REQUIRE(lifting.size() == 1);
   CHECK(lifting[0].cause == EruptionCause::connected);
   CHECK(lifting[0].eruption_time == approx(0.04, 1e-15, 0.0));
-  CHECK(lifting[0].peak_release_time == approx(0.04, 1e-15, 0.0));   // the frame of the opened apex
+  CHECK(lifting[0].peak_release_time == approx(0.04, 1e-15, 0.0));  // the frame of the opened apex
   CHECK(lifting[0].apex_velocity_source == ApexVelocitySource::dome_particles);
   // A solids-weighted mean of equal velocities (the shell's cells beside the opened apex column): round-off only.
   CHECK(lifting[0].features.apex_velocity_at_peak_release == approx(0.3, 1e-14, 0.0));
   CHECK(lifting[0].features.n_peaks() == 2);
-  CHECK(lifting[0].release_class == ReleaseClass::intermediate);   // side lobes on a lifting dome: no collapse
+  CHECK(lifting[0].release_class == ReleaseClass::intermediate);  // side lobes on a lifting dome: no collapse
 
   rupture.dome_velocity = -0.2;
   const std::vector<EruptionEvent> falling = run(rupture);
   REQUIRE(falling.size() == 1);
   CHECK(falling[0].apex_velocity_source == ApexVelocitySource::dome_particles);
-  CHECK(falling[0].features.apex_velocity_at_peak_release == approx(-0.2, 1e-14, 0.0));   // as above
+  CHECK(falling[0].features.apex_velocity_at_peak_release == approx(-0.2, 1e-14, 0.0));  // as above
   CHECK(falling[0].features.centroid_index > 0.6);
   CHECK(falling[0].release_class == ReleaseClass::side_collapse);
 
@@ -464,7 +486,7 @@ TEST_CASE("eruptions: the apex velocity is the dome shell's particle velocity, a
   const std::vector<EruptionEvent> surface_rate = run(rupture);
   REQUIRE(surface_rate.size() == 1);
   CHECK(surface_rate[0].apex_velocity_source == ApexVelocitySource::surface_rate);
-  CHECK(surface_rate[0].features.apex_velocity_at_peak_release < -3.0);   // the drop of 36 mm, whatever its last mm
+  CHECK(surface_rate[0].features.apex_velocity_at_peak_release < -3.0);  // the drop of 36 mm, whatever its last mm
   CHECK(surface_rate[0].release_class == ReleaseClass::side_collapse);
 }
 
@@ -473,8 +495,8 @@ TEST_CASE("eruptions: once the dome shell has dispersed, the apex velocity is th
   Scenario rupture;
   rupture.ruptures_at_apex = true;
   rupture.c_pre = 0.01;
-  rupture.c_at_eruption = 0.3;   // the peak release at frame 4, t_e, as in the test above
-  rupture.dome_velocity = 0.3;   // the dome lifts up to t_e
+  rupture.c_at_eruption = 0.3;  // the peak release at frame 4, t_e, as in the test above
+  rupture.dome_velocity = 0.3;  // the dome lifts up to t_e
   rupture.dispersed_shell_velocity = -0.4;
   const std::vector<EruptionEvent> raining = run(rupture);
   REQUIRE(raining.size() == 1);
@@ -483,19 +505,21 @@ TEST_CASE("eruptions: once the dome shell has dispersed, the apex velocity is th
   // The surface cells of columns 19-21 lie under the emptied shell, in solids all falling at -0.4 m/s:
   // a weighted mean of equal values, round-off only.
   CHECK(raining[0].features.apex_velocity_at_peak_release == approx(-0.4, 1e-14, 0.0));
-  CHECK(raining[0].release_class == ReleaseClass::side_collapse);   // the lifting dome's side lobes, now on a collapse
+  CHECK(raining[0].release_class == ReleaseClass::side_collapse);  // the lifting dome's side lobes, now on a collapse
 
   // The surface's solids at rest: no collapse, so the side lobes are left unclassified.
   rupture.dispersed_shell_velocity = 0.0;
   const std::vector<EruptionEvent> resting = run(rupture);
   REQUIRE(resting.size() == 1);
   CHECK(resting[0].apex_velocity_source == ApexVelocitySource::surface_particles);
-  CHECK(std::abs(resting[0].features.apex_velocity_at_peak_release) < 1e-14);   // zero to round-off
+  CHECK(std::abs(resting[0].features.apex_velocity_at_peak_release) < 1e-14);  // zero to round-off
   CHECK(resting[0].release_class == ReleaseClass::intermediate);
 }
 
-TEST_CASE("eruptions: the sampling line moves with the surface's solids, so a rupture does not release the gas it drops through",
-          "[unit][diagnostics]") {
+TEST_CASE(
+    "eruptions: the sampling line moves with the surface's solids, so a rupture does not release the gas it drops "
+    "through",
+    "[unit][diagnostics]") {
   Scenario rupture;
   rupture.ruptures_at_apex = true;
   rupture.c_pre = 0.01;
@@ -533,9 +557,10 @@ TEST_CASE("eruptions: the surface solids' velocity is the surface cell's, NaN wh
     // The highest row with 1 - eps > 0.1 at or below y_s + dy/2.
     int expected = -1;
     for (int j = 0; j < grid.n_cells[1]; ++j)
-      if (1.0 - eps({i, j, 0}) > 0.1 && grid.cell_centre({i, j, 0})[1] <= surface[std::size_t(i)] + 0.5 * dy) expected = j;
+      if (1.0 - eps({i, j, 0}) > 0.1 && grid.cell_centre({i, j, 0})[1] <= surface[std::size_t(i)] + 0.5 * dy)
+        expected = j;
     REQUIRE(expected > 0);
-    CHECK(material[std::size_t(i)] == approx(0.01 * expected, 1e-14, 0.0));   // one cell's own value
+    CHECK(material[std::size_t(i)] == approx(0.01 * expected, 1e-14, 0.0));  // one cell's own value
   }
   std::vector<double> empty = velocity;
   for (double& v : empty) v = std::nan("");

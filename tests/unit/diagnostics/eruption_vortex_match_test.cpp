@@ -27,7 +27,8 @@ namespace {
 // its frames before 20 ms hold no pair, so windows from 0 on are covered.
 constexpr double cell = 1e-3, frame_interval = 0.005, first_time = 0.02, axis = 0.0403;
 constexpr int n_frames = 11, split_frame = 5;
-const VortexSeriesExtent extent{frame_interval, 0.0, first_time + (n_frames - 1) * frame_interval, 0.0, 0.08, {cell, cell}};
+const VortexSeriesExtent extent{frame_interval, 0.0,         first_time + (n_frames - 1) * frame_interval, 0.0,
+                                0.08,           {cell, cell}};
 
 // Where the pair is in one frame: separation x_R - x_L and the heights of the two cores [m].
 struct PairPlace {
@@ -37,7 +38,8 @@ struct PairPlace {
 // The pair records the detector finds in frames of a Lamb-Oseen pair (r_c = 4 mm, |Gamma| = 0.01 m^2/s,
 // counter-clockwise on the left unless `right_circulation` says otherwise) about x = `axis`, in a
 // 0.3 m/s upflow, placed by `place(frame)`.
-std::vector<VortexPairRecord> detected_pairs(const std::function<PairPlace(int)>& place, double right_circulation = -0.01) {
+std::vector<VortexPairRecord> detected_pairs(const std::function<PairPlace(int)>& place,
+                                             double right_circulation = -0.01) {
   VortexParameters parameters;
   VortexTracker tracker(parameters.tracking);
   VortexPairHistory history;
@@ -45,9 +47,10 @@ std::vector<VortexPairRecord> detected_pairs(const std::function<PairPlace(int)>
     const PairPlace where = place(frame);
     const LambOseen left{{axis - 0.5 * where.separation, where.left_height}, 0.01, 0.004};
     const LambOseen right{{axis + 0.5 * where.separation, where.right_height}, right_circulation, 0.004};
-    const VortexFrame measured = measure_vortex_frame(first_time + frame * frame_interval,
-                                                      testing::lamb_oseen_plane(80, 64, cell, {left, right}, {0.0, 0.3}),
-                                                      parameters, tracker, history);
+    const VortexFrame measured =
+        measure_vortex_frame(first_time + frame * frame_interval,
+                             testing::lamb_oseen_plane(80, 64, cell, {left, right}, {0.0, 0.3}), parameters, tracker,
+                             history);
     INFO("frame " << frame);
     REQUIRE(measured.cores.size() == 2);
   }
@@ -139,7 +142,7 @@ TEST_CASE("the pair is no signature off the apex, outside the window or not leve
   const EruptionVortexMatch off = match_one(eruption(0.01, axis + 0.01), pairs);
   CHECK(off.status == SignatureStatus::off_axis);
   CHECK(off.pair == 0);
-  CHECK(off.axis_offset == approx(-0.01, cell, 0.0));   // the pair's midpoint to within a cell
+  CHECK(off.axis_offset == approx(-0.01, cell, 0.0));  // the pair's midpoint to within a cell
   CHECK(std::isnan(off.separation_rate));
   CHECK(match_one(eruption(0.01, axis + 0.005), pairs).has_signature());
   // First seen two frames before t_e: before the window, which opens one frame before t_e. One frame
@@ -150,7 +153,7 @@ TEST_CASE("the pair is no signature off the apex, outside the window or not leve
   CHECK(std::isnan(early.delay));
   const EruptionVortexMatch just = match_one(eruption(first_time + frame_interval), pairs);
   CHECK(just.has_signature());
-  CHECK(just.delay == approx(-frame_interval, 1e-12, 0.0));   // round-off of the frame times
+  CHECK(just.delay == approx(-frame_interval, 1e-12, 0.0));  // round-off of the frame times
   // After the window: t_e + tau = 10 ms ends it before the first sighting at 20 ms.
   CHECK(match_one(eruption(-0.04), pairs).status == SignatureStatus::no_pair_in_window);
 
@@ -161,11 +164,13 @@ TEST_CASE("the pair is no signature off the apex, outside the window or not leve
   CHECK(match_one(eruption(0.01), tilted).has_signature());
   const EruptionVortexMatch small_bubble = match_one(eruption(0.01, axis, 0.02), tilted);
   CHECK(small_bubble.status == SignatureStatus::not_level);
-  CHECK(small_bubble.height_difference == approx(0.006, cell, 0.0));   // the tilt to within a cell
+  CHECK(small_bubble.height_difference == approx(0.006, cell, 0.0));  // the tilt to within a cell
 }
 
-TEST_CASE("both phases are needed: spreading alone, rising alone, spreading short of the walls or an unresolved rise is no signature",
-          "[unit][diagnostics]") {
+TEST_CASE(
+    "both phases are needed: spreading alone, rising alone, spreading short of the walls or an unresolved rise is no "
+    "signature",
+    "[unit][diagnostics]") {
   // Spreads to the walls as before, then stays where it is.
   const std::vector<VortexPairRecord> spreading =
       detected_pairs([](int frame) { return toroidal(std::min(frame, split_frame)); });
@@ -237,7 +242,7 @@ TEST_CASE("a pair is the signature of one eruption at most, and the fraction has
   CHECK(matches[0].eruption == 0);
   CHECK(matches[0].status == SignatureStatus::no_pair_in_window);
   CHECK(matches[1].has_signature());
-  CHECK(matches[1].delay == approx(0.005, 1e-12, 0.0));   // round-off of the frame times
+  CHECK(matches[1].delay == approx(0.005, 1e-12, 0.0));  // round-off of the frame times
   const SignatureFrequency frequency = signature_frequency(matches);
   CHECK(frequency.n_eruptions == 2);
   CHECK(frequency.n_with_signature == 1);

@@ -59,12 +59,13 @@ TEST_CASE("the cell particle velocity is the time averages' deposition, bit for 
   CHECK(volume == sums.particle_volume);
   CHECK(momentum == sums.particle_momentum);
   // One sample's mean equals the instantaneous field up to the weight dividing out (V dt v / (V dt)).
-  const std::vector<double> mean = averages.means().particle_velocity, instant = diagnostics::cell_particle_velocity(grid, particles);
+  const std::vector<double> mean = averages.means().particle_velocity,
+                            instant = diagnostics::cell_particle_velocity(grid, particles);
   for (std::size_t k = 0; k < 12; ++k) {
     if (std::isnan(instant[k])) {
       CHECK(std::isnan(mean[k]));
       continue;
     }
-    CHECK(mean[k] == approx(instant[k], 1e-15, 1e-14));   // dt in numerator and denominator: round-off
+    CHECK(mean[k] == approx(instant[k], 1e-15, 1e-14));  // dt in numerator and denominator: round-off
   }
 }

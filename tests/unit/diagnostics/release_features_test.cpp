@@ -39,7 +39,8 @@ ReleaseProfile piecewise_profile(const std::vector<std::array<double, 3>>& piece
 
 const EruptionSettings defaults;
 
-ReleaseClass classify(const ReleaseProfile& profile, DomeKinematics kinematics = {}, const EruptionSettings& settings = defaults) {
+ReleaseClass classify(const ReleaseProfile& profile, DomeKinematics kinematics = {},
+                      const EruptionSettings& settings = defaults) {
   return classify_release(release_features(profile, kinematics, settings), settings);
 }
 
@@ -97,11 +98,12 @@ TEST_CASE("eruptions: an apex-biased Gaussian release has the Gaussian's R and F
   const ReleaseProfile puff = sampled_profile([](double xi) { return std::exp(-xi * xi / (2 * 0.1 * 0.1)); });
   CHECK(classify(puff, {.apex_velocity_at_peak_release = 0.0, .has_pocket = true}) == ReleaseClass::nose_pocket);
   EruptionSettings tight = defaults;
-  tight.pocket_centroid = 0.05;   // R of the puff is 0.1 sqrt(2/pi) = 0.080
+  tight.pocket_centroid = 0.05;  // R of the puff is 0.1 sqrt(2/pi) = 0.080
   CHECK(classify(puff, {.apex_velocity_at_peak_release = 0.0, .has_pocket = true}, tight) == ReleaseClass::apex_biased);
 }
 
-TEST_CASE("eruptions: a one-sided flank release has A = -1 and R = 0.7 and is flank release (P4)", "[unit][diagnostics]") {
+TEST_CASE("eruptions: a one-sided flank release has A = -1 and R = 0.7 and is flank release (P4)",
+          "[unit][diagnostics]") {
   const ReleaseProfile profile = piecewise_profile({{-1.5, 0.2, 0.0}, {0.2, 1.2, 3.0}, {1.2, 1.5, 0.0}});
   const ReleaseFeatures features = release_features(profile, {}, defaults);
   // All of it at xi > 0 (right of the apex); mean |xi| of [0.2, 1.2] = 0.7; F_s = (1.2 - 0.67)/1; exact pieces.
@@ -117,7 +119,8 @@ TEST_CASE("eruptions: a one-sided flank release has A = -1 and R = 0.7 and is fl
 
 TEST_CASE("eruptions: two symmetric side lobes have A = 0 and two peaks, and are P5 only on a collapsing dome",
           "[unit][diagnostics]") {
-  const ReleaseProfile profile = piecewise_profile({{-1.5, -1.1, 0.0}, {-1.1, -0.8, 1.0}, {-0.8, 0.8, 0.0}, {0.8, 1.1, 1.0}, {1.1, 1.5, 0.0}});
+  const ReleaseProfile profile =
+      piecewise_profile({{-1.5, -1.1, 0.0}, {-1.1, -0.8, 1.0}, {-0.8, 0.8, 0.0}, {0.8, 1.1, 1.0}, {1.1, 1.5, 0.0}});
   const ReleaseFeatures features = release_features(profile, {}, defaults);
   CHECK(features.asymmetry == approx(0.0, 1e-12, 0.0));
   // Mean |xi| over [0.8, 1.1] = 0.95, exact.
@@ -126,13 +129,15 @@ TEST_CASE("eruptions: two symmetric side lobes have A = 0 and two peaks, and are
   // The lobe centres, on the peak grid of 0.005.
   CHECK(features.peak_positions[0] == approx(-0.95, 0.0026, 0.0));
   CHECK(features.peak_positions[1] == approx(0.95, 0.0026, 0.0));
-  CHECK(classify(profile, {.apex_velocity_at_peak_release = -0.05, .has_pocket = false}) == ReleaseClass::side_collapse);
+  CHECK(classify(profile, {.apex_velocity_at_peak_release = -0.05, .has_pocket = false}) ==
+        ReleaseClass::side_collapse);
   // R > 0.6 without collapse is left unclassified.
   CHECK(classify(profile, {.apex_velocity_at_peak_release = 0.05, .has_pocket = false}) == ReleaseClass::intermediate);
 }
 
 TEST_CASE("eruptions: lobes at |xi| = 0.5 are intermediate: R = 0.5 but H = ln 4 / ln 12", "[unit][diagnostics]") {
-  const ReleaseProfile profile = piecewise_profile({{-1.5, -0.6, 0.0}, {-0.6, -0.4, 1.0}, {-0.4, 0.4, 0.0}, {0.4, 0.6, 1.0}, {0.6, 1.5, 0.0}});
+  const ReleaseProfile profile =
+      piecewise_profile({{-1.5, -0.6, 0.0}, {-0.6, -0.4, 1.0}, {-0.4, 0.4, 0.0}, {0.4, 0.6, 1.0}, {0.6, 1.5, 0.0}});
   const ReleaseFeatures features = release_features(profile, {}, defaults);
   CHECK(features.centroid_index == approx(0.5, 1e-12, 0.0));
   // Each lobe splits evenly over two bins of width 1/6 (edges at 1/3, 1/2, 2/3): four equal shares.
@@ -148,7 +153,8 @@ TEST_CASE("eruptions: a peak counts only above the peak threshold times the dome
   // Uniform 1 on [-1, 1] plus a bump h on [0.4, 0.6]: smoothed top 1 + h (Phi(1) - Phi(-1)) against
   // 1.5 (1 + 0.1 h), which it passes for h > 0.9386.
   auto with_bump = [](double h) {
-    return piecewise_profile({{-1.5, -1.0, 0.0}, {-1.0, 0.4, 1.0}, {0.4, 0.6, 1.0 + h}, {0.6, 1.0, 1.0}, {1.0, 1.5, 0.0}});
+    return piecewise_profile(
+        {{-1.5, -1.0, 0.0}, {-1.0, 0.4, 1.0}, {0.4, 0.6, 1.0 + h}, {0.6, 1.0, 1.0}, {1.0, 1.5, 0.0}});
   };
   CHECK(release_features(with_bump(0.90), {}, defaults).n_peaks() == 0);
   CHECK(release_features(with_bump(1.00), {}, defaults).n_peaks() == 1);
@@ -156,7 +162,7 @@ TEST_CASE("eruptions: a peak counts only above the peak threshold times the dome
   lower.peak_threshold = 1.2;
   CHECK(release_features(with_bump(0.90), {}, lower).n_peaks() == 1);
   EruptionSettings wider = defaults;
-  wider.smoothing_width = 0.3;   // the bump smeared: 1 + h (Phi(1/3) - Phi(-1/3)) = 1.26 for h = 1
+  wider.smoothing_width = 0.3;  // the bump smeared: 1 + h (Phi(1/3) - Phi(-1/3)) = 1.26 for h = 1
   CHECK(release_features(with_bump(1.00), {}, wider).n_peaks() == 0);
 }
 
@@ -175,7 +181,7 @@ TEST_CASE("eruptions: Wilson intervals and class frequencies", "[unit][diagnosti
   CHECK(wilson_interval(0, 3).lower == 0.0);
   CHECK(wilson_interval(3, 3).upper == 1.0);
   CHECK(wilson_interval(0, 10).upper == approx(z2 / (10 + z2), 1e-12, 0.0));
-  CHECK(wilson_interval(5, 10).lower == approx(0.23659, 1e-5, 0.0));   // the tabulated value, 5 digits
+  CHECK(wilson_interval(5, 10).lower == approx(0.23659, 1e-5, 0.0));  // the tabulated value, 5 digits
   CHECK(wilson_interval(5, 10).upper == approx(0.76341, 1e-5, 0.0));
   CHECK(wilson_interval(10, 10).lower == approx(10 / (10 + z2), 1e-12, 0.0));
   std::vector<EruptionEvent> events(4);

@@ -37,7 +37,7 @@ dem::Particles two_particles_in_cell_zero(double slow, double fast) {
 TEST_CASE("time averages weight samples by their length and ignore those before the start", "[unit][diagnostics]") {
   diagnostics::TimeAverages averages(grid, 0.1);
   const dem::Particles particles = two_particles_in_cell_zero(0.0, 0.0);
-  averages.add_sample(0.05, 0.01, uniform_gas(0.9, 10.0), particles);   // before the start: ignored
+  averages.add_sample(0.05, 0.01, uniform_gas(0.9, 10.0), particles);  // before the start: ignored
   CHECK_FALSE(averages.has_samples());
   averages.add_sample(0.11, 0.01, uniform_gas(0.4, 1.0), particles);
   averages.add_sample(0.14, 0.03, uniform_gas(0.8, 3.0), particles);
@@ -55,7 +55,8 @@ TEST_CASE("time averages weight samples by their length and ignore those before 
   }
 }
 
-TEST_CASE("the averaged particle velocity is solids-volume weighted and NaN where no particle was", "[unit][diagnostics]") {
+TEST_CASE("the averaged particle velocity is solids-volume weighted and NaN where no particle was",
+          "[unit][diagnostics]") {
   diagnostics::TimeAverages averages(grid, 0.0);
   averages.add_sample(0.01, 0.01, uniform_gas(0.5, 0.0), two_particles_in_cell_zero(1.0, -1.0));
   averages.add_sample(0.02, 0.01, uniform_gas(0.5, 0.0), two_particles_in_cell_zero(3.0, 1.0));

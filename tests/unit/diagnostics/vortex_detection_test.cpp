@@ -18,7 +18,7 @@ using freeboard::testing::LambOseen;
 
 namespace {
 
-constexpr double cell = 1e-3;   // [m]
+constexpr double cell = 1e-3;  // [m]
 constexpr int n = 64;
 // Off the cell centres, so that the sub-cell fit has work to do; r_c = 4 cells, Gamma = 0.01 m^2/s
 // (v_max = 0.25 m/s at r_max = 1.12 r_c).
@@ -35,7 +35,7 @@ double distance(const PlaneVector& a, const PlaneVector& b) { return std::hypot(
 TEST_CASE("vortex criteria: lambda_ci and omega of linear fields are exact", "[unit][diagnostics]") {
   // Central differences of a linear field are exact: round-off only, 1e-12 of the rates of 1 to 10 1/s.
   VortexPlane rotation(8, 8, {0.0, 0.0}, {cell, cell}), strain = rotation, shear = rotation;
-  const double angular_velocity = 3.0, strain_rate = 5.0, shear_rate = 7.0;   // [1/s]
+  const double angular_velocity = 3.0, strain_rate = 5.0, shear_rate = 7.0;  // [1/s]
   for (int j = 0; j < 8; ++j)
     for (int i = 0; i < 8; ++i) {
       const PlaneVector x = rotation.centre(i, j);
@@ -85,7 +85,8 @@ TEST_CASE("a Lamb-Oseen vortex is one core with its centre, sense and circulatio
     // lambda_ci > 0 only inside r_max = 1.12 r_c, where v_theta still grows; the Gamma2 core reaches a
     // little further (r_e = 1.19 r_c measured): the fraction is about (r_max / r_e)^2 = 0.89 (measured
     // 0.92); 0.05 is the staircase of a 71-cell disc.
-    CHECK(core.swirling_fraction == approx(std::pow(1.121 * turning.core_radius / core.equivalent_radius, 2), 0.05, 0.0));
+    CHECK(core.swirling_fraction ==
+          approx(std::pow(1.121 * turning.core_radius / core.equivalent_radius, 2), 0.05, 0.0));
     // The convection velocity of a core at rest is zero up to its staircase, a 71-cell disc about an
     // off-grid centre whose rim cells (at v_max = 0.25 m/s) do not balance: 3 % of v_max measured, < 5 %.
     CHECK(std::hypot(core.velocity[0], core.velocity[1]) < 0.05 * 0.25);
@@ -94,7 +95,7 @@ TEST_CASE("a Lamb-Oseen vortex is one core with its centre, sense and circulatio
 
 TEST_CASE("a drifting Lamb-Oseen vortex keeps its Gamma2 core; its lab-frame Gamma1 peak moves off centre",
           "[unit][diagnostics]") {
-  const double drift = 0.1;   // upward [m/s], 0.4 v_max
+  const double drift = 0.1;  // upward [m/s], 0.4 v_max
   const VortexPlane still = testing::lamb_oseen_plane(n, n, cell, {vortex});
   const VortexPlane drifting = testing::lamb_oseen_plane(n, n, cell, {vortex}, {0.0, drift});
   const VortexCriteria at_rest = vortex_criteria(still, {});
@@ -109,7 +110,7 @@ TEST_CASE("a drifting Lamb-Oseen vortex keeps its Gamma2 core; its lab-frame Gam
   const std::vector<VortexCore> reference = cores_of(still);
   VortexParameters lab;
   lab.cores.centre_frame = CentreFrame::lab;
-  lab.cores.min_peak_gamma1 = 0.0;   // the lab-frame peak is lower with a drift; measured here, not gated
+  lab.cores.min_peak_gamma1 = 0.0;  // the lab-frame peak is lower with a drift; measured here, not gated
   const std::vector<VortexCore> in_core_frame = cores_of(drifting), in_lab_frame = cores_of(drifting, lab);
   REQUIRE(reference.size() == 1);
   REQUIRE(in_core_frame.size() == 1);
@@ -130,8 +131,8 @@ TEST_CASE("a drifting Lamb-Oseen vortex keeps its Gamma2 core; its lab-frame Gam
   }
   const PlaneVector stagnation = {vortex.centre[0] - low, vortex.centre[1]};
   const double lab_offset = distance(in_lab_frame[0].centre, vortex.centre);
-  WARN("drift " << drift << " m/s: largest change of Gamma2 " << largest_change << "; core-frame centre error " << core_frame_error / cell
-                << " cells; lab-frame centre " << lab_offset / cell << " cells off centre, "
+  WARN("drift " << drift << " m/s: largest change of Gamma2 " << largest_change << "; core-frame centre error "
+                << core_frame_error / cell << " cells; lab-frame centre " << lab_offset / cell << " cells off centre, "
                 << distance(in_lab_frame[0].centre, stagnation) / cell << " cells from the stagnation point "
                 << low / cell << " cells left of it; lab-frame peak |Gamma1| " << in_lab_frame[0].peak_gamma1);
   // In the core's frame the drift is gone: the centre as at rest (a tenth of a cell, as there).
@@ -177,7 +178,8 @@ TEST_CASE("masked cells never take part in the criteria or the cores", "[unit][d
   const std::vector<VortexCore> cores = find_vortex_cores(plane, masked, {}, {});
   REQUIRE(cores.size() == 1);
   // The core stops at the splash: a masked cell has Gamma2 = 0 and cannot be in it (58 cells against 71).
-  const std::vector<VortexCore> clean_cores = find_vortex_cores(testing::lamb_oseen_plane(n, n, cell, {vortex}), clean, {}, {});
+  const std::vector<VortexCore> clean_cores =
+      find_vortex_cores(testing::lamb_oseen_plane(n, n, cell, {vortex}), clean, {}, {});
   WARN("splash: core of " << cores[0].n_cells << " cells (clean " << clean_cores[0].n_cells << "), centre error "
                           << distance(cores[0].centre, vortex.centre) / cell << " cells, circulation "
                           << cores[0].circulation << " (clean " << clean_cores[0].circulation << ")");
@@ -193,8 +195,9 @@ TEST_CASE("the gas plane masks a column where any cell is at or below the void t
   const StaggeredGrid grid = StaggeredGrid::box({3, 2, 2}, {{0.003, 0.002, 0.002}});
   flow::FlowState state(grid, 101325.0, 1.2);
   for (double& value : state.velocity[Axis::x].values) value = 2.0;
-  for_each_interior(state.velocity[Axis::y].layout, [&](const Index3& face) { state.velocity[Axis::y](face) = face[2]; });
-  state.void_fraction({1, 0, 1}) = 0.95;   // at the threshold: masked (eps must exceed it)
+  for_each_interior(state.velocity[Axis::y].layout,
+                    [&](const Index3& face) { state.velocity[Axis::y](face) = face[2]; });
+  state.void_fraction({1, 0, 1}) = 0.95;  // at the threshold: masked (eps must exceed it)
   state.void_fraction({2, 1, 0}) = 0.5;
   const VortexPlane plane = gas_plane(grid, state, 0.95);
   CHECK(plane.is_gas == std::vector<char>{1, 0, 1, 1, 1, 0});
@@ -210,7 +213,8 @@ TEST_CASE("with a surface threshold the gas plane keeps only the cells above the
   // above. The bubble passes the eps mask but lies below the surface; the freeboard rows stay gas.
   const StaggeredGrid grid = StaggeredGrid::box({2, 6, 1}, {{0.002, 0.006, 0.001}});
   flow::FlowState state(grid, 101325.0, 1.2);
-  for_each_interior(state.void_fraction.layout, [&](const Index3& c) { state.void_fraction(c) = c[1] <= 3 ? 0.5 : 1.0; });
+  for_each_interior(state.void_fraction.layout,
+                    [&](const Index3& c) { state.void_fraction(c) = c[1] <= 3 ? 0.5 : 1.0; });
   state.void_fraction({0, 1, 0}) = 1.0;
   // Column 1's surface at eps 0.8 lies 0.3/0.5 of a cell above row 3's centre, at 4.1 mm: row 4's
   // centre (4.5 mm) is above it.

@@ -17,7 +17,7 @@ using freeboard::testing::LambOseen;
 
 namespace {
 
-constexpr double cell = 1e-3;   // [m]
+constexpr double cell = 1e-3;  // [m]
 
 // A core of `sense` at `centre`, moving at `velocity`, 2 mm in radius.
 VortexCore core_at(int sense, PlaneVector centre, PlaneVector velocity) {
@@ -34,7 +34,7 @@ VortexCore core_at(int sense, PlaneVector centre, PlaneVector velocity) {
 
 TEST_CASE("vortex tracks bridge gaps of two frames and end after three", "[unit][diagnostics]") {
   VortexTracker tracker;
-  const double dt = 0.01, speed = 0.5;   // 5 mm per frame, 2.5 core radii: only the prediction finds it
+  const double dt = 0.01, speed = 0.5;  // 5 mm per frame, 2.5 core radii: only the prediction finds it
   // Frames 0..9. Vortex A (counter-clockwise) is hidden in frames 3 and 4; vortex B (clockwise) in
   // frames 3, 4 and 5. Both move up at 0.5 m/s, 30 mm apart.
   std::vector<std::vector<int>> ids;
@@ -57,7 +57,7 @@ TEST_CASE("vortex tracks bridge gaps of two frames and end after three", "[unit]
   // a new track 2.
   CHECK(tracks[1].sense == -1);
   CHECK_FALSE(tracks[1].is_open);
-  CHECK(tracks[1].times.back() == approx(2 * dt, 1e-15, 0.0));   // the frame time, to round-off
+  CHECK(tracks[1].times.back() == approx(2 * dt, 1e-15, 0.0));  // the frame time, to round-off
   CHECK(ids[6][1] == 2);
   CHECK(tracks[2].times.size() == 4);
   CHECK(tracks[2].sense == -1);
@@ -111,8 +111,8 @@ TEST_CASE("a rising, spreading counter-rotating Lamb-Oseen pair is one pair of t
   CHECK(pair.right_track == 1);
   CHECK(pair.times.size() == std::size_t(n_frames));
   const PlaneVector midpoint = midpoint_velocity(pair);
-  WARN("pair: separation rate " << separation_rate(pair) << " m/s (set 0.2), midpoint velocity (" << midpoint[0]
-                                << ", " << midpoint[1] << ") m/s (set 0, 0.5)");
+  WARN("pair: separation rate " << separation_rate(pair) << " m/s (set 0.2), midpoint velocity (" << midpoint[0] << ", "
+                                << midpoint[1] << ") m/s (set 0, 0.5)");
   // Over 20 ms the pair spreads 4 mm and rises 10 mm; centres good to a small fraction of a cell give
   // the fitted rates within 5 % (measured below 1 %) and a lateral drift below 5 % of the rise.
   CHECK(separation_rate(pair) == approx(spreading, 0.0, 0.05));

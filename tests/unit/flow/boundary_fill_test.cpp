@@ -43,7 +43,7 @@ TEST_CASE("inflow faces carry U_s / eps, started segments override in order and 
   inflow.segments.push_back({Vec3{{0.1, 0.0, 0.0}}, Vec3{{0.2, 0.0, 0.01}}, 4.0, 1.0, 2.0});
   CellField void_fraction(grid, 0.4);
   FaceVector velocity(grid, 0.0);
-  apply_boundary_velocities(velocity, void_fraction, grid, boundaries, 2.0);   // half-way up the ramp
+  apply_boundary_velocities(velocity, void_fraction, grid, boundaries, 2.0);  // half-way up the ramp
   CHECK(velocity[Axis::y]({0, 0, 0}) == approx(0.6 / 0.4, 1e-15, 0.0));
   // Half-way up its ramp the jet blends from the plate's 0.6 towards its 4.0: 2.3.
   CHECK(velocity[Axis::y]({1, 0, 0}) == approx(2.3 / 0.4, 1e-14, 0.0));

@@ -29,7 +29,7 @@ struct JetBox {
 TEST_CASE("a Courant number above the limit ends the step naming the face and the value", "[flow][unit]") {
   JetBox box;
   FlowSettings settings;
-  settings.cfl_limit = 0.5;   // 5 m/s through 10 mm cells in 2 ms is a Courant number of 1
+  settings.cfl_limit = 0.5;  // 5 m/s through 10 mm cells in 2 ms is a Courant number of 1
   GasSolver solver(box.grid, testing::incompressible_gas(1.8e-5), box.boundaries, settings, Vec3{});
   solver.initialise(CellField(box.grid, 101325.0), CellField(box.grid, 1.0));
   REQUIRE_THROWS_WITH(solver.step(2e-3, CellField(box.grid, 1.0), InterphaseMomentum(box.grid)),

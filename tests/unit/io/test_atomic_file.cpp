@@ -94,6 +94,5 @@ TEST_CASE("a text file in a missing directory is an IoError naming it", "[unit][
   const TemporaryDirectory directory("atomic_text_missing_directory");
   const auto path = directory / "absent" / "particles.xmf";
   CHECK_THROWS_AS(io::write_text_atomically(path, [](std::ostream& out) { out << "x"; }), IoError);
-  CHECK_THROWS_WITH(io::write_text_atomically(path, [](std::ostream& out) { out << "x"; }),
-                    Catch::Contains("absent"));
+  CHECK_THROWS_WITH(io::write_text_atomically(path, [](std::ostream& out) { out << "x"; }), Catch::Contains("absent"));
 }

@@ -58,8 +58,9 @@ TEST_CASE("a text column is written as it is to CSV and as strings to HDF5", "[u
   table.columns.push_back({"class", "1", io::ColumnKind::text, {}, {"P2", "unclassified-intermediate"}});
   std::ostringstream csv;
   io::write_csv(csv, table);
-  CHECK(csv.str() == "track,time_s,centre_x_m,class\n3,0.10000000000000001,0.0123456789,P2\n"
-                     "12,0.30000000000000004,-0.0025,unclassified-intermediate\n");
+  CHECK(csv.str() ==
+        "track,time_s,centre_x_m,class\n3,0.10000000000000001,0.0123456789,P2\n"
+        "12,0.30000000000000004,-0.0025,unclassified-intermediate\n");
   testing::TemporaryDirectory directory("column_table_text");
   {
     io::File file = io::File::create(directory / "table.h5");
@@ -95,7 +96,8 @@ TEST_CASE("a CSV written from a column table reads back with its numbers and tex
   CHECK(read.columns[4].kind == io::ColumnKind::text);
   CHECK(read.columns[4].texts == std::vector<std::string>{"P2", "no-release"});
   CHECK(&io::find_column(read, "class", "table.csv") == &read.columns[4]);
-  CHECK_THROWS_WITH(io::find_column(read, "pair", "table.csv"), Catch::Contains("table.csv") && Catch::Contains("'pair'"));
+  CHECK_THROWS_WITH(io::find_column(read, "pair", "table.csv"),
+                    Catch::Contains("table.csv") && Catch::Contains("'pair'"));
 
   std::istringstream ragged("track,time_s\n3,0.1\n4\n");
   CHECK_THROWS_WITH(io::read_csv(ragged, "ragged.csv"), Catch::Contains("ragged.csv, line 3"));

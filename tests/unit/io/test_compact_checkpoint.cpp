@@ -21,8 +21,10 @@ using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "[run]\nend_time = 1.0\n", .case_path = "case.toml",
-                                        .threads = 2, .command_line = "freeboard run case.toml"};
+const io::RunProvenance test_provenance{.case_text = "[run]\nend_time = 1.0\n",
+                                        .case_path = "case.toml",
+                                        .threads = 2,
+                                        .command_line = "freeboard run case.toml"};
 
 // Particles with values like a bed's (positions up to 0.5 m, speeds up to a few m/s) whose mantissas use
 // every bit of a double, so that rounding to a float changes each of them.
@@ -85,7 +87,8 @@ void write_full_checkpoint(const std::filesystem::path& path, const dem::Particl
 
 }  // namespace
 
-TEST_CASE("a compact checkpoint keeps ids, radii and masses exactly and rounds the kinematics to floats", "[unit][io]") {
+TEST_CASE("a compact checkpoint keeps ids, radii and masses exactly and rounds the kinematics to floats",
+          "[unit][io]") {
   const TemporaryDirectory directory("compact_checkpoint_particles");
   const dem::Particles particles = bed_like_particles(1000);
   write_full_checkpoint(directory / "checkpoint.h5", particles);
@@ -107,8 +110,9 @@ TEST_CASE("a compact checkpoint keeps ids, radii and masses exactly and rounds t
   double largest_relative_change = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i)
     for (int a = 0; a < 3; ++a)
-      largest_relative_change = std::max(largest_relative_change, std::abs(read.position[i][a] - particles.position[i][a]) /
-                                                                      std::abs(particles.position[i][a]));
+      largest_relative_change =
+          std::max(largest_relative_change,
+                   std::abs(read.position[i][a] - particles.position[i][a]) / std::abs(particles.position[i][a]));
   CHECK(largest_relative_change > 0.0);
   CHECK(largest_relative_change <= std::ldexp(1.0, -24));
 
@@ -145,7 +149,7 @@ TEST_CASE("a compact checkpoint keeps the loop state, marks the forces stale and
   CHECK(compact.loop.n_steps_since_sort == loop.n_steps_since_sort);
   CHECK(compact.loop.counters.at("snapshots") == 7);
   CHECK(compact.loop.counters.at("gas_frames") == 61);
-  CHECK(compact.loop.counters.at("first_gas_frame") == 61);   // the frames written so far stay behind
+  CHECK(compact.loop.counters.at("first_gas_frame") == 61);  // the frames written so far stay behind
   CHECK(compact.loop.counters.at("forces_are_current") == 0);
 
   // /run and the solver groups beside the particles are copied unchanged, attributes included.
@@ -187,7 +191,8 @@ TEST_CASE("single-precision datasets are read only by their own reader", "[unit]
   });
   const io::File file = io::File::open_read_only(path);
   CHECK(same_bits(io::read_single_precision_vec3_dataset(file.root(), "single"), rounded_to_float(values)));
-  CHECK_THROWS_WITH(io::read_vec3_dataset(file.root(), "single"), Catch::Contains("/single") && Catch::Contains("expected"));
+  CHECK_THROWS_WITH(io::read_vec3_dataset(file.root(), "single"),
+                    Catch::Contains("/single") && Catch::Contains("expected"));
   CHECK_THROWS_WITH(io::read_single_precision_vec3_dataset(file.root(), "double"),
                     Catch::Contains("/double") && Catch::Contains("expected"));
 }

@@ -20,7 +20,8 @@ dem::DemSolver lively_bed(dem::IntegratorKind integrator) {
   dem::DemSettings settings = testing::paper_settings(size, true);
   settings.integrator = integrator;
   settings.neighbour.sort_interval = 40;
-  const auto centres = dem::fill_positions({Vec3{}, size}, 1500, testing::paper_diameter, 0.1, dem::FillPattern::lattice, 5);
+  const auto centres =
+      dem::fill_positions({Vec3{}, size}, 1500, testing::paper_diameter, 0.1, dem::FillPattern::lattice, 5);
   dem::Particles particles = testing::paper_particles(centres);
   SplitMix64 random(6);  // fast enough that the list is rebuilt and re-sorted between the checkpoints
   for (auto& v : particles.velocity)
@@ -44,7 +45,9 @@ TEST_CASE("a DEM run resumed from an HDF5 checkpoint continues bit for bit", "[u
     dem::DemSolver first_half = lively_bed(integrator);
     for (int step = 0; step < 150; ++step) first_half.step();
     const auto path = directory.path() / "checkpoint.h5";
-    const io::TimeLoopState loop{first_half.time(), first_half.step_count(), first_half.steps_since_sort(),
+    const io::TimeLoopState loop{first_half.time(),
+                                 first_half.step_count(),
+                                 first_half.steps_since_sort(),
                                  {{"forces_are_current", first_half.forces_are_current() ? 1 : 0}}};
     io::write_dem_checkpoint_file(path, first_half.particles(), first_half.contact_history(), loop, {},
                                   first_half.neighbour_list().reference_position());

@@ -23,13 +23,15 @@
 #include "io_test_support.hpp"
 
 using namespace freeboard;
-using freeboard::testing::TemporaryDirectory;
 using freeboard::testing::awkward;
 using freeboard::testing::same_bits;
+using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "", .case_path = "case.toml", .threads = 1,
+const io::RunProvenance test_provenance{.case_text = "",
+                                        .case_path = "case.toml",
+                                        .threads = 1,
                                         .command_line = "freeboard run case.toml"};
 
 const StaggeredGrid grid = StaggeredGrid::box({3, 4, 2}, {{0.3, 0.8, 0.1}}, {{0.0, -0.1, 0.0}});
@@ -44,7 +46,8 @@ flow::FlowState awkward_state() {
   for (CellField* field : {&state.pressure, &state.density, &state.void_fraction, &state.void_density,
                            &state.previous_void_density, &state.before_previous_void_density})
     fill(field->values);
-  for (FaceVector* vector : {&state.velocity, &state.mass_flux, &state.previous_velocity, &state.before_previous_velocity})
+  for (FaceVector* vector :
+       {&state.velocity, &state.mass_flux, &state.previous_velocity, &state.before_previous_velocity})
     for (const Axis axis : all_axes) fill((*vector)[axis].values);
   state.time = 0.30000000000000004;
   state.n_steps = 1234567;
@@ -110,7 +113,8 @@ TEST_CASE("a snapshot's gas fields have their shapes, values, units and location
         state.void_fraction({i, j, k}) = 0.4 + 0.1 * i;
         state.pressure({i, j, k}) = 1000.0 * j;
       }
-  for_each_interior(state.velocity[Axis::x].layout, [&](const Index3& face) { state.velocity[Axis::x](face) = face[0]; });
+  for_each_interior(state.velocity[Axis::x].layout,
+                    [&](const Index3& face) { state.velocity[Axis::x](face) = face[0]; });
   for_each_interior(state.velocity[Axis::y].layout, [&](const Index3& face) { state.velocity[Axis::y](face) = 2.0; });
   state.time = 0.25;
   const auto path = directory / io::particle_snapshot_file_name(0);
@@ -144,22 +148,25 @@ TEST_CASE("a snapshot's gas fields have their shapes, values, units and location
   io::XdmfSeries series(directory / "particles.xmf");
   series.add_snapshot(path);
   const std::string text = freeboard::testing::read_text(series.path());
-  CHECK(text.find("<Grid Name=\"particles_000000\" GridType=\"Collection\" CollectionType=\"Spatial\">") != std::string::npos);
+  CHECK(text.find("<Grid Name=\"particles_000000\" GridType=\"Collection\" CollectionType=\"Spatial\">") !=
+        std::string::npos);
   CHECK(text.find("<Grid Name=\"gas\" GridType=\"Uniform\">") != std::string::npos);
   CHECK(text.find("TopologyType=\"3DCoRectMesh\" Dimensions=\"3 5 4\"") != std::string::npos);
-  CHECK(text.find(">0 -0.1 0</DataItem>") != std::string::npos);   // origin z y x
+  CHECK(text.find(">0 -0.1 0</DataItem>") != std::string::npos);  // origin z y x
   CHECK(text.find(">particles_000000.h5:/gas/superficial_velocity<") != std::string::npos);
   CHECK(text.find("Dimensions=\"2 4 3 3\"") != std::string::npos);
 }
 
-TEST_CASE("a gas frame's particle velocity reads back bit for bit, and an older frame without it still reads", "[unit][io]") {
+TEST_CASE("a gas frame's particle velocity reads back bit for bit, and an older frame without it still reads",
+          "[unit][io]") {
   const TemporaryDirectory directory("gas_frame_particle_velocity");
   flow::FlowState state(grid, 101325.0, 1.2);
   state.time = 0.125;
   // Every value distinct and awkward: NaN (the fill of cells without particles), -0.0, denormals, ...
   std::vector<double> written(3 * std::size_t(grid.n_cells_total()));
   for (std::size_t k = 0; k < written.size(); ++k) written[k] = k % 5 == 0 ? std::nan("") : awkward(k);
-  const auto with_field = directory / io::gas_frame_file_name(0), without_field = directory / io::gas_frame_file_name(1);
+  const auto with_field = directory / io::gas_frame_file_name(0),
+             without_field = directory / io::gas_frame_file_name(1);
   io::write_hdf5_atomically(with_field, [&](const io::File& file) {
     io::write_run_provenance(file, test_provenance);
     io::write_gas_fields(file, grid, state);
@@ -199,7 +206,8 @@ TEST_CASE("a gas frame's particle velocity reads back bit for bit, and an older 
 TEST_CASE("tracer fields sit in /gas beside the gas fields and in the XDMF gas grid", "[unit][io]") {
   const TemporaryDirectory directory("tracer_fields");
   flow::FlowState state(grid, 101325.0, 1.2);
-  scalar::TracerTransport tracers(grid, {false, false, false}, scalar::TracerSettings{}, {"jet", "pulse_2"}, {1e-5, 2e-5});
+  scalar::TracerTransport tracers(grid, {false, false, false}, scalar::TracerSettings{}, {"jet", "pulse_2"},
+                                  {1e-5, 2e-5});
   CellField jet(grid, 0.0), pulse(grid, 0.0);
   jet({2, 3, 1}) = 0.75;
   pulse({0, 1, 0}) = 0.5;

@@ -118,8 +118,8 @@ TEST_CASE("reading a dataset as the wrong type or shape is an IoError naming the
                     Catch::Contains("/particles/species") && Catch::Contains(path.string()));
   CHECK_THROWS_WITH(io::read_int64_dataset(group, "radius"), Catch::Contains("floating point"));
   CHECK_THROWS_WITH(io::read_vec3_dataset(group, "radius"), Catch::Contains("rank 1, expected 2"));
-  CHECK_THROWS_WITH(io::read_double_dataset(group, "mass"), Catch::Contains("/particles/mass") &&
-                                                                Catch::Contains("does not exist"));
+  CHECK_THROWS_WITH(io::read_double_dataset(group, "mass"),
+                    Catch::Contains("/particles/mass") && Catch::Contains("does not exist"));
   CHECK_THROWS_WITH(io::read_int64_attribute(group, "time"), Catch::Contains("attribute 'time'"));
   CHECK_THROWS_WITH(io::read_string_attribute(group, "step"), Catch::Contains("does not exist"));
   CHECK_THROWS_WITH(file.root().open_group("checkpoint"), Catch::Contains("/checkpoint"));

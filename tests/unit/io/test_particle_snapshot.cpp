@@ -14,7 +14,9 @@ using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "[run]\n", .case_path = "case.toml", .threads = 1,
+const io::RunProvenance test_provenance{.case_text = "[run]\n",
+                                        .case_path = "case.toml",
+                                        .threads = 1,
                                         .command_line = "freeboard run case.toml"};
 
 // The same particles with slot k moved to slot order[k] (what a re-sort by cell does).

@@ -13,8 +13,7 @@
 using namespace freeboard;
 using freeboard::testing::TemporaryDirectory;
 
-TEST_CASE("the /run group holds the case text, git hash, version, flags, threads and command line",
-          "[unit][io]") {
+TEST_CASE("the /run group holds the case text, git hash, version, flags, threads and command line", "[unit][io]") {
   const TemporaryDirectory directory("provenance");
   const auto path = directory / "run.h5";
   const io::RunProvenance provenance{.case_text = "[run]\nend_time = 0.5 # s\n\n[domain]\nsize = [0.1, 0.3, 0.0096]\n",

@@ -21,7 +21,9 @@ using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "", .case_path = "case.toml", .threads = 1,
+const io::RunProvenance test_provenance{.case_text = "",
+                                        .case_path = "case.toml",
+                                        .threads = 1,
                                         .command_line = "freeboard run case.toml"};
 
 const StaggeredGrid grid = StaggeredGrid::box({3, 4, 2}, {{0.3, 0.8, 0.1}}, {{0.0, -0.1, 0.0}});
@@ -83,7 +85,7 @@ TEST_CASE("an XDMF index cut off mid-entry is repaired by the rebuild of a resum
   const auto files = write_snapshots(directory.path(), 3, true);
   const auto index_path = directory / "particles.xmf";
   const std::string whole = appended_index(index_path, files);
-  std::filesystem::resize_file(index_path, whole.size() - 700);   // a kill during the last append
+  std::filesystem::resize_file(index_path, whole.size() - 700);  // a kill during the last append
   // The resumed run's checkpoint came after the second snapshot: the index holds the first two, then
   // grows again by appending.
   io::XdmfSeries resumed(index_path);
@@ -135,7 +137,8 @@ TEST_CASE("gas frames have their own XDMF index with the cell fields of each fra
   const std::string text = appended_index(directory / "gas.xmf", frames, io::XdmfSeries::Content::gas_frames);
   CHECK(text == rebuilt_index(directory / "whole.xmf", frames, io::XdmfSeries::Content::gas_frames));
   CHECK(text.find("<Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">") != std::string::npos);
-  CHECK(text.find("<Grid Name=\"gas_000002\" GridType=\"Uniform\">\n        <Time Value=\"0.004\" />") != std::string::npos);
+  CHECK(text.find("<Grid Name=\"gas_000002\" GridType=\"Uniform\">\n        <Time Value=\"0.004\" />") !=
+        std::string::npos);
   CHECK(text.find(">gas_000001.h5:/gas/particle_velocity<") != std::string::npos);
   CHECK(text.find(">gas_000000.h5:/gas/void_fraction<") != std::string::npos);
   CHECK(text.find("/particles/") == std::string::npos);

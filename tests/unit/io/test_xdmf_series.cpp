@@ -16,7 +16,9 @@ using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "", .case_path = "case.toml", .threads = 1,
+const io::RunProvenance test_provenance{.case_text = "",
+                                        .case_path = "case.toml",
+                                        .threads = 1,
                                         .command_line = "freeboard run case.toml"};
 
 std::size_t occurrences(const std::string& text, const std::string& pattern) {

@@ -39,8 +39,15 @@ std::string printed(const char* format, Values... values) {
 }
 
 // Awkward numbers: round-off tails, tiny and huge magnitudes, negative zero, infinity and NaN.
-const double samples[] = {0.30000000000000004, 1.0 / 3.0, -2.5e-300, 6.02214076e23, -0.0, 123456.789,
-                          std::numeric_limits<double>::infinity(), std::nan(""), 4.9406564584124654e-324};
+const double samples[] = {0.30000000000000004,
+                          1.0 / 3.0,
+                          -2.5e-300,
+                          6.02214076e23,
+                          -0.0,
+                          123456.789,
+                          std::numeric_limits<double>::infinity(),
+                          std::nan(""),
+                          4.9406564584124654e-324};
 
 }  // namespace
 
@@ -52,11 +59,28 @@ TEST_CASE("flow_steps.csv and tracer_budget.csv rows have the bytes of the print
     const long long step = 1234567890123LL + k;
     const int iterations = int(k) * 7 - 3;
     const long evaluations = 98765L * long(k);
-    const io::LogValue row[] = {double(step), a, double(iterations), b, c, a, b, double(iterations + 1), c, a, b,
-                                double(iterations + 2), double(evaluations), double(evaluations + 1), c, a, b, c, a};
-    CHECK(io::csv_row(run::flow_step_columns, row) ==
-          printed(flow_format, step, a, iterations, b, c, a, b, iterations + 1, c, a, b, iterations + 2, evaluations,
-                  evaluations + 1, c, a, b, c, a));
+    const io::LogValue row[] = {double(step),
+                                a,
+                                double(iterations),
+                                b,
+                                c,
+                                a,
+                                b,
+                                double(iterations + 1),
+                                c,
+                                a,
+                                b,
+                                double(iterations + 2),
+                                double(evaluations),
+                                double(evaluations + 1),
+                                c,
+                                a,
+                                b,
+                                c,
+                                a};
+    CHECK(io::csv_row(run::flow_step_columns, row) == printed(flow_format, step, a, iterations, b, c, a, b,
+                                                              iterations + 1, c, a, b, iterations + 2, evaluations,
+                                                              evaluations + 1, c, a, b, c, a));
     const io::LogValue budget[] = {a, std::string_view("pulse_2"), b, c, a};
     CHECK(io::csv_row(run::tracer_budget_columns, budget) == printed(budget_format, a, "pulse_2", b, c, a));
   }
@@ -84,9 +108,9 @@ TEST_CASE("bubbles.csv and bed_surface.csv rows have the bytes of the printf for
   std::string expected;
   for (int b = 0; b < 3; ++b) {
     const diagnostics::Bubble& bubble = frame.bubbles[b];
-    expected += printed(bubble_format, frame.time, frame.track_ids[b], bubble.n_cells, bubble.area,
-                        bubble.equivalent_diameter, bubble.centroid[0], bubble.centroid[1], bubble.centroid[2],
-                        bubble.lowest, bubble.highest);
+    expected +=
+        printed(bubble_format, frame.time, frame.track_ids[b], bubble.n_cells, bubble.area, bubble.equivalent_diameter,
+                bubble.centroid[0], bubble.centroid[1], bubble.centroid[2], bubble.lowest, bubble.highest);
   }
   CHECK(bubbles.str() == expected);
   double mean = 0.0;

@@ -27,12 +27,20 @@ OutputSchedule schedule_of(Counters& counters, double gas_frame_interval, std::v
     return [&written, &step, name](const LoopStepReport&) { written.push_back(name + "@" + std::to_string(step)); };
   };
   OutputWriter logs{"logs", {Cadence::Kind::every_step}, false, recorder("logs"), {}, {}, false};
-  OutputWriter snapshots{"snapshots", {Cadence::Kind::nth_multiple, 0.01, &counters.snapshots, 0}, true,
-                         recorder("snapshots"), [&written] { written.push_back("final"); }, {}};
-  OutputWriter frames{"frames", {Cadence::Kind::next_multiple, gas_frame_interval}, true, recorder("frames"), {},
-                      [&written] { written.push_back("replay"); }};
-  OutputWriter checkpoints{"checkpoints", {Cadence::Kind::nth_multiple, 0.02, &counters.checkpoints, 1}, false,
-                           recorder("checkpoints"), [&written] { written.push_back("checkpoint"); }, {}};
+  OutputWriter snapshots{"snapshots",
+                         {Cadence::Kind::nth_multiple, 0.01, &counters.snapshots, 0},
+                         true,
+                         recorder("snapshots"),
+                         [&written] { written.push_back("final"); },
+                         {}};
+  OutputWriter frames{"frames", {Cadence::Kind::next_multiple, gas_frame_interval}, true, recorder("frames"),
+                      {},       [&written] { written.push_back("replay"); }};
+  OutputWriter checkpoints{"checkpoints",
+                           {Cadence::Kind::nth_multiple, 0.02, &counters.checkpoints, 1},
+                           false,
+                           recorder("checkpoints"),
+                           [&written] { written.push_back("checkpoint"); },
+                           {}};
   for (OutputWriter* writer : {&logs, &snapshots, &frames, &checkpoints}) schedule.add(*writer);
   return schedule;
 }
@@ -65,12 +73,13 @@ TEST_CASE("a fresh run writes its snapshots, gas frames and checkpoints at the m
   std::vector<std::string> written;
   int step = 0;
   OutputSchedule schedule = schedule_of(counters, 0.004, written, step);
-  const std::vector<std::string> expected = {
-      "snapshots@0", "frames@0",  "frames@4",  "frames@8",  "snapshots@10", "frames@12",    "frames@16",
-      "snapshots@20", "frames@20", "checkpoints@20", "frames@24", "final", "checkpoint"};
+  const std::vector<std::string> expected = {"snapshots@0", "frames@0",  "frames@4",     "frames@8",  "snapshots@10",
+                                             "frames@12",   "frames@16", "snapshots@20", "frames@20", "checkpoints@20",
+                                             "frames@24",   "final",     "checkpoint"};
   CHECK(run_steps(schedule, written, step, 0, 25, false) == expected);
   CHECK(std::count(written.begin(), written.end(), "logs@25") == 1);
-  CHECK(std::count_if(written.begin(), written.end(), [](const std::string& e) { return e.rfind("logs@", 0) == 0; }) == 25);
+  CHECK(std::count_if(written.begin(), written.end(), [](const std::string& e) { return e.rfind("logs@", 0) == 0; }) ==
+        25);
   CHECK(counters.snapshots == 3);
   CHECK(counters.checkpoints == 1);
 }
@@ -82,8 +91,8 @@ TEST_CASE("a resumed run picks up its counters and the next gas frame from its o
   std::vector<std::string> written;
   int step = 0;
   OutputSchedule schedule = schedule_of(counters, 0.005, written, step);
-  const std::vector<std::string> expected = {"replay", "frames@15", "snapshots@20", "frames@20", "checkpoints@20",
-                                             "final", "checkpoint"};
+  const std::vector<std::string> expected = {"replay",         "frames@15", "snapshots@20", "frames@20",
+                                             "checkpoints@20", "final",     "checkpoint"};
   CHECK(run_steps(schedule, written, step, 13, 22, true) == expected);
 }
 

@@ -44,12 +44,14 @@ TEST_CASE("run log: a fresh log holds the header only, replacing an old file", "
 
 TEST_CASE("run log: resuming keeps the rows up to the checkpoint time and appends after them", "[unit][run]") {
   // Rows after the checkpoint (t = 0.2) came from the killed run and are replayed; the last is cut off.
-  const auto path = scratch_log(std::string(header) + "1,0.10000000000000001,a\n2,0.20000000000000001,b\n3,0.30000000000000004,c\n4,0.4");
+  const auto path = scratch_log(std::string(header) +
+                                "1,0.10000000000000001,a\n2,0.20000000000000001,b\n3,0.30000000000000004,c\n4,0.4");
   {
     std::ofstream log = open_run_log(path, header, 1, LogResume{0.20000000000000001, 0.1});
     log << "3,0.30000000000000004,replayed\n";
   }
-  CHECK(contents(path) == std::string(header) + "1,0.10000000000000001,a\n2,0.20000000000000001,b\n3,0.30000000000000004,replayed\n");
+  CHECK(contents(path) ==
+        std::string(header) + "1,0.10000000000000001,a\n2,0.20000000000000001,b\n3,0.30000000000000004,replayed\n");
   CHECK_FALSE(std::filesystem::exists(path.string() + ".tmp"));
 }
 
@@ -57,7 +59,8 @@ TEST_CASE("run log: the row of the checkpoint's step is kept when another clock 
   // The bubble rows carry the gas clock, the checkpoint the DEM clock: at 3 s of the reference bed
   // (0.1 ms gas steps of 20 DEM steps) they read 3.0000000000019065 and 2.9999999999710107. That row
   // belongs to the checkpoint's step and is not replayed; the next step's row, 0.1 ms later, is.
-  const auto path = scratch_log(std::string(header) + "29999,2.9999000000019,a\n30000,3.0000000000019065,b\n30001,3.0001000000019,c\n");
+  const auto path = scratch_log(std::string(header) +
+                                "29999,2.9999000000019,a\n30000,3.0000000000019065,b\n30001,3.0001000000019,c\n");
   { std::ofstream log = open_run_log(path, header, 1, LogResume{2.9999999999710107, 1e-4}); }
   CHECK(contents(path) == std::string(header) + "29999,2.9999000000019,a\n30000,3.0000000000019065,b\n");
 }

@@ -13,8 +13,8 @@ using namespace freeboard::testing;
 namespace {
 
 const StaggeredGrid grid = StaggeredGrid::box({100, 1, 1}, Vec3{{1.0, 0.01, 0.01}});
-constexpr double carrier_density = 1.2;   // [kg/m^3]
-constexpr double speed = 1.0;             // [m/s]
+constexpr double carrier_density = 1.2;  // [kg/m^3]
+constexpr double speed = 1.0;            // [m/s]
 
 FaceVector uniform_flux(double flux) {
   return face_vector(grid, [&](Axis axis, const Index3&, const Vec3&) { return axis == Axis::x ? flux : 0.0; });
@@ -26,7 +26,8 @@ CellField step_profile() {
 
 }  // namespace
 
-TEST_CASE("scalar: a step profile advected through a periodic box stays in [0, 1] and keeps its mass", "[scalar][unit]") {
+TEST_CASE("scalar: a step profile advected through a periodic box stays in [0, 1] and keeps its mass",
+          "[scalar][unit]") {
   const double flux = carrier_density * speed * grid.face_area(Axis::x);
   for (TvdLimiter limiter : {TvdLimiter::upwind, TvdLimiter::van_leer, TvdLimiter::barton}) {
     for (TracerIntegrator integrator : {TracerIntegrator::ssp_rk3, TracerIntegrator::heun}) {
@@ -40,8 +41,8 @@ TEST_CASE("scalar: a step profile advected through a periodic box stays in [0, 1
       double smallest = 1.0, largest = 0.0;
       // One period of travel in 10 flow steps, each sub-cycled at Courant 0.5.
       for (int step = 0; step < 10; ++step) {
-        const TracerStepReport report = transport.step(0.1, uniform_flux(flux), CellField(grid, carrier_density),
-                                                       {FaceVector(grid, 0.0)});
+        const TracerStepReport report =
+            transport.step(0.1, uniform_flux(flux), CellField(grid, carrier_density), {FaceVector(grid, 0.0)});
         CHECK(report.largest_courant_number <= 0.5);
         smallest = std::min(smallest, report.smallest_mass_fraction);
         largest = std::max(largest, report.largest_mass_fraction);
@@ -66,8 +67,8 @@ TEST_CASE("scalar: inflow of c = 1 into a tracer-free box with an outlet stays i
     transport.initialise(CellField(grid, carrier_density), {step_profile()});
     double smallest = 1.0, largest = 0.0;
     for (int step = 0; step < 6; ++step) {
-      const TracerStepReport report = transport.step(0.1, uniform_flux(flux), CellField(grid, carrier_density),
-                                                     {FaceVector(grid, 1.0)});
+      const TracerStepReport report =
+          transport.step(0.1, uniform_flux(flux), CellField(grid, carrier_density), {FaceVector(grid, 1.0)});
       smallest = std::min(smallest, report.smallest_mass_fraction);
       largest = std::max(largest, report.largest_mass_fraction);
     }

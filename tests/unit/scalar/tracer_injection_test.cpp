@@ -11,7 +11,8 @@ namespace {
 // 10 x 4 x 2 cells of 1 cm: the bottom faces' centres lie at x = 0.5, 1.5, ... cm.
 const StaggeredGrid grid = StaggeredGrid::box({10, 4, 2}, {{0.1, 0.04, 0.02}});
 
-scalar::TracerInjection orifice(double from_x, double to_x, double mass_fraction, double start = 0.0, double stop = 1e4) {
+scalar::TracerInjection orifice(double from_x, double to_x, double mass_fraction, double start = 0.0,
+                                double stop = 1e4) {
   scalar::TracerInjection injection;
   injection.from = {{from_x, 0.0, 0.0}};
   injection.to = {{to_x, 0.0, 0.02}};
@@ -29,12 +30,12 @@ TEST_CASE("scalar: an injection marks the faces of its patch while it is active"
   scalar::fill_inflow_mass_fraction(grid, {orifice(0.03, 0.06, 0.7, 0.1, 0.2)}, 0.15, values);
   for (int k = 0; k < 2; ++k)
     for (int i = 0; i < 10; ++i) CHECK(values[Axis::y]({i, 0, k}) == ((i >= 3 && i < 6) ? 0.7 : 0.0));
-  CHECK(values[Axis::y]({4, 4, 0}) == 0.0);   // the top side is another side
-  CHECK(values[Axis::x]({0, 1, 0}) == 0.0);   // every other face is reset
+  CHECK(values[Axis::y]({4, 4, 0}) == 0.0);  // the top side is another side
+  CHECK(values[Axis::x]({0, 1, 0}) == 0.0);  // every other face is reset
   scalar::fill_inflow_mass_fraction(grid, {orifice(0.03, 0.06, 0.7, 0.1, 0.2)}, 0.2, values);
-  CHECK(values[Axis::y]({4, 0, 0}) == 0.0);   // stopped: stop_time is exclusive
+  CHECK(values[Axis::y]({4, 0, 0}) == 0.0);  // stopped: stop_time is exclusive
   scalar::fill_inflow_mass_fraction(grid, {orifice(0.03, 0.06, 0.7, 0.1, 0.2)}, 0.1, values);
-  CHECK(values[Axis::y]({4, 0, 0}) == 0.7);   // started: start_time is inclusive
+  CHECK(values[Axis::y]({4, 0, 0}) == 0.7);  // started: start_time is inclusive
 }
 
 TEST_CASE("scalar: a later injection overrides an earlier one, on its own side", "[unit][scalar]") {

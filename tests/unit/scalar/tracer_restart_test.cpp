@@ -15,9 +15,10 @@ TEST_CASE("scalar: restoring a checkpoint into a new TracerTransport continues b
   for (TracerIntegrator integrator : {TracerIntegrator::ssp_rk3, TracerIntegrator::heun, TracerIntegrator::imex}) {
     TracerSettings settings;
     settings.integrator = integrator;
-    const auto make = [&] { return std::make_unique<TracerTransport>(grid, std::array<bool, 3>{false, false, false}, settings,
-                                                                     std::vector<std::string>{"a", "b"},
-                                                                     std::vector<double>{1.1e-5, 3.0e-4}); };
+    const auto make = [&] {
+      return std::make_unique<TracerTransport>(grid, std::array<bool, 3>{false, false, false}, settings,
+                                               std::vector<std::string>{"a", "b"}, std::vector<double>{1.1e-5, 3.0e-4});
+    };
     const auto run_step = [&](TracerTransport& transport, int step, CellField& void_density) {
       const FaceVector flux = breathing_mass_flux(grid, 0.2 * 1.2 * grid.cell_volume() / 1e-3, 0.4 * step);
       void_density = continuity_update(grid, void_density, flux, 1e-3);

@@ -14,10 +14,10 @@ using namespace freeboard::testing;
 namespace {
 
 struct UniformRun {
-  double largest_deviation = 0.0;        // max |c - 1| of the uniform tracer over all steps
-  double largest_absent = 0.0;           // max |c| of the tracer that is nowhere
-  double largest_density_change = 0.0;   // max |m / m0 - 1|, proof that the voidage did change
-  double largest_drift = 0.0;            // reported m vs the independent continuity update
+  double largest_deviation = 0.0;       // max |c - 1| of the uniform tracer over all steps
+  double largest_absent = 0.0;          // max |c| of the tracer that is nowhere
+  double largest_density_change = 0.0;  // max |m / m0 - 1|, proof that the voidage did change
+  double largest_drift = 0.0;           // reported m vs the independent continuity update
 };
 
 UniformRun run_uniform(TracerIntegrator integrator) {
@@ -43,8 +43,8 @@ UniformRun run_uniform(TracerIntegrator integrator) {
     for_each_interior(void_density.layout, [&](const Index3& cell) {
       run.largest_deviation = std::max(run.largest_deviation, std::fabs(transport.mass_fraction(0)(cell) - 1.0));
       run.largest_absent = std::max(run.largest_absent, std::fabs(transport.mass_fraction(1)(cell)));
-      run.largest_density_change =
-          std::max(run.largest_density_change, std::fabs(transport.carrier_density()(cell) / initial_density(cell) - 1.0));
+      run.largest_density_change = std::max(run.largest_density_change,
+                                            std::fabs(transport.carrier_density()(cell) / initial_density(cell) - 1.0));
     });
   }
   return run;
@@ -52,7 +52,8 @@ UniformRun run_uniform(TracerIntegrator integrator) {
 
 }  // namespace
 
-TEST_CASE("scalar: a uniform tracer stays uniform to round-off under a changing void density (explicit)", "[scalar][unit]") {
+TEST_CASE("scalar: a uniform tracer stays uniform to round-off under a changing void density (explicit)",
+          "[scalar][unit]") {
   for (TracerIntegrator integrator : {TracerIntegrator::ssp_rk3, TracerIntegrator::heun}) {
     const UniformRun run = run_uniform(integrator);
     // The voidage must really change, or the test could not fail.
