@@ -3,6 +3,8 @@
 the mean over the nz cell layers (like a camera looking through the slab's front wall); with --layer K
 it is cell layer K alone (0 at the back wall z = 0). A one-layer run (nz = 1) gives its only layer
 either way, unchanged to the bit."""
+import argparse
+
 from freeboard_analysis.errors import InputError
 
 LAYER_HELP = ("cell layer K of a 3D run (0 .. nz-1, from z = 0); default: the depth average over the nz "
@@ -12,6 +14,22 @@ LAYER_HELP = ("cell layer K of a 3D run (0 .. nz-1, from z = 0); default: the de
 def add_layer_option(parser):
     """Adds --layer K to an argparse parser."""
     parser.add_argument("--layer", type=int, metavar="K", help=LAYER_HELP)
+
+
+def add_plane_options(parser):
+    """Adds the optional VECTOR_STRIDE positional (a gas vector every so many cells, at least 1) and
+    --layer K: what every picture of a snapshot's gas plane takes last."""
+    parser.add_argument("stride", metavar="VECTOR_STRIDE", type=vector_stride, nargs="?", default=2,
+                        help="a vector every this many cells (default 2)")
+    add_layer_option(parser)
+
+
+def vector_stride(text):
+    """VECTOR_STRIDE as an integer of at least 1 (argparse reports the refusal and exits 2)."""
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
 
 
 def check_layer(layer, n_layers, path):

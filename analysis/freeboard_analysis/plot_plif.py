@@ -10,7 +10,7 @@ import numpy as np
 from freeboard_analysis.command_line import new_parser, run_command
 from freeboard_analysis.errors import InputError
 from freeboard_analysis.freeboard_h5 import read_gas, read_tracers
-from freeboard_analysis.layers import add_layer_option, describe, plane
+from freeboard_analysis.layers import add_plane_options, describe, plane
 from freeboard_analysis.output import pyplot, save_csv, save_figure
 
 COMMAND = "plot-plif"
@@ -23,13 +23,8 @@ def parse(argv):
     parser.add_argument("snapshot", metavar="SNAPSHOT.h5", help="a snapshot of a coupled run with tracers")
     parser.add_argument("picture", metavar="OUT.png", help="the picture to write; the CSV goes beside it as OUT.csv")
     parser.add_argument("tracer", metavar="TRACER", nargs="?", help="tracer name (default: the first)")
-    parser.add_argument("stride", metavar="VECTOR_STRIDE", type=int, nargs="?", default=2,
-                        help="a vector every this many cells (default 2)")
-    add_layer_option(parser)
-    options = parser.parse_args(argv)
-    if options.stride < 1:
-        parser.error(f"VECTOR_STRIDE must be at least 1, got {options.stride}")
-    return options
+    add_plane_options(parser)
+    return parser.parse_args(argv)
 
 
 def choose_tracer(tracers, tracer, path):

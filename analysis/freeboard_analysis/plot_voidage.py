@@ -4,7 +4,7 @@ import numpy as np
 
 from freeboard_analysis.command_line import new_parser, run_command
 from freeboard_analysis.freeboard_h5 import read_gas
-from freeboard_analysis.layers import add_layer_option, describe, plane
+from freeboard_analysis.layers import add_plane_options, describe, plane
 from freeboard_analysis.output import pyplot, save_figure
 
 COMMAND = "plot-voidage"
@@ -15,13 +15,8 @@ def parse(argv):
     parser = new_parser(COMMAND, __doc__)
     parser.add_argument("snapshot", metavar="SNAPSHOT.h5", help="a snapshot of a coupled run (with /gas)")
     parser.add_argument("picture", metavar="OUT.png", help="the picture to write")
-    parser.add_argument("stride", metavar="VECTOR_STRIDE", type=int, nargs="?", default=2,
-                        help="a vector every this many cells (default 2)")
-    add_layer_option(parser)
-    options = parser.parse_args(argv)
-    if options.stride < 1:
-        parser.error(f"VECTOR_STRIDE must be at least 1, got {options.stride}")
-    return options
+    add_plane_options(parser)
+    return parser.parse_args(argv)
 
 
 def run(options):

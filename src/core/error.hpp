@@ -38,7 +38,8 @@ struct IoError : Error {
   } while (false)
 
 #ifdef NDEBUG
-#define FREEBOARD_ASSERT(condition) ((void)0)
+// The condition stays an unevaluated operand, so what only an assertion reads still counts as used.
+#define FREEBOARD_ASSERT(condition) ((void)sizeof(!(condition)))
 #else
 #include <cassert>
 #define FREEBOARD_ASSERT(condition) assert(condition)

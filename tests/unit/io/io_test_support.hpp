@@ -1,4 +1,4 @@
-// Helpers of the io unit tests: a per-test temporary directory, a particle set with awkward values,
+// Helpers of the io unit tests: the provenance they write, a per-test temporary directory, a particle set with awkward values,
 // bitwise comparison of arrays, and a walk over every dataset of an HDF5 file.
 #pragma once
 
@@ -16,8 +16,18 @@
 
 #include "dem/particles.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/provenance.hpp"
 
 namespace freeboard::testing {
+
+// The provenance the io tests write: a case path and command line of a plain run, `case_text` as the
+// stored case and `threads` as its thread count.
+inline io::RunProvenance provenance_for_tests(const std::string& case_text, int threads) {
+  return {.case_text = case_text,
+          .case_path = "case.toml",
+          .threads = threads,
+          .command_line = "freeboard run case.toml"};
+}
 
 // A fresh directory below the system temporary directory, removed with everything in it at scope exit.
 class TemporaryDirectory {

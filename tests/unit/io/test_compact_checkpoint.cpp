@@ -21,10 +21,7 @@ using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "[run]\nend_time = 1.0\n",
-                                        .case_path = "case.toml",
-                                        .threads = 2,
-                                        .command_line = "freeboard run case.toml"};
+const io::RunProvenance test_provenance = testing::provenance_for_tests("[run]\nend_time = 1.0\n", 2);
 
 // Particles with values like a bed's (positions up to 0.5 m, speeds up to a few m/s) whose mantissas use
 // every bit of a double, so that rounding to a float changes each of them.

@@ -15,10 +15,7 @@ using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "[run]\nend_time = 1.0\n",
-                                        .case_path = "case.toml",
-                                        .threads = 2,
-                                        .command_line = "freeboard run case.toml"};
+const io::RunProvenance test_provenance = testing::provenance_for_tests("[run]\nend_time = 1.0\n", 2);
 
 std::vector<dem::ContactRecord> awkward_contacts() {
   return {{3, 10, freeboard::testing::awkward_vec3(0)},

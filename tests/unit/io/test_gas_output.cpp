@@ -29,10 +29,7 @@ using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "",
-                                        .case_path = "case.toml",
-                                        .threads = 1,
-                                        .command_line = "freeboard run case.toml"};
+const io::RunProvenance test_provenance = testing::provenance_for_tests("", 1);
 
 const StaggeredGrid grid = StaggeredGrid::box({3, 4, 2}, {{0.3, 0.8, 0.1}}, {{0.0, -0.1, 0.0}});
 

@@ -14,10 +14,7 @@ using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "[run]\n",
-                                        .case_path = "case.toml",
-                                        .threads = 1,
-                                        .command_line = "freeboard run case.toml"};
+const io::RunProvenance test_provenance = testing::provenance_for_tests("[run]\n", 1);
 
 // The same particles with slot k moved to slot order[k] (what a re-sort by cell does).
 dem::Particles reordered(const dem::Particles& particles, const std::vector<std::size_t>& order) {

@@ -16,10 +16,7 @@ using freeboard::testing::TemporaryDirectory;
 
 namespace {
 
-const io::RunProvenance test_provenance{.case_text = "",
-                                        .case_path = "case.toml",
-                                        .threads = 1,
-                                        .command_line = "freeboard run case.toml"};
+const io::RunProvenance test_provenance = testing::provenance_for_tests("", 1);
 
 std::size_t occurrences(const std::string& text, const std::string& pattern) {
   std::size_t count = 0;
