@@ -42,11 +42,12 @@ fi
 # Each clang-tidy prints its findings as "file:line:col: error: message [check]" followed by the
 # source line; a header's finding repeats once per source file that includes it. Keep the first
 # lines, one per finding. A file clang-tidy cannot compile shows as "error: ... [clang-diagnostic-error]".
+# GCC-only warning flags of the build (e.g. -Wno-maybe-uninitialized) are unknown to clang: not a finding.
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 status=0
 printf '%s\0' "${sources[@]}" |
-  xargs -0 -P "$jobs" -n 4 "$clang_tidy" -p "$build" --quiet > "$log" 2> /dev/null || status=$?
+  xargs -0 -P "$jobs" -n 4 "$clang_tidy" -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option > "$log" 2> /dev/null || status=$?
 findings=$(grep -E '^/.*:[0-9]+:[0-9]+: (error|warning):' "$log" | sed "s|^$root/||" | sort -u || true)
 
 if grep -q 'clang-diagnostic-error' <<< "$findings"; then
