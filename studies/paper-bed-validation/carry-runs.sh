@@ -4,7 +4,7 @@
 # storage that outlives the machine and bring it back into carry/; README.md, "Carrying a run"): a new
 # machine has no output/ (it is never committed), and paper-bed-runs.sh then resumes the run from its
 # carried checkpoint instead of starting it again. About 14-16 MB for the reference bed's 250,000 particles.
-# Refuses while any `freeboard run` is going (a checkpoint may be mid-replacement: stop paper-bed-session.sh first).
+# Refuses while any `freeboard run` is going (a checkpoint may be mid-replacement: stop paper-bed-study.sh first).
 # Usage: studies/paper-bed-validation/carry-runs.sh [BINARY] [RUN_DIR ...]   (default build/freeboard, output/paper-bed/jet-5.64)
 # Prints key=value lines (those of `freeboard checkpoint compact`).
 set -euo pipefail
@@ -15,7 +15,7 @@ if [ $# -gt 0 ] && [ -x "$1" ] && [ ! -d "$1" ]; then freeboard="$1"; shift; fi
 [ -x "$freeboard" ] || { echo "carry-runs: no binary $freeboard (make build first)" >&2; exit 2; }
 [ $# -gt 0 ] || set -- output/paper-bed/jet-5.64
 if pgrep -f "freeboard[^ ]* run " > /dev/null; then
-  echo "carry-runs: a freeboard run is going; stop it first (kill -TERM paper-bed-session.sh)" >&2
+  echo "carry-runs: a freeboard run is going; stop it first (kill -TERM paper-bed-study.sh)" >&2
   exit 2
 fi
 for directory in "$@"; do

@@ -103,7 +103,7 @@ eruption_outputs() {
 
 if [ "$progress" = 1 ]; then
   if pgrep -f "jet-5.64-long.toml" > /dev/null; then
-    echo "validation-outputs: jet-5.64-long is running; stop it first (kill -TERM paper-bed-session.sh)" >&2
+    echo "validation-outputs: jet-5.64-long is running; stop it first (kill -TERM paper-bed-study.sh)" >&2
     exit 2
   fi
   run=output/paper-bed/jet-5.64

@@ -20,11 +20,11 @@ freeboard_add_tests(test_regression_paper_bed LABEL regression
   LIBS freeboard_run)
 
 # The paper-bed validation study's run plumbing (studies/paper-bed-validation/tests): the run order of
-# paper-bed-session.sh with a stand-in for the runs, and how paper-bed-runs.sh picks up a run (its own
+# paper-bed-study.sh with a stand-in for the runs, and how paper-bed-runs.sh picks up a run (its own
 # checkpoint, else the compact one carried in the study's carry/, else a fresh start).
 set(paper_bed_study ${PROJECT_SOURCE_DIR}/studies/paper-bed-validation)
-add_test(NAME regression:paper-bed-session
-         COMMAND bash ${paper_bed_study}/tests/paper_bed_session_test.sh ${paper_bed_study}/paper-bed-session.sh)
+add_test(NAME regression:paper-bed-study
+         COMMAND bash ${paper_bed_study}/tests/paper_bed_study_test.sh ${paper_bed_study}/paper-bed-study.sh)
 add_test(NAME regression:paper-bed-runs-carry
          COMMAND bash ${paper_bed_study}/tests/paper_bed_runs_carry_test.sh ${paper_bed_study}/paper-bed-runs.sh)
-set_tests_properties(regression:paper-bed-session regression:paper-bed-runs-carry PROPERTIES LABELS regression)
+set_tests_properties(regression:paper-bed-study regression:paper-bed-runs-carry PROPERTIES LABELS regression)

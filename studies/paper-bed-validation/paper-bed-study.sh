@@ -10,13 +10,13 @@
 # named the long run runs on both cores at once.
 # Each run is picked up where it stopped (paper-bed-runs.sh). SIGTERM or Ctrl-C stops every
 # running run cleanly with a checkpoint, and so does a run that stops or fails on its own.
-# Usage: setsid nohup studies/paper-bed-validation/paper-bed-session.sh [VELOCITY ...] > /tmp/paper-bed-session.log 2>&1 &
+# Usage: setsid nohup studies/paper-bed-validation/paper-bed-study.sh [VELOCITY ...] > /tmp/paper-bed-study.log 2>&1 &
 #        (VELOCITY: 3.64 or 8.64)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 study=studies/paper-bed-validation
 for velocity in "$@"; do
-  case "$velocity" in 3.64 | 8.64) ;; *) echo "paper-bed-session: no velocity run $velocity (3.64 or 8.64)" >&2; exit 2 ;; esac
+  case "$velocity" in 3.64 | 8.64) ;; *) echo "paper-bed-study: no velocity run $velocity (3.64 or 8.64)" >&2; exit 2 ;; esac
 done
 declare -A queue_of=()   # the run of each running queue, by the queue's process id
 
@@ -47,7 +47,7 @@ long_run_queue() {
 wait_for_one() {   # wait_for_one: waits for a queue to end, stops the session if it failed; prints its run
   local ended=""
   if ! wait -n -p ended "${!queue_of[@]}"; then
-    echo "paper-bed-session: the queue of ${queue_of[$ended]} ended with an error" >&2
+    echo "paper-bed-study: the queue of ${queue_of[$ended]} ended with an error" >&2
     unset "queue_of[$ended]"
     stop_all 1
   fi

@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
-# The order in which paper-bed-session.sh runs the reference-bed runs, with a stand-in for
+# The order in which paper-bed-study.sh runs the reference-bed runs, with a stand-in for
 # paper-bed-runs.sh that sleeps instead of simulating: the bed is settled first where it is
 # missing, both cores stay busy (the long run starts on the free core when the first velocity run
 # ends, and on both when the second does), a SIGTERM stops every run, and a failed run stops the
 # session with exit code 1; a long run carried over in the study's carry/ needs no settled bed.
-# Usage: paper_bed_session_test.sh SESSION_SCRIPT
+# Usage: paper_bed_study_test.sh SESSION_SCRIPT
 set -euo pipefail
 session_script="$1"
 root="$(mktemp -d)"
 trap 'rm -rf "$root"' EXIT
 study="$root/studies/paper-bed-validation"
 mkdir -p "$study" "$root/output/paper-bed"
-cp "$session_script" "$study/paper-bed-session.sh"
+cp "$session_script" "$study/paper-bed-study.sh"
 # The stand-in: `--threads N NAME` sleeps DURATION_<NAME> seconds and logs status=finished, or
 # status=stopped on SIGTERM; with FAIL=NAME it exits 1 instead. A finished settle leaves its bed.
 # Events go to $root/events.
@@ -50,7 +50,7 @@ fresh() {
 # 1. Both velocity runs from the start: 3.64 ends first (1 s), the long run takes its core, then runs
 #    on two threads once 8.64 ends (2 s). (The stand-in's long run sleeps its whole duration again.)
 fresh
-DURATION_3_64=1 DURATION_8_64=2 DURATION_5_64_long=3 bash "$study/paper-bed-session.sh" 3.64 8.64 > /dev/null
+DURATION_3_64=1 DURATION_8_64=2 DURATION_5_64_long=3 bash "$study/paper-bed-study.sh" 3.64 8.64 > /dev/null
 expect "the long run fills the free core, then both" \
   "$(printf 'start 3.64 1\nstart 8.64 1\nfinish 3.64\nstart 5.64-long 1\nfinish 8.64\nstop 5.64-long\nstart 5.64-long 2\nfinish 5.64-long')" \
   "$(sed -n '1,2p' "$root/events" | sort; sed -n '3,$p' "$root/events")"
@@ -58,14 +58,14 @@ expect "the long run fills the free core, then both" \
 # 2. One velocity run left: the long run starts beside it at once.
 fresh
 echo status=finished > "$root/output/paper-bed/jet-8.64.log"
-DURATION_3_64=0.5 DURATION_5_64_long=2 bash "$study/paper-bed-session.sh" 3.64 8.64 > /dev/null
+DURATION_3_64=0.5 DURATION_5_64_long=2 bash "$study/paper-bed-study.sh" 3.64 8.64 > /dev/null
 expect "one velocity run left" \
   "$(printf 'start 3.64 1\nstart 5.64-long 1\nfinish 3.64\nstop 5.64-long\nstart 5.64-long 2\nfinish 5.64-long')" \
   "$(sed -n '1,2p' "$root/events" | sort; sed -n '3,$p' "$root/events")"
 
 # 3. SIGTERM stops every run and the session ends with 0.
 fresh
-DURATION_3_64=5 DURATION_8_64=5 DURATION_5_64_long=5 bash "$study/paper-bed-session.sh" 3.64 8.64 > "$root/out" &
+DURATION_3_64=5 DURATION_8_64=5 DURATION_5_64_long=5 bash "$study/paper-bed-study.sh" 3.64 8.64 > "$root/out" &
 session=$!
 sleep 1
 kill -TERM "$session"
@@ -77,7 +77,7 @@ expect "SIGTERM: reported" "session=stopped" "$(tail -1 "$root/out")"
 # 4. A run that fails stops the others and the session ends with 1.
 fresh
 code=0
-FAIL=3.64 DURATION_3_64=0.5 DURATION_8_64=5 DURATION_5_64_long=5 bash "$study/paper-bed-session.sh" 3.64 8.64 > /dev/null 2>&1 || code=$?
+FAIL=3.64 DURATION_3_64=0.5 DURATION_8_64=5 DURATION_5_64_long=5 bash "$study/paper-bed-study.sh" 3.64 8.64 > /dev/null 2>&1 || code=$?
 expect "failure: exit code" 1 "$code"
 expect "failure: the other run stopped, no long run" "$(printf 'start 3.64 1\nstart 8.64 1\nstop 8.64')" \
   "$(sed -n '1,2p' "$root/events" | sort; sed -n '3,$p' "$root/events")"
@@ -86,7 +86,7 @@ expect "failure: the other run stopped, no long run" "$(printf 'start 3.64 1\nst
 #    runs on two.
 fresh
 rm -rf "$root/output/paper-bed/settle"
-DURATION_settle=0.5 DURATION_5_64_long=0.5 bash "$study/paper-bed-session.sh" > /dev/null
+DURATION_settle=0.5 DURATION_5_64_long=0.5 bash "$study/paper-bed-study.sh" > /dev/null
 expect "settle first, then the long run alone" \
   "$(printf 'start settle 2\nfinish settle\nstart 5.64-long 2\nfinish 5.64-long')" "$(cat "$root/events")"
 
@@ -95,14 +95,14 @@ expect "settle first, then the long run alone" \
 fresh
 rm -rf "$root/output/paper-bed/settle"
 mkdir -p "$study/carry/paper-bed" && touch "$study/carry/paper-bed/jet-5.64.h5"
-DURATION_5_64_long=0.5 bash "$study/paper-bed-session.sh" > /dev/null
+DURATION_5_64_long=0.5 bash "$study/paper-bed-study.sh" > /dev/null
 expect "carried long run: no settle" "$(printf 'start 5.64-long 2\nfinish 5.64-long')" "$(cat "$root/events")"
 rm -rf "$study/carry"
 
 # 7. A velocity that is not one of the runs: exit code 2, nothing started.
 fresh
 code=0
-bash "$study/paper-bed-session.sh" 4.2 > /dev/null 2>&1 || code=$?
+bash "$study/paper-bed-study.sh" 4.2 > /dev/null 2>&1 || code=$?
 expect "unknown velocity: exit code" 2 "$code"
 expect "unknown velocity: nothing started" "" "$(cat "$root/events" 2>/dev/null)"
 
