@@ -53,17 +53,34 @@ void resume_simulation(RunContext& context, std::vector<std::string>& warnings) 
   }
 }
 
+// Why the loop stops: the status of the summary and the words of run.log.
+struct StopReason {
+  enum class Kind { finished, finished_by_eruptions, stopped_by_signal, paused } kind;
+  std::string text;
+};
+
 // Why the loop stops before the next step, or nothing to go on.
-std::optional<std::string> stop_reason(const RunContext& context, std::int64_t n_steps, std::int64_t session_steps) {
+std::optional<StopReason> stop_reason(const RunContext& context, std::int64_t n_steps) {
+  using Kind = StopReason::Kind;
   const casefile::CaseConfig& config = context.config;
-  if (context.loop_steps() >= n_steps) return "finished at run.end_time";
+  if (context.loop_steps() >= n_steps) return StopReason{Kind::finished, "finished at run.end_time"};
   if (context.eruptions && config.eruptions.stop_after > 0 &&
       std::int64_t(context.eruptions->analysis().n_events()) >= config.eruptions.stop_after)
-    return "finished by eruptions.stop_after = " + std::to_string(config.eruptions.stop_after) + " eruptions";
-  if (stop_was_requested()) return "stopped by a signal (SIGINT or SIGTERM)";
-  if (context.options.max_steps > 0 && session_steps >= context.options.max_steps)
-    return "paused by --max-steps " + std::to_string(context.options.max_steps);
+    return StopReason{Kind::finished_by_eruptions, "finished by eruptions.stop_after = " +
+                                                       std::to_string(config.eruptions.stop_after) + " eruptions"};
+  if (stop_was_requested()) return StopReason{Kind::stopped_by_signal, "stopped by a signal (SIGINT or SIGTERM)"};
+  if (context.options.max_steps > 0 && context.steps_since_start() >= context.options.max_steps)
+    return StopReason{Kind::paused, "paused by --max-steps " + std::to_string(context.options.max_steps)};
   return std::nullopt;
+}
+
+// The status word of the key=value summary.
+const char* status_of(StopReason::Kind kind) {
+  switch (kind) {
+    case StopReason::Kind::stopped_by_signal: return "stopped";
+    case StopReason::Kind::paused: return "paused";
+    default: return "finished";
+  }
 }
 
 // One step; a failed health check is logged and rethrown with what became of the checkpoint.
@@ -132,14 +149,12 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   ProgressLine progress_line(options.quiet, config.run.end_time, simulation.dem().particles().size());
   PhaseSeconds seconds;
   const auto wall_start = std::chrono::steady_clock::now();
-  std::int64_t session_steps = 0;
-  std::optional<std::string> reason;
-  while (!(reason = stop_reason(context, n_steps, session_steps))) {
+  std::optional<StopReason> reason;
+  while (!(reason = stop_reason(context, n_steps))) {
     const LoopStepReport report = checked_step(context, progress_line);
-    ++session_steps;
     seconds.add(report);
     progress_line.update(simulation.time(), simulation.dem().step_count());
-    context.progress->update(simulation.time(), session_steps);
+    context.progress->update(simulation.time(), context.steps_since_start());
     schedule.after_step(report, simulation.time(), h);
   }
   progress_line.finish();
@@ -147,15 +162,11 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   // 5. The end: the logs flushed, final.h5, averages.h5, the checkpoint; the stop reason and summary.
   schedule.finish();
   const double wall_seconds = seconds_since(wall_start);
-  context.journal->stop(*reason);
-  const bool stopped_by_signal = reason->starts_with("stopped");
-  const bool paused = reason->starts_with("paused");
+  context.journal->stop(reason->text);
   print_summary(context, seconds,
-                {stopped_by_signal ? "stopped"
-                 : paused          ? "paused"
-                                   : "finished",
-                 reason->starts_with("finished by eruptions"), session_steps, wall_seconds, schedule.output_seconds()});
-  return stopped_by_signal ? 130 : 0;
+                {status_of(reason->kind), reason->kind == StopReason::Kind::finished_by_eruptions,
+                 context.steps_since_start(), wall_seconds, schedule.output_seconds()});
+  return reason->kind == StopReason::Kind::stopped_by_signal ? 130 : 0;
 }
 
 }  // namespace freeboard::run

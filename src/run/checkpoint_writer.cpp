@@ -16,8 +16,7 @@ void write_checkpoint(RunContext& context) {
   loop.counters["forces_are_current"] = dem.forces_are_current() ? 1 : 0;
   write_run_checkpoint(context.checkpoint_path(), *context.simulation, loop, context.provenance);
   if (context.eruptions) analyse::write_eruption_files(context.out, context.eruptions->report(), context.provenance);
-  if (context.progress)
-    context.progress->report(context.simulation->time(), context.loop_steps() - context.start_loop_steps);
+  if (context.progress) context.progress->report(context.simulation->time(), context.steps_since_start());
 }
 
 }  // namespace

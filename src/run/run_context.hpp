@@ -46,6 +46,8 @@ struct RunContext {
   std::int64_t loop_steps() const {
     return simulation->has_gas() ? std::int64_t(simulation->gas().state().n_steps) : simulation->dem().step_count();
   }
+  // Loop steps done since this start of the run (fresh or resumed) began.
+  std::int64_t steps_since_start() const { return loop_steps() - start_loop_steps; }
 };
 
 }  // namespace freeboard::run

@@ -27,12 +27,12 @@ void print_summary(const RunContext& context, const PhaseSeconds& seconds, const
       "status=%s\nmodel=%s\nsimulated_time_s=%.9g\nsteps=%lld\nsession_steps=%lld\nparticles=%zu\nthreads=%d\nwall_s=%."
       "3f\n",
       end.status, std::string(casefile::name(config.run.model)).c_str(), dem.time(),
-      static_cast<long long>(dem.step_count()), static_cast<long long>(end.session_steps), dem.particles().size(),
+      static_cast<long long>(dem.step_count()), static_cast<long long>(end.steps_since_start), dem.particles().size(),
       context.options.threads, end.wall_seconds);
-  const double dem_steps_this_session = double(end.session_steps) * std::llround(h / config.run.time_step);
+  const double dem_steps_since_start = double(end.steps_since_start) * std::llround(h / config.run.time_step);
   std::printf(
       "particle_steps_per_second=%.4g\ncontacts=%lld\nwall_contacts=%lld\nlargest_overlap_m=%.4g\nsnapshots=%lld\n",
-      dem_steps_this_session * double(dem.particles().size()) / std::max(end.wall_seconds, 1e-9),
+      dem_steps_since_start * double(dem.particles().size()) / std::max(end.wall_seconds, 1e-9),
       static_cast<long long>(statistics.n_contacts), static_cast<long long>(statistics.n_wall_contacts),
       statistics.largest_overlap, static_cast<long long>(context.loop.counters.at("snapshots")));
   if (simulation.has_gas()) {

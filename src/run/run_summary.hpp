@@ -19,7 +19,7 @@ struct PhaseSeconds {
 struct RunEnd {
   const char* status;  // finished, paused or stopped
   bool ended_by_eruptions;
-  std::int64_t session_steps;  // loop steps of this start
+  std::int64_t steps_since_start;  // loop steps of this start of the run
   double wall_seconds;
   double output_seconds;
 };
