@@ -17,6 +17,7 @@
 #include "run/run_checkpoint.hpp"
 #include "casefile/case_config.hpp"
 #include "io/dem_checkpoint.hpp"
+#include "support/quiet_run.hpp"
 
 using namespace freeboard;
 
@@ -73,13 +74,6 @@ std::string contents(const std::filesystem::path& path) {
 
 double checkpoint_time(const std::filesystem::path& path) { return io::read_dem_checkpoint_file(path).loop.time; }
 
-run::RunOptions options_for(const std::filesystem::path& directory) {
-  run::RunOptions options;
-  options.output_directory = directory;
-  options.quiet = true;
-  return options;
-}
-
 }  // namespace
 
 TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its frames, also across a resume",
@@ -90,7 +84,7 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   const auto whole = base / "whole", stopped = base / "stopped", analysed = base / "analysed";
   std::filesystem::remove_all(base);
 
-  REQUIRE(run::run_case(config, options_for(whole)) == 0);
+  REQUIRE(run::run_case(config, testing::quiet_run_options(whole)) == 0);
   const std::string table = contents(whole / "eruptions.csv");
   // At least one eruption, or the comparisons below would compare empty tables.
   REQUIRE(std::count(table.begin(), table.end(), '\n') >= 2);
@@ -109,7 +103,7 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   // the replay alone must then rebuild it.
   casefile::CaseConfig without = config;
   without.eruptions.on_the_fly = false;
-  run::RunOptions first = options_for(stopped);
+  run::RunOptions first = testing::quiet_run_options(stopped);
   first.max_steps = 700;
   REQUIRE(run::run_case(without, first) == 0);
   CHECK_FALSE(std::filesystem::exists(stopped / "eruptions.csv"));
@@ -118,7 +112,7 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   const casefile::CaseConfig resumed_case =
       run::case_to_resume(checkpoint, run::read_checkpoint_origin(checkpoint), &config);
   REQUIRE(resumed_case.eruptions.on_the_fly);
-  run::RunOptions resumed = options_for(stopped);
+  run::RunOptions resumed = testing::quiet_run_options(stopped);
   resumed.resume = true;
   REQUIRE(run::run_case(resumed_case, resumed) == 0);
   CHECK(contents(stopped / "eruptions.csv") == table);
@@ -132,7 +126,7 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   stop_early.eruptions.stop_after = 1;
   stop_early.eruptions.settings.post_window_cap = 1.0;
   const auto early = base / "early";
-  REQUIRE(run::run_case(stop_early, options_for(early)) == 0);
+  REQUIRE(run::run_case(stop_early, testing::quiet_run_options(early)) == 0);
   const double stop_time = checkpoint_time(early / "checkpoint.h5");
   CHECK(stop_time < 0.3);
   // The same first eruption (number, track, t_e), now with its window closed.
@@ -144,7 +138,7 @@ TEST_CASE("the run's eruption tables are those of 'analyse eruptions' on its fra
   };
   const std::string early_table = contents(early / "eruptions.csv");
   CHECK(first_fields(early_table) == first_fields(table));
-  run::RunOptions again = options_for(early);
+  run::RunOptions again = testing::quiet_run_options(early);
   again.resume = true;
   REQUIRE(run::run_case(stop_early, again) == 0);
   CHECK(checkpoint_time(early / "checkpoint.h5") == stop_time);  // not one step more

@@ -14,6 +14,7 @@
 #include "core/build_info.hpp"
 #include "run/case_run.hpp"
 #include "run/run_journal.hpp"
+#include "support/quiet_run.hpp"
 #include "support/slab_case.hpp"
 #include "support/text_lines.hpp"
 
@@ -40,10 +41,7 @@ TEST_CASE("run.log holds the banner, progress and stop reason of each start of a
   const std::string text = testing::slab_case_text({"0.002", 400, "0.02"}) +
                            "[output]\nsnapshot_interval = 0.001\ncheckpoint_interval = 0.001\n";
   const casefile::CaseConfig config = casefile::read_case_text(text, "slab.toml");
-  run::RunOptions options;
-  options.output_directory = directory;
-  options.quiet = true;
-  options.max_steps = 12;
+  run::RunOptions options = testing::quiet_run_options(directory, 12);
   options.command_line = "freeboard run slab.toml --max-steps 12";
   REQUIRE(run::run_case(config, options) == 0);
 

@@ -15,6 +15,7 @@
 #include "io/particle_snapshot.hpp"
 #include "io/xdmf_series.hpp"
 #include "run/case_run.hpp"
+#include "support/quiet_run.hpp"
 #include "support/slab_case.hpp"
 
 using namespace freeboard;
@@ -51,10 +52,7 @@ TEST_CASE("a resumed run's XDMF indexes are those written whole, a cut-off entry
       testing::slab_case_text({"0.004", 400, "0.02"}) +
       "[output]\nsnapshot_interval = 0.001\ncheckpoint_interval = 1.0\ngas_frame_interval = 0.001\n";
   const casefile::CaseConfig config = casefile::read_case_text(text, "slab.toml");
-  run::RunOptions options;
-  options.output_directory = directory;
-  options.quiet = true;
-  options.max_steps = 25;
+  run::RunOptions options = testing::quiet_run_options(directory, 25);
   REQUIRE(run::run_case(config, options) == 0);
   // Stopped at 2.5 ms: snapshots and frames at 0, 1 and 2 ms. Cut both indexes inside their last entry.
   for (const char* name : {"particles.xmf", "gas.xmf"}) {
