@@ -41,12 +41,18 @@ double interpolate(const NodeWeights& weights, const std::vector<double>& values
 }  // namespace
 
 InterphaseExchange::InterphaseExchange(const StaggeredGrid& grid, const flow::BoundarySet& boundaries,
-                                       const CouplingSettings& settings)
+                                       const CouplingSettings& settings, const Vec3& gravity)
     : m_grid(grid),
       m_settings(settings),
+      m_gravity(gravity),
       m_cells(KernelWeights::for_cells(grid, boundaries)),
       m_faces{KernelWeights::for_faces(grid, boundaries, Axis::x), KernelWeights::for_faces(grid, boundaries, Axis::y),
-              KernelWeights::for_faces(grid, boundaries, Axis::z)} {}
+              KernelWeights::for_faces(grid, boundaries, Axis::z)} {
+  for (Axis axis : all_axes)
+    for (flow::Side side : {flow::Side::low, flow::Side::high})
+      m_inflow_sides[index(axis)][side == flow::Side::low ? 0 : 1] =
+          boundaries.at(axis, side).kind == flow::BoundaryKind::inflow;
+}
 
 void InterphaseExchange::deposit_void_fraction(const dem::Particles& particles, CellField& void_fraction) const {
   CellField solid_volume(m_grid, 0.0);
@@ -61,6 +67,62 @@ void InterphaseExchange::deposit_void_fraction(const dem::Particles& particles, 
   });
 }
 
+std::array<FaceField, 3> InterphaseExchange::interior_pressure_gradient(const flow::FlowState& gas) const {
+  std::array<FaceField, 3> gradient;
+  for (Axis axis : all_axes) {
+    FaceField& component = gradient[index(axis)];
+    component = FaceField(m_grid, axis, 0.0);
+    const int a = index(axis);
+    for_each_interior(component.layout, [&](const Index3& face) {
+      if (is_inflow_face(axis, face[a])) return;
+      component(face) = (gas.pressure(face) - gas.pressure(shifted(face, axis, -1))) / m_grid.spacing_along(axis);
+    });
+  }
+  return gradient;
+}
+
+bool InterphaseExchange::is_inflow_face(Axis axis, int coordinate) const {
+  const std::array<bool, 2>& sides = m_inflow_sides[index(axis)];
+  return (sides[0] && coordinate == 0) || (sides[1] && coordinate == m_grid.n_cells[index(axis)]);
+}
+
+FaceField InterphaseExchange::inflow_pressure_gradient(const flow::FlowState& gas, const dem::Particles& particles,
+                                                       Axis axis) const {
+  const int a = index(axis);
+  const double spacing = m_grid.spacing_along(axis);
+  const KernelWeights& kernel = m_faces[a];
+  // Drag on the particles and their volume, deposited on the face nodes, interleaved.
+  std::vector<double> both(2 * FaceField(m_grid, axis, 0.0).values.size(), 0.0);
+  deposit_in_parallel(particles.size(), both, [&](std::size_t i, std::vector<double>& field) {
+    const double coordinate = particles.position[i][a] - m_grid.origin[a];
+    // Only particles within the kernel's reach (1.5 spacings) of an inflow plane touch its nodes.
+    const bool near_low = m_inflow_sides[a][0] && coordinate < 1.5 * spacing;
+    const bool near_high = m_inflow_sides[a][1] && coordinate > (m_grid.n_cells[a] - 1.5) * spacing;
+    if (!near_low && !near_high) return;
+    const NodeWeights weights = kernel.at(particles.position[i]);
+    const dem::LinearForcing& forcing = particles.forcing;
+    const double drag = forcing.coefficient[i] * (forcing.velocity[i][a] - particles.velocity[i][a]);
+    const double volume = sphere_volume(particles.radius[i]);
+    for (int k = 0; k < weights.n_nodes; ++k) {
+      field[2 * weights.offset[k]] += weights.weight[k] * drag;
+      field[2 * weights.offset[k] + 1] += weights.weight[k] * volume;
+    }
+  });
+  FaceField gradient(m_grid, axis, 0.0);
+  const double half_volume = 0.5 * m_grid.cell_volume();
+  for_each_interior(gradient.layout, [&](const Index3& face) {
+    if (!is_inflow_face(axis, face[a])) return;
+    const long node = gradient.layout.offset(face);
+    // The gas of the half control volume between the inflow face and the first cell centre is at
+    // rest relative to its prescribed velocity: its pressure force balances gravity and the drag it
+    // exerts on the particles there, eps V_h (-dp/dx_a + rho g_a) = D.
+    const double void_fraction = std::max(1.0 - both[2 * node + 1] / half_volume, m_settings.minimum_void_fraction);
+    const Index3 cell = face[a] == 0 ? face : shifted(face, axis, -1);
+    gradient(face) = gas.density(cell) * m_gravity[a] - both[2 * node] / (void_fraction * half_volume);
+  });
+  return gradient;
+}
+
 void InterphaseExchange::gas_to_particles(const flow::FlowState& gas, const flow::GasProperties& properties,
                                           dem::Particles& particles) const {
   const std::size_t n = particles.size();
@@ -68,15 +130,9 @@ void InterphaseExchange::gas_to_particles(const flow::FlowState& gas, const flow
   forcing.coefficient.resize(n);
   forcing.velocity.resize(n);
   forcing.force.resize(n);
-  // The pressure gradient on the faces of each axis, (p_E - p_P) / dx, interpolated like the velocity.
-  std::array<FaceField, 3> pressure_gradient;
-  for (Axis axis : all_axes) {
-    pressure_gradient[index(axis)] = FaceField(m_grid, axis, 0.0);
-    FaceField& gradient = pressure_gradient[index(axis)];
-    for_each_interior(gradient.layout, [&](const Index3& face) {
-      gradient(face) = (gas.pressure(face) - gas.pressure(shifted(face, axis, -1))) / m_grid.spacing_along(axis);
-    });
-  }
+  // The pressure gradient on the faces of each axis, (p_E - p_P) / dx, interpolated like the velocity;
+  // zero on inflow faces, whose gradient needs the drag of this evaluation and is added below.
+  const std::array<FaceField, 3> pressure_gradient = interior_pressure_gradient(gas);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& position = particles.position[i];
@@ -99,32 +155,60 @@ void InterphaseExchange::gas_to_particles(const flow::FlowState& gas, const flow
     forcing.velocity[i] = gas_velocity;
     forcing.force[i] = -volume * gradient;
   }
+  add_inflow_pressure_force(gas, particles);
+}
+
+void InterphaseExchange::add_inflow_pressure_force(const flow::FlowState& gas, dem::Particles& particles) const {
+  for (Axis axis : all_axes) {
+    const int a = index(axis);
+    if (m_faces[a].is_empty() || (!m_inflow_sides[a][0] && !m_inflow_sides[a][1])) continue;
+    const FaceField gradient = inflow_pressure_gradient(gas, particles, axis);
+    const double reach = 1.5 * m_grid.spacing_along(axis);
+    const double far_plane = m_grid.n_cells[a] * m_grid.spacing_along(axis) - reach;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const double coordinate = particles.position[i][a] - m_grid.origin[a];
+      if (!(m_inflow_sides[a][0] && coordinate < reach) && !(m_inflow_sides[a][1] && coordinate > far_plane)) continue;
+      const NodeWeights weights = m_faces[a].at(particles.position[i]);
+      particles.forcing.force[i][a] -= sphere_volume(particles.radius[i]) * interpolate(weights, gradient.values);
+    }
+  }
 }
 
 void InterphaseExchange::particles_to_gas(const dem::Particles& particles, flow::InterphaseMomentum& interphase) const {
   const double inverse_volume = 1.0 / m_grid.cell_volume();
+  if (!interphase.has_void_fraction()) interphase.void_fraction = FaceVector(m_grid, 1.0);
+  const bool has_forcing = !particles.forcing.coefficient.empty();
   for (Axis axis : all_axes) {
     FaceField& coefficient = interphase.implicit_coefficient[axis];
     FaceField& source = interphase.explicit_source[axis];
+    FaceField& void_fraction = interphase.void_fraction[axis];
     std::fill(coefficient.values.begin(), coefficient.values.end(), 0.0);
     std::fill(source.values.begin(), source.values.end(), 0.0);
-    if (particles.forcing.coefficient.empty() || m_faces[index(axis)].is_empty()) continue;
-    // Coefficient and source interleaved in one buffer, so one pass computes the weights once.
-    std::vector<double> both(2 * coefficient.values.size(), 0.0);
-    deposit_in_parallel(particles.size(), both, [&](std::size_t i, std::vector<double>& field) {
+    std::fill(void_fraction.values.begin(), void_fraction.values.end(), 1.0);
+    if (m_faces[index(axis)].is_empty()) continue;
+    // Coefficient, source and solid volume interleaved in one buffer, so one pass computes the weights once.
+    std::vector<double> all(3 * coefficient.values.size(), 0.0);
+    deposit_in_parallel(particles.size(), all, [&](std::size_t i, std::vector<double>& field) {
       const NodeWeights weights = m_faces[index(axis)].at(particles.position[i]);
-      if (weights.n_nodes == 0) return;
-      const double drag = particles.forcing.coefficient[i] * inverse_volume;
+      const double drag = has_forcing ? particles.forcing.coefficient[i] * inverse_volume : 0.0;
       const double drag_velocity = drag * particles.velocity[i][index(axis)];
+      const double volume = sphere_volume(particles.radius[i]);
       for (int k = 0; k < weights.n_nodes; ++k) {
-        field[2 * weights.offset[k]] += weights.weight[k] * drag;
-        field[2 * weights.offset[k] + 1] += weights.weight[k] * drag_velocity;
+        field[3 * weights.offset[k]] += weights.weight[k] * drag;
+        field[3 * weights.offset[k] + 1] += weights.weight[k] * drag_velocity;
+        field[3 * weights.offset[k] + 2] += weights.weight[k] * volume;
       }
     });
-    for (std::size_t k = 0; k < coefficient.values.size(); ++k) {
-      coefficient.values[k] = both[2 * k];
-      source.values[k] = both[2 * k + 1];
-    }
+    const int a = index(axis);
+    for_each_interior(coefficient.layout, [&](const Index3& face) {
+      const long k = coefficient.layout.offset(face);
+      coefficient.values[k] = all[3 * k];
+      source.values[k] = all[3 * k + 1];
+      // An inflow face's control volume is the half cell between it and the first cell centre.
+      const double volume = is_inflow_face(axis, face[a]) ? 0.5 * m_grid.cell_volume() : m_grid.cell_volume();
+      void_fraction.values[k] = std::max(1.0 - all[3 * k + 2] / volume, m_settings.minimum_void_fraction);
+    });
   }
 }
 

@@ -28,8 +28,12 @@ KernelWeights::KernelWeights(const StaggeredGrid& grid, const flow::BoundarySet&
       nodes.lowest = 0;
       nodes.highest = n - 1;
     } else if (on_faces) {
-      nodes.lowest = boundaries.at(axis, flow::Side::low).kind == flow::BoundaryKind::outlet ? 0 : 1;
-      nodes.highest = boundaries.at(axis, flow::Side::high).kind == flow::BoundaryKind::outlet ? n : n - 1;
+      const flow::BoundaryKind low = boundaries.at(axis, flow::Side::low).kind;
+      const flow::BoundaryKind high = boundaries.at(axis, flow::Side::high).kind;
+      nodes.lowest = low == flow::BoundaryKind::wall ? 1 : 0;
+      nodes.highest = high == flow::BoundaryKind::wall ? n - 1 : n;
+      nodes.mirror_low = low == flow::BoundaryKind::inflow;
+      nodes.mirror_high = high == flow::BoundaryKind::inflow;
     } else {
       nodes.lowest = 0;
       nodes.highest = n - 1;
@@ -74,7 +78,8 @@ NodeWeights KernelWeights::at(const Vec3& position) const {
     for (int k = 0; k < 3; ++k) {
       int target = nearest - 1 + k;
       if (nodes.period > 0) target = ((target % nodes.period) + nodes.period) % nodes.period;
-      else target = std::min(std::max(target, nodes.lowest), nodes.highest);
+      else if (target < nodes.lowest) target = nodes.mirror_low ? 2 * nodes.lowest - target : nodes.lowest;
+      else if (target > nodes.highest) target = nodes.mirror_high ? 2 * nodes.highest - target : nodes.highest;
       int slot = 0;
       while (slot < count[d] && node[d][slot] != target) ++slot;
       if (slot == count[d]) {

@@ -7,8 +7,13 @@
 // particle over about 10 mm of the paper's 3.3 mm cells, which keeps d(eps)/dt smooth (docs/model.md §17).
 // Nodes are the cell centres (void fraction, density) or the faces normal to one axis (velocity,
 // pressure gradient, momentum exchange). Weight falling on a node that is not an unknown of the gas
-// solver (beyond a wall, a fixed wall or inflow face) is folded onto the nearest unknown node along
-// that axis, so nothing is lost; across a periodic side it wraps. An axis without unknown nodes (the
+// solver (beyond a wall, or a wall face) is folded onto the nearest unknown node along that axis, so
+// nothing is lost; across a periodic side it wraps. An inflow face is a node of its own (its velocity
+// is the prescribed one, its pressure gradient that of its half control volume, interphase_exchange.hpp),
+// and the weight of the node beyond it is mirrored about it onto the first interior face: with that
+// reflection the weights of every face node integrate to the volume of its momentum control volume
+// (half a cell for the inflow face, a whole one inside), where folding onto the first interior face
+// gave it one and a half cells' worth of particles. An axis without unknown nodes (the
 // z faces of the one-cell slab) has no weights: no exchange along it. Interpolation (gas to particle)
 // and deposition (particle to gas) use the same weights, which makes the exchange conserve momentum.
 #pragma once
@@ -47,7 +52,9 @@ class KernelWeights {
     double spacing = 1.0;     // [m]
     int lowest = 0;           // unknown node range (inclusive)
     int highest = -1;
-    int period = 0;  // > 0: periodic with this many nodes
+    int period = 0;            // > 0: periodic with this many nodes
+    bool mirror_low = false;   // weight beyond `lowest` is reflected about it instead of folded onto it
+    bool mirror_high = false;  // the same beyond `highest`
   };
   KernelWeights(const StaggeredGrid& grid, const flow::BoundarySet& boundaries, int normal_axis);
 

@@ -19,6 +19,10 @@ struct FlowState {
   CellField void_density;
   FaceVector velocity;
   FaceVector mass_flux;
+  // eps_f of each momentum control volume, the gas fraction the pressure gradient and gravity act on:
+  // the particles' own value when the coupling supplies one (InterphaseMomentum::void_fraction), else
+  // the mean of the two cells the face joins.
+  FaceVector face_void_fraction;
 
   CellField previous_void_density;
   CellField before_previous_void_density;
@@ -36,6 +40,7 @@ struct FlowState {
         void_density(grid, density_value),
         velocity(grid, 0.0),
         mass_flux(grid, 0.0),
+        face_void_fraction(grid, 1.0),
         previous_void_density(grid, density_value),
         before_previous_void_density(grid, density_value),
         previous_velocity(grid, 0.0),
@@ -43,14 +48,22 @@ struct FlowState {
 };
 
 // The interphase momentum exchange as the gas sees it, on the velocity faces of each axis: the
-// momentum equation gains  - beta (u - v_p)  =  - implicit_coefficient * u + explicit_source.
+// momentum equation gains  - beta (u - v_p)  =  - implicit_coefficient * u + explicit_source, and
+// the pressure gradient acts on the gas fraction `void_fraction` of each momentum control volume.
+// That fraction is the particles' volume deposited with the same face weights that carry -V_p grad p
+// to the particles, so that the pressure force the gas loses is exactly the one the particles gain
+// (docs/model.md §18). It is empty (no values) when the gas is given a void fraction on cells only;
+// the gas then takes the mean of the two cells.
 struct InterphaseMomentum {
   FaceVector implicit_coefficient;  // beta projected to the face [kg/(m^3 s)]
   FaceVector explicit_source;       // beta v_p projected to the face [N/m^3]
+  FaceVector void_fraction;         // eps_f of the momentum control volumes [-], or empty
 
   InterphaseMomentum() = default;
   explicit InterphaseMomentum(const StaggeredGrid& grid)
       : implicit_coefficient(grid, 0.0), explicit_source(grid, 0.0) {}
+
+  bool has_void_fraction() const { return !void_fraction[Axis::x].values.empty(); }
 };
 
 }  // namespace freeboard::flow

@@ -99,6 +99,25 @@ std::string GasSolver::step_label() const {
   return text.str();
 }
 
+namespace {
+
+// eps_f of every momentum control volume: the interphase's when it carries one, the mean of the two
+// cells the face joins otherwise.
+void set_face_void_fraction(FlowState& state, const InterphaseMomentum& interphase) {
+  for (Axis axis : all_axes) {
+    FaceField& face_void_fraction = state.face_void_fraction[axis];
+    if (interphase.has_void_fraction()) {
+      face_void_fraction.values = interphase.void_fraction[axis].values;
+      continue;
+    }
+    for_each_interior(face_void_fraction.layout, [&](const Index3& face) {
+      face_void_fraction(face) = 0.5 * (state.void_fraction(shifted(face, axis, -1)) + state.void_fraction(face));
+    });
+  }
+}
+
+}  // namespace
+
 // The working arrays of the outer iterations of one step.
 struct GasSolver::OuterIterationWork {
   std::array<MomentumCoefficients, 3> momentum;
@@ -113,7 +132,7 @@ FlowStepReport GasSolver::step(double time_step, const CellField& void_fraction,
 
   // 1. The old levels, the new void fraction and the boundary velocities at t^(n+1).
   const double new_time = m_state.time + time_step;
-  advance_time_levels(void_fraction, new_time);
+  advance_time_levels(void_fraction, interphase, new_time);
 
   const MomentumContext momentum_context{m_grid,     m_boundaries, m_gas,     m_settings, m_state,
                                          interphase, m_gravity,    time_step, derivative};
@@ -149,7 +168,8 @@ FlowStepReport GasSolver::step(double time_step, const CellField& void_fraction,
   return report;
 }
 
-void GasSolver::advance_time_levels(const CellField& void_fraction, double new_time) {
+void GasSolver::advance_time_levels(const CellField& void_fraction, const InterphaseMomentum& interphase,
+                                    double new_time) {
   std::swap(m_state.before_previous_void_density, m_state.previous_void_density);
   m_state.previous_void_density = m_state.void_density;
   std::swap(m_state.before_previous_velocity, m_state.previous_velocity);
@@ -157,6 +177,7 @@ void GasSolver::advance_time_levels(const CellField& void_fraction, double new_t
   for_each_interior(m_state.void_fraction.layout,
                     [&](const Index3& cell) { m_state.void_fraction(cell) = void_fraction(cell); });
   fill_cell_ghosts(m_state.void_fraction, m_boundaries, OutletGhost::zero_gradient);
+  set_face_void_fraction(m_state, interphase);
   update_density(m_state, m_gas);
   apply_boundary_velocities(m_state.velocity, m_state.void_fraction, m_grid, m_boundaries, new_time);
   fill_velocity_ghosts(m_state.velocity, m_boundaries);

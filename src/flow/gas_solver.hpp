@@ -69,7 +69,7 @@ class GasSolver {
 
   // The steps of `step`; OuterIterationWork holds the coefficients and the solution vector they share.
   struct OuterIterationWork;
-  void advance_time_levels(const CellField& void_fraction, double new_time);
+  void advance_time_levels(const CellField& void_fraction, const InterphaseMomentum& interphase, double new_time);
   MomentumResidual predict_momentum(const MomentumContext& context, OuterIterationWork& work, FlowStepReport& report);
   MassResidual assemble_pressure_step(const TimeDerivative& derivative, double time_step,
                                       const MomentumResidual& momentum, OuterIterationWork& work,

@@ -117,7 +117,7 @@ BodyForces add_transient_and_body_forces(const ComponentStencil& stencil, const 
   const Axis axis = stencil.axis;
   const double volume = stencil.volume;
   const long here = cv.face[stencil.a];
-  const double face_void_fraction = 0.5 * (stencil.void_fraction[cv.cell_below] + stencil.void_fraction[cv.cell]);
+  const double face_void_fraction = state.face_void_fraction[axis].values[here];
   const double face_density = 0.5 * (state.density.values[cv.cell_below] + state.density.values[cv.cell]);
   auto face_average = [&](const CellField& field) {
     return 0.5 * (field.values[cv.cell_below] + field.values[cv.cell]);

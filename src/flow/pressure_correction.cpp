@@ -13,7 +13,7 @@ std::vector<double> velocity_correction_coefficients(const FlowState& state, con
   std::vector<double> d(numbering.n_rows(), 0.0);
   for (int row = 0; row < numbering.n_rows(); ++row) {
     const Index3 face = numbering.index_of_row(row);
-    const double face_void_fraction = 0.5 * (state.void_fraction(shifted(face, axis, -1)) + state.void_fraction(face));
+    const double face_void_fraction = state.face_void_fraction[axis](face);
     double diagonal = coefficients.relaxed_diagonal[row];
     if (settings.coupling == PressureCoupling::simplec) diagonal -= coefficients.neighbour_sum[row];
     d[row] = face_void_fraction * grid.face_area(axis) / diagonal;

@@ -13,7 +13,7 @@ CoupledSolver::CoupledSolver(const dem::DemSettings& dem_settings, dem::Particle
                              const coupling::CouplingSettings& coupling_settings, int dem_steps_per_flow_step)
     : m_dem(dem_settings, std::move(particles)),
       m_gas(grid, gas, boundaries, flow_settings, dem_settings.gravity),
-      m_exchange(grid, boundaries, coupling_settings),
+      m_exchange(grid, boundaries, coupling_settings, dem_settings.gravity),
       m_dem_steps_per_flow_step(dem_steps_per_flow_step),
       m_void_fraction(grid, 1.0),
       m_interphase(grid) {

@@ -166,7 +166,7 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
   INFO("bed solid fraction " << measures.solid_fraction << ", height " << measures.bed_height
                              << " m; U_mf from the curve " << measured_minimum << " m/s, from the law "
                              << predicted_minimum << " m/s");
-  // The bound; measured 1.5 %.
+  // A 10 % bound; measured 1.5 %.
   CHECK(measured_minimum == approx(predicted_minimum, 0.0, 0.10));
   // The packed levels are below the weight and rise with U.
   CHECK(drops[0] < drops[1]);

@@ -60,7 +60,7 @@ double simulated_terminal_velocity(coupling::DragLaw law, double& gas_density) {
 
   coupling::CouplingSettings coupling_settings;
   coupling_settings.drag_law = law;
-  const coupling::InterphaseExchange exchange(grid, boundaries, coupling_settings);
+  const coupling::InterphaseExchange exchange(grid, boundaries, coupling_settings, settings.gravity);
   const int steps_per_interval = 20, intervals = 1500;
   for (int interval = 0; interval < intervals; ++interval) {
     exchange.gas_to_particles(still_gas.state(), gas, dem_solver.particles());
@@ -80,7 +80,7 @@ TEST_CASE("a sphere settling in still gas reaches the drag law's terminal veloci
     const double simulated = simulated_terminal_velocity(law, gas_density);
     const double predicted = predicted_terminal_velocity(law, flow::GasProperties{}, gas_density);
     INFO("law " << static_cast<int>(law) << ": simulated " << simulated << " m/s, predicted " << predicted << " m/s");
-    // The issue asks for 2 %; the laws differ by 3-8 %, so 0.5 % is used: the exponential approach
+    // The laws differ by 3-8 %, so 0.5 % is used: the exponential approach
     // leaves e^-8 ~ 3e-4 and the drag coefficient held over 1 ms intervals adds less (1.5e-4 measured).
     CHECK(simulated == approx(predicted, 0.0, 0.005));
     CHECK(predicted > 1.5);  // inertial regime: far from the 7.1 m/s of pure Stokes drag

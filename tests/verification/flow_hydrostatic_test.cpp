@@ -51,7 +51,7 @@ TEST_CASE("an incompressible gas at rest is hydrostatic through a checkerboard v
   const InterphaseMomentum no_exchange(grid);
   for (int step = 0; step < 5; ++step) solver.step(1e-3, void_fraction, no_exchange);
 
-  // The issue's bound: a resting gas stays at rest to 1e-10 m/s.
+  // The bound: a resting gas stays at rest to 1e-10 m/s.
   CHECK(testing::largest_velocity(solver.state()) < 1e-10);
   const double anchor = grid.length_along(Axis::y) + 0.5 * grid.spacing_along(Axis::y);
   for_each_interior(solver.state().pressure.layout, [&](const Index3& cell) {

@@ -46,7 +46,7 @@ TEST_CASE("the vortex detector finds the primary vortex of the Re = 100 cavity a
          << ", convection (" << primary.velocity[0] << ", " << primary.velocity[1] << ") m/s");
     CHECK(primary.sense == -1);
     CHECK(primary.circulation < 0.0);
-    // The issue's requirement; the lab-frame centre is measured within half a cell (docs/vortex-detection.md).
+    // Within a cell; the lab-frame centre is measured within half a cell (docs/vortex-detection.md).
     CHECK(error < 2.0 * cell);
     if (frame == CentreFrame::lab) CHECK(error < 0.5 * cell);
   }

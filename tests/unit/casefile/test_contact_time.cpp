@@ -9,7 +9,7 @@ using freeboard::testing::approx;
 
 TEST_CASE("contact times of the reference glass beads", "[unit][casefile]") {
   // k_n = 1000 N/m, k_t = 500 N/m, e = 0.94, d = 1.2 mm, rho = 2600 kg/m^3: m_eff = 1.1762e-6 kg,
-  // zeta = 0.019692, t_n = pi / (sqrt(k_n / m_eff) sqrt(1 - zeta^2)) = 1.0776e-4 s (the reference),
+  // zeta = 0.019692, t_n = pi / (sqrt(k_n / m_eff) sqrt(1 - zeta^2)) = 1.0776e-4 s (the reference value),
   // t_t = pi sqrt((2/7) m_eff / k_t) = 8.1447e-5 s.
   freeboard::dem::ContactParameters contact;
   contact.normal_stiffness = 1000.0;

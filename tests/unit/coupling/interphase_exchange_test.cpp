@@ -39,7 +39,7 @@ struct RandomBed {
 
 TEST_CASE("the void fraction integrates to the particles' volume to round-off", "[coupling][unit]") {
   RandomBed bed(3000);
-  InterphaseExchange exchange(bed.grid, bed.boundaries, CouplingSettings{});
+  InterphaseExchange exchange(bed.grid, bed.boundaries, CouplingSettings{}, Vec3{{0.0, -9.81, 0.0}});
   CellField void_fraction(bed.grid, 1.0);
   exchange.deposit_void_fraction(bed.particles, void_fraction);
   double solid = 0.0, smallest = 1.0;
@@ -54,7 +54,7 @@ TEST_CASE("the void fraction integrates to the particles' volume to round-off", 
 
 TEST_CASE("the gas receives exactly minus the particles' drag along each axis with gas unknowns", "[coupling][unit]") {
   RandomBed bed(2000);
-  InterphaseExchange exchange(bed.grid, bed.boundaries, CouplingSettings{});
+  InterphaseExchange exchange(bed.grid, bed.boundaries, CouplingSettings{}, Vec3{{0.0, -9.81, 0.0}});
   flow::FlowState gas(bed.grid, 101325.0, 1.1445);
   exchange.deposit_void_fraction(bed.particles, gas.void_fraction);
   fill_cell_ghosts(gas.void_fraction, bed.boundaries, flow::OutletGhost::zero_gradient);

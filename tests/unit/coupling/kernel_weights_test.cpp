@@ -1,5 +1,8 @@
 // The kernel weights: they sum to one wherever the particle is (walls fold, periodic sides wrap), they
-// vary continuously with the position, and the z faces of the one-cell slab get none.
+// vary continuously with the position, the z faces of the one-cell slab get none, and each face node
+// collects the volume of its momentum control volume (half a cell at an inflow).
+#include <vector>
+
 #include "coupling/kernel_weights.hpp"
 #include "support/approx.hpp"
 
@@ -83,4 +86,25 @@ TEST_CASE("a periodic side wraps the kernel instead of folding it", "[coupling][
   // The particle sits 0.49 spacings left of the centre of column 0 (s = -0.49): the weight of the node
   // to its left, (1/2 - s)^2 / 2 = 0.49005, lands on column 3 across the periodic side.
   CHECK(on_far_column == approx(0.5 * 0.99 * 0.99, 1e-12, 0.0));
+}
+
+TEST_CASE("each face node's weight integrates to its control volume, the inflow's half cell included",
+          "[coupling][unit]") {
+  // A uniform column of particle positions from the inflow face up: the weight each y-face node
+  // collects, times the spacing of the samples, is the length of its control volume (half a cell
+  // for the inflow face, a whole one above). Folding the inflow face onto the first interior face
+  // would give 0 and 1.5 cells.
+  const StaggeredGrid grid = StaggeredGrid::box({1, 8, 1}, Vec3{{0.01, 0.08, 0.01}});
+  const KernelWeights y_faces = KernelWeights::for_faces(grid, bed_boundaries(), Axis::y);
+  const FieldLayout layout(shifted(grid.n_cells, Axis::y, 1));
+  std::vector<double> collected(9, 0.0);
+  const int samples = 80000;
+  const double step = 0.08 / samples;
+  for (int k = 0; k < samples; ++k) {
+    const NodeWeights weights = y_faces.at({{0.005, (k + 0.5) * step, 0.005}});
+    for (int n = 0; n < weights.n_nodes; ++n)
+      collected[(weights.offset[n] - layout.offset({0, 0, 0})) / layout.stride(Axis::y)] += weights.weight[n] * step;
+  }
+  CHECK(collected[0] == approx(0.005, 1e-9, 0.0));  // midpoint sums of a piecewise quadratic: 1e-10 m
+  for (int face = 1; face <= 5; ++face) CHECK(collected[face] == approx(0.01, 1e-9, 0.0));
 }

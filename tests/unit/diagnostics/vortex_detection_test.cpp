@@ -77,7 +77,7 @@ TEST_CASE("a Lamb-Oseen vortex is one core with its centre, sense and circulatio
     // fraction of a cell (measured 0.02); a tenth of a cell still fails a fit that is off by one step.
     CHECK(centre_error < 0.1 * cell);
     // The circulation of the core's cells against that of a circle of the same area: the staircase
-    // edge and the second-order omega differ by about 1 % (measured), 5 % is the issue's requirement.
+    // edge and the second-order omega differ by about 1 % (measured), so the bound is 5 %.
     CHECK(core.circulation == approx(expected, 0.0, 0.05));
     // An axisymmetric vortex has every window velocity perpendicular to its arm at the centre: |Gamma1|
     // near 1; the threshold 0.89 would pass 0.9, so require 0.99.
@@ -186,7 +186,7 @@ TEST_CASE("masked cells never take part in the criteria or the cores", "[unit][d
   CHECK(cores[0].n_cells < clean_cores[0].n_cells);
   CHECK(std::isfinite(cores[0].circulation));
   // The windows beside the splash see the vortex from one side, which pulls the |Gamma1| peak (0.47 cells
-  // measured); still within a cell, the issue's requirement.
+  // measured); still within a cell.
   CHECK(distance(cores[0].centre, vortex.centre) < cell);
 }
 

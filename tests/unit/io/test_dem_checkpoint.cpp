@@ -130,7 +130,7 @@ TEST_CASE("a DEM checkpoint has /run and a unit and location on every dataset", 
 }
 
 TEST_CASE("the DEM state can share one open file with other checkpoint groups", "[unit][io]") {
-  // The gas state of a later issue goes into the same atomic write as /checkpoint/gas.
+  // The gas state goes into the same atomic write as /checkpoint/gas.
   const TemporaryDirectory directory("checkpoint_shared_file");
   const auto path = directory / "checkpoint.h5";
   const dem::Particles particles = freeboard::testing::awkward_particles(3, true);
