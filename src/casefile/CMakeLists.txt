@@ -10,6 +10,7 @@ add_library(freeboard_casefile STATIC
   contact_time.cpp
   cross_checks.cpp
   default_boundaries.cpp
+  probe_checks.cpp
   problems.cpp
   key_table.cpp
   read_case.cpp

@@ -101,6 +101,12 @@ CaseConfig build_config(const ResolvedValues& values) {
 
   // 3. The tracers, in file order.
   for (const ResolvedValues* entry : values.entries_of("tracer")) config.tracers.push_back(build_tracer(*entry));
+
+  // 4. The probes, in file order.
+  for (const ResolvedValues* entry : values.entries_of("particle_probe"))
+    config.probes.particle_ids.push_back(entry->integer("particle_probe", "id"));
+  for (const ResolvedValues* entry : values.entries_of("point_probe"))
+    config.probes.points.push_back({entry->text("point_probe", "name"), entry->vector("point_probe", "position")});
   return config;
 }
 

@@ -135,7 +135,25 @@ struct OutputConfig {
   double checkpoint_interval = 0.1;  // [s]; 0 = at the end and on a stop only
   double gas_frame_interval = 0.0;   // [s]; 0 = no gas frames
   std::string directory = "output";
+  bool particle_forces = false;  // contact, drag and pressure-gradient force datasets in each snapshot
   friend bool operator==(const OutputConfig&, const OutputConfig&) = default;
+};
+
+// One gas probe: a named point whose cell values probe_points.csv traces.
+struct PointProbeConfig {
+  std::string name;
+  Vec3 position{};  // [m]
+  friend bool operator==(const PointProbeConfig&, const PointProbeConfig&) = default;
+};
+
+// The probes of a run: particles followed by id ([[particle_probe]]) and gas points ([[point_probe]]),
+// written every `interval` (run/probe_writer.hpp).
+struct ProbesConfig {
+  double interval = 0.0;                  // [s]; 0 = every time-loop step
+  std::vector<std::int64_t> particle_ids;  // [[particle_probe]] entries, in file order
+  std::vector<PointProbeConfig> points;    // [[point_probe]] entries, in file order
+  bool has_probes() const { return !particle_ids.empty() || !points.empty(); }
+  friend bool operator==(const ProbesConfig&, const ProbesConfig&) = default;
 };
 
 struct AveragesConfig {
@@ -196,6 +214,7 @@ struct CaseConfig {
   dem::ContactParameters wall_contact;
   dem::NeighbourSettings neighbour;
   OutputConfig output;
+  ProbesConfig probes;
   AveragesConfig averages;
   BubblesConfig bubbles;
   EruptionsConfig eruptions;

@@ -194,6 +194,23 @@ std::vector<KeyDeclaration> declare_keys() {
       {.section = "output", .name = "checkpoint_interval", .type = ValueType::real, .range = closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::output, &OutputConfig::checkpoint_interval), .help = "Simulated time between full-state checkpoints (checkpoint.h5, for --resume); 0 = at the end and on a stop only."},
       {.section = "output", .name = "gas_frame_interval", .type = ValueType::real, .range = closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::output, &OutputConfig::gas_frame_interval), .help = "Simulated time between gas frames gas_NNNNNN.h5: the gas fields and tracers without the particles, light enough for the millisecond frames an eruption needs (cfd-dem); 0 = none. May change on --resume."},
       {.section = "output", .name = "directory", .type = ValueType::string, .member = bind_to(&CaseConfig::output, &OutputConfig::directory), .help = "Directory the output files are written to."},
+      {.section = "output", .name = "particle_forces", .type = ValueType::boolean, .member = bind_to(&CaseConfig::output, &OutputConfig::particle_forces), .help = "Write the contact, drag and pressure-gradient force of every particle into each snapshot (/particles/contact_force, wall_force, drag_force, pressure_gradient_force, of the last force evaluation of the step; docs/model.md §18)."},
+
+      // [probes]
+      {.section = "probes", .name = "interval", .type = ValueType::real, .range = closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::probes, &ProbesConfig::interval), .help = "Simulated time between probe rows (probe_particles.csv, probe_points.csv), from t = 0; 0 = every time-loop step. May change on --resume."},
+
+      // [[particle_probe]]
+      {.section = "particle_probe", .name = "id", .type = ValueType::integer, .default_value = std::int64_t{0},
+       .is_required = true, .range = closed(0, 4294967295.0),
+       .help = "Id of the particle traced (a filled bed numbers its particles 0 to particles.count - 1)."},
+
+      // [[point_probe]]
+      {.section = "point_probe", .name = "name", .type = ValueType::string, .default_value = std::string("plenum"),
+       .is_required = true,
+       .help = "Name of the point in probe_points.csv: lower-case letters, digits and underscores."},
+      {.section = "point_probe", .name = "position", .type = ValueType::vector, .default_value = Vec3{{0.1, 0.05, 0.0048}},
+       .is_required = true, .unit = "m",
+       .help = "Point inside the domain; the probe reports the values of the gas cell holding it (cell values, not interpolated)."},
 
       // [averages]
       {.section = "averages", .name = "start_time", .type = ValueType::real, .range = closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::averages, &AveragesConfig::start_time), .help = "Time after which the gas and particle fields are time-averaged into averages.h5 (cfd-dem); 1e4 = never."},
@@ -285,6 +302,7 @@ const std::vector<SectionDeclaration>& case_sections() {
       {"contact", "Linear spring-dashpot contact with Coulomb friction, particle-particle and particle-wall."},
       {"neighbour", "Verlet neighbour list and cell sorting."},
       {"output", "Snapshots, checkpoints and where they go."},
+      {"probes", "Traces of chosen particles and of the gas at chosen points, at their own interval (cfd-dem for points)."},
       {"averages", "Time averages of the gas and particle fields (the reference paper's Fig. 5)."},
       {"bubbles", "Bubbles found and tracked in the void fraction as the run goes, and the bed surface."},
       {"eruptions", "Bubble eruptions at the surface and how each releases its tracer along the dome (freeboard analyse eruptions)."},
@@ -300,6 +318,13 @@ const std::vector<SectionDeclaration>& case_sections() {
        "# reference bed's 9.84 mm orifice, tagged with mass fraction 1."},
       {"tracer.injection", "A patch of an inflow side through which the tracer enters; the gas entering elsewhere carries none.",
        true},
+      {"particle_probe", "A particle whose position, velocity, angular velocity and force probe_particles.csv traces, one entry per particle.",
+       true, std::nullopt,
+       "A case without entries traces no particle. The entry below is an example, commented out."},
+      {"point_probe", "A point whose gas cell probe_points.csv traces (pressure, gas velocity, void fraction, tracers), one entry per point.",
+       true, std::nullopt,
+       "A case without entries traces no point. The entry below is an example, commented out: a pressure probe\n"
+       "# low in the reference bed, where the bubbling frequency is read from (freeboard-analysis pressure-spectrum)."},
   };
   return sections;
 }

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "casefile/boundary_checks.hpp"
+#include "casefile/probe_checks.hpp"
 #include "casefile/tracer_checks.hpp"
 #include "casefile/contact_time.hpp"
 #include "casefile/toml_text.hpp"
@@ -216,6 +217,7 @@ void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, 
   check_flow_cells(config, values, problems);
   check_boundary_entries(config, values, problems);
   check_tracer_entries(config, values, problems);
+  check_probe_entries(config, values, problems);
   check_eruption_thresholds(config, values, problems);
 }
 

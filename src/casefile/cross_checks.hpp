@@ -17,6 +17,7 @@
 // 7. The [[boundary]] entries: sides, periodic pairs, inflow segments, wall velocities (boundary_checks.hpp).
 // 8. [eruptions]: the thresholds that bound one another in order (pocket aspect range, the three xi-bands,
 //    the R limits of the classes), and a named tracer among the [[tracer]] entries.
+// 9. The probes: particle ids, point names and positions (probe_checks.hpp).
 // Each message names every key involved with its value and states the rule with its numbers.
 #pragma once
 

@@ -60,7 +60,8 @@ CaseConfig read_case_text(const std::string& text, const std::string& source_nam
   // 4. The echo: every key, and all six sides, including those the default set supplies.
   ResolvedValues echoed = values;
   echoed.entries = boundary_entries(config.boundaries, case_keys());
-  for (const ResolvedValues* tracer : values.entries_of("tracer")) echoed.entries.push_back(*tracer);
+  for (const char* section : {"tracer", "particle_probe", "point_probe"})
+    for (const ResolvedValues* entry : values.entries_of(section)) echoed.entries.push_back(*entry);
   config.source_path = source_name;
   config.resolved_text = case_text(echoed, case_sections(), TextStyle::echo);
   return config;
@@ -74,16 +75,23 @@ std::string defaults_template() {
     if (key.declaration->is_required) key.value = key.declaration->default_value;
   }
   defaults.entries = boundary_entries(default_boundaries(defaults.vector("domain", "size")), case_keys());
-  // An example tracer through the reference bed's orifice, from the declarations' example values.
+  // An example tracer through the reference bed's orifice and example probes, from the declarations'
+  // example values.
   const toml::table example = toml::parse(R"([[tracer]]
 name = "orifice_gas"
 [[tracer.injection]]
 from = [0.09513, 0.0, 0.0]
 to = [0.10497, 0.0, 0.0096]
+[[particle_probe]]
+id = 0
+[[point_probe]]
+name = "plenum"
+position = [0.1, 0.05, 0.0048]
 )");
   Problems example_problems;
   const ResolvedValues example_values = resolve_document(example, case_sections(), case_keys(), example_problems);
-  for (const ResolvedValues* tracer : example_values.entries_of("tracer")) defaults.entries.push_back(*tracer);
+  for (const char* section : {"tracer", "particle_probe", "point_probe"})
+    for (const ResolvedValues* entry : example_values.entries_of(section)) defaults.entries.push_back(*entry);
   return case_text(defaults, case_sections(), TextStyle::commented_template);
 }
 

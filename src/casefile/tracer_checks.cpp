@@ -15,14 +15,6 @@ namespace {
 const std::string tracer_section = "tracer";
 const std::string injection_section = "tracer.injection";
 
-bool is_identifier(const std::string& text) {
-  if (text.empty() || !(text[0] >= 'a' && text[0] <= 'z')) return false;
-  for (const char character : text)
-    if (!((character >= 'a' && character <= 'z') || (character >= '0' && character <= '9') || character == '_'))
-      return false;
-  return true;
-}
-
 void check_injection(const CaseConfig& config, const ResolvedValues& injection, Problems& problems) {
   const std::string& side = injection.text(injection_section, "side");
   const BoundaryPlace place = boundary_place(side);
@@ -47,6 +39,14 @@ void check_injection(const CaseConfig& config, const ResolvedValues& injection, 
 }
 
 }  // namespace
+
+bool is_identifier(const std::string& text) {
+  if (text.empty() || !(text[0] >= 'a' && text[0] <= 'z')) return false;
+  for (const char character : text)
+    if (!((character >= 'a' && character <= 'z') || (character >= '0' && character <= '9') || character == '_'))
+      return false;
+  return true;
+}
 
 void check_tracer_entries(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   std::map<std::string, const ResolvedValues*> by_name;

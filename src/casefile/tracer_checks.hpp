@@ -9,11 +9,17 @@
 // and the rule.
 #pragma once
 
+#include <string>
+
 #include "casefile/case_config.hpp"
 #include "casefile/problems.hpp"
 #include "casefile/resolved_values.hpp"
 
 namespace freeboard::casefile {
+
+// True for lower-case letters, digits and underscores starting with a letter: the names that go into
+// dataset and column names (tracers, point probes).
+bool is_identifier(const std::string& text);
 
 void check_tracer_entries(const CaseConfig& config, const ResolvedValues& values, Problems& problems);
 

@@ -22,7 +22,7 @@ double event_step_fraction(double overlap, double normal_speed, double time_step
 class RowForces {
  public:
   RowForces(std::uint32_t i, Particles& particles, std::span<const Wall> walls, const ContactLaws& laws,
-            double time_step, double largest_overlap)
+            double time_step, double largest_overlap, Vec3* wall_force)
       : m_position(particles.position.data()),
         m_velocity(particles.velocity.data()),
         m_angular_velocity(particles.angular_velocity.data()),
@@ -30,6 +30,7 @@ class RowForces {
         m_mass(particles.mass.data()),
         m_force(particles.force.data()),
         m_torque(particles.torque.data()),
+        m_wall_force(wall_force),
         m_walls(walls),
         m_laws(laws),
         m_time_step(time_step),
@@ -108,6 +109,8 @@ class RowForces {
       // Torque on j: R_j (-n) × (-F_t) = R_j n × F_t.
       m_force[j] -= force;
       m_torque[j] += partner_radius * normal_cross_tangential;
+    } else {
+      m_wall_force_i += force;
     }
     return touches != was_in_contact;
   }
@@ -116,6 +119,7 @@ class RowForces {
   void finish(std::uint32_t i, ContactStatistics& statistics) const {
     m_force[i] += m_force_i;
     m_torque[i] += m_torque_i;
+    if (m_wall_force != nullptr) m_wall_force[i] += m_wall_force_i;
     statistics.n_contacts += m_n_contacts;
     statistics.n_wall_contacts += m_n_wall_contacts;
     statistics.largest_overlap = m_largest_overlap;
@@ -131,13 +135,14 @@ class RowForces {
   const double* __restrict m_mass;
   Vec3* __restrict m_force;
   Vec3* __restrict m_torque;
+  Vec3* __restrict m_wall_force;  // may be null
   std::span<const Wall> m_walls;
   const ContactLaws& m_laws;
   double m_time_step;
   Vec3 m_xi, m_vi, m_wi;
   double m_ri, m_mi;
   double m_equal_mass_damping, m_wall_damping;
-  Vec3 m_force_i, m_torque_i;
+  Vec3 m_force_i, m_torque_i, m_wall_force_i;
   // Row-local tallies: updating `statistics` through a reference would force a store and reload per
   // contact, since the compiler cannot rule out that it aliases the force arrays.
   std::int64_t m_n_contacts = 0, m_n_wall_contacts = 0;
@@ -147,8 +152,8 @@ class RowForces {
 // Forces of the contacts in row i: the entries in contact at the last evaluation, then the near
 // misses (see NeighbourList), after which the row is reordered if a contact began or ended.
 void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, std::span<const Wall> walls,
-                    const ContactLaws& laws, double time_step, ContactStatistics& statistics) {
-  RowForces row(i, particles, walls, laws, time_step, statistics.largest_overlap);
+                    const ContactLaws& laws, double time_step, ContactStatistics& statistics, Vec3* wall_force) {
+  RowForces row(i, particles, walls, laws, time_step, statistics.largest_overlap, wall_force);
   bool order_changed = false;
   const std::uint32_t contacts_end = list.contacts_end(i);
   for (std::uint32_t entry = list.row_begin(i); entry < contacts_end; ++entry)
@@ -168,7 +173,7 @@ void merge(ContactStatistics& into, const ContactStatistics& part) {
 }  // namespace
 
 ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
-                                     const ContactLaws& laws, double time_step) {
+                                     const ContactLaws& laws, double time_step, Vec3* wall_force) {
   ContactStatistics total;
   const bool concurrent = list.blocks_are_independent();
   for (int colour = 0; colour < 2; ++colour) {
@@ -178,7 +183,7 @@ ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, 
 #pragma omp for schedule(dynamic, 1) nowait
       for (int block = colour; block < NeighbourList::n_blocks; block += 2)
         for (std::uint32_t i = list.block_start(block); i < list.block_start(block + 1); ++i)
-          add_row_forces(i, particles, list, walls, laws, time_step, mine);
+          add_row_forces(i, particles, list, walls, laws, time_step, mine, wall_force);
 #pragma omp critical(freeboard_contact_statistics)
       merge(total, mine);
     }

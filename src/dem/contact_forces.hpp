@@ -37,7 +37,9 @@ struct ContactStatistics {
 };
 
 // Adds contact forces [N] and torques [N m] for the step of length time_step [s] (for the springs).
+// When `wall_force` is given (one entry per slot), the walls' share of each particle's contact force is
+// added to it as well [N]; the forces themselves are the same either way.
 ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
-                                     const ContactLaws& laws, double time_step);
+                                     const ContactLaws& laws, double time_step, Vec3* wall_force = nullptr);
 
 }  // namespace freeboard::dem

@@ -93,11 +93,33 @@ void DemSolver::evaluate_forces(const ContactLaws& laws) {
     m_particles.torque[i] = Vec3{};
   }
   if (m_external_forces) m_external_forces(m_particles);
-  m_statistics = add_contact_forces(m_particles, m_list, m_walls, laws, m_settings.time_step);
+  if (!m_is_recording_force_parts) {
+    m_statistics = add_contact_forces(m_particles, m_list, m_walls, laws, m_settings.time_step);
+  } else {
+    record_gas_parts();
+    std::vector<Vec3>& contact = m_force_parts.contact;
+    contact = m_particles.force;
+    m_force_parts.wall.assign(n, Vec3{});
+    m_statistics =
+        add_contact_forces(m_particles, m_list, m_walls, laws, m_settings.time_step, m_force_parts.wall.data());
+    for (std::size_t i = 0; i < n; ++i) contact[i] = m_particles.force[i] - contact[i];
+  }
   FREEBOARD_CHECK(m_statistics.largest_overlap < 0.25 * m_smallest_diameter, SolverError,
                   "DEM step " << m_step << " (t = " << m_time << " s): overlap " << m_statistics.largest_overlap
                               << " m exceeds a quarter of the diameter " << m_smallest_diameter
                               << " m; the time step is too large or the stiffness too low");
+}
+
+void DemSolver::record_gas_parts() {
+  const std::size_t n = m_particles.size();
+  const LinearForcing& forcing = m_particles.forcing;
+  m_force_parts.drag.assign(n, Vec3{});
+  m_force_parts.pressure_gradient.assign(n, Vec3{});
+  if (forcing.coefficient.empty()) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    m_force_parts.drag[i] = forcing.coefficient[i] * (forcing.velocity[i] - m_particles.velocity[i]);
+    m_force_parts.pressure_gradient[i] = forcing.force[i];
+  }
 }
 
 void DemSolver::step() {

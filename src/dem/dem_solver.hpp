@@ -55,6 +55,11 @@ class DemSolver {
 
   // Forces other than contacts (N, N m), added after the arrays are zeroed at every evaluation.
   void set_external_forces(std::function<void(Particles&)> add_forces) { m_external_forces = std::move(add_forces); }
+  // Records the force parts of every later evaluation (ForceParts); they do not change the forces.
+  void record_force_parts(bool is_recorded) { m_is_recording_force_parts = is_recorded; }
+  bool records_force_parts() const { return m_is_recording_force_parts; }
+  // The parts of the last evaluation, in the current slot order; empty before one was recorded.
+  const ForceParts& force_parts() const { return m_force_parts; }
 
   Particles& particles() { return m_particles; }
   const Particles& particles() const { return m_particles; }
@@ -81,6 +86,7 @@ class DemSolver {
  private:
   void maintain_neighbour_list();
   void evaluate_forces(const ContactLaws& laws);
+  void record_gas_parts();
   void sort_by_cell();
   void check_health() const;
 
@@ -92,6 +98,8 @@ class DemSolver {
   ContactLaws m_laws;
   ContactStatistics m_statistics;
   std::function<void(Particles&)> m_external_forces;
+  bool m_is_recording_force_parts = false;
+  ForceParts m_force_parts;
   double m_time = 0.0;
   std::int64_t m_step = 0;
   std::int64_t m_steps_since_sort = 0;

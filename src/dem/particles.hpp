@@ -35,6 +35,16 @@ struct LinearForcing {
   std::vector<Vec3> force;          // F0 [N]
 };
 
+// The parts of each particle's force at the last force evaluation of the last step, per slot [N]:
+// drag c (u - v) and pressure-gradient force F0 of the gas forcing (zero without it), the contact force
+// (the total less those two and the external forces, so it carries the round-off of that difference)
+// and the walls' share of the contact force. Recorded only when asked for
+// (DemSolver::record_force_parts); per slot like the arrays below, but not permuted with them: each
+// evaluation rewrites them.
+struct ForceParts {
+  std::vector<Vec3> drag, pressure_gradient, contact, wall;
+};
+
 struct Particles {
   std::vector<ParticleId> id;
   std::vector<std::uint16_t> species;

@@ -78,6 +78,19 @@ void write_particle_snapshot(const std::filesystem::path& path, const dem::Parti
   });
 }
 
+void write_particle_forces(const File& file, const dem::Particles& particles, const dem::ForceParts& parts) {
+  if (parts.contact.empty()) return;
+  const std::size_t count = particles.size();
+  FREEBOARD_CHECK(parts.contact.size() == count && parts.wall.size() == count && parts.drag.size() == count &&
+                      parts.pressure_gradient.size() == count,
+                  IoError, "particle forces: parts of " << parts.contact.size() << " particles for " << count);
+  const std::vector<std::size_t> slots = slots_in_id_order(particles);
+  const Group group = file.root().open_group("particles");
+  const std::vector<Vec3>* arrays[] = {&parts.contact, &parts.wall, &parts.drag, &parts.pressure_gradient};
+  for (std::size_t k = 0; k < std::size(arrays); ++k)
+    write_dataset(group, particle_force_datasets[k], gathered(*arrays[k], slots), per_particle("N"));
+}
+
 ParticleSnapshot read_particle_snapshot(const std::filesystem::path& path) {
   const File file = File::open_read_only(path);
   const Group group = file.root().open_group("particles");

@@ -8,7 +8,8 @@
 // particles as points). /particles carries the attributes time [s], step and count. The files are
 // written atomically (io/atomic_file.hpp); the layout is documented in src/io/README.md.
 //
-// Deliberately not here: mass, forces, torques and integrator histories (they are derived or
+// With output.particle_forces the run adds the parts of each particle's force (write_particle_forces).
+// Deliberately not here: mass, total forces, torques and integrator histories (they are derived or
 // transient; the checkpoint, io/dem_checkpoint.hpp, stores them for restarts), and the gas fields,
 // which a coupled run adds to the same file through `also_write` (io/gas_fields.hpp).
 #pragma once
@@ -36,6 +37,16 @@ struct ParticleSnapshot {
 void write_particle_snapshot(const std::filesystem::path& path, const dem::Particles& particles, double time,
                              std::int64_t step, const RunProvenance& provenance,
                              const std::function<void(const File&)>& also_write = {});
+
+// Adds to /particles of an open snapshot the parts of each particle's force (dem::ForceParts, per slot
+// of `particles`), in id order like the other datasets, unit N, location "particle": contact_force,
+// wall_force (the walls' share of contact_force), drag_force and pressure_gradient_force. Nothing is
+// written while `parts` is empty (a snapshot before the first step).
+void write_particle_forces(const File& file, const dem::Particles& particles, const dem::ForceParts& parts);
+
+// The names of the datasets write_particle_forces adds, in the order it writes them.
+inline constexpr const char* particle_force_datasets[] = {"contact_force", "wall_force", "drag_force",
+                                                          "pressure_gradient_force"};
 
 // Reads a snapshot written by write_particle_snapshot; throws IoError on a missing or malformed file.
 ParticleSnapshot read_particle_snapshot(const std::filesystem::path& path);

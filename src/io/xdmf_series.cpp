@@ -15,6 +15,7 @@
 #include "io/hdf5_attribute.hpp"
 #include "io/hdf5_dataset.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/particle_snapshot.hpp"
 
 namespace freeboard::io {
 
@@ -73,6 +74,7 @@ struct EntryData {
   double time = 0.0;       // [s]
   std::string file_name;   // relative to the index file's directory
   std::int64_t count = 0;  // particles; 0 for a gas frame
+  bool has_forces = false;  // the force datasets of write_particle_forces
   bool has_gas = false;
   XdmfSeries::GasGrid gas;
 };
@@ -97,7 +99,10 @@ void write_particle_grid(std::ostream& out, const std::string& indent, const std
   out << inner << "</Topology>\n" << inner << "<Geometry GeometryType=\"XYZ\">\n";
   write_data_item(out, data, entry.file_name, entry.count, position);
   out << inner << "</Geometry>\n";
-  for (const HeavyData& attribute : attributes) {
+  std::vector<HeavyData> listed(std::begin(attributes), std::end(attributes));
+  if (entry.has_forces)
+    for (const char* dataset : particle_force_datasets) listed.push_back({dataset, "Float", 8, true});
+  for (const HeavyData& attribute : listed) {
     out << inner << "<Attribute Name=\"" << attribute.dataset << "\" AttributeType=\""
         << (attribute.is_vector ? "Vector" : "Scalar") << "\" Center=\"Node\">\n";
     write_data_item(out, data, entry.file_name, entry.count, attribute);
@@ -161,6 +166,7 @@ EntryData read_entry(const std::filesystem::path& file_path, XdmfSeries::Content
     const Group particles = file.root().open_group("particles");
     entry.time = read_double_attribute(particles, "time");
     entry.count = read_int64_attribute(particles, "count");
+    entry.has_forces = particles.has(particle_force_datasets[0]);
   } else {
     entry.time = read_double_attribute(file.root().open_group("gas"), "time");
   }

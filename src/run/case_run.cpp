@@ -18,6 +18,7 @@
 #include "run/gas_frame_writer.hpp"
 #include "run/log_writers.hpp"
 #include "run/output_schedule.hpp"
+#include "run/probe_writer.hpp"
 #include "run/progress_line.hpp"
 #include "run/run_checkpoint.hpp"
 #include "run/run_context.hpp"
@@ -127,13 +128,14 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   context.journal->banner(context.provenance, {options.resume, simulation.time(), simulation.dem().step_count()});
   for (const std::string& warning : warnings) context.journal->warning(warning);
 
-  // 3. The output schedule: the logs every step, then snapshots, gas frames and checkpoints.
+  // 3. The output schedule: the logs every step, the probes, then snapshots, gas frames and checkpoints.
   open_run_logs(context);
   start_eruption_monitor(context);
   io::XdmfSeries particle_index(context.out / "particles.xmf");
   io::XdmfSeries gas_index(context.out / "gas.xmf", io::XdmfSeries::Content::gas_frames);
   OutputSchedule schedule;
   schedule.add(step_log_writer(context));
+  schedule.add(probe_writer(context));
   schedule.add(snapshot_writer(context, particle_index));
   schedule.add(gas_frame_writer(context, gas_index));
   schedule.add(checkpoint_writer(context));

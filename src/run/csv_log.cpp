@@ -16,8 +16,11 @@ CsvLog::CsvLog(const std::filesystem::path& path, std::span<const io::LogColumn>
       m_stream(open_run_log(path, io::csv_header(columns).c_str(), time_column_of(columns), resume)) {}
 
 void CsvLog::append(std::initializer_list<io::LogValue> values) {
-  if (!is_open()) return;
-  m_stream << io::csv_row(m_columns, std::span<const io::LogValue>(values.begin(), values.size()));
+  append(std::span<const io::LogValue>(values.begin(), values.size()));
+}
+
+void CsvLog::append(std::span<const io::LogValue> values) {
+  if (is_open()) m_stream << io::csv_row(m_columns, values);
 }
 
 void CsvLog::flush() {

@@ -1,5 +1,5 @@
 // CsvLog: one CSV log of `freeboard run` (flow_steps.csv, tracer_budget.csv, bubbles.csv,
-// bed_surface.csv), declared by its columns (io/column_table.hpp) and continued across a resume.
+// bed_surface.csv, the probe logs), declared by its columns (io/column_table.hpp) and continued across a resume.
 //
 // The header and every row come from the one column list; the time a resumed run cuts the log back by
 // (run/run_log.hpp) is read from its first column of kind `time`. A log that is not open (the model
@@ -25,6 +25,7 @@ class CsvLog {
 
   bool is_open() const { return m_stream.is_open(); }
   void append(std::initializer_list<io::LogValue> values);
+  void append(std::span<const io::LogValue> values);
   void flush();
   // The stream itself, for rows that a shared writer formats (analyse/bubble_log.hpp).
   std::ostream& stream() { return m_stream; }

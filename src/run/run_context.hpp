@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "analyse/eruption_monitor.hpp"
 #include "casefile/case_config.hpp"
@@ -20,11 +22,15 @@
 
 namespace freeboard::run {
 
-// The CSV logs of a run; those the model has no rows for stay closed.
+// The CSV logs of a run; those the model has no rows for stay closed. The columns of probe_points.csv
+// depend on the tracers, so they are held here beside their log (run/probe_writer.hpp).
 struct RunLogs {
-  CsvLog flow_steps, tracer_budget, bubbles, bed_surface;
+  CsvLog flow_steps, tracer_budget, bubbles, bed_surface, particle_probes, point_probes;
+  std::vector<std::string> point_probe_column_names;
+  std::vector<io::LogColumn> point_probe_columns;
   void flush() {
-    for (CsvLog* log : {&flow_steps, &tracer_budget, &bubbles, &bed_surface}) log->flush();
+    for (CsvLog* log : {&flow_steps, &tracer_budget, &bubbles, &bed_surface, &particle_probes, &point_probes})
+      log->flush();
   }
 };
 

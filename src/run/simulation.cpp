@@ -29,6 +29,7 @@ Simulation::Simulation(const casefile::CaseConfig& config, dem::Particles partic
   const dem::DemSettings dem_settings = dem_settings_from(config);
   if (config.run.model == casefile::Model::dem) {
     m_dem_only = std::make_unique<dem::DemSolver>(dem_settings, std::move(particles));
+    m_dem_only->record_force_parts(config.output.particle_forces);
     m_step_length = config.run.time_step;
     return;
   }
@@ -39,6 +40,7 @@ Simulation::Simulation(const casefile::CaseConfig& config, dem::Particles partic
                                               config.flow.settings, config.coupling, dem_steps);
   m_coupled->initialise(flow::hydrostatic_pressure(grid, config.gas, config.boundaries, dem_settings.gravity,
                                                    reference_pressure(config.boundaries)));
+  m_coupled->dem().record_force_parts(config.output.particle_forces);
   m_step_length = m_coupled->flow_time_step();
   if (config.averages.start_time < config.run.end_time)
     m_averages = std::make_unique<diagnostics::TimeAverages>(grid, config.averages.start_time);

@@ -14,13 +14,15 @@ namespace freeboard::run {
 void write_snapshot_file(const RunContext& context, const std::filesystem::path& path) {
   const Simulation& simulation = *context.simulation;
   const dem::DemSolver& dem = simulation.dem();
-  std::function<void(const io::File&)> gas_fields;
-  if (simulation.has_gas())
-    gas_fields = [&](const io::File& file) {
+  std::function<void(const io::File&)> also_write;
+  if (simulation.has_gas() || dem.records_force_parts())
+    also_write = [&](const io::File& file) {
+      if (dem.records_force_parts()) io::write_particle_forces(file, dem.particles(), dem.force_parts());
+      if (!simulation.has_gas()) return;
       io::write_gas_fields(file, simulation.gas().grid(), simulation.gas().state());
       if (simulation.has_tracers()) io::write_tracer_fields(file, simulation.tracers());
     };
-  io::write_particle_snapshot(path, dem.particles(), dem.time(), dem.step_count(), context.provenance, gas_fields);
+  io::write_particle_snapshot(path, dem.particles(), dem.time(), dem.step_count(), context.provenance, also_write);
 }
 
 namespace {

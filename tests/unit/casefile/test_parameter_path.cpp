@@ -2,6 +2,7 @@
 // defaults, and the README key table generated from the schema.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -80,8 +81,11 @@ TEST_CASE("an empty case resolves to the default-constructed settings structs", 
 
 TEST_CASE("every key of a plain section is bound to a member", "[unit][casefile]") {
   for (const KeyDeclaration& key : case_keys()) {
-    const bool is_repeated = key.section == "boundary" || key.section == "boundary.segment" ||
-                             key.section == "tracer" || key.section == "tracer.injection";
+    const auto& sections = case_sections();
+    const auto section = std::find_if(sections.begin(), sections.end(),
+                                      [&](const SectionDeclaration& declared) { return declared.name == key.section; });
+    REQUIRE(section != sections.end());
+    const bool is_repeated = section->is_repeated;
     INFO(key.section << "." << key.name);
     CHECK(static_cast<bool>(key.member.store) != is_repeated);
   }
