@@ -19,9 +19,10 @@ COMMANDS = {
     "plot-velocity-profiles": "plot_velocity_profiles",
     "bubble-statistics": "bubble_statistics",
     "fluidisation-curve": "fluidisation_curve",
+    "pressure-spectrum": "pressure_spectrum",
 }
 # The commands with a self-test (a function self_test() returning an exit code).
-SELF_TESTS = ("plot-eruption-plif", "bubble-statistics")
+SELF_TESTS = ("plot-eruption-plif", "bubble-statistics", "pressure-spectrum")
 
 
 def module_of(command):

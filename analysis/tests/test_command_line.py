@@ -80,7 +80,8 @@ class CommandLineTest(unittest.TestCase):
                      ("plot-average-gas", missing, out),
                      ("plot-velocity-profiles", "0.28", out, f"a={missing}"),
                      ("bubble-statistics", missing, out),
-                     ("fluidisation-curve", missing, out)):
+                     ("fluidisation-curve", missing, out),
+                     ("pressure-spectrum", missing, out)):
             with self.subTest(argv=argv):
                 self.assert_bad_input(argv, missing)
                 covered.add(argv[0])
@@ -100,7 +101,8 @@ class CommandLineTest(unittest.TestCase):
                                     (("plot-average-gas", snapshot, out), snapshot, "/averages"),
                                     (("plot-velocity-profiles", "0.28", out, f"a={snapshot}"), snapshot, "/averages"),
                                     (("plot-eruption-plif", run_dir, csv, out), csv, "missing column"),
-                                    (("bubble-statistics", run_dir, out), "bed_surface.csv", "no such file")):
+                                    (("bubble-statistics", run_dir, out), "bed_surface.csv", "no such file"),
+                                    (("pressure-spectrum", snapshot, out), snapshot, "not a CSV")):
             with self.subTest(argv=argv):
                 self.assert_bad_input(argv, named, needle)
 

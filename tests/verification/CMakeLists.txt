@@ -22,7 +22,8 @@ freeboard_add_tests(test_verification_diagnostics LABEL verification
 
 # The analysis package's checks (Debian's Python with numpy, h5py and matplotlib, which
 # scripts/install-deps.sh installs), through its launcher analysis/freeboard-analysis: the self-tests
-# of the PLIF-like counts (plot-eruption-plif) and of the bubble window (bubble-statistics); the
+# of the PLIF-like counts (plot-eruption-plif), of the bubble window (bubble-statistics) and of the
+# Welch spectrum of a probe trace against a sine of known frequency (pressure-spectrum); the
 # command-line contract of every command (--help, a missing file, a wrong kind of file: exit 2, one
 # line naming the file); the depth average and --layer of the field plots on a synthetic 3D snapshot.
 # Then the self-tests of the paper-bed validation study's scripts, which import the package's reader:
@@ -32,6 +33,7 @@ set(analysis_path PYTHONPATH=${PROJECT_SOURCE_DIR}/analysis)
 set(study_dir ${PROJECT_SOURCE_DIR}/studies/paper-bed-validation)
 add_test(NAME verification:analysis-eruption-plif COMMAND ${analysis_launcher} self-test plot-eruption-plif)
 add_test(NAME verification:analysis-bubble-window COMMAND ${analysis_launcher} self-test bubble-statistics)
+add_test(NAME verification:analysis-pressure-spectrum COMMAND ${analysis_launcher} self-test pressure-spectrum)
 add_test(NAME verification:analysis-command-line
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/tests/test_command_line.py)
 add_test(NAME verification:analysis-layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/tests/test_layers.py)
@@ -40,6 +42,7 @@ add_test(NAME verification:analysis-eruption-rows COMMAND /usr/bin/python3 ${stu
 add_test(NAME verification:analysis-release-jet-axis COMMAND /usr/bin/python3 ${study_dir}/release_jet_axis.py --self-test)
 add_test(NAME verification:analysis-surface-layer COMMAND /usr/bin/python3 ${study_dir}/surface_layer.py --self-test)
 set_tests_properties(verification:analysis-eruption-plif verification:analysis-bubble-window
+                     verification:analysis-pressure-spectrum
                      verification:analysis-command-line verification:analysis-layers
                      verification:analysis-validation-trend verification:analysis-eruption-rows
                      verification:analysis-release-jet-axis verification:analysis-surface-layer
