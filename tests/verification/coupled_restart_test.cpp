@@ -8,11 +8,16 @@
 // histories, gas forcing), every contact spring, every gas field with its ghosts and time levels, and
 // the two tracers (a jet and a pulse) with their carrier density and budget, and the running sums of
 // the time averages (from 5 ms, so they span both resumes) and the bubble tracks: memcmp, no tolerance,
-// because the restart must reproduce the arithmetic exactly.
+// because the restart must reproduce the arithmetic exactly. The probe logs (two particles, two
+// points, every 0.3 ms), given a complete and a cut-off row after the first checkpoint as a killed run
+// leaves them, must come out byte for byte those of the run in one go.
 #include <omp.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <catch2/catch.hpp>
 
@@ -55,7 +60,33 @@ initial_mass_fraction = 0.5
   to = [0.033, 0.0, 0.0096]
   start_time = 0.005
   stop_time = 0.0075
+[probes]
+interval = 0.0003
+[[particle_probe]]
+id = 17
+[[particle_probe]]
+id = 640
+[[point_probe]]
+name = "jet"
+position = [0.0165, 0.005, 0.0048]
+[[point_probe]]
+name = "freeboard"
+position = [0.0165, 0.05, 0.0048]
 )";
+
+std::string text_of(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// What a run killed after its checkpoint leaves in a log: a complete row of a later step and a row cut
+// off mid-line, which the resume must cut back.
+void append_rows_after_checkpoint(const std::filesystem::path& path) {
+  std::ofstream log(path, std::ios::app | std::ios::binary);
+  log << "0.0084000000000000001,84,after,the,checkpoint\n0.00870000000000000";
+}
 
 int run_segment(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume,
                 std::int64_t max_steps) {
@@ -72,6 +103,7 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
   std::filesystem::remove_all(base);
   REQUIRE(run_segment(config, base / "whole", false, 0) == 0);
   REQUIRE(run_segment(config, base / "pieces", false, 80) == 0);
+  for (const char* log : {"probe_particles.csv", "probe_points.csv"}) append_rows_after_checkpoint(base / "pieces" / log);
   REQUIRE(run_segment(config, base / "pieces", true, 70) == 0);
   REQUIRE(run_segment(config, base / "pieces", true, 0) == 0);
 
@@ -162,6 +194,14 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
       CHECK(std::memcmp(&tracks_a[t].states[k].centroid, &tracks_b[t].states[k].centroid, sizeof(Vec3)) == 0);
   }
   UNSCOPED_INFO("bubble tracks: " << tracks_a.size());
+
+  // The probe logs, resumed twice and cut back once, are those of the run in one go, byte for byte.
+  for (const char* log : {"probe_particles.csv", "probe_points.csv"}) {
+    INFO(log);
+    const std::string whole_log = text_of(base / "whole" / log);
+    CHECK(std::count(whole_log.begin(), whole_log.end(), '\n') == 1 + 2 * 67);  // t = 0 and 66 multiples of 0.3 ms
+    CHECK(text_of(base / "pieces" / log) == whole_log);
+  }
 
   // The gas moved: the comparison is not of two states at rest.
   double largest_speed = 0.0;
