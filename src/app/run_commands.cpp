@@ -100,8 +100,9 @@ void add_run_command(CLI::App& freeboard, CommandTable& commands, const Invocati
       "With --resume the run continues from DIR/checkpoint.h5, bit for bit with the same thread count (the "
       "checkpoint's unless --threads says otherwise). CASE, when given, may change run.end_time (a finished run "
       "taken further first keeps its averages.h5 as DIR/averages-START-ENDs.h5), output.gas_frame_interval, "
-      "averages.start_time (averages then begin afresh), neighbour.skin (round-off differences from there) and the "
-      "[eruptions] keys (the analysis replays the run's gas frames) only.");
+      "averages.start_time (averages then begin afresh), neighbour.skin (round-off differences from there), the "
+      "[eruptions] keys (the analysis replays the run's gas frames), the probes ([probes], [[particle_probe]], "
+      "[[point_probe]]: their logs go on from the checkpoint) and output.particle_forces only.");
   auto arguments = std::make_shared<RunArguments>();
   add_checked_option(*command, "CASE.toml", arguments->case_file, "the case file; optional with --resume", "",
                      existing_file());

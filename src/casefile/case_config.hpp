@@ -149,7 +149,7 @@ struct PointProbeConfig {
 // The probes of a run: particles followed by id ([[particle_probe]]) and gas points ([[point_probe]]),
 // written every `interval` (run/probe_writer.hpp).
 struct ProbesConfig {
-  double interval = 0.0;                  // [s]; 0 = every time-loop step
+  double interval = 0.0;                   // [s]; 0 = every time-loop step
   std::vector<std::int64_t> particle_ids;  // [[particle_probe]] entries, in file order
   std::vector<PointProbeConfig> points;    // [[point_probe]] entries, in file order
   bool has_probes() const { return !particle_ids.empty() || !points.empty(); }

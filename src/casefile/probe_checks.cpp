@@ -32,7 +32,8 @@ void check_particle_probes(const CaseConfig& config, const ResolvedValues& value
     }
     const auto [earlier, is_new] = by_id.emplace(id, probe);
     if (!is_new)
-      problems.push_back({line, subject, "each particle at most once, and " + earlier->second->label + " already has it"});
+      problems.push_back(
+          {line, subject, "each particle at most once, and " + earlier->second->label + " already has it"});
   }
 }
 
@@ -47,10 +48,9 @@ void check_point_position(const CaseConfig& config, const ResolvedValues& probe,
                " m not in [0, " + format_shortest(size[index(axis)]) + "]";
   }
   if (outside.empty()) return;
-  problems.push_back({line_of(probe, point_section, "position"),
-                      probe.label + " position = " + format_toml_vector(position),
-                      "the point must lie inside the domain [0, domain.size = " + format_toml_vector(size) +
-                          "]: " + outside});
+  problems.push_back(
+      {line_of(probe, point_section, "position"), probe.label + " position = " + format_toml_vector(position),
+       "the point must lie inside the domain [0, domain.size = " + format_toml_vector(size) + "]: " + outside});
 }
 
 void check_point_probes(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
@@ -70,7 +70,8 @@ void check_point_probes(const CaseConfig& config, const ResolvedValues& values, 
     }
     const auto [earlier, is_new] = by_name.emplace(probe_name, probe);
     if (!is_new)
-      problems.push_back({line, subject, "each probe name at most once, and " + earlier->second->label + " already has it"});
+      problems.push_back(
+          {line, subject, "each probe name at most once, and " + earlier->second->label + " already has it"});
     check_point_position(config, *probe, problems);
   }
 }

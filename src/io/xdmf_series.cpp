@@ -71,9 +71,9 @@ std::string reversed_triple(const std::vector<Value>& xyz) {
 
 // What one entry describes, read from its file.
 struct EntryData {
-  double time = 0.0;       // [s]
-  std::string file_name;   // relative to the index file's directory
-  std::int64_t count = 0;  // particles; 0 for a gas frame
+  double time = 0.0;        // [s]
+  std::string file_name;    // relative to the index file's directory
+  std::int64_t count = 0;   // particles; 0 for a gas frame
   bool has_forces = false;  // the force datasets of write_particle_forces
   bool has_gas = false;
   XdmfSeries::GasGrid gas;

@@ -125,6 +125,7 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   if (options.resume) resume_simulation(context, warnings);
   else context.simulation = std::make_unique<Simulation>(config, initial_particles(config));
   Simulation& simulation = *context.simulation;
+  check_particle_probe_ids(config, simulation.dem().particles());
   context.journal->banner(context.provenance, {options.resume, simulation.time(), simulation.dem().step_count()});
   for (const std::string& warning : warnings) context.journal->warning(warning);
 

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
+#include <utility>
 
 #include "core/error.hpp"
 #include "flow/cell_centred_velocity.hpp"
@@ -29,23 +29,19 @@ void open_point_log(RunContext& context) {
   logs.point_probes = CsvLog(context.out / "probe_points.csv", logs.point_probe_columns, log_resume(context));
 }
 
-// The slot of each probed particle, in the order of the case's entries.
+// The slot of each probed particle, in the order of the case's entries; particles.size() for an id
+// no particle has. One pass over the slots with a binary search among the sorted ids.
 std::vector<std::size_t> probe_slots(const dem::Particles& particles, const std::vector<std::int64_t>& ids) {
+  std::vector<std::pair<std::int64_t, std::size_t>> sorted;  // (id, entry)
+  for (std::size_t k = 0; k < ids.size(); ++k) sorted.emplace_back(ids[k], k);
+  std::sort(sorted.begin(), sorted.end());
   std::vector<std::size_t> slots(ids.size(), particles.size());
   for (std::size_t slot = 0; slot < particles.size(); ++slot) {
-    const auto found = std::find(ids.begin(), ids.end(), std::int64_t(particles.id[slot]));
-    if (found != ids.end()) slots[std::size_t(found - ids.begin())] = slot;
+    const std::int64_t id = particles.id[slot];
+    const auto found = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(id, std::size_t(0)));
+    if (found != sorted.end() && found->first == id) slots[found->second] = slot;
   }
   return slots;
-}
-
-void check_particle_ids(const RunContext& context) {
-  const std::vector<std::int64_t>& ids = context.config.probes.particle_ids;
-  const std::vector<std::size_t> slots = probe_slots(context.simulation->dem().particles(), ids);
-  for (std::size_t k = 0; k < ids.size(); ++k)
-    FREEBOARD_CHECK(slots[k] < context.simulation->dem().particles().size(), CaseError,
-                    context.config.source_path << ": [[particle_probe]] " << k + 1 << " id = " << ids[k]
-                                               << ": no particle of the bed has this id");
 }
 
 void append_particle_rows(RunContext& context) {
@@ -57,8 +53,8 @@ void append_particle_rows(RunContext& context) {
     const std::size_t i = slots[k];
     const Vec3 &x = particles.position[i], &v = particles.velocity[i], &w = particles.angular_velocity[i];
     const Vec3& f = particles.force[i];
-    context.logs.particle_probes.append({time, step, double(ids[k]), x[0], x[1], x[2], v[0], v[1], v[2], w[0], w[1],
-                                         w[2], f[0], f[1], f[2]});
+    context.logs.particle_probes.append(
+        {time, step, double(ids[k]), x[0], x[1], x[2], v[0], v[1], v[2], w[0], w[1], w[2], f[0], f[1], f[2]});
   }
 }
 
@@ -71,9 +67,8 @@ void append_point_rows(RunContext& context) {
   for (const casefile::PointProbeConfig& point : context.config.probes.points) {
     const Index3 cell = probe_cell(grid, point.position);
     const Vec3 velocity = flow::interstitial_velocity_at(gas, cell);
-    row = {time,        step,        std::string_view(point.name), double(cell[0]),    double(cell[1]),
-           double(cell[2]), gas.pressure(cell), velocity[0],        velocity[1],        velocity[2],
-           gas.void_fraction(cell)};
+    row = {time, step, std::string_view(point.name), double(cell[0]), double(cell[1]), double(cell[2])};
+    row.insert(row.end(), {gas.pressure(cell), velocity[0], velocity[1], velocity[2], gas.void_fraction(cell)});
     if (simulation.has_tracers())
       for (int tracer = 0; tracer < simulation.tracers().n_tracers(); ++tracer)
         row.emplace_back(simulation.tracers().mass_fraction(tracer)(cell));
@@ -82,6 +77,16 @@ void append_point_rows(RunContext& context) {
 }
 
 }  // namespace
+
+void check_particle_probe_ids(const casefile::CaseConfig& config, const dem::Particles& particles) {
+  const std::vector<std::int64_t>& ids = config.probes.particle_ids;
+  const std::vector<std::size_t> slots = probe_slots(particles, ids);
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    FREEBOARD_CHECK(slots[k] < particles.size(), CaseError,
+                    config.source_path << ": [[particle_probe]] " << k + 1 << " id = " << ids[k]
+                                       << ": no particle of the bed has this id (particles.initial_bed = '"
+                                       << config.particles.initial_bed << "')");
+}
 
 Index3 probe_cell(const StaggeredGrid& grid, const Vec3& position) {
   Index3 cell;
@@ -101,11 +106,9 @@ OutputWriter probe_writer(RunContext& context) {
   if (!probes.has_probes()) return writer;  // interval 0: never due
   writer.cadence.interval = std::max(probes.interval, context.simulation->step_length());
   writer.writes_at_start = true;
-  if (!probes.particle_ids.empty()) {
-    check_particle_ids(context);
+  if (!probes.particle_ids.empty())
     context.logs.particle_probes =
         CsvLog(context.out / "probe_particles.csv", particle_probe_columns, log_resume(context));
-  }
   // [[point_probe]] entries need the gas (casefile/probe_checks.hpp).
   if (!probes.points.empty()) open_point_log(context);
   writer.write = [&context](const LoopStepReport&) {

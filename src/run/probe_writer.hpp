@@ -56,9 +56,12 @@ inline constexpr io::LogColumn point_probe_columns[] = {{"time_s", io::ColumnKin
 // The gas cell holding `position` [m] on `grid`, clamped into the grid.
 Index3 probe_cell(const StaggeredGrid& grid, const Vec3& position);
 
+// Throws CaseError naming the [[particle_probe]] entry when its id is not among `particles` (a bed read
+// from particles.initial_bed, whose ids the case check cannot know); call before any output.
+void check_particle_probe_ids(const casefile::CaseConfig& config, const dem::Particles& particles);
+
 // Opens the probe logs of the case (fresh, or cut back on a resume) and returns their writer; a case
-// without probes gets a writer that never writes. Throws CaseError naming the [[particle_probe]] entry
-// when an id is not among the particles (a bed read from particles.initial_bed).
+// without probes gets a writer that never writes.
 OutputWriter probe_writer(RunContext& context);
 
 }  // namespace freeboard::run

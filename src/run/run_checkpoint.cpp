@@ -56,14 +56,17 @@ casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const Che
   // The eruption analysis holds no state of its own in the checkpoint: a resumed run rebuilds it from
   // its gas frames (analyse/eruption_monitor.hpp), so its keys, on_the_fly included, may change.
   comparable.eruptions = stored.eruptions;
+  // Nor do the probes and the force parts of the snapshots: they read the state and change none of it.
+  comparable.probes = stored.probes;
+  comparable.output.particle_forces = stored.output.particle_forces;
   comparable.source_path = stored.source_path;
   comparable.resolved_text = stored.resolved_text;
   FREEBOARD_CHECK(comparable == stored, CaseError,
                   given->source_path
                       << ": differs from the case of checkpoint '" << path.string()
-                      << "' in more than run.end_time, output.gas_frame_interval, averages.start_time, neighbour.skin "
-                         "and [eruptions]; resume with 'freeboard run --resume DIR' alone, "
-                         "or start a new run in another directory");
+                      << "' in more than run.end_time, output.gas_frame_interval, averages.start_time, neighbour.skin, "
+                         "[eruptions], the probes and output.particle_forces; resume with 'freeboard run --resume DIR' "
+                         "alone, or start a new run in another directory");
   return *given;
 }
 

@@ -35,7 +35,8 @@ CheckpointOrigin read_checkpoint_origin(const std::filesystem::path& path);
 // in everything but run.end_time (a run can be extended; run/finished_run_averages.hpp keeps the averages
 // of the window it finished), output.gas_frame_interval and
 // averages.start_time (averages with a new start time begin afresh: the diagnostics of a run can be
-// changed without touching its physics); otherwise a CaseError.
+// changed without touching its physics), neighbour.skin, [eruptions], the probes and
+// output.particle_forces; otherwise a CaseError.
 casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const CheckpointOrigin& origin,
                                     const casefile::CaseConfig* given);
 

@@ -10,7 +10,8 @@
 // the tracers start from their initial mass fractions with the gas's eps rho as carrier density. After
 // averages.start_time every gas step is also a sample of the time averages (diagnostics/time_averages.hpp),
 // and every bubbles.interval a bubble frame (diagnostics/bubbles.hpp, bubble_tracker.hpp); whether a step
-// ends on a frame time follows from its time alone, so a resumed run takes the same frames.
+// ends on a frame time follows from its time alone, so a resumed run takes the same frames. With
+// output.particle_forces the DEM records the parts of each particle's force (dem::ForceParts).
 #pragma once
 
 #include <memory>

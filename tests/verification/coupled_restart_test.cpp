@@ -103,7 +103,8 @@ TEST_CASE("a coupled run stopped and resumed twice continues bit for bit", "[cou
   std::filesystem::remove_all(base);
   REQUIRE(run_segment(config, base / "whole", false, 0) == 0);
   REQUIRE(run_segment(config, base / "pieces", false, 80) == 0);
-  for (const char* log : {"probe_particles.csv", "probe_points.csv"}) append_rows_after_checkpoint(base / "pieces" / log);
+  for (const char* log : {"probe_particles.csv", "probe_points.csv"})
+    append_rows_after_checkpoint(base / "pieces" / log);
   REQUIRE(run_segment(config, base / "pieces", true, 70) == 0);
   REQUIRE(run_segment(config, base / "pieces", true, 0) == 0);
 

@@ -55,8 +55,9 @@ std::filesystem::path run_into(const std::string& name, const std::string& text)
 TEST_CASE("the contact forces of a snapshot sum to the walls' share", "[verification][coupling]") {
   omp_set_num_threads(2);
   const auto directory =
-      run_into("falling", testing::slab_case_text({"0.01", 800, "0.03"}) +
-                              "[output]\nsnapshot_interval = 0.01\ncheckpoint_interval = 0.0\nparticle_forces = true\n");
+      run_into("falling",
+               testing::slab_case_text({"0.01", 800, "0.03"}) +
+                   "[output]\nsnapshot_interval = 0.01\ncheckpoint_interval = 0.0\nparticle_forces = true\n");
   const Parts parts = read_parts(io::File::open_read_only(directory / io::particle_snapshot_file_name(1)));
   Vec3 pairs, wall, magnitude;
   std::size_t n_touching = 0, n_on_walls = 0;

@@ -113,7 +113,9 @@ void check_particle_probes(const std::filesystem::path& directory, int n_snapsho
     std::vector<Vec3> parts[3];
     if (has_forces)
       for (int p = 0; p < 3; ++p)
-        parts[p] = io::read_vec3_dataset(group, p == 0 ? "contact_force" : p == 1 ? "drag_force" : "pressure_gradient_force");
+        parts[p] = io::read_vec3_dataset(group, p == 0   ? "contact_force"
+                                                : p == 1 ? "drag_force"
+                                                         : "pressure_gradient_force");
     const std::vector<std::size_t> rows = rows_at(table, snapshot.time);
     REQUIRE(rows.size() == 3);
     for (const std::size_t r : rows) {

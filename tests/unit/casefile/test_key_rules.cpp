@@ -140,7 +140,7 @@ TEST_CASE("several problems are reported together, one per line in file order", 
         "case.toml:9: [soot]: unknown section; the sections are [run], [domain], [gas], [flow], [coupling], "
         "[particles], [contact], "
         "[neighbour], [output], [probes], [averages], [bubbles], [eruptions], [[boundary]], [tracers], [[tracer]], "
-                     "[[particle_probe]], [[point_probe]]");
+        "[[particle_probe]], [[point_probe]]");
 }
 
 TEST_CASE("a TOML syntax error names the file, line and column", "[unit][casefile]") {

@@ -66,7 +66,8 @@ TEST_CASE("a particle probe of an id the filled bed lacks is refused, naming the
 
 TEST_CASE("repeated probes, bad point names and points without gas are refused", "[unit][casefile]") {
   CHECK_THAT(case_error_message("[[particle_probe]]\nid = 3\n[[particle_probe]]\nid = 3\n"),
-             Contains("[[particle_probe]] 2 id = 3: each particle at most once, and [[particle_probe]] 1 already has it"));
+             Contains(
+                 "[[particle_probe]] 2 id = 3: each particle at most once, and [[particle_probe]] 1 already has it"));
   CHECK_THAT(case_error_message("[[point_probe]]\nname = \"a\"\nposition = [0.1, 0.1, 0.0]\n"
                                 "[[point_probe]]\nname = \"a\"\nposition = [0.1, 0.2, 0.0]\n"),
              Contains("[[point_probe]] 2 name = \"a\": each probe name at most once"));
