@@ -8,9 +8,9 @@
 //    at steady state, drag and −V_p ∇p sum to −∫ ∇p dV (docs/model.md §18). 700 particles on a lattice
 //    with 5 % gaps (no contacts) in the middle of the slab, gravity off so that they stay where they
 //    are (they move less than 0.05 mm in the 10 ms), free-slip side walls, 0.5 m/s through the bottom.
-//    Measured 3.6 % above: the gas momentum takes the face void fraction as the mean of its two cells,
-//    the particles' pressure force their kernel-weighted volume on the faces, and in the cells at the
-//    bed's edges the two differ; 5 % bounds that, and the balance fails by far more without either part.
+//    Measured 5e-4 above (the gas's momentum flux across the bed and its 10 ms approach to steady
+//    flow); 1e-3 bounds that. Taking the gas's face void fraction as the mean of its two cells, not
+//    the particles' kernel-weighted volume, puts it 3.6 % above, and either part alone fails by far more.
 #include <omp.h>
 
 #include <catch2/catch.hpp>
@@ -135,7 +135,7 @@ slip = "free-slip"
                << pressure_drop_force << " N");
   CHECK(drag[1] > 0.0);
   CHECK(pressure[1] > 0.0);
-  CHECK(drag[1] + pressure[1] == approx(pressure_drop_force, 0.0, 0.05));
+  CHECK(drag[1] + pressure[1] == approx(pressure_drop_force, 0.0, 1e-3));
   // Across the slab the gas has no net push: the sideways parts are below 1 % of the vertical one.
   CHECK(std::abs(drag[0] + pressure[0]) < 0.01 * (drag[1] + pressure[1]));
   std::filesystem::remove_all(directory);
