@@ -28,6 +28,7 @@ class RowForces {
         m_angular_velocity(particles.angular_velocity.data()),
         m_radius(particles.radius.data()),
         m_mass(particles.mass.data()),
+        m_frozen(particles.has_frozen() ? particles.frozen.data() : nullptr),
         m_force(particles.force.data()),
         m_torque(particles.torque.data()),
         m_walls(walls),
@@ -38,6 +39,7 @@ class RowForces {
         m_wi(m_angular_velocity[i]),
         m_ri(m_radius[i]),
         m_mi(m_mass[i]),
+        m_i_frozen(particles.is_frozen(i)),
         // Damping of a pair of equal masses and of the walls, computed once per row: in a monodisperse
         // bed this saves a division and a square root per contact.
         m_equal_mass_damping(laws.particle_particle.normal_damping(0.5 * m_mi)),
@@ -72,9 +74,7 @@ class RowForces {
       overlap = touching - distance;
       partner_radius = rj;
       relative_velocity = m_vi - m_velocity[j] + cross(m_ri * m_wi + rj * m_angular_velocity[j], normal);
-      const double mj = m_mass[j];
-      normal_damping =
-          mj == m_mi ? m_equal_mass_damping : m_laws.particle_particle.normal_damping(m_mi * mj / (m_mi + mj));
+      normal_damping = pair_damping(j);
       law = &m_laws.particle_particle;
     }
 
@@ -122,6 +122,15 @@ class RowForces {
   }
 
  private:
+  // η_n of the pair (i, j): m_eff = m_i m_j / (m_i + m_j), or the mass of the moving one when the other
+  // is frozen (a partner of infinite mass, like a wall).
+  double pair_damping(std::uint32_t j) const {
+    const double mj = m_mass[j];
+    const bool j_frozen = m_frozen != nullptr && m_frozen[j] != 0;
+    if (m_i_frozen || j_frozen) return m_laws.particle_particle.normal_damping(j_frozen ? m_mi : mj);
+    return mj == m_mi ? m_equal_mass_damping : m_laws.particle_particle.normal_damping(m_mi * mj / (m_mi + mj));
+  }
+
   // Raw restrict pointers: the contact-flag store is a byte store, which may alias anything, so through
   // the vectors the compiler would reload every array's address after it, once per contact.
   const Vec3* __restrict m_position;
@@ -129,6 +138,7 @@ class RowForces {
   const Vec3* __restrict m_angular_velocity;
   const double* __restrict m_radius;
   const double* __restrict m_mass;
+  const std::uint8_t* m_frozen;  // null when no particle is frozen
   Vec3* __restrict m_force;
   Vec3* __restrict m_torque;
   std::span<const Wall> m_walls;
@@ -136,6 +146,7 @@ class RowForces {
   double m_time_step;
   Vec3 m_xi, m_vi, m_wi;
   double m_ri, m_mi;
+  bool m_i_frozen;
   double m_equal_mass_damping, m_wall_damping;
   Vec3 m_force_i, m_torque_i;
   // Row-local tallies: updating `statistics` through a reference would force a store and reload per

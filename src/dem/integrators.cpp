@@ -1,4 +1,5 @@
-// Particle integrators: one loop per scheme over all particles, threaded (each particle independent).
+// Particle integrators: one loop per scheme over all particles, threaded (each particle independent);
+// frozen particles (Particles::is_frozen) are skipped.
 #include "dem/integrators.hpp"
 
 namespace freeboard::dem {
@@ -42,6 +43,7 @@ void advance_adams_bashforth(Particles& particles, const Vec3& gravity, double t
   // halves the history writes of this memory-bound loop compared with shifting every level.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (particles.is_frozen(i)) continue;
     const Vec3 v = particles.velocity[i];
     const Vec3 a = acceleration(particles, i, gravity);
     const Vec3 alpha = angular_acceleration(particles, i);
@@ -65,6 +67,7 @@ void heun_predict(Particles& particles, const Vec3& gravity, double time_step) {
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (particles.is_frozen(i)) continue;
     history.velocity[1][i] = history.velocity[0][i];
     history.velocity[0][i] = particles.velocity[i];
     history.acceleration[1][i] = history.acceleration[0][i];
@@ -83,6 +86,7 @@ void heun_correct(Particles& particles, const Vec3& gravity, double time_step) {
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (particles.is_frozen(i)) continue;
     // y* = y^n + h f^n, so y^{n+1} = y* + (h/2) (f* - f^n).
     const Vec3 predicted_velocity = particles.velocity[i];
     particles.position[i] += half * (predicted_velocity - history.velocity[0][i]);
@@ -97,6 +101,7 @@ void velocity_verlet_kick_drift(Particles& particles, const Vec3& gravity, doubl
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (particles.is_frozen(i)) continue;
     half_kick(particles, i, gravity, time_step);
     particles.position[i] += time_step * particles.velocity[i];
   }
@@ -105,7 +110,8 @@ void velocity_verlet_kick_drift(Particles& particles, const Vec3& gravity, doubl
 void velocity_verlet_kick(Particles& particles, const Vec3& gravity, double time_step) {
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) half_kick(particles, i, gravity, time_step);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!particles.is_frozen(i)) half_kick(particles, i, gravity, time_step);
 }
 
 }  // namespace freeboard::dem

@@ -28,7 +28,15 @@ std::size_t Particles::add(ParticleId particle_id, std::uint16_t particle_specie
   angular_velocity.push_back({});
   force.push_back({});
   torque.push_back({});
+  if (!frozen.empty()) frozen.push_back(0);
   return id.size() - 1;
+}
+
+void Particles::freeze(std::size_t slot) {
+  if (frozen.empty()) frozen.assign(size(), 0);
+  frozen[slot] = 1;
+  velocity[slot] = {};
+  angular_velocity[slot] = {};
 }
 
 void Particles::permute(std::span<const std::uint32_t> order) {
@@ -41,6 +49,7 @@ void Particles::permute(std::span<const std::uint32_t> order) {
   permute_array(angular_velocity, order);
   permute_array(force, order);
   permute_array(torque, order);
+  permute_array(frozen, order);
   permute_array(forcing.coefficient, order);
   permute_array(forcing.velocity, order);
   permute_array(forcing.force, order);

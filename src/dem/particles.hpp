@@ -7,6 +7,11 @@
 //
 // Units: position [m], velocity [m/s], angular_velocity [rad/s], force [N], torque [N m], radius [m],
 // mass [kg]. Moment of inertia of a solid sphere, I = (2/5) m R^2, is derived, not stored.
+//
+// Frozen particles (fixed beds, targets) keep their position and zero velocity: the integrators skip
+// them, while they still take part in contacts (as partners of infinite mass, m_eff = m of the other
+// particle), in the void fraction and in the drag, whose reaction the gas feels. `frozen` is empty
+// when no particle is frozen (the common case costs nothing), else one flag per slot.
 #pragma once
 
 #include <cstdint>
@@ -45,12 +50,19 @@ struct Particles {
   std::vector<Vec3> angular_velocity;
   std::vector<Vec3> force;   // total force of the current step, reset before every force evaluation
   std::vector<Vec3> torque;  // total torque of the current step
+  std::vector<std::uint8_t> frozen;  // 1: held fixed; empty when none is
   MultistepHistory history;
   LinearForcing forcing;
   // Number of valid history levels (0, 1 or 2) of the whole system: the Adams-Bashforth starter reads it.
   int n_history_levels = 0;
 
   std::size_t size() const { return id.size(); }
+
+  bool is_frozen(std::size_t slot) const { return !frozen.empty() && frozen[slot] != 0; }
+  bool has_frozen() const { return !frozen.empty(); }
+
+  // Holds the particle in `slot` fixed from now on; its velocity and spin become zero.
+  void freeze(std::size_t slot);
 
   // Appends one particle at rest; returns its slot.
   std::size_t add(ParticleId particle_id, std::uint16_t particle_species, double particle_radius, double particle_mass,

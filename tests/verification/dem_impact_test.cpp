@@ -156,3 +156,31 @@ TEST_CASE("oblique wall impact in the sticking limit: the contact point's tangen
   CHECK(result.velocity_after[0] == approx(3.0 / 7.0 * tangential_speed, 0.0, 0.01));
   CHECK(-result.angular_velocity_after[2] == approx(10.0 / 7.0 * tangential_speed / radius, 0.0, 0.01));
 }
+
+TEST_CASE("a sphere falling on a frozen sphere rebounds as from a wall, and the frozen one stays put",
+          "[verification][dem][impact][frozen]") {
+  // A frozen partner has infinite mass: m_eff = m, the restitution is e and the contact lasts the
+  // wall's t_c = π / (sqrt(k_n/m) sqrt(1 - ζ²)), not the pair's (m_eff = m/2, shorter by sqrt 2).
+  for (double e : {0.5, 0.94}) {
+    CAPTURE(e);
+    dem::DemSettings settings = testing::paper_settings(box);
+    settings.particle_contact.restitution = e;
+    const Vec3 target{{0.01, 0.005, 0.01}};
+    dem::Particles p = testing::paper_particles({{{0.01, 0.005 + 2.0 * radius + 1.07e-5, 0.01}}, target});
+    p.velocity[0] = {{0.0, -0.5, 0.0}};
+    p.freeze(1);
+    dem::DemSolver solver(settings, std::move(p));
+    const ImpactResult result = run_impact(solver);
+    dem::ContactParameters parameters = settings.particle_contact;
+    // The bounds of the wall impact above: 0.5 % on e, 1 % on the duration.
+    CHECK(result.restitution == approx(e, 0.0, 0.005));
+    CHECK(result.duration == approx(dem::contact_duration(parameters, mass()), 0.0, 0.01));
+    const dem::Particles& after = solver.particles();
+    const std::size_t frozen = after.id[0] == 1 ? 0 : 1;
+    CHECK(after.is_frozen(frozen));
+    // Exactly: no integrator touches it.
+    CHECK(after.position[frozen] == target);
+    CHECK(after.velocity[frozen] == Vec3{});
+    CHECK(after.angular_velocity[frozen] == Vec3{});
+  }
+}
