@@ -45,9 +45,12 @@ std::vector<Vec3> fill_lattice(const FillRegion& region, std::int64_t count, dou
   return positions;
 }
 
-std::vector<Vec3> fill_random(const FillRegion& region, std::int64_t count, double diameter, std::uint64_t seed) {
+// Random sequential addition of spheres of the given diameters, in order; the cell hash has the
+// largest diameter as its cell size, so that every possible overlap is in the 27 cells around a trial.
+std::vector<Vec3> fill_random(const FillRegion& region, std::span<const double> diameters, std::uint64_t seed) {
   SplitMix64 random(seed);
-  const double radius = 0.5 * diameter;
+  const std::int64_t count = std::int64_t(diameters.size());
+  const double diameter = *std::max_element(diameters.begin(), diameters.end());
   auto key = [diameter](const Vec3& x, int dx, int dy, int dz) {
     const std::int64_t cx = std::int64_t(std::floor(x[0] / diameter)) + dx;
     const std::int64_t cy = std::int64_t(std::floor(x[1] / diameter)) + dy;
@@ -58,6 +61,7 @@ std::vector<Vec3> fill_random(const FillRegion& region, std::int64_t count, doub
   std::vector<Vec3> positions;
   const std::int64_t max_attempts = 200 * count + 1000;
   for (std::int64_t attempt = 0; attempt < max_attempts && std::int64_t(positions.size()) < count; ++attempt) {
+    const double radius = 0.5 * diameters[positions.size()];
     Vec3 trial;
     for (int a = 0; a < 3; ++a) trial[a] = random.uniform(region.lower[a] + radius, region.upper[a] - radius);
     bool free = true;
@@ -67,7 +71,8 @@ std::vector<Vec3> fill_random(const FillRegion& region, std::int64_t count, doub
           auto [first, last] = cells.equal_range(key(trial, dx, dy, dz));
           for (auto it = first; it != last && free; ++it) {
             const Vec3 d = positions[it->second] - trial;
-            free = dot(d, d) >= diameter * diameter;
+            const double touching = radius + 0.5 * diameters[it->second];
+            free = dot(d, d) >= touching * touching;
           }
         }
     if (!free) continue;
@@ -89,11 +94,55 @@ std::int64_t lattice_capacity(const FillRegion& region, double diameter, double 
 
 std::vector<Vec3> fill_positions(const FillRegion& region, std::int64_t count, double diameter, double jitter,
                                  FillPattern pattern, std::uint64_t seed) {
-  if (pattern == FillPattern::random) return fill_random(region, count, diameter, seed);
+  if (pattern == FillPattern::random)
+    return fill_random(region, std::vector<double>(std::size_t(count), diameter), seed);
   const std::int64_t capacity = lattice_capacity(region, diameter, jitter);
   FREEBOARD_CHECK(count <= capacity, CaseError,
                   "lattice fill: " << count << " particles do not fit, the box holds " << capacity);
   return fill_lattice(region, count, diameter, jitter, seed);
+}
+
+}  // namespace freeboard::dem
+
+namespace freeboard::dem {
+
+std::vector<Vec3> fill_positions(const FillRegion& region, std::span<const double> diameters, double jitter,
+                                 FillPattern pattern, std::uint64_t seed) {
+  if (diameters.empty()) return {};
+  if (pattern == FillPattern::random) return fill_random(region, diameters, seed);
+  const double largest = *std::max_element(diameters.begin(), diameters.end());
+  return fill_positions(region, std::int64_t(diameters.size()), largest, jitter, pattern, seed);
+}
+
+Particles fill_species(const std::vector<Species>& species, std::int64_t total, const FillRegion& region,
+                       double jitter, FillPattern pattern, std::uint64_t seed) {
+  // 1. Every species' diameters, species after species, from a stream of its own.
+  const std::vector<std::int64_t> counts = species_counts(species, total);
+  SplitMix64 size_random(seed ^ 0x5DEECE66Dull);
+  std::vector<double> diameters;
+  std::vector<std::uint16_t> kinds;
+  for (std::size_t s = 0; s < species.size(); ++s) {
+    const std::vector<double> drawn = draw_diameters(species[s], counts[s], size_random);
+    diameters.insert(diameters.end(), drawn.begin(), drawn.end());
+    kinds.insert(kinds.end(), drawn.size(), std::uint16_t(s));
+  }
+  // 2. Mixed (Fisher-Yates), so that a lattice filled from the bottom up is not layered by species.
+  SplitMix64 shuffle_random(seed ^ 0x9E3779B97F4A7C15ull);
+  for (std::size_t i = diameters.size(); i > 1; --i) {
+    const std::size_t j = std::size_t(shuffle_random.next() % i);
+    std::swap(diameters[i - 1], diameters[j]);
+    std::swap(kinds[i - 1], kinds[j]);
+  }
+  // 3. Places, then the particles with their own mass and the frozen species held.
+  const std::vector<Vec3> centres = fill_positions(region, diameters, jitter, pattern, seed);
+  Particles particles;
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    const Species& kind = species[kinds[i]];
+    const double radius = 0.5 * diameters[i];
+    particles.add(ParticleId(i), kinds[i], radius, sphere_mass(radius, kind.density), centres[i]);
+    if (kind.frozen) particles.freeze(i);
+  }
+  return particles;
 }
 
 }  // namespace freeboard::dem
