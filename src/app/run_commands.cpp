@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "io/compact_checkpoint.hpp"
 #include "run/case_run.hpp"
+#include "run/case_to_dem.hpp"
 #include "run/run_checkpoint.hpp"
 
 namespace freeboard::app {
@@ -126,7 +127,9 @@ void add_check_command(CLI::App& freeboard, CommandTable& commands, const Invoca
   auto case_file = std::make_shared<std::string>();
   command->add_option("CASE.toml", *case_file, "the case file")->required()->type_name("")->check(existing_file());
   commands.push_back({command, [case_file] {
-                        casefile::read_case_file(*case_file);
+                        const casefile::CaseConfig config = casefile::read_case_file(*case_file);
+                        // The initial bed as the run makes it: a particle file's rows are checked here.
+                        run::initial_particles(config);
                         std::printf("%s: ok\n", case_file->c_str());
                         return 0;
                       }});

@@ -9,6 +9,7 @@ add_library(freeboard_casefile STATIC
   case_text.cpp
   contact_time.cpp
   cross_checks.cpp
+  particle_checks.cpp
   default_boundaries.cpp
   problems.cpp
   key_table.cpp

@@ -75,6 +75,44 @@ flow::BoundaryCondition build_boundary(const ResolvedValues& entry) {
   return boundary;
 }
 
+// The keys of a species that its distribution does not use are unresolved and keep the member defaults.
+dem::Species build_species(const ResolvedValues& entry) {
+  const std::string section = "species";
+  dem::Species species;
+  species.distribution = enum_from_name<dem::SizeDistribution>(entry.text(section, "distribution"));
+  if (species.distribution == dem::SizeDistribution::table) {
+    species.diameters = entry.real_list(section, "diameters");
+    species.fractions = entry.real_list(section, "fractions");
+    species.fraction_basis = enum_from_name<dem::FractionBasis>(entry.text(section, "fraction_basis"));
+  } else {
+    species.diameter = entry.real(section, "diameter");
+  }
+  if (species.distribution == dem::SizeDistribution::normal ||
+      species.distribution == dem::SizeDistribution::log_normal) {
+    species.standard_deviation = entry.real(section, "standard_deviation");
+    species.minimum_diameter = entry.real(section, "minimum_diameter");
+    species.maximum_diameter = entry.real(section, "maximum_diameter");
+  }
+  species.density = entry.real(section, "density");
+  species.count = entry.integer(section, "count");
+  species.mass_fraction = entry.real(section, "mass_fraction");
+  species.frozen = entry.boolean(section, "frozen");
+  return species;
+}
+
+dem::ListedParticle build_listed_particle(const ResolvedValues& entry) {
+  const std::string section = "particle";
+  dem::ListedParticle particle;
+  particle.position = entry.vector(section, "position");
+  particle.velocity = entry.vector(section, "velocity");
+  particle.angular_velocity = entry.vector(section, "angular_velocity");
+  particle.diameter = entry.real(section, "diameter");
+  particle.density = entry.real(section, "density");
+  particle.species = static_cast<std::uint16_t>(entry.integer(section, "species"));
+  particle.frozen = entry.boolean(section, "frozen");
+  return particle;
+}
+
 }  // namespace
 
 BoundaryPlace boundary_place(const std::string& side) {
@@ -101,6 +139,12 @@ CaseConfig build_config(const ResolvedValues& values) {
 
   // 3. The tracers, in file order.
   for (const ResolvedValues* entry : values.entries_of("tracer")) config.tracers.push_back(build_tracer(*entry));
+
+  // 4. The species and the particles stated one by one, in file order.
+  for (const ResolvedValues* entry : values.entries_of("species"))
+    config.particles.species.push_back(build_species(*entry));
+  for (const ResolvedValues* entry : values.entries_of("particle"))
+    config.particles.list.push_back(build_listed_particle(*entry));
   return config;
 }
 

@@ -32,6 +32,8 @@
 #include "dem/dem_solver.hpp"
 #include "dem/filling.hpp"
 #include "dem/integrators.hpp"
+#include "dem/particle_list.hpp"
+#include "dem/species.hpp"
 #include "diagnostics/eruption_settings.hpp"
 #include "flow/boundary_conditions.hpp"
 #include "flow/flow_settings.hpp"
@@ -55,6 +57,11 @@ inline constexpr std::array<std::string_view, 2> spellings<dem::IntegratorKind> 
                                                                                    "velocity-verlet"};
 template <>
 inline constexpr std::array<std::string_view, 2> spellings<dem::FillPattern> = {"lattice", "random"};
+template <>
+inline constexpr std::array<std::string_view, 4> spellings<dem::SizeDistribution> = {"fixed", "normal", "log-normal",
+                                                                                     "table"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<dem::FractionBasis> = {"number", "mass"};
 template <>
 inline constexpr std::array<std::string_view, 2> spellings<flow::EquationOfState> = {"ideal-gas", "incompressible"};
 template <>
@@ -117,12 +124,20 @@ struct DomainConfig {
   friend bool operator==(const DomainConfig&, const DomainConfig&) = default;
 };
 
-// The particles and how the initial bed is made (dem/filling.hpp, or a saved bed).
+// The particles and how the initial bed is made: filled (dem/filling.hpp) with one kind of particle
+// (count, diameter, density) or with the [[species]] entries, or stated particle by particle
+// ([[particle]] entries or `file`), or a saved bed. Whatever the source, the particles whose centres
+// lie in the freeze box are held fixed.
 struct ParticlesConfig {
   std::int64_t count = 20000;
   double diameter = 1.2e-3;  // [m]
   double density = 2600.0;   // solid density [kg/m^3]
   std::string initial_bed;   // path of a saved bed file; empty means fill the box
+  std::string file;          // CSV or HDF5 list of particles (io/particle_list_file.hpp); empty: none
+  Vec3 freeze_box_min{};     // [m]; the default empty box freezes none
+  Vec3 freeze_box_max{};     // [m]
+  std::vector<dem::Species> species;       // [[species]] entries, in file order (species index = place)
+  std::vector<dem::ListedParticle> list;   // [[particle]] entries, in file order
   dem::FillPattern fill = dem::FillPattern::lattice;
   Vec3 fill_box_min{};                      // [m]
   Vec3 fill_box_max = DomainConfig{}.size;  // [m]; the case file's default is its domain.size

@@ -91,6 +91,9 @@ std::vector<KeyDeclaration> declare_keys() {
   const flow::InflowSegment segment;
   const TracerConfig tracer;
   const scalar::TracerInjection injection;
+  const dem::Species species;
+  const dem::ListedParticle listed;
+  const Condition spread_out{"distribution", {"normal", "log-normal"}};
   return {
       // [run]
       {.section = "run", .name = "end_time", .type = ValueType::real, .range = open_closed(0, 1e4), .unit = "s", .member = bind_to(&CaseConfig::run, &RunConfig::end_time), .help = "Simulated time at which the run stops."},
@@ -166,14 +169,40 @@ std::vector<KeyDeclaration> declare_keys() {
        .range = closed(0, 1e4), .unit = "s", .help = "Time at which the injection stops (a pulse tags one bubble); 1e4 = never."},
 
       // [particles]
-      {.section = "particles", .name = "count", .type = ValueType::integer, .range = closed(1, 1e8), .member = bind_to(&CaseConfig::particles, &ParticlesConfig::count), .help = "Number of particles placed in the fill box (ignored with initial_bed)."},
-      {.section = "particles", .name = "diameter", .type = ValueType::real, .range = open_closed(0, 1), .unit = "m", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::diameter), .help = "Particle diameter (monodisperse)."},
-      {.section = "particles", .name = "density", .type = ValueType::real, .range = open_closed(0, 1e5), .unit = "kg/m^3", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::density), .help = "Solid density of the particles."},
-      {.section = "particles", .name = "initial_bed", .type = ValueType::string, .member = bind_to(&CaseConfig::particles, &ParticlesConfig::initial_bed), .help = "Path of a saved bed HDF5 file to start from; empty means fill the fill box."},
+      {.section = "particles", .name = "count", .type = ValueType::integer, .range = closed(1, 1e8), .member = bind_to(&CaseConfig::particles, &ParticlesConfig::count), .help = "Number of particles placed in the fill box; with [[species]] given by mass_fraction, their total (ignored with initial_bed, file or [[particle]] entries, and when every [[species]] gives its count)."},
+      {.section = "particles", .name = "diameter", .type = ValueType::real, .range = open_closed(0, 1), .unit = "m", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::diameter), .help = "Particle diameter of a fill of one kind (no [[species]] entries)."},
+      {.section = "particles", .name = "density", .type = ValueType::real, .range = open_closed(0, 1e5), .unit = "kg/m^3", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::density), .help = "Solid density of a fill of one kind, of the rows of a particles.file without a density column, and of a saved bed without masses."},
+      {.section = "particles", .name = "initial_bed", .type = ValueType::string, .member = bind_to(&CaseConfig::particles, &ParticlesConfig::initial_bed), .help = "Path of a saved bed HDF5 file (a snapshot: ids, species, radii, masses, frozen flags, positions, velocities, spins) to start from; empty means fill the fill box."},
+      {.section = "particles", .name = "file", .type = ValueType::string, .member = bind_to(&CaseConfig::particles, &ParticlesConfig::file), .help = "Path of a list of particles to start from, instead of a fill: a .csv file whose first row names the columns (x, y, z, diameter required; density, vx, vy, vz, wx, wy, wz, species, frozen optional) or an .h5 file with the datasets position, diameter and optionally density, velocity, angular_velocity, species, frozen in /particles; empty means none."},
+      {.section = "particles", .name = "freeze_box_min", .type = ValueType::vector, .unit = "m", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::freeze_box_min), .help = "Lower corner of the box whose particles (by centre) are frozen at the start: held fixed, but touching, shading and dragging the others; the default empty box freezes none."},
+      {.section = "particles", .name = "freeze_box_max", .type = ValueType::vector, .unit = "m", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::freeze_box_max), .help = "Upper corner of the freeze box."},
       {.section = "particles", .name = "fill", .type = ValueType::choice, .choices = choice_list<dem::FillPattern>(), .member = bind_to(&CaseConfig::particles, &ParticlesConfig::fill), .help = "How the fill box is filled: a jittered simple cubic lattice or random positions."},
       {.section = "particles", .name = "fill_box_min", .type = ValueType::vector, .unit = "m", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::fill_box_min), .help = "Lower corner of the box the particles are placed in; must lie inside the domain."},
       {.section = "particles", .name = "fill_box_max", .type = ValueType::vector, .default_from = "domain.size", .unit = "m", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::fill_box_max), .help = "Upper corner of the fill box; must lie inside the domain."},
       {.section = "particles", .name = "fill_jitter", .type = ValueType::real, .range = closed(0, 1), .unit = "-", .member = bind_to(&CaseConfig::particles, &ParticlesConfig::fill_jitter), .help = "Fraction of the diameter added as lattice gap and used as random offset."},
+
+      // [[species]]
+      {.section = "species", .name = "distribution", .type = ValueType::choice, .default_value = std::string(name(species.distribution)), .choices = choice_list<dem::SizeDistribution>(), .help = "Diameters of the species: all equal (fixed), normal or log-normal with a mean and standard deviation and truncated, or a table of diameters and fractions."},
+      {.section = "species", .name = "diameter", .type = ValueType::real, .default_value = species.diameter, .is_required = true, .range = open_closed(0, 1), .unit = "m", .help = "The diameter (fixed), or the mean diameter of the untruncated distribution.", .applies_when = Condition{"distribution", {"fixed", "normal", "log-normal"}}},
+      {.section = "species", .name = "standard_deviation", .type = ValueType::real, .default_value = 0.1e-3, .is_required = true, .range = open_closed(0, 1), .unit = "m", .help = "Standard deviation of the diameter of the untruncated distribution.", .applies_when = spread_out},
+      {.section = "species", .name = "minimum_diameter", .type = ValueType::real, .default_value = 0.9e-3, .is_required = true, .range = open_closed(0, 1), .unit = "m", .help = "Smallest diameter drawn (truncation; below the mean).", .applies_when = spread_out},
+      {.section = "species", .name = "maximum_diameter", .type = ValueType::real, .default_value = 1.5e-3, .is_required = true, .range = open_closed(0, 1), .unit = "m", .help = "Largest diameter drawn (truncation; above the mean); the fill lattice takes its spacing.", .applies_when = spread_out},
+      {.section = "species", .name = "diameters", .type = ValueType::real_list, .default_value = std::vector<double>{0.8e-3, 1.0e-3}, .is_required = true, .range = open_closed(0, 1), .unit = "m", .help = "The diameters of the table.", .applies_when = Condition{"distribution", {"table"}}},
+      {.section = "species", .name = "fractions", .type = ValueType::real_list, .default_value = std::vector<double>{0.4, 0.6}, .is_required = true, .range = closed(0, 1), .unit = "-", .help = "Fraction of each diameter of the table, one per diameter, summing to 1.", .applies_when = Condition{"distribution", {"table"}}},
+      {.section = "species", .name = "fraction_basis", .type = ValueType::choice, .default_value = std::string(name(species.fraction_basis)), .choices = choice_list<dem::FractionBasis>(), .help = "Whether the table's fractions count particles (number) or their mass.", .applies_when = Condition{"distribution", {"table"}}},
+      {.section = "species", .name = "density", .type = ValueType::real, .default_value = species.density, .is_required = true, .range = open_closed(0, 1e5), .unit = "kg/m^3", .help = "Solid density of the species."},
+      {.section = "species", .name = "count", .type = ValueType::integer, .default_value = species.count, .range = closed(0, 1e8), .help = "Particles of the species; 0 when mass_fraction shares particles.count instead. Either every species gives a count or every one a mass fraction."},
+      {.section = "species", .name = "mass_fraction", .type = ValueType::real, .default_value = species.mass_fraction, .range = closed(0, 1), .unit = "-", .help = "The species' share of the filled bed's mass (the particles.count particles split accordingly); the fractions sum to 1."},
+      {.section = "species", .name = "frozen", .type = ValueType::boolean, .default_value = species.frozen, .help = "Hold every particle of the species fixed (a fixed bed, a target): it still touches, shades and drags the others and the gas."},
+
+      // [[particle]]
+      {.section = "particle", .name = "position", .type = ValueType::vector, .default_value = Vec3{{0.1, 0.05, 0.0048}}, .is_required = true, .unit = "m", .help = "Centre of the particle; the sphere must lie inside the domain."},
+      {.section = "particle", .name = "velocity", .type = ValueType::vector, .default_value = listed.velocity, .range = closed(-1000, 1000), .unit = "m/s", .help = "Velocity at the start."},
+      {.section = "particle", .name = "angular_velocity", .type = ValueType::vector, .default_value = listed.angular_velocity, .range = closed(-1e6, 1e6), .unit = "rad/s", .help = "Angular velocity at the start."},
+      {.section = "particle", .name = "diameter", .type = ValueType::real, .default_value = 1.2e-3, .is_required = true, .range = open_closed(0, 1), .unit = "m", .help = "Diameter of the particle."},
+      {.section = "particle", .name = "density", .type = ValueType::real, .default_value = 2600.0, .is_required = true, .range = open_closed(0, 1e5), .unit = "kg/m^3", .help = "Solid density of the particle."},
+      {.section = "particle", .name = "species", .type = ValueType::integer, .default_value = std::int64_t{listed.species}, .range = closed(0, 65535), .help = "Species index (the place of a [[species]] entry, from 0), for the output and for freezing by species."},
+      {.section = "particle", .name = "frozen", .type = ValueType::boolean, .default_value = listed.frozen, .help = "Hold the particle fixed: it still touches, shades and drags the others and the gas."},
 
       // [contact]
       {.section = "contact", .name = "normal_stiffness", .type = ValueType::real, .range = open_closed(0, 1e12), .unit = "N/m", .member = both_contacts(&dem::ContactParameters::normal_stiffness), .help = "Linear spring stiffness k_n of the normal force."},
@@ -282,6 +311,13 @@ const std::vector<SectionDeclaration>& case_sections() {
       {"flow", "The gas grid, time step and solver numerics."},
       {"coupling", "Gas-particle coupling: drag law and void-fraction bounds."},
       {"particles", "Particle properties and the initial bed."},
+      {"species", "A kind of particle of a filled bed: its size distribution, density and share, one entry per species.",
+       true, std::nullopt,
+       "A case without entries fills one kind of particle ([particles] count, diameter, density). The entries\n"
+       "# below are examples, commented out: a normal and a tabled size distribution sharing the mass equally."},
+      {"particle", "One particle of a bed stated particle by particle (for many, particles.file), one entry each.",
+       true, std::nullopt,
+       "Entries replace the fill. The entry below is an example, commented out: a frozen target sphere."},
       {"contact", "Linear spring-dashpot contact with Coulomb friction, particle-particle and particle-wall."},
       {"neighbour", "Verlet neighbour list and cell sorting."},
       {"output", "Snapshots, checkpoints and where they go."},

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "casefile/boundary_checks.hpp"
+#include "casefile/particle_checks.hpp"
 #include "casefile/tracer_checks.hpp"
 #include "casefile/contact_time.hpp"
 #include "casefile/toml_text.hpp"
@@ -38,10 +39,28 @@ std::string whole_number(double value) {
   return buffer;
 }
 
+// "particles.diameter = 0.0012 m, particles.density = 2600 kg/m^3", or the lightest particle of the
+// species or entries.
+std::string lightest_text(const ParticlesConfig& particles, const ParticleSizes& sizes) {
+  if (particles.species.empty() && particles.list.empty())
+    return "particles.diameter = " + format_shortest(particles.diameter) +
+           " m, particles.density = " + format_shortest(particles.density) + " kg/m^3";
+  return "the lightest particle of " + std::string(sizes.source) + ", of diameter " +
+         format_shortest(sizes.lightest_diameter) + " m and density " + format_shortest(sizes.lightest_density) +
+         " kg/m^3";
+}
+
+// "particles.diameter = 0.0012 m" or "the largest diameter of the [[species]] entries, 0.0015 m".
+std::string fill_diameter_text(const ParticlesConfig& particles, const ParticleSizes& sizes) {
+  if (particles.species.empty()) return "particles.diameter = " + format_shortest(particles.diameter) + " m";
+  return "the largest diameter of " + std::string(sizes.source) + ", " + format_shortest(sizes.largest_diameter) +
+         " m,";
+}
+
 void check_time_step(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   const dem::ContactParameters& contact = config.particle_contact;
-  const ParticlesConfig& particles = config.particles;
-  const ContactTimes times = particle_contact_times(contact, particles.diameter, particles.density);
+  const ParticleSizes sizes = particle_sizes(config.particles);
+  const ContactTimes times = particle_contact_times(contact, sizes.lightest_diameter, sizes.lightest_density);
   const double limit = times.limiting / 10.0;
   if (config.run.time_step <= limit || config.run.force_time_step) return;
 
@@ -49,8 +68,7 @@ void check_time_step(const CaseConfig& config, const ResolvedValues& values, Pro
                      " s, the smaller of the normal contact duration " + significant(times.normal_duration) +
                      " s from contact.normal_stiffness = " + format_shortest(contact.normal_stiffness) +
                      " N/m, contact.restitution = " + format_shortest(contact.restitution) +
-                     ", particles.diameter = " + format_shortest(particles.diameter) +
-                     " m, particles.density = " + format_shortest(particles.density) + " kg/m^3";
+                     ", " + lightest_text(config.particles, sizes);
   if (std::isinf(times.tangential_period)) {
     rule += ", and no tangential period as contact.tangential_stiffness = 0";
   } else {
@@ -66,6 +84,7 @@ void check_time_step(const CaseConfig& config, const ResolvedValues& values, Pro
 // Returns true if the fill box passed, so that the capacity rule only runs on a sensible box.
 bool check_fill_box(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   const ParticlesConfig& particles = config.particles;
+  const ParticleSizes sizes = particle_sizes(particles);
   const Vec3& size = config.domain.size;
   const std::string domain_text = " (domain.size = " + format_toml_vector(size) + ")";
   const std::string box_text = "[particles] fill_box_min = " + format_toml_vector(particles.fill_box_min) +
@@ -83,7 +102,7 @@ bool check_fill_box(const CaseConfig& config, const ResolvedValues& values, Prob
       outside += std::string(outside.empty() ? "" : "; ") + axis_name + " from " + format_shortest(lower) + " to " +
                  format_shortest(upper) + " m is not inside [0, " + format_shortest(size[axis]) + "] m";
     }
-    if (!(upper - lower >= particles.diameter)) {
+    if (!(upper - lower >= sizes.largest_diameter)) {
       too_thin += std::string(too_thin.empty() ? "" : "; ") + axis_name + " width " + significant(upper - lower) + " m";
     }
   }
@@ -92,15 +111,16 @@ bool check_fill_box(const CaseConfig& config, const ResolvedValues& values, Prob
   }
   if (!too_thin.empty()) {
     problems.push_back({line, box_text,
-                        "the fill box must be at least particles.diameter = " + format_shortest(particles.diameter) +
-                            " m wide along every axis: " + too_thin});
+                        "the fill box must be at least " + fill_diameter_text(particles, sizes) +
+                            " wide along every axis: " + too_thin});
   }
   return outside.empty() && too_thin.empty();
 }
 
 void check_fill_capacity(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   const ParticlesConfig& particles = config.particles;
-  const double spacing = particles.diameter * (1.0 + particles.fill_jitter);
+  const ParticleSizes sizes = particle_sizes(particles);
+  const double spacing = sizes.largest_diameter * (1.0 + particles.fill_jitter);
   double capacity = 1.0;
   std::string per_axis;
   for (int axis = 0; axis < 3; ++axis) {
@@ -110,23 +130,30 @@ void check_fill_capacity(const CaseConfig& config, const ResolvedValues& values,
     capacity *= n_along_axis;
     per_axis += (axis > 0 ? " x " : "") + whole_number(n_along_axis);
   }
-  if (static_cast<double>(particles.count) <= capacity) return;
+  if (static_cast<double>(sizes.fill_count) <= capacity) return;
   const int line = first_line(values, {"particles.count", "particles.fill_box_max", "particles.fill_box_min",
                                        "particles.diameter", "particles.fill_jitter", "domain.size"});
-  problems.push_back({line, "[particles] count = " + std::to_string(particles.count),
+  const std::string subject = particles.species.empty() || particles.species.front().count == 0
+                                  ? "[particles] count = " + std::to_string(particles.count)
+                                  : "[[species]] count, " + std::to_string(sizes.fill_count) + " in all";
+  const std::string diameter = particles.species.empty() ? "particles.diameter" : "the largest species diameter";
+  problems.push_back({line, subject,
                       "more than the fill box holds: " + whole_number(capacity) + " (" + per_axis +
-                          ") on a simple cubic lattice of spacing particles.diameter * (1 + particles.fill_jitter) = " +
+                          ") on a simple cubic lattice of spacing " + diameter + " * (1 + particles.fill_jitter) = " +
                           significant(spacing) +
                           " m between particles.fill_box_min = " + format_toml_vector(particles.fill_box_min) +
                           " and particles.fill_box_max = " + format_toml_vector(particles.fill_box_max)});
 }
 
 void check_skin(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
-  if (config.neighbour.skin < config.particles.diameter) return;
+  const ParticleSizes sizes = particle_sizes(config.particles);
+  if (config.neighbour.skin < sizes.smallest_diameter) return;
   const int line = first_line(values, {"neighbour.skin", "particles.diameter"});
-  problems.push_back(
-      {line, "[neighbour] skin = " + format_toml_real(config.neighbour.skin),
-       "must be smaller than particles.diameter = " + format_shortest(config.particles.diameter) + " m"});
+  const std::string diameter = config.particles.species.empty() && config.particles.list.empty()
+                                   ? "particles.diameter = "
+                                   : "the smallest diameter of " + std::string(sizes.source) + ", ";
+  problems.push_back({line, "[neighbour] skin = " + format_toml_real(config.neighbour.skin),
+                      "must be smaller than " + diameter + format_shortest(sizes.smallest_diameter) + " m"});
 }
 
 // "33.3333": a number of steps as a reader counts them.
@@ -206,12 +233,18 @@ void check_eruption_thresholds(const CaseConfig& config, const ResolvedValues& v
 }  // namespace
 
 void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
-  check_time_step(config, values, problems);
-  // A saved bed brings its own particle positions and count; the fill rules do not apply to it.
-  if (config.particles.initial_bed.empty() && check_fill_box(config, values, problems)) {
-    check_fill_capacity(config, values, problems);
+  // The sizes the later rules use need valid species.
+  const std::size_t n_before = problems.size();
+  check_particle_entries(config, values, problems);
+  if (problems.size() == n_before) {
+    check_time_step(config, values, problems);
+    // A saved bed, a particle file or entries bring their own positions and count; the fill rules do
+    // not apply to them.
+    if (fills_box(config.particles) && check_fill_box(config, values, problems)) {
+      check_fill_capacity(config, values, problems);
+    }
+    check_skin(config, values, problems);
   }
-  check_skin(config, values, problems);
   check_flow_time_step(config, values, problems);
   check_flow_cells(config, values, problems);
   check_boundary_entries(config, values, problems);

@@ -1,12 +1,14 @@
 // Cross-field rules: checks that relate several keys, run once every key is individually valid.
 //
+// 0. The particle sources, [[species]] and [[particle]] entries (particle_checks.hpp); rules 1-4 take
+//    their sizes from them (the lightest, largest and smallest particle) and run only when they passed.
 // 1. DEM time step: run.time_step <= t_c/10, t_c the smaller of the particle-particle normal contact
-//    duration and tangential period (contact_time.hpp), unless run.force_time_step = true. Ten steps per
-//    contact is the usual floor for resolving the spring-dashpot oscillation.
-// 2. Fill box (when no initial_bed is given): inside the domain [0, domain.size] and at least one
-//    particle diameter wide along every axis.
+//    duration and tangential period (contact_time.hpp) of the lightest particle, unless
+//    run.force_time_step = true. Ten steps per contact is the usual floor for resolving the oscillation.
+// 2. Fill box (when the case fills one): inside the domain [0, domain.size] and at least one
+//    (largest) particle diameter wide along every axis.
 // 3. Fill box capacity: floor(width / s) particles per axis on a simple cubic lattice of spacing
-//    s = diameter (1 + fill_jitter) must hold particles.count.
+//    s = diameter (1 + fill_jitter), the largest diameter of a mixture, must hold the fill's count.
 // 4. Neighbour skin: smaller than the particle diameter, so that a particle moves less than its own
 //    size between list rebuilds.
 // 5. Gas time step: a whole multiple of the DEM step run.time_step (within 1e-9 relative), so that the

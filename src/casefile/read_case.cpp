@@ -60,7 +60,8 @@ CaseConfig read_case_text(const std::string& text, const std::string& source_nam
   // 4. The echo: every key, and all six sides, including those the default set supplies.
   ResolvedValues echoed = values;
   echoed.entries = boundary_entries(config.boundaries, case_keys());
-  for (const ResolvedValues* tracer : values.entries_of("tracer")) echoed.entries.push_back(*tracer);
+  for (const char* section : {"tracer", "species", "particle"})
+    for (const ResolvedValues* entry : values.entries_of(section)) echoed.entries.push_back(*entry);
   config.source_path = source_name;
   config.resolved_text = case_text(echoed, case_sections(), TextStyle::echo);
   return config;
@@ -75,15 +76,37 @@ std::string defaults_template() {
   }
   defaults.entries = boundary_entries(default_boundaries(defaults.vector("domain", "size")), case_keys());
   // An example tracer through the reference bed's orifice, from the declarations' example values.
+  // Two species that between them use every species key, and a frozen target particle.
   const toml::table example = toml::parse(R"([[tracer]]
 name = "orifice_gas"
 [[tracer.injection]]
 from = [0.09513, 0.0, 0.0]
 to = [0.10497, 0.0, 0.0096]
+[[species]]
+distribution = "normal"
+diameter = 1.2e-3
+standard_deviation = 0.1e-3
+minimum_diameter = 0.9e-3
+maximum_diameter = 1.5e-3
+density = 2600.0
+mass_fraction = 0.5
+[[species]]
+distribution = "table"
+diameters = [0.8e-3, 1.0e-3]
+fractions = [0.4, 0.6]
+fraction_basis = "mass"
+density = 2500.0
+mass_fraction = 0.5
+[[particle]]
+position = [0.1, 0.05, 0.0048]
+diameter = 5.0e-3
+density = 7800.0
+frozen = true
 )");
   Problems example_problems;
   const ResolvedValues example_values = resolve_document(example, case_sections(), case_keys(), example_problems);
-  for (const ResolvedValues* tracer : example_values.entries_of("tracer")) defaults.entries.push_back(*tracer);
+  for (const char* section : {"tracer", "species", "particle"})
+    for (const ResolvedValues* entry : example_values.entries_of(section)) defaults.entries.push_back(*entry);
   return case_text(defaults, case_sections(), TextStyle::commented_template);
 }
 

@@ -131,12 +131,32 @@ Conversion convert_vector(const toml::node& node, const KeyDeclaration& key) {
   return {vector, ""};
 }
 
+// One or more numbers, each inside the key's range.
+Conversion convert_list(const toml::node& node, const KeyDeclaration& key) {
+  const std::string expected = "expected an array of numbers" + in_unit(key);
+  const toml::array* array = node.as_array();
+  if (array == nullptr) return broken(expected + ", got " + node_description(node));
+  if (array->empty()) return broken(expected + ", got an empty array");
+  std::vector<double> numbers;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& element = *array->get(i);
+    if (element.is_floating_point()) numbers.push_back(element.as_floating_point()->get());
+    else if (element.is_integer()) numbers.push_back(static_cast<double>(element.as_integer()->get()));
+    else return broken(expected + ", element " + std::to_string(i + 1) + " is " + node_description(element));
+    if (key.range && !is_inside(*key.range, numbers.back()))
+      return broken("each element must be in " + format_range(*key.range, key.type) + " (element " +
+                    std::to_string(i + 1) + " = " + format_shortest(numbers.back()) + " is not)");
+  }
+  return {std::move(numbers), ""};
+}
+
 Conversion convert(const toml::node& node, const KeyDeclaration& key) {
   switch (key.type) {
     case ValueType::real:
     case ValueType::integer: return convert_number(node, key);
     case ValueType::vector:
     case ValueType::integer_vector: return convert_vector(node, key);
+    case ValueType::real_list: return convert_list(node, key);
     case ValueType::boolean:
       if (!node.is_boolean()) return broken("expected true or false, got " + node_description(node));
       return {node.as_boolean()->get(), ""};

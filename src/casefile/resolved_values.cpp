@@ -59,6 +59,10 @@ Vec3 ResolvedValues::vector(std::string_view section, std::string_view name) con
 Index3 ResolvedValues::integer_vector(std::string_view section, std::string_view name) const {
   return get_as<Index3>(find(section, name));
 }
+
+const std::vector<double>& ResolvedValues::real_list(std::string_view section, std::string_view name) const {
+  return get_as<std::vector<double>>(find(section, name));
+}
 bool ResolvedValues::has_value(std::string_view section, std::string_view name) const {
   return !std::holds_alternative<std::monostate>(find(section, name).value);
 }

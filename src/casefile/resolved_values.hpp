@@ -46,6 +46,7 @@ struct ResolvedValues {
   const std::string& text(std::string_view section, std::string_view name) const;  // string or choice
   Vec3 vector(std::string_view section, std::string_view name) const;
   Index3 integer_vector(std::string_view section, std::string_view name) const;
+  const std::vector<double>& real_list(std::string_view section, std::string_view name) const;
   // False for a key whose written value was rejected or that does not apply to this entry.
   bool has_value(std::string_view section, std::string_view name) const;
   int line(std::string_view section, std::string_view name) const;

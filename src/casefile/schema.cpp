@@ -55,6 +55,7 @@ const char* type_name(ValueType type) {
     case ValueType::choice: return "choice";
     case ValueType::vector: return "vector of 3 reals";
     case ValueType::integer_vector: return "vector of 3 integers";
+    case ValueType::real_list: return "array of reals";
   }
   throw std::logic_error("type_name: unknown ValueType");
 }
@@ -68,6 +69,7 @@ std::string type_description(ValueType type) {
     case ValueType::choice: return "one of the listed strings";
     case ValueType::vector: return "an array of 3 numbers";
     case ValueType::integer_vector: return "an array of 3 integers";
+    case ValueType::real_list: return "an array of numbers";
   }
   throw std::logic_error("type_description: unknown ValueType");
 }

@@ -25,11 +25,11 @@ struct CaseConfig;
 
 // `choice` is a lower-case string from a fixed list; `vector` is a TOML array of exactly 3 numbers;
 // `integer_vector` is a TOML array of exactly 3 integers (cell counts), held as an Index3 and so limited
-// to the range of int.
-enum class ValueType { real, integer, boolean, string, choice, vector, integer_vector };
+// to the range of int; `real_list` is a TOML array of one or more numbers (a table of diameters).
+enum class ValueType { real, integer, boolean, string, choice, vector, integer_vector, real_list };
 
 // A resolved value; choices are held as their string. monostate means "not resolved".
-using Value = std::variant<std::monostate, double, std::int64_t, bool, std::string, Vec3, Index3>;
+using Value = std::variant<std::monostate, double, std::int64_t, bool, std::string, Vec3, Index3, std::vector<double>>;
 
 // Allowed interval of a number, or of each component of a vector. An infinite end means unbounded.
 struct Range {

@@ -73,6 +73,14 @@ std::string format_toml_value(const Value& value, ValueType type) {
     case ValueType::choice: return quote_toml_string(std::get<std::string>(value));
     case ValueType::vector: return format_toml_vector(std::get<Vec3>(value));
     case ValueType::integer_vector: return format_toml_integer_vector(std::get<Index3>(value));
+    case ValueType::real_list: {
+      std::string text = "[";
+      for (const double number : std::get<std::vector<double>>(value)) {
+        if (text.size() > 1) text += ", ";
+        text += format_toml_real(number);
+      }
+      return text + "]";
+    }
   }
   throw std::logic_error("format_toml_value: unknown ValueType");
 }

@@ -59,6 +59,16 @@ double particle_drag_coefficient(DragLaw law, double void_fraction, double slip_
   return 0.0;
 }
 
+double mixture_particle_drag_coefficient(DragLaw law, double void_fraction, double slip_speed, double diameter,
+                                         double sauter_mean_diameter, double gas_density, double gas_viscosity) {
+  if (law != DragLaw::beetstra || diameter == sauter_mean_diameter)
+    return particle_drag_coefficient(law, void_fraction, slip_speed, diameter, gas_density, gas_viscosity);
+  // 3 pi mu <d> eps F(phi, Re_<d>), the law at the mean diameter, times d_i/<d> (Stokes scaling) times y_i.
+  const double ratio = diameter / sauter_mean_diameter;
+  return particle_drag_coefficient(law, void_fraction, slip_speed, sauter_mean_diameter, gas_density, gas_viscosity) *
+         ratio * ratio;
+}
+
 double interphase_coefficient(DragLaw law, double void_fraction, double slip_speed, double diameter, double gas_density,
                               double gas_viscosity) {
   return particle_drag_coefficient(law, void_fraction, slip_speed, diameter, gas_density, gas_viscosity) *

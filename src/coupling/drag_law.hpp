@@ -12,6 +12,10 @@
 //   Di Felice (1994), Int. J. Multiphase Flow 20, 153, in CFDEM's model-A form (docs/model.md §16):
 //     K = (1/8) C_d rho pi d^2 eps^(2 - chi) |u - v|, C_d = (0.63 + 4.8 / sqrt(Re))^2,
 //     chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2).
+// Mixtures (docs/model.md §16): Beetstra's polydisperse correction, in the model-A form that goes with
+// the separate -V_p grad p of the particle equation, K_i = 3 pi mu d_i eps F(phi, Re_<d>) y_i with
+// y_i = d_i / <d>, <d> the local Sauter mean diameter and Re_<d> = eps rho |u - v_i| <d> / mu. The two
+// other laws take each particle's own diameter.
 #pragma once
 
 namespace freeboard::coupling {
@@ -25,6 +29,12 @@ double beetstra_normalised_drag(double solid_fraction, double reynolds_number);
 // interstitial slip speed `slip_speed` [m/s], gas density [kg/m^3] and viscosity [Pa s].
 double particle_drag_coefficient(DragLaw law, double void_fraction, double slip_speed, double diameter,
                                  double gas_density, double gas_viscosity);
+
+// K [kg/s] of a particle of `diameter` [m] in a mixture whose local Sauter mean diameter is
+// `sauter_mean_diameter` [m]; the other arguments as above. Equals particle_drag_coefficient when the
+// two diameters are equal.
+double mixture_particle_drag_coefficient(DragLaw law, double void_fraction, double slip_speed, double diameter,
+                                         double sauter_mean_diameter, double gas_density, double gas_viscosity);
 
 // beta [kg/(m^3 s)] of the gas equation, from the same arguments.
 double interphase_coefficient(DragLaw law, double void_fraction, double slip_speed, double diameter, double gas_density,

@@ -38,13 +38,33 @@ double interpolate(const NodeWeights& weights, const std::vector<double>& values
   return sum;
 }
 
+bool has_several_sizes(const dem::Particles& particles) {
+  const auto [smallest, largest] = std::minmax_element(particles.radius.begin(), particles.radius.end());
+  return smallest != particles.radius.end() && *smallest != *largest;
+}
+
 }  // namespace
+
+std::vector<double> InterphaseExchange::deposit_sauter_sums(const dem::Particles& particles) const {
+  std::vector<double> sums(2 * m_cells_size, 0.0);
+  deposit_in_parallel(particles.size(), sums, [&](std::size_t i, std::vector<double>& field) {
+    const NodeWeights weights = m_cells.at(particles.position[i]);
+    const double volume = sphere_volume(particles.radius[i]);
+    const double volume_per_diameter = volume / (2.0 * particles.radius[i]);
+    for (int k = 0; k < weights.n_nodes; ++k) {
+      field[2 * weights.offset[k]] += weights.weight[k] * volume;
+      field[2 * weights.offset[k] + 1] += weights.weight[k] * volume_per_diameter;
+    }
+  });
+  return sums;
+}
 
 InterphaseExchange::InterphaseExchange(const StaggeredGrid& grid, const flow::BoundarySet& boundaries,
                                        const CouplingSettings& settings)
     : m_grid(grid),
       m_settings(settings),
       m_cells(KernelWeights::for_cells(grid, boundaries)),
+      m_cells_size(CellField(grid, 0.0).values.size()),
       m_faces{KernelWeights::for_faces(grid, boundaries, Axis::x), KernelWeights::for_faces(grid, boundaries, Axis::y),
               KernelWeights::for_faces(grid, boundaries, Axis::z)} {}
 
@@ -77,10 +97,24 @@ void InterphaseExchange::gas_to_particles(const flow::FlowState& gas, const flow
       gradient(face) = (gas.pressure(face) - gas.pressure(shifted(face, axis, -1))) / m_grid.spacing_along(axis);
     });
   }
+  // A mixture's drag needs the local Sauter mean diameter, sum V_i / sum (V_i / d_i) with the kernel
+  // weights; a bed of one size has it everywhere and skips the deposit.
+  const std::vector<double> sauter_sums =
+      has_several_sizes(particles) ? deposit_sauter_sums(particles) : std::vector<double>{};
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& position = particles.position[i];
     const NodeWeights cell_weights = m_cells.at(position);
+    const double diameter = 2.0 * particles.radius[i];
+    double mean_diameter = diameter;
+    if (!sauter_sums.empty()) {
+      double volume = 0.0, volume_per_diameter = 0.0;
+      for (int k = 0; k < cell_weights.n_nodes; ++k) {
+        volume += cell_weights.weight[k] * sauter_sums[2 * cell_weights.offset[k]];
+        volume_per_diameter += cell_weights.weight[k] * sauter_sums[2 * cell_weights.offset[k] + 1];
+      }
+      mean_diameter = volume / volume_per_diameter;
+    }
     const double void_fraction =
         std::clamp(interpolate(cell_weights, gas.void_fraction.values), m_settings.minimum_drag_void_fraction, 1.0);
     const double density = interpolate(cell_weights, gas.density.values);
@@ -94,8 +128,8 @@ void InterphaseExchange::gas_to_particles(const flow::FlowState& gas, const flow
     }
     const double volume = sphere_volume(particles.radius[i]);
     const double slip = norm(gas_velocity - particles.velocity[i]);
-    forcing.coefficient[i] = particle_drag_coefficient(m_settings.drag_law, void_fraction, slip,
-                                                       2.0 * particles.radius[i], density, properties.viscosity);
+    forcing.coefficient[i] = mixture_particle_drag_coefficient(m_settings.drag_law, void_fraction, slip, diameter,
+                                                               mean_diameter, density, properties.viscosity);
     forcing.velocity[i] = gas_velocity;
     forcing.force[i] = -volume * gradient;
   }

@@ -7,7 +7,8 @@
 // which the gas momentum takes as -beta_f u_f + S_f, implicit in u_f.
 // Gas to particles (eq. 1): eps, rho, u and grad p interpolated from their own locations with the same
 // weights, K_i = V_p beta / (1 - eps) from the drag law (eps clipped to >= 0.1 for the law only,
-// docs/model.md §16), and the particle forcing F_i = K_i (u_i - v_i) - V_p grad p held during the DEM
+// docs/model.md §16; in a mixture with the local Sauter mean diameter, interpolated as the ratio of
+// the deposited sum V_p and sum V_p / d), and the particle forcing F_i = K_i (u_i - v_i) - V_p grad p held during the DEM
 // sub-steps. Because the weights are the same, the momentum the gas receives, sum_f V (S_f - beta_f u_f),
 // is exactly minus sum_i K_i (u_i - v_i) the particles receive along every axis that has gas unknowns;
 // along the thickness of the one-cell slab the gas has none and the particles' drag there goes to the
@@ -51,9 +52,13 @@ class InterphaseExchange {
   const CouplingSettings& settings() const { return m_settings; }
 
  private:
+  // Per cell, interleaved: sum_i w_i V_p,i and sum_i w_i V_p,i / d_i [m^3, m^2].
+  std::vector<double> deposit_sauter_sums(const dem::Particles& particles) const;
+
   StaggeredGrid m_grid;
   CouplingSettings m_settings;
   KernelWeights m_cells;
+  std::size_t m_cells_size;  // values of a CellField, the index range of the cell weights' offsets
   std::array<KernelWeights, 3> m_faces;
 };
 

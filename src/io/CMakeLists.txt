@@ -7,6 +7,7 @@ add_library(freeboard_io STATIC
   atomic_file.cpp
   provenance.cpp
   particle_snapshot.cpp
+  particle_list_file.cpp
   dem_checkpoint.cpp
   compact_checkpoint.cpp
   gas_checkpoint.cpp

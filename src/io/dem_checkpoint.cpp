@@ -118,6 +118,11 @@ void write_particles(const Group& checkpoint, const dem::Particles& particles, S
   write_values(group, "species", particles.species, storage, per_particle("1"));
   write_values(group, "radius", particles.radius, storage, per_particle("m"));
   write_values(group, "mass", particles.mass, storage, per_particle("kg"));
+  // Only where some particle is frozen, so that the checkpoint of a bed without any keeps its layout.
+  if (particles.has_frozen()) {
+    const std::vector<std::uint16_t> frozen(particles.frozen.begin(), particles.frozen.end());
+    write_values(group, "frozen", frozen, storage, per_particle("1"));
+  }
   write_vec3s(group, "position", particles.position, storage, per_particle("m"));
   write_vec3s(group, "velocity", particles.velocity, storage, per_particle("m/s"));
   write_vec3s(group, "angular_velocity", particles.angular_velocity, storage, per_particle("rad/s"));
@@ -145,6 +150,11 @@ dem::Particles read_particles(const Group& checkpoint, Storage storage) {
   check_rows(particles.radius.size(), count, group, "radius");
   particles.mass = read_double_dataset(group, "mass");
   check_rows(particles.mass.size(), count, group, "mass");
+  if (group.has("frozen")) {
+    const std::vector<std::uint16_t> frozen = read_uint16_dataset(group, "frozen");
+    check_rows(frozen.size(), count, group, "frozen");
+    particles.frozen.assign(frozen.begin(), frozen.end());
+  }
   particles.position = read_vec3s(group, "position", storage, count);
   particles.velocity = read_vec3s(group, "velocity", storage, count);
   particles.angular_velocity = read_vec3s(group, "angular_velocity", storage, count);

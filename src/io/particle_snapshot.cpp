@@ -35,6 +35,14 @@ std::vector<Value> gathered(const std::vector<Value>& values, const std::vector<
   return result;
 }
 
+// 1 for a frozen particle, else 0, in the order of `slots`.
+std::vector<std::uint16_t> frozen_flags(const dem::Particles& particles, const std::vector<std::size_t>& slots) {
+  std::vector<std::uint16_t> flags;
+  flags.reserve(slots.size());
+  for (const std::size_t slot : slots) flags.push_back(particles.is_frozen(slot) ? 1 : 0);
+  return flags;
+}
+
 void check_length(std::size_t length, std::size_t count, const Group& group, const std::string& name) {
   FREEBOARD_CHECK(length == count, IoError,
                   "HDF5 dataset " << group.describe(name) << " has " << length << " rows, expected count = " << count);
@@ -70,6 +78,8 @@ void write_particle_snapshot(const std::filesystem::path& path, const dem::Parti
     write_dataset(group, "id", gathered(particles.id, slots), per_particle("1"));
     write_dataset(group, "species", gathered(particles.species, slots), per_particle("1"));
     write_dataset(group, "radius", gathered(particles.radius, slots), per_particle("m"));
+    write_dataset(group, "mass", gathered(particles.mass, slots), per_particle("kg"));
+    write_dataset(group, "frozen", frozen_flags(particles, slots), per_particle("1"));
     write_dataset(group, "position", gathered(particles.position, slots), per_particle("m"));
     write_dataset(group, "velocity", gathered(particles.velocity, slots), per_particle("m/s"));
     write_dataset(group, "angular_velocity", gathered(particles.angular_velocity, slots), per_particle("rad/s"));
@@ -95,7 +105,14 @@ ParticleSnapshot read_particle_snapshot(const std::filesystem::path& path) {
   particles.position = read_rows_of(group, "position", n, read_vec3_dataset);
   particles.velocity = read_rows_of(group, "velocity", n, read_vec3_dataset);
   particles.angular_velocity = read_rows_of(group, "angular_velocity", n, read_vec3_dataset);
-  particles.mass.assign(n, 0.0);
+  snapshot.has_mass = group.has("mass");
+  if (snapshot.has_mass) particles.mass = read_rows_of(group, "mass", n, read_double_dataset);
+  else particles.mass.assign(n, 0.0);
+  if (group.has("frozen")) {
+    const std::vector<std::uint16_t> flags = read_rows_of(group, "frozen", n, read_uint16_dataset);
+    for (std::size_t i = 0; i < n; ++i)
+      if (flags[i] != 0) particles.freeze(i);
+  }
   particles.force.assign(n, Vec3{});
   particles.torque.assign(n, Vec3{});
   return snapshot;

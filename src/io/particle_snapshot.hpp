@@ -2,13 +2,15 @@
 //
 // A snapshot holds /run (io/provenance.hpp) and /particles with one dataset per property, written in
 // id order whatever the current slot order, so that snapshots of one run, of a restarted run or of
-// a run with another re-sort interval compare row by row. Datasets: id, species, radius [m],
-// position [m], velocity [m/s], angular_velocity [rad/s], all with location "particle", plus
+// a run with another re-sort interval compare row by row. Datasets: id, species, radius [m], mass [kg]
+// (so that a bed of several densities starts again with each particle's own), frozen (1 for a particle
+// held fixed, else 0), position [m], velocity [m/s], angular_velocity [rad/s], all with location
+// "particle", plus
 // polyvertex_connectivity (row numbers 0..count-1, the vertex list XDMF readers need to draw the
 // particles as points). /particles carries the attributes time [s], step and count. The files are
 // written atomically (io/atomic_file.hpp); the layout is documented in src/io/README.md.
 //
-// Deliberately not here: mass, forces, torques and integrator histories (they are derived or
+// Deliberately not here: forces, torques and integrator histories (they are derived or
 // transient; the checkpoint, io/dem_checkpoint.hpp, stores them for restarts), and the gas fields,
 // which a coupled run adds to the same file through `also_write` (io/gas_fields.hpp).
 #pragma once
@@ -24,9 +26,11 @@
 namespace freeboard::io {
 
 struct ParticleSnapshot {
-  // In id order. mass, force and torque are zero-filled to the particle count and the multistep
-  // history is empty (n_history_levels = 0): the caller recomputes mass from the species table.
+  // In id order. force and torque are zero-filled to the particle count and the multistep history is
+  // empty (n_history_levels = 0). mass is zero-filled when the file has none (an older snapshot): the
+  // caller then computes it from the case's density; `has_mass` says which.
   dem::Particles particles;
+  bool has_mass = false;
   double time = 0.0;  // [s]
   std::int64_t step = 0;
 };

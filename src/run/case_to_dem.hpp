@@ -12,8 +12,11 @@ namespace freeboard::run {
 
 dem::DemSettings dem_settings_from(const casefile::CaseConfig& config);
 
-// Particles filled as the case says, or read from its saved bed (ids, positions, velocities, spins
-// and radii of the bed file; mass recomputed from the case's density).
+// The initial particles as the case says: a saved bed (ids, species, radii, masses, frozen flags,
+// positions, velocities and spins of the file; mass from the case's density where it has none), a
+// particle list (particles.file or [[particle]] entries), the [[species]] filled into the box, or one
+// kind of particle filled into it; then the frozen species and the particles in the freeze box held.
+// Throws CaseError for a particle file with bad rows (`freeboard check` runs it for that reason).
 dem::Particles initial_particles(const casefile::CaseConfig& config);
 
 }  // namespace freeboard::run

@@ -11,6 +11,7 @@
 // velocities (0.2, 0.4 and 0.6 m/s) for Beetstra and for Ergun (the dense branch of Gidaspow). The
 // coupling stages run as in a coupled step, with the particles at rest.
 #include <cmath>
+#include <numbers>
 
 #include "coupling/drag_law.hpp"
 #include "coupling/interphase_exchange.hpp"
@@ -25,14 +26,18 @@ namespace {
 constexpr double diameter = 1.2e-3, spacing = 1.32e-3;
 constexpr int lower_row = 4, upper_row = 15;
 
-dem::Particles lattice_bed() {
+// The lattice bed; with `small_diameter` > 0 the odd layers through the depth hold spheres of that
+// diameter, so that every cell has the same bidisperse mix (4 layers of `diameter`, 3 of the small).
+dem::Particles lattice_bed(double small_diameter = 0.0) {
   dem::Particles particles;
   dem::ParticleId id = 0;
   for (int j = 0; j < 54; ++j)
     for (int k = 0; k < 7; ++k)
-      for (int i = 0; i < 15; ++i)
-        particles.add(id++, 0, 0.5 * diameter, dem::sphere_mass(0.5 * diameter, 2600.0),
+      for (int i = 0; i < 15; ++i) {
+        const double d = k % 2 == 1 && small_diameter > 0.0 ? small_diameter : diameter;
+        particles.add(id++, k % 2, 0.5 * d, dem::sphere_mass(0.5 * d, 2600.0),
                       {{(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing + 0.5 * (0.0096 - 7 * spacing)}});
+      }
   return particles;
 }
 
@@ -42,7 +47,10 @@ struct Measurement {
   double void_fraction;
 };
 
-Measurement measure(coupling::DragLaw law, double superficial_velocity) {
+// The measured and predicted pressure gradients; `small_diameter` as in lattice_bed. A mixture's
+// prediction is that of a bed of its Sauter mean diameter <d> = sum d^3 / sum d^2, which the
+// polydisperse Beetstra drag (K_i proportional to d_i^2 / <d>) gives exactly.
+Measurement measure(coupling::DragLaw law, double superficial_velocity, double small_diameter = 0.0) {
   const StaggeredGrid grid = StaggeredGrid::box({6, 40, 1}, Vec3{{6 * 3.3e-3, 40 * 3.6e-3, 9.6e-3}});
   flow::BoundarySet boundaries;
   for (Axis axis : {Axis::x, Axis::z})
@@ -58,7 +66,7 @@ Measurement measure(coupling::DragLaw law, double superficial_velocity) {
   coupling::CouplingSettings settings;
   settings.drag_law = law;
   const coupling::InterphaseExchange exchange(grid, boundaries, settings);
-  dem::Particles particles = lattice_bed();
+  dem::Particles particles = lattice_bed(small_diameter);
   CellField void_fraction(grid, 1.0);
   exchange.deposit_void_fraction(particles, void_fraction);
   solver.initialise(flow::hydrostatic_pressure(grid, gas, boundaries, gravity, 101325.0), void_fraction);
@@ -83,8 +91,13 @@ Measurement measure(coupling::DragLaw law, double superficial_velocity) {
   Measurement result;
   result.void_fraction = eps;
   result.measured_gradient = (p_lower - p_upper) / distance - rho * 9.81;
+  const double mean_diameter =
+      small_diameter > 0.0
+          ? (4.0 * std::pow(diameter, 3) + 3.0 * std::pow(small_diameter, 3)) /
+                (4.0 * diameter * diameter + 3.0 * small_diameter * small_diameter)
+          : diameter;
   result.predicted_gradient =
-      coupling::interphase_coefficient(law, eps, superficial_velocity / eps, diameter, rho, gas.viscosity) *
+      coupling::interphase_coefficient(law, eps, superficial_velocity / eps, mean_diameter, rho, gas.viscosity) *
       superficial_velocity / (eps * eps);
   return result;
 }
@@ -103,4 +116,22 @@ TEST_CASE("a fixed packed bed has the drag law's pressure drop at three velociti
       // The lattice void fraction, smoothed by the kernel, in the measurement band.
       CHECK(m.void_fraction == approx(0.6214, 0.002, 0.0));
     }
+}
+
+TEST_CASE("a fixed bidisperse packed bed has the pressure drop of the polydisperse Beetstra drag",
+          "[coupling][verification]") {
+  // 1.2 mm and 0.8 mm spheres on the same lattice: <d> = 1.1 mm, eps = 1 - (pi/6)(4 (1.2)^3 +
+  // 3 (0.8)^3) mm^3 / (1.32^2 mm^2 x 9.6 mm) = 0.7356.
+  const double eps = 1.0 - std::numbers::pi / 6.0 * (4.0 * std::pow(1.2e-3, 3) + 3.0 * std::pow(0.8e-3, 3)) /
+                               (spacing * spacing * 0.0096);
+  for (double velocity : {0.2, 0.6}) {
+    const Measurement m = measure(coupling::DragLaw::beetstra, velocity, 0.8e-3);
+    INFO("U = " << velocity << " m/s: eps " << m.void_fraction << ", measured " << m.measured_gradient
+                << " Pa/m, predicted " << m.predicted_gradient << " Pa/m");
+    // As for one size: 1 %. In the Stokes limit the particles' own diameters without the correction
+    // would give a drop 3.1 % higher (sum x_i / d_i^2 times <d>^2 = 1.031), the mean diameter for every
+    // particle 10.3 % higher (<d>^3 sum x_i / d_i^3 = 1.103), x_i the volume fractions of the sizes.
+    CHECK(m.measured_gradient == approx(m.predicted_gradient, 0.0, 0.01));
+    CHECK(m.void_fraction == approx(eps, 0.002, 0.0));
+  }
 }

@@ -191,7 +191,12 @@ TEST_CASE("the defaults template holds the default boundaries, commented out, an
   // Made live, the six entries are the default set itself, so the case does not change.
   const std::string live = uncommented(text);
   REQUIRE(live.find("\n[[boundary]]\nside = \"z-high\"\nkind = \"wall\"\nslip = \"free-slip\"\n") != std::string::npos);
-  const CaseConfig from_live = read_case_text(live, "live.toml");
+  CaseConfig from_live = read_case_text(live, "live.toml");
+  // The [[species]] and [[particle]] entries of the template are examples, not defaults.
+  CHECK(from_live.particles.species.size() == 2);
+  CHECK(from_live.particles.list.size() == 1);
+  from_live.particles.species.clear();
+  from_live.particles.list.clear();
   CHECK(same_values(from_live, read_case_text("", "empty.toml")));
 }
 

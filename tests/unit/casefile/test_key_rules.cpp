@@ -138,7 +138,7 @@ TEST_CASE("several problems are reported together, one per line in file order", 
         "case.toml:6: [gaz]: unknown section; did you mean [gas]?\n"
         "case.toml:8: [particles] count = 2.5: expected an integer, got a real number\n"
         "case.toml:9: [soot]: unknown section; the sections are [run], [domain], [gas], [flow], [coupling], "
-        "[particles], [contact], "
+        "[particles], [[species]], [[particle]], [contact], "
         "[neighbour], [output], [averages], [bubbles], [eruptions], [[boundary]], [tracers], [[tracer]]");
 }
 

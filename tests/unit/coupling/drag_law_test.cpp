@@ -57,3 +57,28 @@ TEST_CASE("every law tends to Stokes drag for a lone sphere at low Reynolds numb
   for (DragLaw law : {DragLaw::beetstra, DragLaw::gidaspow, DragLaw::di_felice})
     CHECK(std::isfinite(particle_drag_coefficient(law, 0.5, 0.0, diameter, density, viscosity)));
 }
+
+TEST_CASE("Beetstra's drag in a bidisperse cell: the polydisperse correction evaluated by hand", "[coupling][unit]") {
+  // phi_1 = 0.3 of 1.2 mm and phi_2 = 0.2 of 0.6 mm: <d> = 0.5 / (0.3/1.2 + 0.2/0.6) mm = 0.857143 mm,
+  // y = 1.4 and 0.7; at |u - v| = 1 m/s, rho = 1.2 kg/m^3, mu = 1.8e-5 Pa s: Re_<d> = 28.5714,
+  // F(0.5, 28.5714) = 29.32980, K_i = 3 pi mu d_i eps F y_i = 4.179575e-6 and 1.044894e-6 kg/s
+  // (evaluated outside the code, in double precision).
+  const double mean = 0.5 / (0.3 / 1.2e-3 + 0.2 / 0.6e-3);
+  CHECK(mean == approx(8.571428571e-4, 0.0, 1e-9));
+  CHECK(beetstra_normalised_drag(0.5, 28.571428571) == approx(29.329804, 0.0, 1e-7));
+  const double large = mixture_particle_drag_coefficient(DragLaw::beetstra, 0.5, 1.0, 1.2e-3, mean, 1.2, viscosity);
+  const double small = mixture_particle_drag_coefficient(DragLaw::beetstra, 0.5, 1.0, 0.6e-3, mean, 1.2, viscosity);
+  // Round-off only: the hand values carry seven digits.
+  CHECK(large == approx(4.1795746e-6, 0.0, 1e-7));
+  CHECK(small == approx(1.0448937e-6, 0.0, 1e-7));
+  // The mixture's beta, sum n_i K_i, is that of a bed of its Sauter mean diameter: 18 mu eps phi F / <d>^2.
+  const double beta = 0.3 * large / (std::numbers::pi / 6.0 * std::pow(1.2e-3, 3)) +
+                      0.2 * small / (std::numbers::pi / 6.0 * std::pow(0.6e-3, 3));
+  CHECK(beta == approx(interphase_coefficient(DragLaw::beetstra, 0.5, 1.0, mean, 1.2, viscosity), 0.0, 1e-12));
+  CHECK(beta == approx(3233.6109, 0.0, 1e-7));
+  // One size: the monodisperse law, bit for bit; the other laws use each particle's own diameter.
+  CHECK(mixture_particle_drag_coefficient(DragLaw::beetstra, 0.5, 1.0, 1.2e-3, 1.2e-3, 1.2, viscosity) ==
+        particle_drag_coefficient(DragLaw::beetstra, 0.5, 1.0, 1.2e-3, 1.2, viscosity));
+  CHECK(mixture_particle_drag_coefficient(DragLaw::gidaspow, 0.5, 1.0, 0.6e-3, mean, 1.2, viscosity) ==
+        particle_drag_coefficient(DragLaw::gidaspow, 0.5, 1.0, 0.6e-3, 1.2, viscosity));
+}

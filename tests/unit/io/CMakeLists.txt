@@ -4,6 +4,7 @@ freeboard_add_tests(test_unit_io LABEL unit
     test_atomic_file.cpp
     test_provenance.cpp
     test_particle_snapshot.cpp
+    test_particle_list_file.cpp
     test_dem_checkpoint.cpp
     test_compact_checkpoint.cpp
     test_xdmf_series.cpp

@@ -38,6 +38,7 @@ void check_same_bits(const dem::Particles& read, const dem::Particles& written) 
   CHECK(same_bits(read.species, written.species));
   CHECK(same_bits(read.radius, written.radius));
   CHECK(same_bits(read.mass, written.mass));
+  CHECK(read.frozen == written.frozen);
   CHECK(same_bits(read.position, written.position));
   CHECK(same_bits(read.velocity, written.velocity));
   CHECK(same_bits(read.angular_velocity, written.angular_velocity));
@@ -66,6 +67,18 @@ TEST_CASE("a DEM checkpoint restores every particle array bit for bit, in slot o
   const io::DemCheckpoint checkpoint = io::read_dem_checkpoint_file(path);
   check_same_bits(checkpoint.particles, particles);
   CHECK(checkpoint.contacts.empty());
+}
+
+TEST_CASE("a DEM checkpoint keeps the frozen flags, and writes none for a bed without frozen particles",
+          "[unit][io]") {
+  const TemporaryDirectory directory("checkpoint_frozen");
+  dem::Particles particles = freeboard::testing::awkward_particles(7, true);
+  io::write_dem_checkpoint_file(directory / "free.h5", particles, {}, awkward_loop_state(), test_provenance);
+  CHECK_FALSE(io::File::open_read_only(directory / "free.h5").root().open_group("checkpoint").open_group("particles").has("frozen"));
+  particles.frozen.assign(7, 0);
+  particles.frozen[2] = 1;
+  io::write_dem_checkpoint_file(directory / "frozen.h5", particles, {}, awkward_loop_state(), test_provenance);
+  check_same_bits(io::read_dem_checkpoint_file(directory / "frozen.h5").particles, particles);
 }
 
 TEST_CASE("a DEM checkpoint before the first step keeps empty histories", "[unit][io]") {

@@ -47,15 +47,21 @@ void check_same_state(const dem::Particles& read, const dem::Particles& expected
 TEST_CASE("a particle snapshot reads back exactly, with time and step", "[unit][io]") {
   const TemporaryDirectory directory("snapshot_round_trip");
   const auto path = directory / io::particle_snapshot_file_name(42);
-  const dem::Particles particles = freeboard::testing::ordinary_particles(17);  // ids already in slot order
+  dem::Particles particles = freeboard::testing::ordinary_particles(17);  // ids already in slot order
+  // Each particle its own density (mass), species 0 and 1, two of them frozen: a bed of a mixture.
+  for (std::size_t k = 0; k < particles.size(); ++k) particles.mass[k] = 1.3e-6 * (1.0 + 0.01 * double(k));
+  particles.freeze(3);
+  particles.freeze(11);
   io::write_particle_snapshot(path, particles, 0.125, 1250, test_provenance);
 
   const io::ParticleSnapshot snapshot = io::read_particle_snapshot(path);
   CHECK(snapshot.time == 0.125);
   CHECK(snapshot.step == 1250);
   check_same_state(snapshot.particles, particles);
-  // Mass, force and torque are not stored: sized to the count and zero, history empty.
-  CHECK(snapshot.particles.mass == std::vector<double>(17, 0.0));
+  CHECK(snapshot.has_mass);
+  CHECK(snapshot.particles.mass == particles.mass);
+  CHECK(snapshot.particles.frozen == particles.frozen);
+  // Force and torque are not stored: sized to the count and zero, history empty.
   CHECK(snapshot.particles.force == std::vector<Vec3>(17, Vec3{}));
   CHECK(snapshot.particles.torque == std::vector<Vec3>(17, Vec3{}));
   CHECK(snapshot.particles.history.velocity[0].empty());
@@ -117,7 +123,7 @@ TEST_CASE("a snapshot has /particles attributes, /run, and a unit and location o
   const io::File file = io::File::open_read_only(path);
 
   const freeboard::testing::DatasetAnnotationCheck check = freeboard::testing::check_dataset_annotations(file);
-  CHECK(check.n_datasets == 8);  // /run/case_text and seven per-particle datasets
+  CHECK(check.n_datasets == 10);  // /run/case_text and nine per-particle datasets
   CHECK(check.missing.empty());
   for (const std::string& missing : check.missing) {
     UNSCOPED_INFO("missing attribute: " << missing);

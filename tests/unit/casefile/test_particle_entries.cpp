@@ -1,0 +1,142 @@
+// The [[species]] and [[particle]] entries and the particle keys of [particles]: an example parses to
+// the expected species and particles and echoes back to the same config; each rule has a failing
+// input whose message names the entry or key and the value.
+#include <catch2/catch.hpp>
+
+#include "case_error_message.hpp"
+#include "casefile/case_config.hpp"
+
+using Catch::Matchers::Contains;
+using freeboard::testing::case_error_message;
+using namespace freeboard;
+using namespace freeboard::casefile;
+
+namespace {
+
+const std::string two_species = R"([particles]
+count = 3000
+fill_box_max = [0.2001, 0.2, 0.0096]
+
+[[species]]
+distribution = "log-normal"
+diameter = 1.2e-3
+standard_deviation = 0.1e-3
+minimum_diameter = 0.9e-3
+maximum_diameter = 1.5e-3
+density = 2600.0
+mass_fraction = 0.7
+
+[[species]]
+distribution = "table"
+diameters = [0.8e-3, 1.0e-3]
+fractions = [0.4, 0.6]
+fraction_basis = "mass"
+density = 2500.0
+mass_fraction = 0.3
+frozen = true
+)";
+
+const std::string two_particles = R"([particles]
+freeze_box_min = [0.0, 0.0, 0.0]
+freeze_box_max = [0.2001, 0.01, 0.0096]
+
+[[particle]]
+position = [0.1, 0.05, 0.0048]
+velocity = [0.0, -0.5, 0.0]
+angular_velocity = [0.0, 0.0, 10.0]
+diameter = 1.2e-3
+density = 2600.0
+
+[[particle]]
+position = [0.1, 0.0475, 0.0048]
+diameter = 2.0e-3
+density = 7800.0
+frozen = true
+)";
+
+}  // namespace
+
+TEST_CASE("[[species]] entries fill dem::Species in file order and echo back", "[unit][casefile]") {
+  const CaseConfig config = read_case_text(two_species, "case.toml");
+  REQUIRE(config.particles.species.size() == 2);
+  const dem::Species& first = config.particles.species[0];
+  CHECK(first.distribution == dem::SizeDistribution::log_normal);
+  CHECK(first.diameter == 1.2e-3);
+  CHECK(first.standard_deviation == 0.1e-3);
+  CHECK(first.maximum_diameter == 1.5e-3);
+  CHECK(first.mass_fraction == 0.7);
+  const dem::Species& second = config.particles.species[1];
+  CHECK(second.distribution == dem::SizeDistribution::table);
+  CHECK(second.diameters == std::vector<double>{0.8e-3, 1.0e-3});
+  CHECK(second.fractions == std::vector<double>{0.4, 0.6});
+  CHECK(second.fraction_basis == dem::FractionBasis::mass);
+  CHECK(second.frozen);
+  CaseConfig echoed = read_case_text(config.resolved_text, "echo.toml");
+  echoed.source_path = config.source_path;
+  CHECK(echoed == config);
+}
+
+TEST_CASE("[[particle]] entries fill the particle list and echo back", "[unit][casefile]") {
+  const CaseConfig config = read_case_text(two_particles, "case.toml");
+  REQUIRE(config.particles.list.size() == 2);
+  CHECK(config.particles.list[0].velocity == Vec3{{0.0, -0.5, 0.0}});
+  CHECK(config.particles.list[0].angular_velocity == Vec3{{0.0, 0.0, 10.0}});
+  CHECK(config.particles.list[1].diameter == 2.0e-3);
+  CHECK(config.particles.list[1].density == 7800.0);
+  CHECK(config.particles.list[1].frozen);
+  CHECK(config.particles.freeze_box_max == Vec3{{0.2001, 0.01, 0.0096}});
+  CaseConfig echoed = read_case_text(config.resolved_text, "echo.toml");
+  echoed.source_path = config.source_path;
+  CHECK(echoed == config);
+}
+
+TEST_CASE("bad [[species]] and [[particle]] entries are refused, naming the entry, key and value",
+          "[unit][casefile]") {
+  // Mass fractions that do not sum to 1.
+  std::string text = two_species;
+  text.replace(text.find("mass_fraction = 0.3"), 19, "mass_fraction = 0.2");
+  CHECK_THAT(case_error_message(text), Contains("[[species]] mass_fraction") && Contains("they sum to 0.9"));
+  // A truncation that does not bracket the mean.
+  text = two_species;
+  text.replace(text.find("maximum_diameter = 1.5e-3"), 25, "maximum_diameter = 1.1e-3");
+  CHECK_THAT(case_error_message(text), Contains("[[species]] 1 minimum_diameter = 9e-04, diameter = 0.0012, "
+                                                "maximum_diameter = 0.0011") &&
+                                           Contains("must increase"));
+  // A table with fewer fractions than diameters, and a negative diameter in it.
+  text = two_species;
+  text.replace(text.find("fractions = [0.4, 0.6]"), 22, "fractions = [1.0]");
+  CHECK_THAT(case_error_message(text), Contains("[[species]] 2 fractions") && Contains("1 fractions for 2 diameters"));
+  text = two_species;
+  text.replace(text.find("diameters = [0.8e-3, 1.0e-3]"), 28, "diameters = [0.8e-3, -1.0e-3]");
+  CHECK_THAT(case_error_message(text), Contains("[[species]] 2 diameters = [8e-04, -0.001]") &&
+                                           Contains("element 2 = -0.001 is not"));
+  // A key its distribution does not use.
+  text = two_species;
+  text.replace(text.find("fraction_basis = \"mass\""), 23, "standard_deviation = 1e-4");
+  CHECK_THAT(case_error_message(text), Contains("[[species]] 2 standard_deviation") &&
+                                           Contains("only for distribution = \"normal\" or \"log-normal\""));
+  // A particle poking out of the domain, and one of a species the case does not have.
+  text = two_particles;
+  text.replace(text.find("position = [0.1, 0.0475, 0.0048]"), 32, "position = [0.1, 0.0475, 0.0095]");
+  CHECK_THAT(case_error_message(text), Contains("[[particle]] 2 position = [0.1, 0.0475, 0.0095]") &&
+                                           Contains("z = 0.0095 m is not in [0.001, 0.0086] m"));
+  text = two_particles + "species = 3\n";
+  CHECK_THAT(case_error_message(text), Contains("[[particle]] 2 species = 3") &&
+                                           Contains("below the number of species, 1"));
+  // A missing diameter, and entries together with a particle file.
+  text = two_particles;
+  text.replace(text.find("diameter = 2.0e-3"), 17, "");
+  CHECK_THAT(case_error_message(text), Contains("[[particle]] 2 diameter") && Contains("missing required key"));
+  text = two_particles;
+  text.replace(text.find("[particles]\n"), 12, "[particles]\nfile = \"bed.csv\"\n");
+  CHECK_THAT(case_error_message(text), Contains("particles.file, [[particle]] entries") &&
+                                           Contains("give the initial bed one way"));
+}
+
+TEST_CASE("a fill of species is checked with its largest diameter and its total count", "[unit][casefile]") {
+  std::string text = two_species;
+  text.replace(text.find("count = 3000"), 12, "count = 300000");
+  CHECK_THAT(case_error_message(text), Contains("[particles] count = 300000") &&
+                                           Contains("more than the fill box holds") &&
+                                           Contains("the largest species diameter"));
+}
