@@ -130,14 +130,14 @@ struct DomainConfig {
 // lie in the freeze box are held fixed.
 struct ParticlesConfig {
   std::int64_t count = 20000;
-  double diameter = 1.2e-3;  // [m]
-  double density = 2600.0;   // solid density [kg/m^3]
-  std::string initial_bed;   // path of a saved bed file; empty means fill the box
-  std::string file;          // CSV or HDF5 list of particles (io/particle_list_file.hpp); empty: none
-  Vec3 freeze_box_min{};     // [m]; the default empty box freezes none
-  Vec3 freeze_box_max{};     // [m]
-  std::vector<dem::Species> species;       // [[species]] entries, in file order (species index = place)
-  std::vector<dem::ListedParticle> list;   // [[particle]] entries, in file order
+  double diameter = 1.2e-3;               // [m]
+  double density = 2600.0;                // solid density [kg/m^3]
+  std::string initial_bed;                // path of a saved bed file; empty means fill the box
+  std::string file;                       // CSV or HDF5 list of particles (io/particle_list_file.hpp); empty: none
+  Vec3 freeze_box_min{};                  // [m]; the default empty box freezes none
+  Vec3 freeze_box_max{};                  // [m]
+  std::vector<dem::Species> species;      // [[species]] entries, in file order (species index = place)
+  std::vector<dem::ListedParticle> list;  // [[particle]] entries, in file order
   dem::FillPattern fill = dem::FillPattern::lattice;
   Vec3 fill_box_min{};                      // [m]
   Vec3 fill_box_max = DomainConfig{}.size;  // [m]; the case file's default is its domain.size

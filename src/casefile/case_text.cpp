@@ -15,8 +15,8 @@ std::string rule_comment(const KeyDeclaration& key, const Value& value) {
   std::string line = std::string("# type: ") + type_name(key.type);
   if (!key.unit.empty()) line += "; unit: " + key.unit;
   if (key.range) {
-    const bool is_vector = key.type == ValueType::vector || key.type == ValueType::integer_vector ||
-                           key.type == ValueType::real_list;
+    const bool is_vector =
+        key.type == ValueType::vector || key.type == ValueType::integer_vector || key.type == ValueType::real_list;
     line += std::string(is_vector ? "; each component in " : "; range: ") + format_range(*key.range, key.type);
   }
   if (!key.choices.empty()) {

@@ -67,8 +67,8 @@ void check_time_step(const CaseConfig& config, const ResolvedValues& values, Pro
   std::string rule = "above t_c/10 = " + significant(limit) + " s (t_c = " + significant(times.limiting) +
                      " s, the smaller of the normal contact duration " + significant(times.normal_duration) +
                      " s from contact.normal_stiffness = " + format_shortest(contact.normal_stiffness) +
-                     " N/m, contact.restitution = " + format_shortest(contact.restitution) +
-                     ", " + lightest_text(config.particles, sizes);
+                     " N/m, contact.restitution = " + format_shortest(contact.restitution) + ", " +
+                     lightest_text(config.particles, sizes);
   if (std::isinf(times.tangential_period)) {
     rule += ", and no tangential period as contact.tangential_stiffness = 0";
   } else {
@@ -139,8 +139,8 @@ void check_fill_capacity(const CaseConfig& config, const ResolvedValues& values,
   const std::string diameter = particles.species.empty() ? "particles.diameter" : "the largest species diameter";
   problems.push_back({line, subject,
                       "more than the fill box holds: " + whole_number(capacity) + " (" + per_axis +
-                          ") on a simple cubic lattice of spacing " + diameter + " * (1 + particles.fill_jitter) = " +
-                          significant(spacing) +
+                          ") on a simple cubic lattice of spacing " + diameter +
+                          " * (1 + particles.fill_jitter) = " + significant(spacing) +
                           " m between particles.fill_box_min = " + format_toml_vector(particles.fill_box_min) +
                           " and particles.fill_box_max = " + format_toml_vector(particles.fill_box_max)});
 }

@@ -46,11 +46,11 @@ void check_one_species(const dem::Species& species, const ResolvedValues& entry,
   if (species.distribution == dem::SizeDistribution::normal ||
       species.distribution == dem::SizeDistribution::log_normal) {
     if (!(species.minimum_diameter < species.diameter && species.diameter < species.maximum_diameter))
-      problems.push_back({entry.line("species", "minimum_diameter"),
-                          label + " minimum_diameter = " + format_shortest(species.minimum_diameter) +
-                              ", diameter = " + format_shortest(species.diameter) +
-                              ", maximum_diameter = " + format_shortest(species.maximum_diameter),
-                          "must increase, minimum_diameter < diameter < maximum_diameter: the truncation brackets the mean"});
+      problems.push_back(
+          {entry.line("species", "minimum_diameter"),
+           label + " minimum_diameter = " + format_shortest(species.minimum_diameter) + ", diameter = " +
+               format_shortest(species.diameter) + ", maximum_diameter = " + format_shortest(species.maximum_diameter),
+           "must increase, minimum_diameter < diameter < maximum_diameter: the truncation brackets the mean"});
   }
   if (species.distribution == dem::SizeDistribution::table) {
     const double sum = std::accumulate(species.fractions.begin(), species.fractions.end(), 0.0);
@@ -68,7 +68,8 @@ void check_species(const CaseConfig& config, const ResolvedValues& values, Probl
   const std::vector<dem::Species>& species = config.particles.species;
   const std::vector<const ResolvedValues*> entries = values.entries_of("species");
   for (std::size_t s = 0; s < species.size(); ++s) check_one_species(species[s], *entries[s], problems);
-  const auto by_count = std::count_if(species.begin(), species.end(), [](const dem::Species& s) { return s.count > 0; });
+  const auto by_count =
+      std::count_if(species.begin(), species.end(), [](const dem::Species& s) { return s.count > 0; });
   if (by_count > 0 && by_count < std::int64_t(species.size()))
     problems.push_back({entries.front()->header_line, "[[species]] count",
                         "either every species gives its count or every one a mass_fraction; " +
@@ -77,8 +78,9 @@ void check_species(const CaseConfig& config, const ResolvedValues& values, Probl
     double sum = 0.0;
     for (const dem::Species& s : species) sum += s.mass_fraction;
     if (!(std::fabs(sum - 1.0) <= 1e-6))
-      problems.push_back({entries.front()->header_line, "[[species]] mass_fraction",
-                          "the mass fractions must sum to 1 within 1e-6; they sum to " + format_shortest(rounded(sum))});
+      problems.push_back(
+          {entries.front()->header_line, "[[species]] mass_fraction",
+           "the mass fractions must sum to 1 within 1e-6; they sum to " + format_shortest(rounded(sum))});
   }
 }
 
@@ -100,11 +102,11 @@ void check_listed_particles(const CaseConfig& config, const ResolvedValues& valu
       problems.push_back({entry.line("particle", "position"),
                           entry.label + " position = " + format_toml_vector(particle.position),
                           "the sphere of diameter " + format_shortest(particle.diameter) +
-                              " m must lie inside the domain (domain.size = " +
-                              format_toml_vector(config.domain.size) + "): " + outside});
+                              " m must lie inside the domain (domain.size = " + format_toml_vector(config.domain.size) +
+                              "): " + outside});
     if (particle.species >= n_species)
-      problems.push_back({entry.line("particle", "species"), entry.label + " species = " +
-                                                                   std::to_string(particle.species),
+      problems.push_back({entry.line("particle", "species"),
+                          entry.label + " species = " + std::to_string(particle.species),
                           "must be below the number of species, " + std::to_string(n_species)});
   }
 }
@@ -116,14 +118,15 @@ bool fills_box(const ParticlesConfig& particles) {
 }
 
 ParticleSizes particle_sizes(const ParticlesConfig& particles) {
-  ParticleSizes sizes{particles.diameter, particles.diameter, particles.diameter, particles.density,
-                      particles.count, "particles.diameter"};
+  ParticleSizes sizes{particles.diameter, particles.diameter, particles.diameter,
+                      particles.density,  particles.count,    "particles.diameter"};
   double lightest_mass = dem::sphere_mass(0.5 * particles.diameter, particles.density);
   const auto consider = [&](double smallest, double largest, double density) {
     sizes.largest_diameter = std::max(sizes.largest_diameter, largest);
     sizes.smallest_diameter = std::min(sizes.smallest_diameter, smallest);
     const double mass = dem::sphere_mass(0.5 * smallest, density);
-    if (mass < lightest_mass) lightest_mass = mass, sizes.lightest_diameter = smallest, sizes.lightest_density = density;
+    if (mass < lightest_mass)
+      lightest_mass = mass, sizes.lightest_diameter = smallest, sizes.lightest_density = density;
   };
   if (!particles.list.empty()) {
     sizes = {0.0, INFINITY, 0.0, 0.0, 0, "the [[particle]] entries"};
@@ -147,11 +150,11 @@ void check_particle_entries(const CaseConfig& config, const ResolvedValues& valu
   const ParticlesConfig& particles = config.particles;
   for (int axis = 0; axis < 3; ++axis) {
     if (particles.freeze_box_min[axis] <= particles.freeze_box_max[axis]) continue;
-    problems.push_back({values.line("particles", "freeze_box_min"),
-                        "[particles] freeze_box_min = " + format_toml_vector(particles.freeze_box_min) +
-                            ", freeze_box_max = " + format_toml_vector(particles.freeze_box_max),
-                        std::string("the lower corner must not be above the upper one; it is along ") +
-                            axis_name(axis)});
+    problems.push_back(
+        {values.line("particles", "freeze_box_min"),
+         "[particles] freeze_box_min = " + format_toml_vector(particles.freeze_box_min) +
+             ", freeze_box_max = " + format_toml_vector(particles.freeze_box_max),
+         std::string("the lower corner must not be above the upper one; it is along ") + axis_name(axis)});
     break;
   }
 }

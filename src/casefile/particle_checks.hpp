@@ -26,8 +26,8 @@ struct ParticleSizes {
   double smallest_diameter;  // for the neighbour skin [m]
   double lightest_diameter;  // the diameter and density of the lightest particle (the contact time)
   double lightest_density;
-  std::int64_t fill_count;   // particles the fill places
-  const char* source;        // "particles.diameter", "the [[species]] entries", "the [[particle]] entries"
+  std::int64_t fill_count;  // particles the fill places
+  const char* source;       // "particles.diameter", "the [[species]] entries", "the [[particle]] entries"
 };
 ParticleSizes particle_sizes(const ParticlesConfig& particles);
 

@@ -114,8 +114,8 @@ std::vector<Vec3> fill_positions(const FillRegion& region, std::span<const doubl
   return fill_positions(region, std::int64_t(diameters.size()), largest, jitter, pattern, seed);
 }
 
-Particles fill_species(const std::vector<Species>& species, std::int64_t total, const FillRegion& region,
-                       double jitter, FillPattern pattern, std::uint64_t seed) {
+Particles fill_species(const std::vector<Species>& species, std::int64_t total, const FillRegion& region, double jitter,
+                       FillPattern pattern, std::uint64_t seed) {
   // 1. Every species' diameters, species after species, from a stream of its own.
   const std::vector<std::int64_t> counts = species_counts(species, total);
   SplitMix64 size_random(seed ^ 0x5DEECE66Dull);

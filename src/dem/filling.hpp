@@ -41,7 +41,7 @@ std::vector<Vec3> fill_positions(const FillRegion& region, std::span<const doubl
 // A bed of several species (species.hpp): `total` particles shared by mass fraction, or each species'
 // own count; diameters drawn per species, mixed, placed; ids 0..n-1, species the index in `species`,
 // mass from each particle's diameter and its species' density, the frozen species held.
-Particles fill_species(const std::vector<Species>& species, std::int64_t total, const FillRegion& region,
-                       double jitter, FillPattern pattern, std::uint64_t seed);
+Particles fill_species(const std::vector<Species>& species, std::int64_t total, const FillRegion& region, double jitter,
+                       FillPattern pattern, std::uint64_t seed);
 
 }  // namespace freeboard::dem

@@ -48,8 +48,8 @@ struct Particles {
   std::vector<Vec3> position;
   std::vector<Vec3> velocity;
   std::vector<Vec3> angular_velocity;
-  std::vector<Vec3> force;   // total force of the current step, reset before every force evaluation
-  std::vector<Vec3> torque;  // total torque of the current step
+  std::vector<Vec3> force;           // total force of the current step, reset before every force evaluation
+  std::vector<Vec3> torque;          // total torque of the current step
   std::vector<std::uint8_t> frozen;  // 1: held fixed; empty when none is
   MultistepHistory history;
   LinearForcing forcing;

@@ -61,7 +61,8 @@ std::vector<std::int64_t> largest_remainder(const std::vector<double>& weights, 
     assigned += counts[k];
     remainders.push_back({exact - double(counts[k]), k});
   }
-  std::stable_sort(remainders.begin(), remainders.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(remainders.begin(), remainders.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
   for (std::size_t r = 0; assigned < total; ++r, ++assigned) ++counts[remainders[r % remainders.size()].second];
   return counts;
 }

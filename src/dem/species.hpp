@@ -26,18 +26,18 @@ enum class SizeDistribution { fixed, normal, log_normal, table };
 enum class FractionBasis { number, mass };
 
 struct Species {
-  double diameter = 1.2e-3;          // d, or the mean of the distribution [m]
-  double density = 2600.0;           // [kg/m^3]
+  double diameter = 1.2e-3;  // d, or the mean of the distribution [m]
+  double density = 2600.0;   // [kg/m^3]
   SizeDistribution distribution = SizeDistribution::fixed;
-  double standard_deviation = 0.0;   // of d [m] (normal, log-normal)
-  double minimum_diameter = 0.0;     // truncation [m] (normal, log-normal)
-  double maximum_diameter = 0.0;     // [m]
-  std::vector<double> diameters;     // table [m]
-  std::vector<double> fractions;     // table: number or mass fractions [-], summing to 1
+  double standard_deviation = 0.0;  // of d [m] (normal, log-normal)
+  double minimum_diameter = 0.0;    // truncation [m] (normal, log-normal)
+  double maximum_diameter = 0.0;    // [m]
+  std::vector<double> diameters;    // table [m]
+  std::vector<double> fractions;    // table: number or mass fractions [-], summing to 1
   FractionBasis fraction_basis = FractionBasis::number;
-  std::int64_t count = 0;            // particles of this species; 0 when given by mass_fraction
-  double mass_fraction = 0.0;        // share of the bed's mass [-] (with the total particles.count)
-  bool frozen = false;               // held fixed (a fixed bed, a target)
+  std::int64_t count = 0;      // particles of this species; 0 when given by mass_fraction
+  double mass_fraction = 0.0;  // share of the bed's mass [-] (with the total particles.count)
+  bool frozen = false;         // held fixed (a fixed bed, a target)
   friend bool operator==(const Species&, const Species&) = default;
 };
 

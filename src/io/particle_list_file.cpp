@@ -48,18 +48,20 @@ struct Findings {
 
 // The checks of one particle, whatever the file's form; `name` gives the column or dataset of a value.
 template <class Name>
-void check_particle(const dem::ListedParticle& p, const ParticleListRules& rules, const std::string& where,
-                    Name name, Findings& findings) {
+void check_particle(const dem::ListedParticle& p, const ParticleListRules& rules, const std::string& where, Name name,
+                    Findings& findings) {
   if (!(std::isfinite(p.diameter) && p.diameter > 0.0 && p.diameter <= 1.0))
     findings.add(where, name(diameter) + " = " + shortest(p.diameter) + ": must be a finite number in (0, 1] m");
   if (!(std::isfinite(p.density) && p.density > 0.0 && p.density <= 1e5))
-    findings.add(where, name(density) + " = " + shortest(p.density) + ": must be a finite number in (0, 100000] kg/m^3");
+    findings.add(where,
+                 name(density) + " = " + shortest(p.density) + ": must be a finite number in (0, 100000] kg/m^3");
   const double radius = std::isfinite(p.diameter) && p.diameter > 0.0 ? 0.5 * p.diameter : 0.0;
   for (int axis = 0; axis < 3; ++axis) {
     const double value = p.position[axis], upper = rules.domain_size[axis] - radius;
     if (!(value >= radius && value <= upper))
-      findings.add(where, name(Column(x + axis)) + " = " + shortest(value) + ": the sphere must lie inside the domain, [" +
-                              shortest(radius) + ", " + shortest(upper) + "] m");
+      findings.add(where, name(Column(x + axis)) + " = " + shortest(value) +
+                              ": the sphere must lie inside the domain, [" + shortest(radius) + ", " + shortest(upper) +
+                              "] m");
     if (!std::isfinite(p.velocity[axis]))
       findings.add(where, name(Column(vx + axis)) + " = " + shortest(p.velocity[axis]) + ": must be finite");
     if (!std::isfinite(p.angular_velocity[axis]))
@@ -172,7 +174,8 @@ std::vector<dem::ListedParticle> read_csv(const std::filesystem::path& path, con
     }
     dem::ListedParticle particle;
     if (parse_row(split_fields(content), *place, rules, where, findings, particle))
-      check_particle(particle, rules, where, [](Column c) { return std::string(column_names[c]); }, findings);
+      check_particle(
+          particle, rules, where, [](Column c) { return std::string(column_names[c]); }, findings);
     particles.push_back(particle);
   }
   if (!place) findings.add(path.string(), "no header line naming the columns (x, y, z, diameter, ...)");
@@ -199,17 +202,27 @@ std::vector<dem::ListedParticle> read_hdf5(const std::filesystem::path& path, co
   const std::vector<Vec3> spins = rows("angular_velocity", read_vec3_dataset, Vec3{});
   const std::vector<std::uint16_t> species = rows("species", read_uint16_dataset, std::uint16_t{0});
   const std::vector<std::uint16_t> frozen = rows("frozen", read_uint16_dataset, std::uint16_t{0});
-  const std::array<const char*, n_columns> datasets = {
-      "position[0]", "position[1]", "position[2]", "diameter",  "density", "velocity[0]", "velocity[1]",
-      "velocity[2]", "angular_velocity[0]", "angular_velocity[1]", "angular_velocity[2]", "species", "frozen"};
+  const std::array<const char*, n_columns> datasets = {"position[0]",
+                                                       "position[1]",
+                                                       "position[2]",
+                                                       "diameter",
+                                                       "density",
+                                                       "velocity[0]",
+                                                       "velocity[1]",
+                                                       "velocity[2]",
+                                                       "angular_velocity[0]",
+                                                       "angular_velocity[1]",
+                                                       "angular_velocity[2]",
+                                                       "species",
+                                                       "frozen"};
   Findings findings{path, {}};
   std::vector<dem::ListedParticle> particles(n);
   for (std::size_t i = 0; i < n; ++i) {
     particles[i] = {position[i], velocities[i], spins[i], diameters[i], densities[i], species[i], frozen[i] != 0};
     const std::string where = path.string() + ", row " + std::to_string(i + 1);
     if (frozen[i] > 1) findings.add(where, "/particles/frozen = " + std::to_string(frozen[i]) + ": must be 0 or 1");
-    check_particle(particles[i], rules, where, [&](Column c) { return "/particles/" + std::string(datasets[c]); },
-                   findings);
+    check_particle(
+        particles[i], rules, where, [&](Column c) { return "/particles/" + std::string(datasets[c]); }, findings);
   }
   findings.throw_if_any();
   return particles;

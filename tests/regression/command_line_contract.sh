@@ -98,6 +98,29 @@ set -e
 grep -q "restitutoin" "$work/stderr.txt" || fail "message does not name the unknown key"
 grep -q "restitution" "$work/stderr.txt" || fail "no did-you-mean suggestion"
 grep -q "friction" "$work/stderr.txt" || fail "message does not name the out-of-range key"
+
+# A bed stated in a CSV file: check reads it row by row; a bad row is bad input (exit 2) named by file,
+# line, column and value, and a good file passes.
+printf 'x, y, z, diameter, vy, frozen\n0.015, 0.015, 0.0048, 1.2e-3, -0.5, 0\n0.015, 0.011, 0.0048, 4e-3, 0, 1\n' \
+  > "$work/bed.csv"
+cat > "$work/listed.toml" <<TOML
+[run]
+model = "dem"
+end_time = 0.0005
+[domain]
+size = [0.03, 0.03, 0.0096]
+[particles]
+file = "$work/bed.csv"
+TOML
+"$freeboard" check "$work/listed.toml" > /dev/null || fail "a case with a good particle file does not validate"
+sed 's/4e-3, 0, 1/-4e-3, 0, 1/' "$work/bed.csv" > "$work/bad_bed.csv"
+sed "s|bed.csv|bad_bed.csv|" "$work/listed.toml" > "$work/bad_listed.toml"
+set +e
+"$freeboard" check "$work/bad_listed.toml" > /dev/null 2> "$work/stderr-bed.txt"
+code=$?
+set -e
+[ "$code" -eq 2 ] || fail "bad particle file: exit code $code, expected 2"
+grep -q "bad_bed.csv:3: diameter = -0.004" "$work/stderr-bed.txt" || fail "bad particle file: the message does not name line and value"
 [ ! -e "$work/out" ] || fail "output written for a bad case"
 
 set +e

@@ -91,11 +91,10 @@ Measurement measure(coupling::DragLaw law, double superficial_velocity, double s
   Measurement result;
   result.void_fraction = eps;
   result.measured_gradient = (p_lower - p_upper) / distance - rho * 9.81;
-  const double mean_diameter =
-      small_diameter > 0.0
-          ? (4.0 * std::pow(diameter, 3) + 3.0 * std::pow(small_diameter, 3)) /
-                (4.0 * diameter * diameter + 3.0 * small_diameter * small_diameter)
-          : diameter;
+  const double mean_diameter = small_diameter > 0.0
+                                   ? (4.0 * std::pow(diameter, 3) + 3.0 * std::pow(small_diameter, 3)) /
+                                         (4.0 * diameter * diameter + 3.0 * small_diameter * small_diameter)
+                                   : diameter;
   result.predicted_gradient =
       coupling::interphase_coefficient(law, eps, superficial_velocity / eps, mean_diameter, rho, gas.viscosity) *
       superficial_velocity / (eps * eps);

@@ -81,8 +81,8 @@ TEST_CASE("an empty case resolves to the default-constructed settings structs", 
 TEST_CASE("every key of a plain section is bound to a member", "[unit][casefile]") {
   for (const KeyDeclaration& key : case_keys()) {
     const bool is_repeated = key.section == "boundary" || key.section == "boundary.segment" ||
-                             key.section == "tracer" || key.section == "tracer.injection" ||
-                             key.section == "species" || key.section == "particle";
+                             key.section == "tracer" || key.section == "tracer.injection" || key.section == "species" ||
+                             key.section == "particle";
     INFO(key.section << "." << key.name);
     CHECK(static_cast<bool>(key.member.store) != is_repeated);
   }

@@ -90,8 +90,7 @@ TEST_CASE("[[particle]] entries fill the particle list and echo back", "[unit][c
   CHECK(echoed == config);
 }
 
-TEST_CASE("bad [[species]] and [[particle]] entries are refused, naming the entry, key and value",
-          "[unit][casefile]") {
+TEST_CASE("bad [[species]] and [[particle]] entries are refused, naming the entry, key and value", "[unit][casefile]") {
   // Mass fractions that do not sum to 1.
   std::string text = two_species;
   text.replace(text.find("mass_fraction = 0.3"), 19, "mass_fraction = 0.2");
@@ -108,8 +107,8 @@ TEST_CASE("bad [[species]] and [[particle]] entries are refused, naming the entr
   CHECK_THAT(case_error_message(text), Contains("[[species]] 2 fractions") && Contains("1 fractions for 2 diameters"));
   text = two_species;
   text.replace(text.find("diameters = [0.8e-3, 1.0e-3]"), 28, "diameters = [0.8e-3, -1.0e-3]");
-  CHECK_THAT(case_error_message(text), Contains("[[species]] 2 diameters = [8e-04, -0.001]") &&
-                                           Contains("element 2 = -0.001 is not"));
+  CHECK_THAT(case_error_message(text),
+             Contains("[[species]] 2 diameters = [8e-04, -0.001]") && Contains("element 2 = -0.001 is not"));
   // A key its distribution does not use.
   text = two_species;
   text.replace(text.find("fraction_basis = \"mass\""), 23, "standard_deviation = 1e-4");
@@ -121,16 +120,16 @@ TEST_CASE("bad [[species]] and [[particle]] entries are refused, naming the entr
   CHECK_THAT(case_error_message(text), Contains("[[particle]] 2 position = [0.1, 0.0475, 0.0095]") &&
                                            Contains("z = 0.0095 m is not in [0.001, 0.0086] m"));
   text = two_particles + "species = 3\n";
-  CHECK_THAT(case_error_message(text), Contains("[[particle]] 2 species = 3") &&
-                                           Contains("below the number of species, 1"));
+  CHECK_THAT(case_error_message(text),
+             Contains("[[particle]] 2 species = 3") && Contains("below the number of species, 1"));
   // A missing diameter, and entries together with a particle file.
   text = two_particles;
   text.replace(text.find("diameter = 2.0e-3"), 17, "");
   CHECK_THAT(case_error_message(text), Contains("[[particle]] 2 diameter") && Contains("missing required key"));
   text = two_particles;
   text.replace(text.find("[particles]\n"), 12, "[particles]\nfile = \"bed.csv\"\n");
-  CHECK_THAT(case_error_message(text), Contains("particles.file, [[particle]] entries") &&
-                                           Contains("give the initial bed one way"));
+  CHECK_THAT(case_error_message(text),
+             Contains("particles.file, [[particle]] entries") && Contains("give the initial bed one way"));
 }
 
 TEST_CASE("a fill of species is checked with its largest diameter and its total count", "[unit][casefile]") {

@@ -93,8 +93,7 @@ TEST_CASE("a normal and a log-normal size distribution have their mean and sprea
     // 0.1/sqrt(20000) = 7e-4 relative, of the spread 0.5 %: 3 standard errors each.
     CHECK(mean == approx(1.0e-3, 0.0, 0.0021));
     CHECK(spread == approx(0.1e-3, 0.0, 0.015));
-    CHECK(dem::mean_particle_mass(species) ==
-          approx(dem::sphere_mass(0.5e-3, 2600.0) * (1.0 + 3.0 * 0.01), 0.0, 0.01));
+    CHECK(dem::mean_particle_mass(species) == approx(dem::sphere_mass(0.5e-3, 2600.0) * (1.0 + 3.0 * 0.01), 0.0, 0.01));
   }
 }
 

@@ -69,12 +69,15 @@ TEST_CASE("a DEM checkpoint restores every particle array bit for bit, in slot o
   CHECK(checkpoint.contacts.empty());
 }
 
-TEST_CASE("a DEM checkpoint keeps the frozen flags, and writes none for a bed without frozen particles",
-          "[unit][io]") {
+TEST_CASE("a DEM checkpoint keeps the frozen flags, and writes none for a bed without frozen particles", "[unit][io]") {
   const TemporaryDirectory directory("checkpoint_frozen");
   dem::Particles particles = freeboard::testing::awkward_particles(7, true);
   io::write_dem_checkpoint_file(directory / "free.h5", particles, {}, awkward_loop_state(), test_provenance);
-  CHECK_FALSE(io::File::open_read_only(directory / "free.h5").root().open_group("checkpoint").open_group("particles").has("frozen"));
+  CHECK_FALSE(io::File::open_read_only(directory / "free.h5")
+                  .root()
+                  .open_group("checkpoint")
+                  .open_group("particles")
+                  .has("frozen"));
   particles.frozen.assign(7, 0);
   particles.frozen[2] = 1;
   io::write_dem_checkpoint_file(directory / "frozen.h5", particles, {}, awkward_loop_state(), test_provenance);
