@@ -128,13 +128,9 @@ void add_check_command(CLI::App& freeboard, CommandTable& commands, const Invoca
   command->add_option("CASE.toml", *case_file, "the case file")->required()->type_name("")->check(existing_file());
   commands.push_back({command, [case_file] {
                         const casefile::CaseConfig config = casefile::read_case_file(*case_file);
-                        // The initial bed as the run makes it: a particle file's rows are checked here, and
-                        // a saved bed that cannot be read is bad input of the case like any other.
-                        try {
-                          run::initial_particles(config);
-                        } catch (const IoError& error) {
-                          throw CaseError(*case_file + ": the initial bed: " + error.what());
-                        }
+                        // The initial bed as the run makes it, so that a particle file's rows are checked;
+                        // not a saved bed, which an earlier run of a chain of cases may not have written yet.
+                        if (config.particles.initial_bed.empty()) run::initial_particles(config);
                         std::printf("%s: ok\n", case_file->c_str());
                         return 0;
                       }});
