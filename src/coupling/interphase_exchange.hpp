@@ -8,7 +8,8 @@
 // momentum control volume eps_f = 1 - sum_i w_i V_p,i / V_f, which the gas's pressure gradient acts on.
 // Gas to particles (eq. 1): eps, rho, u and grad p interpolated from their own locations with the same
 // weights, K_i = V_p beta / (1 - eps) from the drag law (eps clipped to >= 0.1 for the law only,
-// docs/model.md §16), and the particle forcing F_i = K_i (u_i - v_i) - V_p grad p held during the DEM
+// docs/model.md §16; in a mixture with the local Sauter mean diameter, interpolated as the ratio of
+// the deposited sum V_p and sum V_p / d), and the particle forcing F_i = K_i (u_i - v_i) - V_p grad p held during the DEM
 // sub-steps. Because the weights are the same, the momentum the gas receives, sum_f V (S_f - beta_f u_f),
 // is exactly minus sum_i K_i (u_i - v_i) the particles receive along every axis that has gas unknowns,
 // and the pressure force the particles receive, -sum_f (1 - eps_f) V_f grad p_f, is exactly what the
@@ -68,11 +69,14 @@ class InterphaseExchange {
   void add_inflow_pressure_force(const flow::FlowState& gas, dem::Particles& particles) const;
   // Whether face `coordinate` along `axis` lies on an inflow side.
   bool is_inflow_face(Axis axis, int coordinate) const;
+  // Per cell, interleaved: sum_i w_i V_p,i and sum_i w_i V_p,i / d_i [m^3, m^2].
+  std::vector<double> deposit_sauter_sums(const dem::Particles& particles) const;
 
   StaggeredGrid m_grid;
   CouplingSettings m_settings;
   Vec3 m_gravity;  // [m/s^2]
   KernelWeights m_cells;
+  std::size_t m_cells_size;  // values of a CellField, the index range of the cell weights' offsets
   std::array<KernelWeights, 3> m_faces;
   std::array<std::array<bool, 2>, 3> m_inflow_sides{};  // [axis][low, high]: an inflow side
 };
