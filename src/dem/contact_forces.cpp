@@ -1,4 +1,5 @@
-// Contact forces: the coloured block loop and the per-row kernel shared by particles and walls.
+// Contact forces: the coloured block loop and the per-row kernel shared by particles and walls, written
+// once for both contact laws (a template on the law's evaluator).
 #include "dem/contact_forces.hpp"
 
 #include <algorithm>
@@ -19,9 +20,10 @@ double event_step_fraction(double overlap, double normal_speed, double time_step
 // The contacts of one row i: its particle's state and law constants loaded once, the row's force and
 // torque and its tallies accumulated locally. Partner forces are written directly (the colouring makes
 // that safe).
+template <typename Law>
 class RowForces {
  public:
-  RowForces(std::uint32_t i, Particles& particles, std::span<const Wall> walls, const ContactLaws& laws,
+  RowForces(std::uint32_t i, Particles& particles, std::span<const Wall> walls, const ContactLawPair<Law>& laws,
             double time_step, double largest_overlap)
       : m_position(particles.position.data()),
         m_velocity(particles.velocity.data()),
@@ -38,10 +40,10 @@ class RowForces {
         m_wi(m_angular_velocity[i]),
         m_ri(m_radius[i]),
         m_mi(m_mass[i]),
-        // Damping of a pair of equal masses and of the walls, computed once per row: in a monodisperse
-        // bed this saves a division and a square root per contact.
-        m_equal_mass_damping(laws.particle_particle.normal_damping(0.5 * m_mi)),
-        m_wall_damping(laws.particle_wall.normal_damping(m_mi)),
+        // The constants of a pair of equal partners and of the walls, computed once per row: in a
+        // monodisperse bed this saves a division and a square root per contact.
+        m_equal_pair(laws.particle_particle.pair(0.5 * m_mi, 0.5 * m_ri)),
+        m_wall_pair(laws.particle_wall.pair(m_mi, m_ri)),
         m_largest_overlap(largest_overlap) {}
 
   // Adds the force of one entry whose flag is `was_in_contact` (known per part of the row, so the
@@ -50,16 +52,17 @@ class RowForces {
   bool add(NeighbourList& list, std::uint32_t entry) {
     const std::uint32_t j = list.partner(entry);
     const bool is_wall = is_wall_partner(j);
-    Vec3 normal, relative_velocity;
-    double overlap, normal_damping, partner_radius = 0.0;
-    const LinearSpringDashpot* law;
+    Vec3 normal, relative_velocity, relative_spin = m_wi;
+    double overlap, partner_radius = 0.0;
+    PairConstants pair;
+    const Law* law;
     if (is_wall) {
       const Wall& wall = m_walls[j - wall_partner(0)];
       overlap = m_ri - dot(m_xi - wall.point, wall.normal);
       if (!was_in_contact && overlap <= 0.0) return false;
       normal = -wall.normal;
       relative_velocity = m_vi + cross(m_ri * m_wi, normal);
-      normal_damping = m_wall_damping;
+      pair = m_wall_pair;
       law = &m_laws.particle_wall;
     } else {
       const Vec3 d = m_position[j] - m_xi;
@@ -73,9 +76,10 @@ class RowForces {
       partner_radius = rj;
       relative_velocity = m_vi - m_velocity[j] + cross(m_ri * m_wi + rj * m_angular_velocity[j], normal);
       const double mj = m_mass[j];
-      normal_damping =
-          mj == m_mi ? m_equal_mass_damping : m_laws.particle_particle.normal_damping(m_mi * mj / (m_mi + mj));
+      pair = mj == m_mi && rj == m_ri ? m_equal_pair
+                                      : m_laws.particle_particle.pair(m_mi * mj / (m_mi + mj), m_ri * rj / (m_ri + rj));
       law = &m_laws.particle_particle;
+      if (law->rolling_friction > 0.0) relative_spin -= m_angular_velocity[j];
     }
 
     Vec3 force, tangential_force;
@@ -86,8 +90,8 @@ class RowForces {
       else ++m_n_contacts;
       m_largest_overlap = std::max(m_largest_overlap, overlap);
       Vec3 spring = list.displacement(entry);
-      force = law->force(overlap, normal, relative_velocity, normal_damping, m_time_step, !was_in_contact, spring,
-                         tangential_force);
+      force =
+          law->force(overlap, normal, relative_velocity, pair, m_time_step, !was_in_contact, spring, tangential_force);
       list.set_displacement(entry, spring);
     } else {
       list.set_displacement(entry, Vec3{});
@@ -95,11 +99,18 @@ class RowForces {
     if (touches != was_in_contact) {
       const double step_fraction = event_step_fraction(overlap, normal_speed, m_time_step);
       Vec3 tangential_jump;
-      const Vec3 jump = law->event_jump(normal, relative_velocity, normal_damping, tangential_jump);
+      const Vec3 jump = law->event_jump(normal, relative_velocity, pair, tangential_jump);
       force += (step_fraction - 0.5) * jump;
       tangential_force += (step_fraction - 0.5) * tangential_jump;
+      if (law->corrects_event_ramp()) {
+        // The ramp term ± (h/2) B2(θ) s of contact_law.hpp, along -n (repulsive).
+        const double b2 = step_fraction * step_fraction - step_fraction + 1.0 / 6.0;
+        const double rate = law->event_force_rate(normal, relative_velocity, pair);
+        force -= ((touches ? 0.5 : -0.5) * m_time_step * b2 * rate) * normal;
+      }
       list.set_in_contact(entry, touches);
     }
+    if (touches && law->rolling_friction > 0.0) add_rolling_resistance(*law, j, is_wall, force, normal, relative_spin);
 
     const Vec3 normal_cross_tangential = cross(normal, tangential_force);
     m_force_i += force;
@@ -110,6 +121,22 @@ class RowForces {
       m_torque[j] += partner_radius * normal_cross_tangential;
     }
     return touches != was_in_contact;
+  }
+
+  // Adds the rolling-resistance torque of a contact with total force `force` on i (contact_law.hpp).
+  void add_rolling_resistance(const Law& law, std::uint32_t j, bool is_wall, const Vec3& force, const Vec3& normal,
+                              const Vec3& relative_spin) {
+    const double inertia_i = 0.4 * m_mi * m_ri * m_ri;
+    double effective_inertia = inertia_i, effective_radius = m_ri;
+    if (!is_wall) {
+      const double rj = m_radius[j], inertia_j = 0.4 * m_mass[j] * rj * rj;
+      effective_inertia = inertia_i * inertia_j / (inertia_i + inertia_j);
+      effective_radius = m_ri * rj / (m_ri + rj);
+    }
+    const Vec3 torque = rolling_resistance_torque(law.rolling_friction, effective_radius, std::fabs(dot(force, normal)),
+                                                  relative_spin, effective_inertia, m_time_step);
+    m_torque_i += torque;
+    if (!is_wall) m_torque[j] -= torque;
   }
 
   // Adds the row's own force and torque and its tallies.
@@ -132,11 +159,11 @@ class RowForces {
   Vec3* __restrict m_force;
   Vec3* __restrict m_torque;
   std::span<const Wall> m_walls;
-  const ContactLaws& m_laws;
+  const ContactLawPair<Law>& m_laws;
   double m_time_step;
   Vec3 m_xi, m_vi, m_wi;
   double m_ri, m_mi;
-  double m_equal_mass_damping, m_wall_damping;
+  PairConstants m_equal_pair, m_wall_pair;
   Vec3 m_force_i, m_torque_i;
   // Row-local tallies: updating `statistics` through a reference would force a store and reload per
   // contact, since the compiler cannot rule out that it aliases the force arrays.
@@ -146,15 +173,16 @@ class RowForces {
 
 // Forces of the contacts in row i: the entries in contact at the last evaluation, then the near
 // misses (see NeighbourList), after which the row is reordered if a contact began or ended.
+template <typename Law>
 void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, std::span<const Wall> walls,
-                    const ContactLaws& laws, double time_step, ContactStatistics& statistics) {
-  RowForces row(i, particles, walls, laws, time_step, statistics.largest_overlap);
+                    const ContactLawPair<Law>& laws, double time_step, ContactStatistics& statistics) {
+  RowForces<Law> row(i, particles, walls, laws, time_step, statistics.largest_overlap);
   bool order_changed = false;
   const std::uint32_t contacts_end = list.contacts_end(i);
   for (std::uint32_t entry = list.row_begin(i); entry < contacts_end; ++entry)
-    order_changed |= row.add<true>(list, entry);
+    order_changed |= row.template add<true>(list, entry);
   for (std::uint32_t entry = contacts_end; entry < list.row_end(i); ++entry)
-    order_changed |= row.add<false>(list, entry);
+    order_changed |= row.template add<false>(list, entry);
   if (order_changed) list.order_row(i);
   row.finish(i, statistics);
 }
@@ -165,10 +193,9 @@ void merge(ContactStatistics& into, const ContactStatistics& part) {
   into.largest_overlap = std::max(into.largest_overlap, part.largest_overlap);
 }
 
-}  // namespace
-
-ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
-                                     const ContactLaws& laws, double time_step) {
+template <typename Law>
+ContactStatistics add_forces_of_law(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
+                                    const ContactLawPair<Law>& laws, double time_step) {
   ContactStatistics total;
   const bool concurrent = list.blocks_are_independent();
   for (int colour = 0; colour < 2; ++colour) {
@@ -184,6 +211,18 @@ ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, 
     }
   }
   return total;
+}
+
+}  // namespace
+
+ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
+                                     const ContactLaws& laws, double time_step) {
+  return add_forces_of_law(particles, list, walls, laws, time_step);
+}
+
+ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
+                                     const HertzContactLaws& laws, double time_step) {
+  return add_forces_of_law(particles, list, walls, laws, time_step);
 }
 
 }  // namespace freeboard::dem

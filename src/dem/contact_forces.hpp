@@ -1,9 +1,10 @@
 // Contact forces: the one pair loop over the neighbour list, for particle-particle and particle-wall.
 //
 // Adds to Particles::force and ::torque (callers zero them first, so that other forces such as gas
-// drag can be accumulated in the same arrays) the linear spring-dashpot forces of contact_law.hpp,
-// updating each pair's tangential spring in the neighbour list, and the one-off impulse correction of
-// a contact that began or ended within the step (contact_law.hpp). A pair of particles is visited once
+// drag can be accumulated in the same arrays) the forces of a contact law (the linear spring-dashpot
+// of contact_law.hpp or the Hertz-Mindlin law of hertz_mindlin.hpp), updating each pair's tangential
+// spring in the neighbour list, the one-off impulse correction of a contact that began or ended
+// within the step (contact_law.hpp) and, with μ_r > 0, the rolling-resistance torque. A pair of particles is visited once
 // (half list); the force on j is minus the force on i, so linear momentum is conserved to round-off.
 // Each row is walked in its two parts (NeighbourList): the contacts of the last evaluation, which are
 // evaluated without a test, then the near misses, which are skipped unless they now touch. Mixing the
@@ -17,18 +18,25 @@
 #pragma once
 
 #include <span>
+#include <variant>
 
 #include "dem/contact_law.hpp"
+#include "dem/hertz_mindlin.hpp"
 #include "dem/neighbour_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/walls.hpp"
 
 namespace freeboard::dem {
 
-struct ContactLaws {
-  LinearSpringDashpot particle_particle;
-  LinearSpringDashpot particle_wall;
+// The evaluators of one law for particle-particle and particle-wall contacts.
+template <typename Law>
+struct ContactLawPair {
+  Law particle_particle;
+  Law particle_wall;
 };
+using ContactLaws = ContactLawPair<LinearSpringDashpot>;
+using HertzContactLaws = ContactLawPair<HertzMindlin>;
+using AnyContactLaws = std::variant<ContactLaws, HertzContactLaws>;
 
 struct ContactStatistics {
   std::int64_t n_contacts = 0;  // particle-particle pairs in contact
@@ -39,5 +47,7 @@ struct ContactStatistics {
 // Adds contact forces [N] and torques [N m] for the step of length time_step [s] (for the springs).
 ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
                                      const ContactLaws& laws, double time_step);
+ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
+                                     const HertzContactLaws& laws, double time_step);
 
 }  // namespace freeboard::dem

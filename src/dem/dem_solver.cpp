@@ -9,12 +9,30 @@
 
 namespace freeboard::dem {
 
+namespace {
+
+// The evaluators of the settings' law; the linear law calibrated to the step and to the smallest
+// effective mass of the particles (half the smallest mass, or the smallest mass on a wall).
+AnyContactLaws make_laws(const DemSettings& settings, const Particles& particles) {
+  if (settings.particle_contact.law == ContactLawKind::hertz_mindlin)
+    return HertzContactLaws{HertzMindlin(settings.particle_contact), HertzMindlin(settings.wall_contact)};
+  if (particles.size() == 0)
+    return ContactLaws{LinearSpringDashpot(settings.particle_contact), LinearSpringDashpot(settings.wall_contact)};
+  const double smallest_mass = *std::min_element(particles.mass.begin(), particles.mass.end());
+  const StepScheme pair_scheme{settings.integrator, settings.time_step, 0.5 * smallest_mass};
+  const StepScheme wall_scheme{settings.integrator, settings.time_step, smallest_mass};
+  return ContactLaws{LinearSpringDashpot(settings.particle_contact, pair_scheme),
+                     LinearSpringDashpot(settings.wall_contact, wall_scheme)};
+}
+
+}  // namespace
+
 DemSolver::DemSolver(const DemSettings& settings, Particles particles)
     : m_settings(settings),
       m_particles(std::move(particles)),
       m_walls(slab_walls(settings.domain_size, settings.lid)),
       m_list(settings.neighbour.skin),
-      m_laws{LinearSpringDashpot(settings.particle_contact), LinearSpringDashpot(settings.wall_contact)} {
+      m_laws(make_laws(settings, m_particles)) {
   FREEBOARD_CHECK(m_particles.size() > 0, SolverError, "DEM: no particles");
   double largest_radius = 0.0, smallest_radius = INFINITY;
   for (double radius : m_particles.radius) {
@@ -25,8 +43,12 @@ DemSolver::DemSolver(const DemSettings& settings, Particles particles)
   m_grid = CellGrid(settings.domain_size, 2.0 * largest_radius + settings.neighbour.skin);
   // Adams-Bashforth evaluates forces at the start of the step, so springs are read half an increment back.
   const double spring_lag = settings.integrator == IntegratorKind::adams_bashforth_3 ? 0.5 : 0.0;
-  m_laws.particle_particle.spring_lag = spring_lag;
-  m_laws.particle_wall.spring_lag = spring_lag;
+  std::visit(
+      [&](auto& laws) {
+        laws.particle_particle.stepping.spring_lag = spring_lag;
+        laws.particle_wall.stepping.spring_lag = spring_lag;
+      },
+      m_laws);
   if (m_particles.history.velocity[0].size() != m_particles.size()) m_particles.allocate_history();
 }
 
@@ -81,7 +103,7 @@ void DemSolver::maintain_neighbour_list() {
   }
 }
 
-void DemSolver::evaluate_forces(const ContactLaws& laws) {
+void DemSolver::evaluate_forces(const AnyContactLaws& laws) {
   const std::size_t n = m_particles.size();
   const LinearForcing& forcing = m_particles.forcing;
   const bool is_forced = !forcing.coefficient.empty();
@@ -93,11 +115,35 @@ void DemSolver::evaluate_forces(const ContactLaws& laws) {
     m_particles.torque[i] = Vec3{};
   }
   if (m_external_forces) m_external_forces(m_particles);
-  m_statistics = add_contact_forces(m_particles, m_list, m_walls, laws, m_settings.time_step);
-  FREEBOARD_CHECK(m_statistics.largest_overlap < 0.25 * m_smallest_diameter, SolverError,
+  m_statistics = std::
+      visit([&](const auto&
+                    of_law) { return add_contact_forces(m_particles, m_list, m_walls, of_law, m_settings.time_step); },
+            laws);
+  FREEBOARD_CHECK(m_statistics.largest_overlap < m_settings.overlap_limit * m_smallest_diameter, SolverError,
                   "DEM step " << m_step << " (t = " << m_time << " s): overlap " << m_statistics.largest_overlap
-                              << " m exceeds a quarter of the diameter " << m_smallest_diameter
+                              << " m exceeds contact.overlap_limit = " << m_settings.overlap_limit
+                              << " of the diameter " << m_smallest_diameter
                               << " m; the time step is too large or the stiffness too low");
+}
+
+void DemSolver::take_heun_step() {
+  // The springs are part of the state: each of the two evaluations advances them by h/2 at its own
+  // velocities, which is Heun's trapezoid for ξ; the first reads ξ^n (lag 1), the second the
+  // predicted spring (lag 0).
+  AnyContactLaws first = m_laws, second = m_laws;
+  const auto set_stepping = [](AnyContactLaws& laws, double lag) {
+    std::visit(
+        [lag](auto& of_law) {
+          of_law.particle_particle.stepping = of_law.particle_wall.stepping = SpringStepping{lag, 0.5};
+        },
+        laws);
+  };
+  set_stepping(first, 1.0);
+  set_stepping(second, 0.0);
+  evaluate_forces(first);
+  heun_predict(m_particles, m_settings.gravity, m_settings.time_step);
+  evaluate_forces(second);
+  heun_correct(m_particles, m_settings.gravity, m_settings.time_step);
 }
 
 void DemSolver::step() {
@@ -106,19 +152,7 @@ void DemSolver::step() {
   if (m_settings.integrator == IntegratorKind::adams_bashforth_3) {
     maintain_neighbour_list();
     if (m_particles.n_history_levels < 2) {
-      // Heun starter. The springs are part of the state: each of the two evaluations advances them by
-      // h/2 at its own velocities, which is Heun's trapezoid for ξ; the first reads ξ^n (lag 1), the
-      // second the predicted spring (lag 0).
-      ContactLaws first = m_laws, second = m_laws;
-      for (LinearSpringDashpot* law :
-           {&first.particle_particle, &first.particle_wall, &second.particle_particle, &second.particle_wall})
-        law->spring_step_fraction = 0.5;
-      first.particle_particle.spring_lag = first.particle_wall.spring_lag = 1.0;
-      second.particle_particle.spring_lag = second.particle_wall.spring_lag = 0.0;
-      evaluate_forces(first);
-      heun_predict(m_particles, g, h);
-      evaluate_forces(second);
-      heun_correct(m_particles, g, h);
+      take_heun_step();
     } else {
       evaluate_forces(m_laws);
       advance_adams_bashforth(m_particles, g, h);

@@ -8,9 +8,12 @@
 //      external forces, add contact forces;
 //   3. advance x, v, ω (Heun for the first two steps, then AB3).
 // Velocity Verlet instead kicks and drifts, rebuilds, evaluates forces at the new positions and kicks.
+// The contact law is the linear spring-dashpot, its damping calibrated to the integrator at this step
+// unless the continuous damping is asked for, or Hertz-Mindlin (ContactParameters::law, the particle
+// contact's choice applying to the walls too).
 // The solver checks numerical health at every rebuild and step: non-finite positions, particles far
-// outside the domain and overlaps above a quarter of the smaller diameter end the run with a
-// SolverError naming the particle.
+// outside the domain and overlaps above `overlap_limit` times the smallest diameter (a quarter by
+// default) end the run with a SolverError naming the particle.
 #pragma once
 
 #include <functional>
@@ -44,6 +47,7 @@ struct DemSettings {
   double time_step = 2.5e-6;  // [s]
   IntegratorKind integrator = IntegratorKind::adams_bashforth_3;
   NeighbourSettings neighbour;
+  double overlap_limit = 0.25;  // largest overlap allowed, as a fraction of the smallest diameter [-]
   friend bool operator==(const DemSettings&, const DemSettings&) = default;
 };
 
@@ -80,7 +84,8 @@ class DemSolver {
 
  private:
   void maintain_neighbour_list();
-  void evaluate_forces(const ContactLaws& laws);
+  void evaluate_forces(const AnyContactLaws& laws);
+  void take_heun_step();
   void sort_by_cell();
   void check_health() const;
 
@@ -89,7 +94,7 @@ class DemSolver {
   std::vector<Wall> m_walls;
   CellGrid m_grid;
   NeighbourList m_list;
-  ContactLaws m_laws;
+  AnyContactLaws m_laws;
   ContactStatistics m_statistics;
   std::function<void(Particles&)> m_external_forces;
   double m_time = 0.0;

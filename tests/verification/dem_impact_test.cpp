@@ -2,9 +2,9 @@
 //
 // Normal: restitution e = exp(-ζπ/sqrt(1-ζ²)) and duration t_c = π/(ω_0 sqrt(1-ζ²)) exactly for the
 // linear model, so the measured values may deviate only by the integrator's error at the default
-// time step (2.5e-6 s, about t_c/43). The contact start and end are located between steps by linear
-// interpolation of the gap, which is accurate to O(h²) because the gap is smooth there. Each impact is
-// repeated from several start gaps, so that contacts begin at different points within a step.
+// time step (2.5e-6 s, about t_c/43; tests/verification/dem_restitution_step_test.cpp holds the step
+// of the jet runs, 5e-6 s, to a tighter bound). Each impact is repeated from several start gaps, so
+// that contacts begin at different points within a step.
 // Oblique: in gross sliding the tangential impulse is μ times the normal impulse, J_n = m v_n (1 + e);
 // in the sticking limit (μ large, k_t = (2/7) k_n so that the tangential and normal oscillations have
 // the same period, e = 1, no tangential damping) the contact point's tangential velocity reverses,
@@ -17,56 +17,17 @@
 #include "dem/dem_solver.hpp"
 #include "support/approx.hpp"
 #include "support/dem_builders.hpp"
+#include "support/dem_impacts.hpp"
 
 using namespace freeboard;
 using freeboard::testing::approx;
+using freeboard::testing::ImpactResult;
+using freeboard::testing::run_impact;
 
 namespace {
 
 constexpr double radius = 0.5 * testing::paper_diameter;
 const Vec3 box{{0.02, 0.02, 0.02}};
-
-struct ImpactResult {
-  double restitution;
-  double duration;
-  Vec3 velocity_after;
-  Vec3 angular_velocity_after;
-};
-
-// Gap between the particle surfaces (pair) or particle and bottom wall (single particle).
-double gap(const dem::Particles& p) {
-  if (p.size() == 2) return norm(p.position[1] - p.position[0]) - p.radius[0] - p.radius[1];
-  return p.position[0][1] - p.radius[0];
-}
-
-double approach_speed(const dem::Particles& p) {
-  if (p.size() == 2) {
-    const Vec3 n = (1.0 / norm(p.position[1] - p.position[0])) * (p.position[1] - p.position[0]);
-    return dot(p.velocity[0] - p.velocity[1], n);
-  }
-  return -p.velocity[0][1];
-}
-
-ImpactResult run_impact(dem::DemSolver& solver) {
-  const double speed_before = approach_speed(solver.particles());
-  const double h = solver.settings().time_step;
-  double start = -1.0, end = -1.0;
-  double previous_gap = gap(solver.particles());
-  for (int step = 0; step < 200000 && end < 0.0; ++step) {
-    const double t = solver.time();
-    solver.step();
-    const double current_gap = gap(solver.particles());
-    if (start < 0.0 && previous_gap > 0.0 && current_gap <= 0.0)
-      start = t + h * previous_gap / (previous_gap - current_gap);
-    if (start >= 0.0 && previous_gap <= 0.0 && current_gap > 0.0)
-      end = t + h * previous_gap / (previous_gap - current_gap);
-    previous_gap = current_gap;
-  }
-  REQUIRE(end > 0.0);
-  for (int step = 0; step < 20; ++step) solver.step();  // leave the contact well behind
-  const dem::Particles& p = solver.particles();
-  return {-approach_speed(p) / speed_before, end - start, p.velocity[0], p.angular_velocity[0]};
-}
 
 double mass() { return dem::sphere_mass(radius, testing::paper_density); }
 

@@ -58,7 +58,7 @@ TEST_CASE("tangential force never exceeds the Coulomb limit", "[unit][dem][conta
     const double overlap = 1e-5;
     Vec3 tangential;
     const Vec3 force =
-        law.force(overlap, normal, {{2.0, 0.0, 0.5}}, law.normal_damping(1e-6), 2.5e-6, step == 0, spring, tangential);
+        law.force(overlap, normal, {{2.0, 0.0, 0.5}}, law.pair(1e-6, 6e-4), 2.5e-6, step == 0, spring, tangential);
     const double normal_part = std::fabs(dot(force, normal));
     largest_ratio = std::max(largest_ratio, norm(tangential) / normal_part);
   }
