@@ -56,6 +56,11 @@ inline constexpr std::array<std::string_view, 2> spellings<dem::IntegratorKind> 
 template <>
 inline constexpr std::array<std::string_view, 2> spellings<dem::FillPattern> = {"lattice", "random"};
 template <>
+inline constexpr std::array<std::string_view, 2> spellings<dem::ContactLawKind> = {"linear-spring-dashpot",
+                                                                                   "hertz-mindlin"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<dem::NormalDamping> = {"calibrated", "continuous"};
+template <>
 inline constexpr std::array<std::string_view, 2> spellings<flow::EquationOfState> = {"ideal-gas", "incompressible"};
 template <>
 inline constexpr std::array<std::string_view, 2> spellings<flow::TimeScheme> = {"backward-euler", "bdf2"};
@@ -190,10 +195,12 @@ struct CaseConfig {
   scalar::TracerSettings tracer_settings;  // [tracers]
   std::vector<TracerConfig> tracers;       // [[tracer]] entries, in file order
   ParticlesConfig particles;
-  // [contact]: the stiffnesses, tangential damping and limit_force are shared; restitution and
-  // friction are particle_contact's, wall_restitution and wall_friction wall_contact's.
+  // [contact]: the stiffnesses, tangential damping, limit_force, law, damping, moduli, impact speed
+  // and rolling friction are shared; restitution and friction are particle_contact's,
+  // wall_restitution and wall_friction wall_contact's.
   dem::ContactParameters particle_contact;
   dem::ContactParameters wall_contact;
+  double overlap_limit = dem::DemSettings{}.overlap_limit;  // [contact] overlap_limit [-]
   dem::NeighbourSettings neighbour;
   OutputConfig output;
   AveragesConfig averages;

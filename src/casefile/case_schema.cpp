@@ -76,14 +76,22 @@ MemberBinding eruption_setting(Member EruptionSettings::*field) {
   return bind_to(&CaseConfig::eruptions, &EruptionsConfig::settings, field);
 }
 
-// A [contact] key that particle-particle and particle-wall contacts share.
+// A [contact] key that particle-particle and particle-wall contacts share (an enum as its case-file name).
 template <typename Member>
 MemberBinding both_contacts(Member dem::ContactParameters::*field) {
   return {[=](CaseConfig& config, const Value& value) {
-            config.particle_contact.*field = std::get<Member>(value);
-            config.wall_contact.*field = std::get<Member>(value);
+            if constexpr (std::is_enum_v<Member>) {
+              config.particle_contact.*field = config.wall_contact.*field =
+                  enum_from_name<Member>(std::get<std::string>(value));
+            } else {
+              config.particle_contact.*field = std::get<Member>(value);
+              config.wall_contact.*field = std::get<Member>(value);
+            }
           },
-          [=](const CaseConfig& config) -> Value { return config.particle_contact.*field; }};
+          [=](const CaseConfig& config) -> Value {
+            if constexpr (std::is_enum_v<Member>) return std::string(name(config.particle_contact.*field));
+            else return config.particle_contact.*field;
+          }};
 }
 
 std::vector<KeyDeclaration> declare_keys() {
@@ -184,6 +192,13 @@ std::vector<KeyDeclaration> declare_keys() {
       {.section = "contact", .name = "wall_restitution", .type = ValueType::real, .range = open_closed(0, 1), .unit = "-", .member = bind_to(&CaseConfig::wall_contact, &dem::ContactParameters::restitution), .help = "Particle-wall coefficient of restitution."},
       {.section = "contact", .name = "wall_friction", .type = ValueType::real, .range = closed(0, 10), .unit = "-", .member = bind_to(&CaseConfig::wall_contact, &dem::ContactParameters::friction), .help = "Particle-wall Coulomb friction coefficient."},
       {.section = "contact", .name = "limit_force", .type = ValueType::boolean, .member = both_contacts(&dem::ContactParameters::limit_force), .help = "Clip the attractive normal force at the end of a contact (LIGGGHTS limitForce)."},
+      {.section = "contact", .name = "law", .type = ValueType::choice, .choices = choice_list<dem::ContactLawKind>(), .member = both_contacts(&dem::ContactParameters::law), .help = "Normal and tangential force law: the linear spring-dashpot (normal_stiffness, tangential_stiffness) or Hertz-Mindlin (young_modulus, poisson_ratio); docs/model.md §3."},
+      {.section = "contact", .name = "damping", .type = ValueType::choice, .choices = choice_list<dem::NormalDamping>(), .member = both_contacts(&dem::ContactParameters::damping), .help = "Linear law: calibrated chooses the dashpot so that the integrator at run.time_step rebounds with the set restitution (docs/model.md §3a); continuous is exact only as the step goes to zero (the reference paper's plain scheme)."},
+      {.section = "contact", .name = "young_modulus", .type = ValueType::real, .range = open_closed(0, 1e13), .unit = "Pa", .member = both_contacts(&dem::ContactParameters::young_modulus), .help = "Hertz-Mindlin: Young's modulus E of particles and walls (a softened DEM value; glass is 6.3e10)."},
+      {.section = "contact", .name = "poisson_ratio", .type = ValueType::real, .range = closed_open(0, 0.5), .unit = "-", .member = both_contacts(&dem::ContactParameters::poisson_ratio), .help = "Hertz-Mindlin: Poisson ratio of particles and walls."},
+      {.section = "contact", .name = "impact_speed", .type = ValueType::real, .range = open_closed(0, 1e3), .unit = "m/s", .member = both_contacts(&dem::ContactParameters::impact_speed), .help = "Normal impact speed at which the time-step rule takes the Hertz contact time and overlap_limit is compared with the largest overlap."},
+      {.section = "contact", .name = "rolling_friction", .type = ValueType::real, .range = closed(0, 1), .unit = "-", .member = both_contacts(&dem::ContactParameters::rolling_friction), .help = "Rolling resistance mu_r of the constant directional torque model, particles and walls; 0 = none."},
+      {.section = "contact", .name = "overlap_limit", .type = ValueType::real, .range = open_closed(0, 0.5), .unit = "-", .member = bind_to(&CaseConfig::overlap_limit), .help = "Largest overlap, as a fraction of the smallest particle diameter, before the run ends with an error."},
 
       // [neighbour]
       {.section = "neighbour", .name = "skin", .type = ValueType::real, .range = open_closed(0, 1), .unit = "m", .member = bind_to(&CaseConfig::neighbour, &dem::NeighbourSettings::skin), .help = "Verlet list skin distance; must be smaller than the particle diameter."},
@@ -282,7 +297,7 @@ const std::vector<SectionDeclaration>& case_sections() {
       {"flow", "The gas grid, time step and solver numerics."},
       {"coupling", "Gas-particle coupling: drag law and void-fraction bounds."},
       {"particles", "Particle properties and the initial bed."},
-      {"contact", "Linear spring-dashpot contact with Coulomb friction, particle-particle and particle-wall."},
+      {"contact", "Linear spring-dashpot or Hertz-Mindlin contact with Coulomb friction and rolling resistance, particle-particle and particle-wall."},
       {"neighbour", "Verlet neighbour list and cell sorting."},
       {"output", "Snapshots, checkpoints and where they go."},
       {"averages", "Time averages of the gas and particle fields (the reference paper's Fig. 5)."},

@@ -7,7 +7,13 @@
 // Tangential period of the spring k_t [N/m] between rolling solid spheres, whose tangential inertia is
 // (2/7) m_eff:
 //     t_t = pi sqrt((2/7) m_eff / k_t)   [s]   (infinite for k_t = 0)
-// The rule uses the smaller of the two; both come from the DEM contact law (src/dem/contact_law.hpp).
+// With the Hertz-Mindlin law (src/dem/hertz_mindlin.hpp) the contact time depends on the impact speed
+// v = contact.impact_speed: the elastic duration t_n = 2.868 (m_eff² / (R_eff E_eff² v))^(1/5) with
+// R_eff = d/4, and t_t = pi sqrt((2/7) m_eff / k_t) with Mindlin's k_t = 8 G_eff sqrt(R_eff δ_max) at the
+// largest overlap δ_max of that impact.
+// The rule uses the smaller of the two; both come from the DEM contact laws, so that the rule and the
+// forces cannot disagree. The largest overlap of the impact (v sqrt(m_eff/k_n) for the linear law)
+// is the one overlap_limit is compared with.
 #pragma once
 
 #include "dem/contact_law.hpp"
@@ -18,6 +24,7 @@ struct ContactTimes {
   double normal_duration;    // t_n [s]
   double tangential_period;  // t_t [s]
   double limiting;           // min(t_n, t_t) [s], the t_c of the time-step rule
+  double largest_overlap;    // of a head-on impact at contact.impact_speed [m]
 };
 
 // Contact times of two equal spheres under the particle-particle contact law; diameter and density SI

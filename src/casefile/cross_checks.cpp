@@ -38,6 +38,18 @@ std::string whole_number(double value) {
   return buffer;
 }
 
+// The normal contact time of the time-step rule and the keys behind it.
+std::string normal_time_sources(const dem::ContactParameters& contact, double duration) {
+  if (contact.law == dem::ContactLawKind::hertz_mindlin)
+    return "the elastic Hertz contact duration " + significant(duration) +
+           " s at contact.impact_speed = " + format_shortest(contact.impact_speed) +
+           " m/s from contact.young_modulus = " + format_shortest(contact.young_modulus) +
+           " Pa, contact.poisson_ratio = " + format_shortest(contact.poisson_ratio);
+  return "the normal contact duration " + significant(duration) +
+         " s from contact.normal_stiffness = " + format_shortest(contact.normal_stiffness) +
+         " N/m, contact.restitution = " + format_shortest(contact.restitution);
+}
+
 void check_time_step(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   const dem::ContactParameters& contact = config.particle_contact;
   const ParticlesConfig& particles = config.particles;
@@ -45,22 +57,41 @@ void check_time_step(const CaseConfig& config, const ResolvedValues& values, Pro
   const double limit = times.limiting / 10.0;
   if (config.run.time_step <= limit || config.run.force_time_step) return;
 
+  const bool is_hertz = contact.law == dem::ContactLawKind::hertz_mindlin;
   std::string rule = "above t_c/10 = " + significant(limit) + " s (t_c = " + significant(times.limiting) +
-                     " s, the smaller of the normal contact duration " + significant(times.normal_duration) +
-                     " s from contact.normal_stiffness = " + format_shortest(contact.normal_stiffness) +
-                     " N/m, contact.restitution = " + format_shortest(contact.restitution) +
+                     " s, the smaller of " + normal_time_sources(contact, times.normal_duration) +
                      ", particles.diameter = " + format_shortest(particles.diameter) +
                      " m, particles.density = " + format_shortest(particles.density) + " kg/m^3";
-  if (std::isinf(times.tangential_period)) {
+  if (is_hertz) {
+    rule += ", and Mindlin's tangential period at the largest overlap of that impact " +
+            significant(times.tangential_period) + " s";
+  } else if (std::isinf(times.tangential_period)) {
     rule += ", and no tangential period as contact.tangential_stiffness = 0";
   } else {
     rule += ", and the tangential period " + significant(times.tangential_period) +
             " s from contact.tangential_stiffness = " + format_shortest(contact.tangential_stiffness) + " N/m";
   }
   rule += "); set run.force_time_step = true to allow";
-  const int line = first_line(values, {"run.time_step", "contact.normal_stiffness", "contact.tangential_stiffness",
-                                       "contact.restitution", "particles.diameter", "particles.density"});
+  const int line =
+      is_hertz ? first_line(values, {"run.time_step", "contact.young_modulus", "contact.impact_speed",
+                                     "particles.diameter", "particles.density"})
+               : first_line(values, {"run.time_step", "contact.normal_stiffness", "contact.tangential_stiffness",
+                                     "contact.restitution", "particles.diameter", "particles.density"});
   problems.push_back({line, "[run] time_step = " + format_toml_real(config.run.time_step), rule});
+}
+
+// The overlap guard must leave room for the overlap of an impact at the stated speed.
+void check_overlap_limit(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
+  const ParticlesConfig& particles = config.particles;
+  const ContactTimes times = particle_contact_times(config.particle_contact, particles.diameter, particles.density);
+  const double allowed = config.overlap_limit * particles.diameter;
+  if (times.largest_overlap < allowed) return;
+  const int line = first_line(values, {"contact.overlap_limit", "contact.impact_speed"});
+  problems.push_back(
+      {line, "[contact] overlap_limit = " + format_toml_real(config.overlap_limit),
+       "allows overlaps up to " + significant(allowed) + " m, not above the largest overlap " +
+           significant(times.largest_overlap) + " m of a particle-particle impact at contact.impact_speed = " +
+           format_shortest(config.particle_contact.impact_speed) + " m/s; raise it or lower the impact speed"});
 }
 
 // Returns true if the fill box passed, so that the capacity rule only runs on a sensible box.
@@ -207,6 +238,7 @@ void check_eruption_thresholds(const CaseConfig& config, const ResolvedValues& v
 
 void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   check_time_step(config, values, problems);
+  check_overlap_limit(config, values, problems);
   // A saved bed brings its own particle positions and count; the fill rules do not apply to it.
   if (config.particles.initial_bed.empty() && check_fill_box(config, values, problems)) {
     check_fill_capacity(config, values, problems);

@@ -42,6 +42,7 @@ struct Range {
 constexpr Range closed(double lower, double upper) { return {lower, upper, false, false}; }
 constexpr Range open_closed(double lower, double upper) { return {lower, upper, true, false}; }
 constexpr Range open(double lower, double upper) { return {lower, upper, true, true}; }
+constexpr Range closed_open(double lower, double upper) { return {lower, upper, false, true}; }
 constexpr Range at_least(double lower) { return {lower, std::numeric_limits<double>::infinity(), false, true}; }
 
 // Every member has a default member initializer so that declarations can name only what they need.

@@ -16,6 +16,7 @@ dem::DemSettings dem_settings_from(const casefile::CaseConfig& config) {
   settings.time_step = config.run.time_step;
   settings.integrator = config.run.integrator;
   settings.neighbour = config.neighbour;
+  settings.overlap_limit = config.overlap_limit;
   return settings;
 }
 

@@ -88,3 +88,47 @@ TEST_CASE("cross-field rules wait until every key is individually valid", "[unit
   CHECK(case_error_message("[run]\ntime_step = 1e-3\n[contact]\nrestitution = 2\n") ==
         "case.toml:4: [contact] restitution = 2: must be in (0, 1]");
 }
+
+TEST_CASE("with the Hertz law the time-step rule takes the Hertz contact time at contact.impact_speed",
+          "[unit][casefile]") {
+  // E = 1e7 Pa, ν = 0.25, 1 m/s: t_n = 1.258e-4 s for the pair (R_eff = d/4, m_eff = m/2), and Mindlin's
+  // tangential period at the largest overlap, 5.4e-5 s, is the limit.
+  const std::string hertz = "[contact]\nlaw = \"hertz-mindlin\"\nyoung_modulus = 1e7\npoisson_ratio = 0.25\n";
+  const std::string message = case_error_message("[run]\ntime_step = 1e-5\n" + hertz);
+  CHECK_THAT(message, Contains("case.toml:2: [run] time_step = 1e-05: above t_c/10") &&
+                          Contains("the elastic Hertz contact duration 1.258e-04 s at contact.impact_speed = 1 m/s "
+                                   "from contact.young_modulus = 1e+07 Pa, contact.poisson_ratio = 0.25") &&
+                          Contains("Mindlin's tangential period at the largest overlap of that impact"));
+  CHECK(case_error_message("[run]\ntime_step = 5e-6\n" + hertz) == "(no error)");
+  // A faster impact shortens the Hertz contact (t_c ∝ v^(-1/5)): 5 µs is then too long.
+  CHECK_THAT(case_error_message("[run]\ntime_step = 5e-6\n" + hertz + "impact_speed = 20.0\n"),
+             Contains("above t_c/10") && Contains("contact.impact_speed = 20 m/s"));
+}
+
+TEST_CASE("contact.overlap_limit must leave room for the overlap of an impact at contact.impact_speed",
+          "[unit][casefile]") {
+  // Linear law: δ_max = v sqrt(m_eff / k_n) = 34.3 µm at 1 m/s, 2.9 % of d.
+  CHECK(case_error_message("[contact]\noverlap_limit = 0.03\n") == "(no error)");
+  CHECK(case_error_message("[contact]\noverlap_limit = 0.02\n") ==
+        "case.toml:2: [contact] overlap_limit = 0.02: allows overlaps up to 2.400e-05 m, not above the largest "
+        "overlap 3.430e-05 m of a particle-particle impact at contact.impact_speed = 1 m/s; raise it or lower the "
+        "impact speed");
+  CHECK_THAT(case_error_message("[contact]\noverlap_limit = 0.6\n"),
+             Contains("[contact] overlap_limit = 0.6") && Contains("(0, 0.5]"));
+}
+
+TEST_CASE("the contact law, damping, moduli and rolling friction keys are range-checked", "[unit][casefile]") {
+  CHECK_THAT(case_error_message("[contact]\nlaw = \"hertz\"\n"),
+             Contains("[contact] law") && Contains("hertz-mindlin"));
+  CHECK_THAT(case_error_message("[contact]\ndamping = \"exact\"\n"),
+             Contains("[contact] damping") && Contains("calibrated"));
+  CHECK_THAT(case_error_message("[contact]\npoisson_ratio = 0.5\n"), Contains("[contact] poisson_ratio = 0.5"));
+  CHECK_THAT(case_error_message("[contact]\nyoung_modulus = 0.0\n"), Contains("[contact] young_modulus = 0"));
+  CHECK_THAT(case_error_message("[contact]\nrolling_friction = -0.1\n"), Contains("[contact] rolling_friction"));
+  const auto config = freeboard::casefile::
+      read_case_text("[contact]\nlaw = \"hertz-mindlin\"\ndamping = \"continuous\"\nrolling_friction = 0.05\n",
+                     "case.toml");
+  CHECK(config.wall_contact.law == freeboard::dem::ContactLawKind::hertz_mindlin);
+  CHECK(config.wall_contact.damping == freeboard::dem::NormalDamping::continuous);
+  CHECK(config.wall_contact.rolling_friction == 0.05);
+}
