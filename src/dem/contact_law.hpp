@@ -1,9 +1,11 @@
-// Linear spring-dashpot contact with a Coulomb-limited tangential spring (docs/model.md §3 and §4).
+// Linear spring-dashpot contact with a Coulomb-limited tangential spring (docs/model.md §3, §3a and §4).
 //
 // Normal force on particle i from partner j, with n the unit vector from i to j, overlap δ > 0 and
 // relative contact-point velocity v_ij = v_i - v_j + (R_i ω_i + R_j ω_j) × n:
 //   F_n = -k_n δ n - η_n v_n,         η_n = 2 ζ sqrt(m_eff k_n),  ζ = -ln e / sqrt(π² + ln² e),
-// which makes the restitution exactly e and the contact last t_c = π / (sqrt(k_n/m_eff) sqrt(1-ζ²)).
+// which makes the restitution of the continuous oscillator exactly e and the contact last
+// t_c = π / (sqrt(k_n/m_eff) sqrt(1-ζ²)); the calibrated damping below replaces ζ by the ratio that
+// gives e for the integrator at the run's step.
 // Tangential force from a history spring ξ (the tangential displacement, Cundall & Strack 1979):
 //   ξ is projected into the current contact plane, then ξ += v_t Δt,
 //   F_t = -k_t ξ - η_t v_t, truncated to |F_t| <= μ |F_n|; when truncated the spring is reset to
