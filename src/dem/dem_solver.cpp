@@ -42,9 +42,8 @@ void DemSolver::restore(Particles particles, const std::vector<ContactRecord>& h
 }
 
 void DemSolver::sort_by_cell() {
-  std::vector<std::uint32_t> cell_start, order;
-  m_grid.bin(m_particles.position, cell_start, order);
-  m_particles.permute(order);
+  const CellBins bins = m_grid.bin(m_particles.position);
+  m_particles.permute(bins.members());
   m_steps_since_sort = 0;
 }
 

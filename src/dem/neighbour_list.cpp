@@ -56,8 +56,7 @@ void NeighbourList::build_from_reference(const Particles& particles, std::span<c
 void NeighbourList::search(const Particles& particles, std::span<const Vec3> reference, std::span<const Wall> walls,
                            const CellGrid& grid) {
   const std::size_t n = particles.size();
-  std::vector<std::uint32_t> cell_start, cell_members;
-  grid.bin(reference, cell_start, cell_members);
+  const CellBins bins = grid.bin(reference);
   const auto& n_cells = grid.n_cells();
 
   // Each thread builds the rows of one contiguous chunk of slots; chunks are concatenated in order.
@@ -85,9 +84,7 @@ void NeighbourList::search(const Particles& particles, std::span<const Vec3> ref
           for (int dz = -1; dz <= 1; ++dz) {
             const int cz = centre[2] + dz;
             if (cz < 0 || cz >= n_cells[2]) continue;
-            const std::uint32_t cell = grid.linear_index({cx, cy, cz});
-            for (std::uint32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
-              const std::uint32_t j = cell_members[k];
+            for (const std::uint32_t j : bins.members_of({cx, cy, cz})) {
               if (j <= i) continue;
               const Vec3 d = reference[j] - xi;
               const double reach = ri + particles.radius[j] + m_skin;
