@@ -11,6 +11,7 @@
 
 #include "app/command_line.hpp"
 #include "casefile/case_config.hpp"
+#include "casefile/case_notes.hpp"
 #include "core/error.hpp"
 #include "io/compact_checkpoint.hpp"
 #include "run/case_run.hpp"
@@ -126,8 +127,10 @@ void add_check_command(CLI::App& freeboard, CommandTable& commands, const Invoca
   auto case_file = std::make_shared<std::string>();
   command->add_option("CASE.toml", *case_file, "the case file")->required()->type_name("")->check(existing_file());
   commands.push_back({command, [case_file] {
-                        casefile::read_case_file(*case_file);
+                        const casefile::CaseConfig config = casefile::read_case_file(*case_file);
                         std::printf("%s: ok\n", case_file->c_str());
+                        for (const std::string& note : casefile::case_notes(config))
+                          std::printf("note: %s\n", note.c_str());
                         return 0;
                       }});
 }

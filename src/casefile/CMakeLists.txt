@@ -3,6 +3,7 @@
 # solver and coupling settings and boundary conditions it fills in) and diagnostics (the eruption settings); toml++ stays private.
 add_library(freeboard_casefile STATIC
   boundary_checks.cpp
+  case_notes.cpp
   boundary_entries.cpp
   build_config.cpp
   case_schema.cpp
@@ -10,8 +11,10 @@ add_library(freeboard_casefile STATIC
   contact_time.cpp
   cross_checks.cpp
   default_boundaries.cpp
+  face_coverage.cpp
   problems.cpp
   key_table.cpp
+  memory_estimate.cpp
   read_case.cpp
   resolve_document.cpp
   resolved_values.cpp

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "casefile/build_config.hpp"
+#include "casefile/case_notes.hpp"
 #include "casefile/side_patch_checks.hpp"
 #include "casefile/toml_text.hpp"
 
@@ -69,8 +70,14 @@ void check_segments(const CaseConfig& config, const ResolvedValues& entry, Probl
                         "an inflow needs at least one [[boundary.segment]]; without one the side is closed"});
     return;
   }
-  for (const ResolvedValues* segment : segments)
-    check_patch_on_side(*segment, segment_section, side_text(entry), config.domain.size, "segment", problems);
+  const StaggeredGrid grid = StaggeredGrid::box(config.flow.cells, config.domain.size);
+  for (const ResolvedValues* segment : segments) {
+    const bool is_on_side =
+        check_patch_on_side(*segment, segment_section, side_text(entry), config.domain.size, "segment", problems);
+    if (is_on_side && config.run.model == Model::cfd_dem)
+      check_patch_covers_faces(*segment, segment_section, side_text(entry), grid, gas_grid_text(config), "segment",
+                               problems);
+  }
 }
 
 void check_wall_velocity(const ResolvedValues& entry, Problems& problems) {

@@ -13,6 +13,7 @@
 #include "casefile/boundary_checks.hpp"
 #include "casefile/tracer_checks.hpp"
 #include "casefile/contact_time.hpp"
+#include "casefile/memory_estimate.hpp"
 #include "casefile/toml_text.hpp"
 
 namespace freeboard::casefile {
@@ -203,6 +204,32 @@ void check_eruption_thresholds(const CaseConfig& config, const ResolvedValues& v
                       "names no [[tracer]] entry of the case"});
 }
 
+// "3.2 GiB": a byte count as a reader weighs it.
+std::string gibibytes(double bytes) { return significant(bytes / (1024.0 * 1024.0 * 1024.0)) + " GiB"; }
+
+// The case must fit the machine's memory (memory_estimate.hpp); the message names the larger part.
+void check_memory(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
+  const double available = physical_memory_bytes();
+  const MemoryEstimate estimate = memory_estimate(config);
+  if (available <= 0.0 || estimate.total() <= available) return;
+  const Index3& cells = config.flow.cells;
+  const std::string gas_part = "the gas grid " + whole_number(double(cells[0]) * double(cells[1]) * double(cells[2])) +
+                               " cells (flow.cells = " + format_toml_integer_vector(cells) + ", " +
+                               std::to_string(config.tracers.size()) + " tracers) about " +
+                               gibibytes(estimate.gas_bytes);
+  const std::string particle_part = "the particles (particles.count = " + std::to_string(config.particles.count) +
+                                    ") about " + gibibytes(estimate.particle_bytes);
+  const bool is_gas = estimate.gas_bytes >= estimate.particle_bytes;
+  const int line = is_gas ? first_line(values, {"flow.cells", "particles.count"})
+                          : first_line(values, {"particles.count", "flow.cells"});
+  const std::string subject = is_gas ? "[flow] cells = " + format_toml_integer_vector(cells)
+                                     : "[particles] count = " + std::to_string(config.particles.count);
+  problems.push_back({line, subject,
+                      "the run would need about " + gibibytes(estimate.total()) + " of memory (" +
+                          (config.run.model == Model::cfd_dem ? gas_part + ", " : std::string()) + particle_part +
+                          "), more than this machine's " + gibibytes(available)});
+}
+
 }  // namespace
 
 void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
@@ -212,8 +239,12 @@ void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, 
     check_fill_capacity(config, values, problems);
   }
   check_skin(config, values, problems);
-  check_flow_time_step(config, values, problems);
-  check_flow_cells(config, values, problems);
+  // The gas grid and step mean nothing to a DEM case, which leaves [flow] at its defaults or ignores it.
+  if (config.run.model == Model::cfd_dem) {
+    check_flow_time_step(config, values, problems);
+    check_flow_cells(config, values, problems);
+  }
+  check_memory(config, values, problems);
   check_boundary_entries(config, values, problems);
   check_tracer_entries(config, values, problems);
   check_eruption_thresholds(config, values, problems);

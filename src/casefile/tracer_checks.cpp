@@ -5,6 +5,7 @@
 #include <string>
 
 #include "casefile/build_config.hpp"
+#include "casefile/case_notes.hpp"
 #include "casefile/side_patch_checks.hpp"
 #include "casefile/toml_text.hpp"
 
@@ -34,7 +35,11 @@ void check_injection(const CaseConfig& config, const ResolvedValues& injection, 
         {line, injection.label + " side = " + quote_toml_string(side),
          "a tracer enters with the gas, through an inflow side, but " + side + " is a " + std::string(name(kind))});
   }
-  check_patch_on_side(injection, injection_section, side, config.domain.size, "injection", problems);
+  if (check_patch_on_side(injection, injection_section, side, config.domain.size, "injection", problems) &&
+      config.run.model == Model::cfd_dem)
+    check_patch_covers_faces(injection, injection_section, side,
+                             StaggeredGrid::box(config.flow.cells, config.domain.size), gas_grid_text(config),
+                             "injection", problems);
   const double start = injection.real(injection_section, "start_time");
   const double stop = injection.real(injection_section, "stop_time");
   if (!(stop > start)) {

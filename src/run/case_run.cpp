@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "casefile/case_notes.hpp"
 #include "core/error.hpp"
 #include "core/wall_clock.hpp"
 #include "io/xdmf_series.hpp"
@@ -126,6 +127,10 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   Simulation& simulation = *context.simulation;
   context.journal->banner(context.provenance, {options.resume, simulation.time(), simulation.dem().step_count()});
   for (const std::string& warning : warnings) context.journal->warning(warning);
+  for (const std::string& note : casefile::case_notes(config)) {
+    if (!options.quiet) std::fprintf(stderr, "note: %s\n", note.c_str());
+    context.journal->note(note);
+  }
 
   // 3. The output schedule: the logs every step, then snapshots, gas frames and checkpoints.
   open_run_logs(context);

@@ -44,6 +44,8 @@ void RunJournal::progress(const std::string& text) { line("progress: " + text); 
 
 void RunJournal::warning(const std::string& text) { line("warning: " + text); }
 
+void RunJournal::note(const std::string& text) { line("note: " + text); }
+
 void RunJournal::stop(const std::string& reason) { line("stop: " + reason); }
 
 }  // namespace freeboard::run

@@ -3,7 +3,7 @@
 // Appended across resumes, one block per start: a banner (UTC time, freeboard version, git hash and
 // build flags, the command line, the case file path and the FNV-1a 64-bit digest of the resolved case
 // text, the thread count, and whether the run is fresh or resumed and from what time), then the
-// progress lines (run/progress_report.hpp), every warning, and the reason the run stopped. Each line is
+// progress lines (run/progress_report.hpp), every warning and note, and the reason the run stopped. Each line is
 // flushed as it is written, so a killed run's log ends at its last report. Knows text, not the loop.
 #pragma once
 
@@ -34,6 +34,7 @@ class RunJournal {
   void banner(const io::RunProvenance& provenance, const RunStart& start);
   void progress(const std::string& line);
   void warning(const std::string& text);
+  void note(const std::string& text);
   void stop(const std::string& reason);
 
  private:
