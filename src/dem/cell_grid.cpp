@@ -61,7 +61,8 @@ void CellGrid::bin_dense(std::span<const std::array<int, 3>> cells, CellBins& bi
   cell_start.assign(n_stored + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t index = 0;
-    for (int a = 0; a < 3; ++a) index = index * std::size_t(bins.m_extent[a]) + std::size_t(cells[i][a] - bins.m_lower[a]);
+    for (int a = 0; a < 3; ++a)
+      index = index * std::size_t(bins.m_extent[a]) + std::size_t(cells[i][a] - bins.m_lower[a]);
     local[i] = std::uint32_t(index);
     ++cell_start[index + 1];
   }
@@ -79,9 +80,8 @@ void CellGrid::bin_sparse(std::span<const std::array<int, 3>> cells, CellBins& b
   std::vector<std::uint32_t>& members = bins.m_members;
   members.resize(n);
   std::iota(members.begin(), members.end(), std::uint32_t{0});
-  std::sort(members.begin(), members.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return key[a] != key[b] ? key[a] < key[b] : a < b;
-  });
+  std::sort(members.begin(), members.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return key[a] != key[b] ? key[a] < key[b] : a < b; });
   bins.m_keys.clear();
   bins.m_cell_start.clear();
   for (std::size_t k = 0; k < n; ++k) {

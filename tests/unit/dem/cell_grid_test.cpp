@@ -53,8 +53,8 @@ TEST_CASE("dense and sparse cell bins both give the lexicographic cell order", "
     INFO(n_far << " particles far above the cloud");
     // Without stragglers the box around the cloud is a few hundred cells; with them, billions.
     CHECK(bins.is_dense() == (n_far == 0));
-    CHECK(bins.n_cells_stored() <= dem::CellGrid::dense_cells_per_particle * positions.size() +
-                                       dem::CellGrid::dense_cell_allowance);
+    CHECK(bins.n_cells_stored() <=
+          dem::CellGrid::dense_cells_per_particle * positions.size() + dem::CellGrid::dense_cell_allowance);
     const std::vector<std::uint32_t> expected = lexicographic_order(grid, positions);
     CHECK(std::vector<std::uint32_t>(bins.members().begin(), bins.members().end()) == expected);
     std::size_t listed = 0;
@@ -82,7 +82,8 @@ TEST_CASE("the neighbour list on a tall, mostly empty column matches brute force
   for (std::size_t i = 0; i < list.n_rows(); ++i)
     for (std::uint32_t e = list.row_begin(i); e < list.row_end(i); ++e) {
       const std::uint32_t j = list.partner(e);
-      if (!dem::is_wall_partner(j) && norm(p.position[j] - p.position[i]) < contact) listed.emplace(std::uint32_t(i), j);
+      if (!dem::is_wall_partner(j) && norm(p.position[j] - p.position[i]) < contact)
+        listed.emplace(std::uint32_t(i), j);
     }
   for (std::uint32_t i = 0; i < p.size(); ++i)
     for (std::uint32_t j = i + 1; j < p.size(); ++j)
