@@ -66,6 +66,8 @@ inline constexpr std::array<std::string_view, 3> spellings<TvdLimiter> = {"upwin
 template <>
 inline constexpr std::array<std::string_view, 3> spellings<coupling::DragLaw> = {"beetstra", "gidaspow", "di-felice"};
 template <>
+inline constexpr std::array<std::string_view, 2> spellings<coupling::CouplingMode> = {"two-way", "one-way"};
+template <>
 inline constexpr std::array<std::string_view, 3> spellings<scalar::TracerIntegrator> = {"ssp-rk3", "heun", "imex"};
 template <>
 inline constexpr std::array<std::string_view, 3> spellings<flow::LinearSolverKind> = {"automatic", "direct",
@@ -161,8 +163,10 @@ struct EruptionsConfig {
 
 // The gas grid and the numerics of the gas solver.
 struct FlowConfig {
-  Index3 cells{61, 148, 1};  // gas cells along x, y, z; z = 1 is the pseudo-2D slab
-  double time_step = 1e-4;   // gas time step [s], a whole number of DEM steps
+  Index3 cells{61, 148, 1};       // gas cells along x, y, z; z = 1 is the pseudo-2D slab
+  double time_step = 1e-4;        // gas time step [s], a whole number of DEM steps
+  Vec3 initial_velocity{};        // gas velocity u of the interior faces at the start [m/s]
+  double initial_pressure = 0.0;  // uniform pressure of the interior cells at the start [Pa]; 0: hydrostatic
   flow::FlowSettings settings;
   friend bool operator==(const FlowConfig&, const FlowConfig&) = default;
 };

@@ -25,7 +25,12 @@
 
 namespace freeboard::coupling {
 
+// Which way momentum goes between the phases (docs/model.md §17): both ways, or from the gas to the
+// particles only, the gas then seeing no particles (void fraction 1, no drag reaction).
+enum class CouplingMode { two_way, one_way };
+
 struct CouplingSettings {
+  CouplingMode mode = CouplingMode::two_way;
   DragLaw drag_law = DragLaw::beetstra;
   // Guards the gas equations against a collapsed cell; a settled bed of spheres is at 0.36-0.42.
   double minimum_void_fraction = 0.2;

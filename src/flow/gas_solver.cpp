@@ -48,7 +48,8 @@ GasSolver::GasSolver(const StaggeredGrid& grid, const GasProperties& gas, const 
   if (!boundaries.has_outlet() && gas.compressibility() == 0.0) m_numbering.pinned_cell_row = 0;
 }
 
-void GasSolver::initialise(const CellField& pressure, const CellField& void_fraction, double time) {
+void GasSolver::initialise(const CellField& pressure, const CellField& void_fraction, double time,
+                           const Vec3& velocity) {
   for_each_interior(m_state.pressure.layout, [&](const Index3& cell) {
     m_state.pressure(cell) = pressure(cell);
     m_state.void_fraction(cell) = void_fraction(cell);
@@ -56,7 +57,8 @@ void GasSolver::initialise(const CellField& pressure, const CellField& void_frac
   fill_cell_ghosts(m_state.pressure, m_boundaries, OutletGhost::outlet_pressure);
   fill_cell_ghosts(m_state.void_fraction, m_boundaries, OutletGhost::zero_gradient);
   update_density(m_state, m_gas);
-  for (Axis axis : all_axes) std::fill(m_state.velocity[axis].values.begin(), m_state.velocity[axis].values.end(), 0.0);
+  for (Axis axis : all_axes)
+    std::fill(m_state.velocity[axis].values.begin(), m_state.velocity[axis].values.end(), velocity[index(axis)]);
   apply_boundary_velocities(m_state.velocity, m_state.void_fraction, m_grid, m_boundaries, time);
   fill_velocity_ghosts(m_state.velocity, m_boundaries);
   compute_mass_fluxes(m_state, m_grid, m_boundaries);

@@ -44,9 +44,11 @@ class GasSolver {
   GasSolver(const StaggeredGrid& grid, const GasProperties& gas, const BoundarySet& boundaries,
             const FlowSettings& settings, const Vec3& gravity);
 
-  // Starts from `pressure` and `void_fraction` (interior values are read) with the gas at rest apart
-  // from the boundary velocities at `time`.
-  void initialise(const CellField& pressure, const CellField& void_fraction, double time = 0.0);
+  // Starts from `pressure` and `void_fraction` (interior values are read) with the gas velocity
+  // `velocity` [m/s] on every face (at rest by default), the boundary faces then taking their
+  // boundary velocities at `time`.
+  void initialise(const CellField& pressure, const CellField& void_fraction, double time = 0.0,
+                  const Vec3& velocity = {});
 
   // Advances by `time_step` [s] to the void fraction `void_fraction` (interior values are read) with
   // the interphase momentum `interphase`. Throws SolverError on NaN, non-convergence or CFL.

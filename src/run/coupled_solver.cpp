@@ -21,9 +21,9 @@ CoupledSolver::CoupledSolver(const dem::DemSettings& dem_settings, dem::Particle
                   "coupling: DEM steps per flow step = " << dem_steps_per_flow_step << ": must be at least 1");
 }
 
-void CoupledSolver::initialise(const CellField& pressure) {
-  m_exchange.deposit_void_fraction(m_dem.particles(), m_void_fraction);
-  m_gas.initialise(pressure, m_void_fraction, m_dem.time());
+void CoupledSolver::initialise(const CellField& pressure, const Vec3& velocity) {
+  if (is_two_way()) m_exchange.deposit_void_fraction(m_dem.particles(), m_void_fraction);
+  m_gas.initialise(pressure, m_void_fraction, m_dem.time(), velocity);
   m_exchange.gas_to_particles(m_gas.state(), m_gas.gas(), m_dem.particles());
 }
 
@@ -39,10 +39,12 @@ CoupledStepReport CoupledSolver::step() {
   report.dem_seconds = seconds_since(start);
 
   // 2. Particles to gas: void fraction and drag at the new positions, with the drag coefficients of
-  //    step 1 and the new particle velocities.
+  //    step 1 and the new particle velocities. One-way: the gas keeps eps = 1 and a zero reaction.
   start = std::chrono::steady_clock::now();
-  m_exchange.deposit_void_fraction(m_dem.particles(), m_void_fraction);
-  m_exchange.particles_to_gas(m_dem.particles(), m_interphase);
+  if (is_two_way()) {
+    m_exchange.deposit_void_fraction(m_dem.particles(), m_void_fraction);
+    m_exchange.particles_to_gas(m_dem.particles(), m_interphase);
+  }
   report.coupling_seconds = seconds_since(start);
 
   // 3. The gas step to t^(n+1).

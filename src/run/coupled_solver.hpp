@@ -7,7 +7,8 @@
 //   2. particles to gas: eps^(n+1) from the new positions; the drag coefficients K_i of step 1 and the
 //      new velocities deposited at the new positions as beta and beta v_p on the faces (K_i is one flow
 //      step old there: the particles moved a fraction of a cell, and recomputing it would cost a
-//      third more coupling time, bench coupled);
+//      third more coupling time, bench coupled); skipped with one-way coupling, where the gas keeps
+//      eps = 1 and no drag reaction;
 //   3. gas step to t^(n+1) with eps^(n+1) and the implicit drag;
 //   4. gas to particles: the forcing for the next step from the gas at t^(n+1).
 // The particles are explicit in the gas state, the gas implicit in its own drag term, as in MFiX and
@@ -36,11 +37,14 @@ class CoupledSolver {
                 const flow::FlowSettings& flow_settings, const coupling::CouplingSettings& coupling_settings,
                 int dem_steps_per_flow_step);
 
-  // Starts the gas from `pressure` (interior cells) with the particles' void fraction at rest, and
-  // sets the particle forcing from it.
-  void initialise(const CellField& pressure);
+  // Starts the gas from `pressure` (interior cells) and the uniform velocity `velocity` [m/s] with
+  // the particles' void fraction (1 with one-way coupling), and sets the particle forcing from it.
+  void initialise(const CellField& pressure, const Vec3& velocity = {});
 
   CoupledStepReport step();
+
+  // True when the particles act back on the gas (coupling.mode = "two-way").
+  bool is_two_way() const { return m_exchange.settings().mode == coupling::CouplingMode::two_way; }
 
   // Sets the particle forcing from the current gas state, as step 4 does: for a resume whose
   // checkpoint did not keep the forcing (io/compact_checkpoint.hpp).

@@ -19,6 +19,13 @@ double reference_pressure(const flow::BoundarySet& boundaries) {
   return 101325.0;
 }
 
+// The interior pressure at the start: flow.initial_pressure everywhere when set, else hydrostatic.
+CellField initial_pressure(const casefile::CaseConfig& config, const StaggeredGrid& grid, const Vec3& gravity) {
+  if (config.flow.initial_pressure > 0.0) return CellField(grid, config.flow.initial_pressure);
+  return flow::hydrostatic_pressure(grid, config.gas, config.boundaries, gravity,
+                                    reference_pressure(config.boundaries));
+}
+
 }  // namespace
 
 StaggeredGrid gas_grid_from(const casefile::CaseConfig& config) {
@@ -37,8 +44,7 @@ Simulation::Simulation(const casefile::CaseConfig& config, dem::Particles partic
   const StaggeredGrid grid = gas_grid_from(config);
   m_coupled = std::make_unique<CoupledSolver>(dem_settings, std::move(particles), grid, config.gas, config.boundaries,
                                               config.flow.settings, config.coupling, dem_steps);
-  m_coupled->initialise(flow::hydrostatic_pressure(grid, config.gas, config.boundaries, dem_settings.gravity,
-                                                   reference_pressure(config.boundaries)));
+  m_coupled->initialise(initial_pressure(config, grid, dem_settings.gravity), config.flow.initial_velocity);
   m_step_length = m_coupled->flow_time_step();
   if (config.averages.start_time < config.run.end_time)
     m_averages = std::make_unique<diagnostics::TimeAverages>(grid, config.averages.start_time);

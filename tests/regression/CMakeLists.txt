@@ -16,7 +16,7 @@ set_tests_properties(regression:command-line-contract PROPERTIES LABELS regressi
 # The reference bed scaled down: a slice of it through the whole coupled model.
 freeboard_add_tests(test_regression_paper_bed LABEL regression
   SOURCES paper_bed_slice_test.cpp snapshot_analysis_test.cpp resume_diagnostics_test.cpp eruptions_on_the_fly_test.cpp
-    run_journal_test.cpp xdmf_resume_test.cpp
+    run_journal_test.cpp xdmf_resume_test.cpp case_edges_run_test.cpp
   LIBS freeboard_run)
 
 # The paper-bed validation study's run plumbing (studies/paper-bed-validation/tests): the run order of

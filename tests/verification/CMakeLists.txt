@@ -11,7 +11,7 @@ freeboard_add_tests(test_verification_flow_balance LABEL verification
 freeboard_add_tests(test_verification_coupling LABEL verification
   SOURCES coupling_terminal_velocity_test.cpp coupling_packed_bed_test.cpp coupled_determinism_test.cpp
           coupled_fluidisation_curve_test.cpp coupled_restart_test.cpp coupled_tracer_budget_test.cpp
-          compact_resume_test.cpp
+          compact_resume_test.cpp coupling_one_way_test.cpp
   LIBS freeboard_coupling freeboard_run)
 freeboard_add_tests(test_verification_scalar LABEL verification
   SOURCES scalar_gaussian_diffusion_test.cpp scalar_advection_order_test.cpp scalar_steady_profile_test.cpp

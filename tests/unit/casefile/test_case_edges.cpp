@@ -1,7 +1,8 @@
 // Edges of the case format: a tall, mostly empty box passes check (the DEM bins do not follow the box);
 // a gas grid too large for the machine is refused with the estimate and the key; a segment or
 // injection that covers no gas face is refused with its width and the face width, and one rounded to
-// whole faces gives a note; a DEM case needs none of the gas rules.
+// whole faces gives a note; a DEM case needs none of the gas rules; the initial gas state and the
+// coupling mode are keys.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -99,4 +100,19 @@ TEST_CASE("a DEM case needs none of the gas rules", "[unit][casefile]") {
   CHECK(case_error_message("[run]\nmodel = \"dem\"\n[flow]\ncells = [1, 1, 1]\ntime_step = 7e-6\n") == "(no error)");
   // A narrow segment on a DEM case acts on nothing either way, and no gas grid is built to tell.
   CHECK(case_error_message("[run]\nmodel = \"dem\"\n" + slab_with_segment("0.01312", "0.014")) == "(no error)");
+}
+
+TEST_CASE("the initial gas state and the coupling mode are keys", "[unit][casefile]") {
+  const casefile::CaseConfig defaults = casefile::read_case_text("", "case.toml");
+  CHECK(defaults.flow.initial_velocity == freeboard::Vec3{});
+  CHECK(defaults.flow.initial_pressure == 0.0);
+  CHECK(defaults.coupling.mode == freeboard::coupling::CouplingMode::two_way);
+  const casefile::CaseConfig config = casefile::read_case_text(
+      "[flow]\ninitial_velocity = [0.5, 1.5, 0.0]\ninitial_pressure = 2e5\n[coupling]\nmode = \"one-way\"\n",
+      "case.toml");
+  CHECK(config.flow.initial_velocity == freeboard::Vec3{{0.5, 1.5, 0.0}});
+  CHECK(config.flow.initial_pressure == 2e5);
+  CHECK(config.coupling.mode == freeboard::coupling::CouplingMode::one_way);
+  CHECK_THAT(case_error_message("[coupling]\nmode = \"oneway\"\n"), Contains("[coupling] mode = \"oneway\""));
+  CHECK_THAT(case_error_message("[flow]\ninitial_pressure = -1.0\n"), Contains("[flow] initial_pressure = -1.0"));
 }

@@ -36,7 +36,7 @@ TEST_CASE("every choice of every bound key round-trips through its member", "[un
       CHECK(std::get<std::string>(key.member.load(config)) == choice);
     }
   }
-  CHECK(n_choice_keys == 11);  // run 2, gas 1, flow 4, coupling 1, tracers 2, particles 1
+  CHECK(n_choice_keys == 12);  // run 2, gas 1, flow 4, coupling 2, tracers 2, particles 1
 }
 
 TEST_CASE("the boundary spellings round-trip", "[unit][casefile]") {
