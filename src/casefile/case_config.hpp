@@ -3,7 +3,8 @@
 // Plain structs, one per TOML section, holding SI values that have passed every per-key rule (type,
 // range, choices) and every cross-field rule (DEM time step against the contact duration, fill box
 // inside the domain and large enough for `count` particles, neighbour skin below the diameter, gas cells
-// and time step against the particles and the DEM step, boundary sides and inflow segments). Where a
+// and time step against the particles and the DEM step, boundary sides and inflow segments, patches
+// that cover no gas face, the memory estimate against the machine's). Where a
 // module has its own settings struct, CaseConfig holds that struct itself: the contact laws
 // (dem::ContactParameters), the neighbour list (dem::NeighbourSettings), the gas
 // (flow::GasProperties, flow::FlowSettings, flow::BoundarySet), the coupling, the tracers and the
