@@ -11,6 +11,7 @@
 
 #include "app/command_line.hpp"
 #include "casefile/case_config.hpp"
+#include "casefile/case_notes.hpp"
 #include "core/error.hpp"
 #include "io/compact_checkpoint.hpp"
 #include "run/case_run.hpp"
@@ -133,6 +134,8 @@ void add_check_command(CLI::App& freeboard, CommandTable& commands, const Invoca
                         // not a saved bed, which an earlier run of a chain of cases may not have written yet.
                         if (config.particles.initial_bed.empty()) run::initial_particles(config);
                         std::printf("%s: ok\n", case_file->c_str());
+                        for (const std::string& note : casefile::case_notes(config))
+                          std::printf("note: %s\n", note.c_str());
                         return 0;
                       }});
 }

@@ -3,7 +3,8 @@
 // Plain structs, one per TOML section, holding SI values that have passed every per-key rule (type,
 // range, choices) and every cross-field rule (DEM time step against the contact duration, fill box
 // inside the domain and large enough for `count` particles, neighbour skin below the diameter, gas cells
-// and time step against the particles and the DEM step, boundary sides and inflow segments). Where a
+// and time step against the particles and the DEM step, boundary sides and inflow segments, patches
+// that cover no gas face, the memory estimate against the machine's). Where a
 // module has its own settings struct, CaseConfig holds that struct itself: the contact laws
 // (dem::ContactParameters), the neighbour list (dem::NeighbourSettings), the gas
 // (flow::GasProperties, flow::FlowSettings, flow::BoundarySet), the coupling, the tracers and the
@@ -77,6 +78,8 @@ template <>
 inline constexpr std::array<std::string_view, 3> spellings<TvdLimiter> = {"upwind", "van-leer", "barton"};
 template <>
 inline constexpr std::array<std::string_view, 3> spellings<coupling::DragLaw> = {"beetstra", "gidaspow", "di-felice"};
+template <>
+inline constexpr std::array<std::string_view, 2> spellings<coupling::CouplingMode> = {"two-way", "one-way"};
 template <>
 inline constexpr std::array<std::string_view, 3> spellings<scalar::TracerIntegrator> = {"ssp-rk3", "heun", "imex"};
 template <>
@@ -199,8 +202,10 @@ struct EruptionsConfig {
 
 // The gas grid and the numerics of the gas solver.
 struct FlowConfig {
-  Index3 cells{61, 148, 1};  // gas cells along x, y, z; z = 1 is the pseudo-2D slab
-  double time_step = 1e-4;   // gas time step [s], a whole number of DEM steps
+  Index3 cells{61, 148, 1};       // gas cells along x, y, z; z = 1 is the pseudo-2D slab
+  double time_step = 1e-4;        // gas time step [s], a whole number of DEM steps
+  Vec3 initial_velocity{};        // gas velocity u of the interior faces at the start [m/s]
+  double initial_pressure = 0.0;  // uniform pressure of the interior cells at the start [Pa]; 0: hydrostatic
   flow::FlowSettings settings;
   friend bool operator==(const FlowConfig&, const FlowConfig&) = default;
 };

@@ -135,7 +135,9 @@ class RowForces {
       const double rj = m_radius[j], inertia_j = 0.4 * m_mass[j] * rj * rj;
       // A frozen partner does not turn: its inertia counts as infinite, like a wall's.
       const bool j_frozen = m_frozen != nullptr && m_frozen[j] != 0;
-      effective_inertia = j_frozen ? inertia_i : m_i_frozen ? inertia_j : inertia_i * inertia_j / (inertia_i + inertia_j);
+      effective_inertia = j_frozen     ? inertia_i
+                          : m_i_frozen ? inertia_j
+                                       : inertia_i * inertia_j / (inertia_i + inertia_j);
       effective_radius = m_ri * rj / (m_ri + rj);
     }
     const Vec3 torque = rolling_resistance_torque(law.rolling_friction, effective_radius, std::fabs(dot(force, normal)),
