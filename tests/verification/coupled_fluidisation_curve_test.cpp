@@ -11,11 +11,12 @@
 // bed's void-fraction profile (as the gas sees it) equals the same weight. The walls are frictionless
 // so that the weight is the gas-particle balance alone.
 // Then 1.2 m/s (1.45 U_mf): the bed lifts and falls back as a piston with a period of about 0.2 s, and
-// the drop averaged over 0.5 s (after 0.2 s) must equal the weight within 3 %. The drop is read there
-// from the inflow face, the bottom cell's pressure extrapolated linearly from rows 0 and 1: the
-// particles below the bottom cell centre (about a monolayer) take about 5 % of the weight from the gas,
-// and the drop to the cell centre misses it (0.93 of the weight; docs/fluidisation-plateau.md). About
-// 2-3 % of the weight goes to the distributor in the landings of the slug.
+// the drop averaged over 0.5 s (after 0.2 s) must equal the weight within 3 %. Every drop is read from
+// the inflow face, the bottom cell's pressure extrapolated linearly from rows 0 and 1, which is where
+// the half cell below the bottom cell centre puts it (docs/model.md §18): the gas force on the bed is
+// that drop, and the particles below the cell centre take about 5 % of the weight, which the drop to
+// the cell centre misses. About 2-3 % of the weight goes to the distributor in the landings of the slug
+// (docs/fluidisation-plateau.md).
 #include <omp.h>
 
 #include <algorithm>
@@ -142,7 +143,7 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
   double s22 = 0.0, s23 = 0.0, s24 = 0.0, s1 = 0.0, s2 = 0.0;
   for (int k = 0; k < 3; ++k) {
     const double u = velocities[k];
-    s22 += u * u, s23 += u * u * u, s24 += u * u * u * u, s1 += u * drops[k], s2 += u * u * drops[k];
+    s22 += u * u, s23 += u * u * u, s24 += u * u * u * u, s1 += u * inflow_drops[k], s2 += u * u * inflow_drops[k];
   }
   const double determinant = s22 * s24 - s23 * s23;
   const double a = (s1 * s24 - s2 * s23) / determinant, b = (s22 * s2 - s23 * s1) / determinant;
@@ -166,13 +167,14 @@ TEST_CASE("a small bed's packed branch meets its weight at the drag law's U_mf",
   INFO("bed solid fraction " << measures.solid_fraction << ", height " << measures.bed_height
                              << " m; U_mf from the curve " << measured_minimum << " m/s, from the law "
                              << predicted_minimum << " m/s");
-  // A 10 % bound; measured 1.5 %.
-  CHECK(measured_minimum == approx(predicted_minimum, 0.0, 0.10));
+  // Measured -0.25 %; the drops to the bottom cell centre would give +4.4 %, so 2 % tells where the
+  // bed's drop is read.
+  CHECK(measured_minimum == approx(predicted_minimum, 0.0, 0.02));
   // The packed levels are below the weight and rise with U.
-  CHECK(drops[0] < drops[1]);
-  CHECK(drops[1] < drops[2]);
-  CHECK(drops[2] < plateau);
-  // The fluidised plateau (within 3 %), read from the inflow face; measured 0.995 (0.934 at the
+  CHECK(inflow_drops[0] < inflow_drops[1]);
+  CHECK(inflow_drops[1] < inflow_drops[2]);
+  CHECK(inflow_drops[2] < plateau);
+  // The fluidised plateau (within 3 %), read from the inflow face; measured 0.976 (0.922 at the
   // bottom cell centre).
   CHECK(inflow_drops[3] == approx(plateau, 0.0, 0.03));
 }
