@@ -19,13 +19,20 @@ double event_step_fraction(double overlap, double normal_speed, double time_step
 
 // The contacts of one row i: its particle's state and law constants loaded once, the row's force and
 // torque and its tallies accumulated locally. Partner forces are written directly (the colouring makes
-// that safe).
-template <typename Law>
+// that safe). `per_species`: the evaluators are picked by the species of i and of the partner (from the
+// row of species i in the table); otherwise the one pair of evaluators serves every contact, and the
+// loop is the one of a single law.
+template <typename Law, bool per_species>
 class RowForces {
  public:
   RowForces(std::uint32_t i, Particles& particles, std::span<const Wall> walls, const ContactLawPair<Law>& laws,
             double time_step, double largest_overlap, Vec3* wall_force)
-      : m_position(particles.position.data()),
+      : m_species_row(per_species ? laws.species_pairs.data() + std::size_t(particles.species[i]) * laws.n_species
+                                  : nullptr),
+        m_species(per_species ? particles.species.data() : nullptr),
+        m_wall_law(per_species ? &laws.species_walls[particles.species[i]] : &laws.particle_wall),
+        m_species_i(per_species ? particles.species[i] : 0),
+        m_position(particles.position.data()),
         m_velocity(particles.velocity.data()),
         m_angular_velocity(particles.angular_velocity.data()),
         m_radius(particles.radius.data()),
@@ -45,8 +52,8 @@ class RowForces {
         m_i_frozen(particles.is_frozen(i)),
         // The constants of a pair of equal partners and of the walls, computed once per row: in a
         // monodisperse bed this saves a division and a square root per contact.
-        m_equal_pair(laws.particle_particle.pair(0.5 * m_mi, 0.5 * m_ri)),
-        m_wall_pair(laws.particle_wall.pair(m_mi, m_ri)),
+        m_equal_pair(own_species_law().pair(0.5 * m_mi, 0.5 * m_ri)),
+        m_wall_pair(wall_law().pair(m_mi, m_ri)),
         m_largest_overlap(largest_overlap) {}
 
   // Adds the force of one entry whose flag is `was_in_contact` (known per part of the row, so the
@@ -66,7 +73,7 @@ class RowForces {
       normal = -wall.normal;
       relative_velocity = m_vi + cross(m_ri * m_wi, normal);
       pair = m_wall_pair;
-      law = &m_laws.particle_wall;
+      law = &wall_law();
     } else {
       const Vec3 d = m_position[j] - m_xi;
       const double rj = m_radius[j];
@@ -78,8 +85,8 @@ class RowForces {
       overlap = touching - distance;
       partner_radius = rj;
       relative_velocity = m_vi - m_velocity[j] + cross(m_ri * m_wi + rj * m_angular_velocity[j], normal);
-      pair = pair_constants(j, rj);
-      law = &m_laws.particle_particle;
+      law = &partner_law(j);
+      pair = pair_constants(*law, j, rj);
       if (law->rolling_friction > 0.0) relative_spin -= m_angular_velocity[j];
     }
 
@@ -159,14 +166,35 @@ class RowForces {
  private:
   // The constants of the pair (i, j): m_eff = m_i m_j / (m_i + m_j), or the mass of the moving one when
   // the other is frozen (a partner of infinite mass, like a wall); R_eff = R_i R_j / (R_i + R_j).
-  PairConstants pair_constants(std::uint32_t j, double rj) const {
+  // The row's equal pair is reused only for a partner of i's own species (its law).
+  PairConstants pair_constants(const Law& law, std::uint32_t j, double rj) const {
     const double mj = m_mass[j];
     const bool j_frozen = m_frozen != nullptr && m_frozen[j] != 0;
     const double effective_radius = m_ri * rj / (m_ri + rj);
-    if (m_i_frozen || j_frozen) return m_laws.particle_particle.pair(j_frozen ? m_mi : mj, effective_radius);
-    return mj == m_mi && rj == m_ri ? m_equal_pair
-                                    : m_laws.particle_particle.pair(m_mi * mj / (m_mi + mj), effective_radius);
+    if (m_i_frozen || j_frozen) return law.pair(j_frozen ? m_mi : mj, effective_radius);
+    bool is_equal = mj == m_mi && rj == m_ri;
+    if constexpr (per_species) is_equal = is_equal && &law == &own_species_law();
+    return is_equal ? m_equal_pair : law.pair(m_mi * mj / (m_mi + mj), effective_radius);
   }
+
+  // The evaluator of i with partner j, of i with a partner of its own species, and of i on a wall.
+  const Law& partner_law(std::uint32_t j) const {
+    if constexpr (per_species) return m_species_row[m_species[j]];
+    else return m_laws.particle_particle;
+  }
+  const Law& own_species_law() const {
+    if constexpr (per_species) return m_species_row[m_species_i];
+    else return m_laws.particle_particle;
+  }
+  const Law& wall_law() const {
+    if constexpr (per_species) return *m_wall_law;
+    else return m_laws.particle_wall;
+  }
+
+  const Law* m_species_row;        // per_species: the evaluators of species i with each species
+  const std::uint16_t* m_species;  // per_species: Particles::species
+  const Law* m_wall_law;           // of species i on a wall
+  std::uint16_t m_species_i;
 
   // Raw restrict pointers: the contact-flag store is a byte store, which may alias anything, so through
   // the vectors the compiler would reload every array's address after it, once per contact.
@@ -195,11 +223,11 @@ class RowForces {
 
 // Forces of the contacts in row i: the entries in contact at the last evaluation, then the near
 // misses (see NeighbourList), after which the row is reordered if a contact began or ended.
-template <typename Law>
+template <typename Law, bool per_species>
 void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, std::span<const Wall> walls,
                     const ContactLawPair<Law>& laws, double time_step, ContactStatistics& statistics,
                     Vec3* wall_force) {
-  RowForces<Law> row(i, particles, walls, laws, time_step, statistics.largest_overlap, wall_force);
+  RowForces<Law, per_species> row(i, particles, walls, laws, time_step, statistics.largest_overlap, wall_force);
   bool order_changed = false;
   const std::uint32_t contacts_end = list.contacts_end(i);
   for (std::uint32_t entry = list.row_begin(i); entry < contacts_end; ++entry)
@@ -216,7 +244,7 @@ void merge(ContactStatistics& into, const ContactStatistics& part) {
   into.largest_overlap = std::max(into.largest_overlap, part.largest_overlap);
 }
 
-template <typename Law>
+template <typename Law, bool per_species>
 ContactStatistics add_forces_of_law(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
                                     const ContactLawPair<Law>& laws, double time_step, Vec3* wall_force) {
   ContactStatistics total;
@@ -228,7 +256,7 @@ ContactStatistics add_forces_of_law(Particles& particles, NeighbourList& list, s
 #pragma omp for schedule(dynamic, 1) nowait
       for (int block = colour; block < NeighbourList::n_blocks; block += 2)
         for (std::uint32_t i = list.block_start(block); i < list.block_start(block + 1); ++i)
-          add_row_forces(i, particles, list, walls, laws, time_step, mine, wall_force);
+          add_row_forces<Law, per_species>(i, particles, list, walls, laws, time_step, mine, wall_force);
 #pragma omp critical(freeboard_contact_statistics)
       merge(total, mine);
     }
@@ -240,12 +268,16 @@ ContactStatistics add_forces_of_law(Particles& particles, NeighbourList& list, s
 
 ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
                                      const ContactLaws& laws, double time_step, Vec3* wall_force) {
-  return add_forces_of_law(particles, list, walls, laws, time_step, wall_force);
+  if (laws.is_per_species())
+    return add_forces_of_law<LinearSpringDashpot, true>(particles, list, walls, laws, time_step, wall_force);
+  return add_forces_of_law<LinearSpringDashpot, false>(particles, list, walls, laws, time_step, wall_force);
 }
 
 ContactStatistics add_contact_forces(Particles& particles, NeighbourList& list, std::span<const Wall> walls,
                                      const HertzContactLaws& laws, double time_step, Vec3* wall_force) {
-  return add_forces_of_law(particles, list, walls, laws, time_step, wall_force);
+  if (laws.is_per_species())
+    return add_forces_of_law<HertzMindlin, true>(particles, list, walls, laws, time_step, wall_force);
+  return add_forces_of_law<HertzMindlin, false>(particles, list, walls, laws, time_step, wall_force);
 }
 
 }  // namespace freeboard::dem

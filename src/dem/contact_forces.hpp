@@ -19,6 +19,7 @@
 
 #include <span>
 #include <variant>
+#include <vector>
 
 #include "dem/contact_law.hpp"
 #include "dem/hertz_mindlin.hpp"
@@ -28,11 +29,27 @@
 
 namespace freeboard::dem {
 
-// The evaluators of one law for particle-particle and particle-wall contacts.
+// The evaluators of one law for particle-particle and particle-wall contacts. Where species set contact
+// values of their own (species_contact.hpp), the evaluators of every pair of species are built once:
+// species_pairs[a * n_species + b] for species a and b, species_walls[a] for species a on a wall; the
+// force loop then picks them by Particles::species. Empty, the two evaluators serve every contact.
 template <typename Law>
 struct ContactLawPair {
   Law particle_particle;
   Law particle_wall;
+  std::uint32_t n_species = 0;
+  std::vector<Law> species_pairs{};
+  std::vector<Law> species_walls{};
+
+  bool is_per_species() const { return n_species > 0; }
+  // Calls `apply` on every evaluator (to set their spring stepping).
+  template <typename Apply>
+  void for_each_law(Apply apply) {
+    apply(particle_particle);
+    apply(particle_wall);
+    for (Law& law : species_pairs) apply(law);
+    for (Law& law : species_walls) apply(law);
+  }
 };
 using ContactLaws = ContactLawPair<LinearSpringDashpot>;
 using HertzContactLaws = ContactLawPair<HertzMindlin>;

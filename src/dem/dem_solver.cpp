@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 
 #include "core/error.hpp"
 
@@ -11,18 +12,47 @@ namespace freeboard::dem {
 
 namespace {
 
+// With contact values per species, every particle's species must have its row of evaluators.
+void check_species_in_table(const Particles& particles, std::uint32_t n_species) {
+  for (std::uint16_t species : particles.species)
+    FREEBOARD_CHECK(species < n_species, SolverError,
+                    "DEM: a particle of species " + std::to_string(species) + ", but only " +
+                        std::to_string(n_species) + " [[species]] entries give contact values");
+}
+
+// The evaluators of one law: `make(parameters, on_wall)` builds one. With contact values set per
+// species, the evaluators of every pair of species and of every species on a wall as well.
+template <typename Law, typename Make>
+ContactLawPair<Law> law_pair(const DemSettings& settings, const Particles& particles, Make make) {
+  ContactLawPair<Law> laws{make(settings.particle_contact, false), make(settings.wall_contact, true)};
+  const std::vector<SpeciesContact>& own = settings.species_contact;
+  if (!sets_any_contact(own)) return laws;
+  const auto n = std::uint32_t(own.size());
+  check_species_in_table(particles, n);
+  laws.n_species = n;
+  for (std::uint32_t a = 0; a < n; ++a) {
+    for (std::uint32_t b = 0; b < n; ++b)
+      laws.species_pairs.push_back(make(species_pair_contact(settings.particle_contact, own[a], own[b]), false));
+    laws.species_walls.push_back(make(species_wall_contact(settings.wall_contact, own[a]), true));
+  }
+  return laws;
+}
+
 // The evaluators of the settings' law; the linear law calibrated to the step and to the smallest
 // effective mass of the particles (half the smallest mass, or the smallest mass on a wall).
 AnyContactLaws make_laws(const DemSettings& settings, const Particles& particles) {
   if (settings.particle_contact.law == ContactLawKind::hertz_mindlin)
-    return HertzContactLaws{HertzMindlin(settings.particle_contact), HertzMindlin(settings.wall_contact)};
+    return law_pair<HertzMindlin>(settings, particles,
+                                  [](const ContactParameters& p, bool) { return HertzMindlin(p); });
   if (particles.size() == 0)
-    return ContactLaws{LinearSpringDashpot(settings.particle_contact), LinearSpringDashpot(settings.wall_contact)};
+    return law_pair<LinearSpringDashpot>(settings, particles,
+                                         [](const ContactParameters& p, bool) { return LinearSpringDashpot(p); });
   const double smallest_mass = *std::min_element(particles.mass.begin(), particles.mass.end());
   const StepScheme pair_scheme{settings.integrator, settings.time_step, 0.5 * smallest_mass};
   const StepScheme wall_scheme{settings.integrator, settings.time_step, smallest_mass};
-  return ContactLaws{LinearSpringDashpot(settings.particle_contact, pair_scheme),
-                     LinearSpringDashpot(settings.wall_contact, wall_scheme)};
+  return law_pair<LinearSpringDashpot>(settings, particles, [&](const ContactParameters& p, bool on_wall) {
+    return LinearSpringDashpot(p, on_wall ? wall_scheme : pair_scheme);
+  });
 }
 
 }  // namespace
@@ -43,12 +73,7 @@ DemSolver::DemSolver(const DemSettings& settings, Particles particles)
   m_grid = CellGrid(settings.domain_size, 2.0 * largest_radius + settings.neighbour.skin);
   // Adams-Bashforth evaluates forces at the start of the step, so springs are read half an increment back.
   const double spring_lag = settings.integrator == IntegratorKind::adams_bashforth_3 ? 0.5 : 0.0;
-  std::visit(
-      [&](auto& laws) {
-        laws.particle_particle.stepping.spring_lag = spring_lag;
-        laws.particle_wall.stepping.spring_lag = spring_lag;
-      },
-      m_laws);
+  std::visit([&](auto& laws) { laws.for_each_law([&](auto& law) { law.stepping.spring_lag = spring_lag; }); }, m_laws);
   if (m_particles.history.velocity[0].size() != m_particles.size()) m_particles.allocate_history();
 }
 
@@ -60,6 +85,11 @@ void DemSolver::restore(Particles particles, const std::vector<ContactRecord>& h
   m_step = step;
   m_steps_since_sort = steps_since_sort;
   m_forces_are_current = forces_are_current;
+  std::visit(
+      [&](const auto& laws) {
+        if (laws.is_per_species()) check_species_in_table(m_particles, laws.n_species);
+      },
+      m_laws);
   m_list.restore(m_particles, m_walls, m_grid, history, reference_position);
 }
 
@@ -158,11 +188,12 @@ void DemSolver::take_heun_step() {
   // predicted spring (lag 0).
   AnyContactLaws first = m_laws, second = m_laws;
   const auto set_stepping = [](AnyContactLaws& laws, double lag) {
-    std::visit(
-        [lag](auto& of_law) {
-          of_law.particle_particle.stepping = of_law.particle_wall.stepping = SpringStepping{lag, 0.5};
-        },
-        laws);
+    std::visit([lag](
+                   auto&
+                       of_law) { of_law.for_each_law([lag](auto& law) {
+                                   law.stepping = SpringStepping{lag, 0.5};
+                                 }); },
+               laws);
   };
   set_stepping(first, 1.0);
   set_stepping(second, 0.0);

@@ -25,6 +25,7 @@
 #include "dem/integrators.hpp"
 #include "dem/neighbour_list.hpp"
 #include "dem/particles.hpp"
+#include "dem/species_contact.hpp"
 #include "dem/walls.hpp"
 
 namespace freeboard::dem {
@@ -48,6 +49,8 @@ struct DemSettings {
   IntegratorKind integrator = IntegratorKind::adams_bashforth_3;
   NeighbourSettings neighbour;
   double overlap_limit = 0.25;  // largest overlap allowed, as a fraction of the smallest diameter [-]
+  // The contact values of each species (index Particles::species); empty or all unset: [contact] serves all.
+  std::vector<SpeciesContact> species_contact{};
   friend bool operator==(const DemSettings&, const DemSettings&) = default;
 };
 

@@ -12,13 +12,15 @@
 //               fraction w_k / d_k³ normalised), so a fill reproduces the table's moments to within one
 //               particle per entry.
 // The drawn diameters are in species order; the fill shuffles all species together (filling.hpp).
-// Deliberately not here: contact properties per species (one [contact] law serves every pair).
+// A species may also set its own restitution and friction (species_contact.hpp); the other contact
+// values are those of [contact] for every pair.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "core/random.hpp"
+#include "dem/species_contact.hpp"
 
 namespace freeboard::dem {
 
@@ -38,6 +40,7 @@ struct Species {
   std::int64_t count = 0;      // particles of this species; 0 when given by mass_fraction
   double mass_fraction = 0.0;  // share of the bed's mass [-] (with the total particles.count)
   bool frozen = false;         // held fixed (a fixed bed, a target)
+  SpeciesContact contact;      // its own contact values; unset ones are those of [contact]
   friend bool operator==(const Species&, const Species&) = default;
 };
 

@@ -14,6 +14,7 @@ dem::DemSettings dem_settings_from(const casefile::CaseConfig& config) {
   dem::DemSettings settings;
   settings.particle_contact = config.particle_contact;
   settings.wall_contact = config.wall_contact;
+  for (const dem::Species& species : config.particles.species) settings.species_contact.push_back(species.contact);
   settings.domain_size = config.domain.size;
   settings.gravity = config.domain.gravity;
   settings.lid = config.domain.lid;

@@ -1,6 +1,6 @@
 freeboard_add_tests(test_verification_dem LABEL verification
   SOURCES dem_impact_test.cpp dem_restitution_step_test.cpp dem_hertz_impact_test.cpp dem_rolling_test.cpp
-          dem_integrator_order_test.cpp dem_settled_bed_test.cpp
+          dem_integrator_order_test.cpp dem_settled_bed_test.cpp dem_species_contact_test.cpp
   LIBS freeboard_dem)
 freeboard_add_tests(test_verification_flow LABEL verification
   SOURCES flow_channel_test.cpp flow_cavity_test.cpp flow_taylor_green_test.cpp
