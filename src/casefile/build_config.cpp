@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 
 #include "casefile/default_boundaries.hpp"
@@ -75,8 +77,17 @@ flow::BoundaryCondition build_boundary(const ResolvedValues& entry) {
   return boundary;
 }
 
+// A species' own contact value: set where the entry gives one that differs from the [contact] one
+// (an equal value is the [contact] value, and leaves the single-law force loop in use).
+std::optional<double> own_contact_value(const ResolvedValues& entry, const ResolvedValues& document,
+                                        std::string_view name) {
+  const double value = entry.real("species", name), shared = document.real("contact", name);
+  if (entry.line("species", name) == 0 || value == shared) return std::nullopt;
+  return value;
+}
+
 // The keys of a species that its distribution does not use are unresolved and keep the member defaults.
-dem::Species build_species(const ResolvedValues& entry) {
+dem::Species build_species(const ResolvedValues& entry, const ResolvedValues& document) {
   const std::string section = "species";
   dem::Species species;
   species.distribution = enum_from_name<dem::SizeDistribution>(entry.text(section, "distribution"));
@@ -97,6 +108,10 @@ dem::Species build_species(const ResolvedValues& entry) {
   species.count = entry.integer(section, "count");
   species.mass_fraction = entry.real(section, "mass_fraction");
   species.frozen = entry.boolean(section, "frozen");
+  species.contact.restitution = own_contact_value(entry, document, "restitution");
+  species.contact.friction = own_contact_value(entry, document, "friction");
+  species.contact.wall_restitution = own_contact_value(entry, document, "wall_restitution");
+  species.contact.wall_friction = own_contact_value(entry, document, "wall_friction");
   return species;
 }
 
@@ -147,7 +162,7 @@ CaseConfig build_config(const ResolvedValues& values) {
     config.probes.points.push_back({entry->text("point_probe", "name"), entry->vector("point_probe", "position")});
   // 5. The species and the particles stated one by one, in file order.
   for (const ResolvedValues* entry : values.entries_of("species"))
-    config.particles.species.push_back(build_species(*entry));
+    config.particles.species.push_back(build_species(*entry, values));
   for (const ResolvedValues* entry : values.entries_of("particle"))
     config.particles.list.push_back(build_listed_particle(*entry));
   return config;

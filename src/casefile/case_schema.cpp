@@ -204,6 +204,10 @@ std::vector<KeyDeclaration> declare_keys() {
       {.section = "species", .name = "density", .type = ValueType::real, .default_value = species.density, .is_required = true, .range = open_closed(0, 1e5), .unit = "kg/m^3", .help = "Solid density of the species."},
       {.section = "species", .name = "count", .type = ValueType::integer, .default_value = species.count, .range = closed(0, 1e8), .help = "Particles of the species; 0 when mass_fraction shares particles.count instead. Either every species gives a count or every one a mass fraction."},
       {.section = "species", .name = "mass_fraction", .type = ValueType::real, .default_value = species.mass_fraction, .range = closed(0, 1), .unit = "-", .help = "The species' share of the filled bed's mass (the particles.count particles split accordingly); the fractions sum to 1."},
+      {.section = "species", .name = "restitution", .type = ValueType::real, .default_from = "contact.restitution", .range = open_closed(0, 1), .unit = "-", .help = "Restitution of two particles of the species; with another species the pair takes the geometric mean sqrt(e_a e_b) (docs/model.md §3c)."},
+      {.section = "species", .name = "friction", .type = ValueType::real, .default_from = "contact.friction", .range = closed(0, 10), .unit = "-", .help = "Coulomb friction of two particles of the species; with another species the pair takes the smaller of the two."},
+      {.section = "species", .name = "wall_restitution", .type = ValueType::real, .default_from = "contact.wall_restitution", .range = open_closed(0, 1), .unit = "-", .help = "Restitution of a particle of the species on a wall."},
+      {.section = "species", .name = "wall_friction", .type = ValueType::real, .default_from = "contact.wall_friction", .range = closed(0, 10), .unit = "-", .help = "Coulomb friction of a particle of the species on a wall."},
       {.section = "species", .name = "frozen", .type = ValueType::boolean, .default_value = species.frozen, .help = "Hold every particle of the species fixed (a fixed bed, a target): it still touches, shades and drags the others and the gas."},
 
       // [[particle]]

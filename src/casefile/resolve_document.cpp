@@ -305,6 +305,12 @@ void resolve_written_key(const toml::node& node, int line, const std::string& su
   }
 }
 
+// Whether an entry's key takes its default from a key outside its own section, which only the whole
+// document resolves.
+bool defaults_from_document(const KeyDeclaration& key) {
+  return !key.default_from.empty() && key.default_from.substr(0, key.default_from.find('.')) != key.section;
+}
+
 // Keys the file leaves out: required ones are missing, the others take their default, in declaration
 // order so that a default taken from another key sees that key resolved. `where` supplies the defaults
 // taken from other keys; `is_applicable` says whether a key belongs here at all.
@@ -378,10 +384,13 @@ ResolvedValues resolve_entry(const toml::table& table, const SectionDeclaration&
     resolve_written_key(*node, line, entry.label, slot, problems);
   }
 
-  // 3. Left-out keys, where they apply.
+  // 3. Left-out keys, where they apply; those defaulting to a key of a plain section wait for the
+  // document (resolve_defaults_from_document).
   resolve_left_out_keys(
       entry, entry, schema.sections,
-      [&](const KeyDeclaration& key) { return applicability(key.applies_when, entry) == Applicability::applies; },
+      [&](const KeyDeclaration& key) {
+        return !defaults_from_document(key) && applicability(key.applies_when, entry) == Applicability::applies;
+      },
       [&](const KeyDeclaration&) { return entry.header_line; }, problems);
 
   // 4. Nested repeated sections ([[boundary.segment]] inside a [[boundary]]).
@@ -398,6 +407,19 @@ ResolvedValues resolve_entry(const toml::table& table, const SectionDeclaration&
     }
   }
   return entry;
+}
+
+// Left-out keys of the entries (and nested entries) of `values` whose default is a key of a plain
+// section ([[species]] restitution defaults to contact.restitution), now that `document` has those.
+void resolve_defaults_from_document(ResolvedValues& values, const ResolvedValues& document) {
+  for (ResolvedValues& entry : values.entries) {
+    for (ResolvedKey& slot : entry.keys) {
+      if (slot.line == 0 && defaults_from_document(*slot.declaration) &&
+          applicability(slot.declaration->applies_when, entry) == Applicability::applies)
+        slot.value = document.find(slot.declaration->default_from).value;
+    }
+    resolve_defaults_from_document(entry, document);
+  }
 }
 
 // Every entry of a repeated section, numbered from 1 in file order for the messages.
@@ -483,6 +505,7 @@ ResolvedValues resolve_document(const toml::table& document, const std::vector<S
         return section_node != nullptr ? line_of(section_node->source()) : 0;
       },
       problems);
+  resolve_defaults_from_document(resolved, resolved);
   return resolved;
 }
 

@@ -139,3 +139,38 @@ TEST_CASE("a fill of species is checked with its largest diameter and its total 
                                            Contains("more than the fill box holds") &&
                                            Contains("the largest species diameter"));
 }
+
+TEST_CASE("[[species]] contact values override [contact] for their species and echo back", "[unit][casefile]") {
+  std::string text = two_species;
+  text.replace(text.find("frozen = true\n"), 14, "restitution = 0.6\nwall_friction = 0.1\n");
+  text += "[contact]\nrestitution = 0.9\nfriction = 0.4\n";
+  const CaseConfig config = read_case_text(text, "case.toml");
+  REQUIRE(config.particles.species.size() == 2);
+  CHECK_FALSE(config.particles.species[0].contact.sets_any());
+  const dem::SpeciesContact& own = config.particles.species[1].contact;
+  CHECK(own.restitution == 0.6);
+  CHECK(own.wall_friction == 0.1);
+  CHECK_FALSE(own.friction.has_value());
+  CHECK_FALSE(own.wall_restitution.has_value());
+  // The echo states every species' values, the [contact] ones where the entry sets none.
+  CHECK_THAT(config.resolved_text, Contains("restitution = 0.9\n") && Contains("restitution = 0.6\n"));
+  CaseConfig echoed = read_case_text(config.resolved_text, "echo.toml");
+  echoed.source_path = config.source_path;
+  CHECK(echoed == config);
+  // A value equal to the [contact] one is the [contact] value.
+  text.replace(text.find("restitution = 0.6\n"), 18, "restitution = 0.9\n");
+  CHECK_FALSE(read_case_text(text, "case.toml").particles.species[1].contact.restitution.has_value());
+}
+
+TEST_CASE("out-of-range [[species]] contact values are refused, naming the entry and key", "[unit][casefile]") {
+  std::string text = two_species;
+  text.replace(text.find("frozen = true\n"), 14, "restitution = 1.5\n");
+  CHECK_THAT(case_error_message(text), Contains("[[species]] 2 restitution = 1.5") && Contains("(0, 1]"));
+  text = two_species + "friction = -0.1\n";
+  CHECK_THAT(case_error_message(text), Contains("[[species]] 2 friction = -0.1") && Contains("[0, 10]"));
+  text = two_species;
+  text.replace(text.find("mass_fraction = 0.7\n"), 20, "mass_fraction = 0.7\nwall_restitution = 0.0\n");
+  CHECK_THAT(case_error_message(text), Contains("[[species]] 1 wall_restitution = 0") && Contains("(0, 1]"));
+  text = two_species + "wall_friction = 11.0\n";
+  CHECK_THAT(case_error_message(text), Contains("[[species]] 2 wall_friction = 11") && Contains("[0, 10]"));
+}
