@@ -101,6 +101,15 @@ std::array<FaceField, 3> InterphaseExchange::interior_pressure_gradient(const fl
   return gradient;
 }
 
+bool InterphaseExchange::is_near_inflow(Axis axis, const Vec3& position) const {
+  // The kernel reaches 1.5 spacings: only particles that close to an inflow plane touch its nodes.
+  const int a = index(axis);
+  const double reach = 1.5 * m_grid.spacing_along(axis);
+  const double coordinate = position[a] - m_grid.origin[a];
+  return (m_inflow_sides[a][0] && coordinate < reach) ||
+         (m_inflow_sides[a][1] && coordinate > m_grid.n_cells[a] * m_grid.spacing_along(axis) - reach);
+}
+
 bool InterphaseExchange::is_inflow_face(Axis axis, int coordinate) const {
   const std::array<bool, 2>& sides = m_inflow_sides[index(axis)];
   return (sides[0] && coordinate == 0) || (sides[1] && coordinate == m_grid.n_cells[index(axis)]);
@@ -109,16 +118,11 @@ bool InterphaseExchange::is_inflow_face(Axis axis, int coordinate) const {
 FaceField InterphaseExchange::inflow_pressure_gradient(const flow::FlowState& gas, const dem::Particles& particles,
                                                        Axis axis) const {
   const int a = index(axis);
-  const double spacing = m_grid.spacing_along(axis);
   const KernelWeights& kernel = m_faces[a];
   // Drag on the particles and their volume, deposited on the face nodes, interleaved.
   std::vector<double> both(2 * FaceField(m_grid, axis, 0.0).values.size(), 0.0);
   deposit_in_parallel(particles.size(), both, [&](std::size_t i, std::vector<double>& field) {
-    const double coordinate = particles.position[i][a] - m_grid.origin[a];
-    // Only particles within the kernel's reach (1.5 spacings) of an inflow plane touch its nodes.
-    const bool near_low = m_inflow_sides[a][0] && coordinate < 1.5 * spacing;
-    const bool near_high = m_inflow_sides[a][1] && coordinate > (m_grid.n_cells[a] - 1.5) * spacing;
-    if (!near_low && !near_high) return;
+    if (!is_near_inflow(axis, particles.position[i])) return;
     const NodeWeights weights = kernel.at(particles.position[i]);
     const dem::LinearForcing& forcing = particles.forcing;
     const double drag = forcing.coefficient[i] * (forcing.velocity[i][a] - particles.velocity[i][a]);
@@ -197,12 +201,9 @@ void InterphaseExchange::add_inflow_pressure_force(const flow::FlowState& gas, d
     const int a = index(axis);
     if (m_faces[a].is_empty() || (!m_inflow_sides[a][0] && !m_inflow_sides[a][1])) continue;
     const FaceField gradient = inflow_pressure_gradient(gas, particles, axis);
-    const double reach = 1.5 * m_grid.spacing_along(axis);
-    const double far_plane = m_grid.n_cells[a] * m_grid.spacing_along(axis) - reach;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < particles.size(); ++i) {
-      const double coordinate = particles.position[i][a] - m_grid.origin[a];
-      if (!(m_inflow_sides[a][0] && coordinate < reach) && !(m_inflow_sides[a][1] && coordinate > far_plane)) continue;
+      if (!is_near_inflow(axis, particles.position[i])) continue;
       const NodeWeights weights = m_faces[a].at(particles.position[i]);
       particles.forcing.force[i][a] -= sphere_volume(particles.radius[i]) * interpolate(weights, gradient.values);
     }

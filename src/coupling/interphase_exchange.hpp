@@ -74,6 +74,8 @@ class InterphaseExchange {
   void add_inflow_pressure_force(const flow::FlowState& gas, dem::Particles& particles) const;
   // Whether face `coordinate` along `axis` lies on an inflow side.
   bool is_inflow_face(Axis axis, int coordinate) const;
+  // Whether a particle at `position` is within the face kernel's reach of an inflow plane normal to `axis`.
+  bool is_near_inflow(Axis axis, const Vec3& position) const;
   // Per cell, interleaved: sum_i w_i V_p,i and sum_i w_i V_p,i / d_i [m^3, m^2].
   std::vector<double> deposit_sauter_sums(const dem::Particles& particles) const;
 
