@@ -112,6 +112,10 @@ dem::Species build_species(const ResolvedValues& entry, const ResolvedValues& do
   species.contact.friction = own_contact_value(entry, document, "friction");
   species.contact.wall_restitution = own_contact_value(entry, document, "wall_restitution");
   species.contact.wall_friction = own_contact_value(entry, document, "wall_friction");
+  species.contact.normal_stiffness = own_contact_value(entry, document, "normal_stiffness");
+  species.contact.tangential_stiffness = own_contact_value(entry, document, "tangential_stiffness");
+  species.contact.young_modulus = own_contact_value(entry, document, "young_modulus");
+  species.contact.poisson_ratio = own_contact_value(entry, document, "poisson_ratio");
   return species;
 }
 

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "casefile/boundary_checks.hpp"
 #include "casefile/probe_checks.hpp"
@@ -17,6 +18,7 @@
 #include "casefile/contact_time.hpp"
 #include "casefile/memory_estimate.hpp"
 #include "casefile/toml_text.hpp"
+#include "dem/species_contact.hpp"
 
 namespace freeboard::casefile {
 
@@ -59,44 +61,87 @@ std::string fill_diameter_text(const ParticlesConfig& particles, const ParticleS
          " m,";
 }
 
+// Contact values the time-step rule and the overlap guard test: [contact]'s, and those of two particles
+// of every [[species]] entry that sets contact values of its own. These bound every contact of the bed:
+// a pair of two species takes stiffnesses, moduli and restitution between its species' own
+// (species_contact.hpp), and a wall contact, with twice the effective mass, lasts longer than the pair
+// of the same values. The lightest particle of the bed stands for each.
+struct ContactSource {
+  dem::ContactParameters contact;
+  const ResolvedValues* entry;  // the [[species]] entry; nullptr for [contact]
+  ContactTimes times;
+
+  // How the message names key `name` of the source: "contact.normal_stiffness", "[[species]] 2 normal_stiffness".
+  std::string key(std::string_view name) const {
+    return (entry ? entry->label + " " : std::string("contact.")) + std::string(name);
+  }
+  // The line of the first of `names` the source's section writes.
+  int first_line(const ResolvedValues& values, std::initializer_list<std::string_view> names) const {
+    for (const std::string_view name : names)
+      if (const int line = entry ? entry->line("species", name) : values.line("contact", name); line > 0) return line;
+    return 0;
+  }
+};
+
+std::vector<ContactSource> contact_sources(const CaseConfig& config, const ResolvedValues& values,
+                                           const ParticleSizes& sizes) {
+  const auto times = [&](const dem::ContactParameters& contact) {
+    return particle_contact_times(contact, sizes.lightest_diameter, sizes.lightest_density);
+  };
+  std::vector<ContactSource> sources{{config.particle_contact, nullptr, times(config.particle_contact)}};
+  const std::vector<const ResolvedValues*> entries = values.entries_of("species");
+  for (std::size_t k = 0; k < config.particles.species.size() && k < entries.size(); ++k) {
+    const dem::SpeciesContact& own = config.particles.species[k].contact;
+    if (!own.sets_any()) continue;
+    const dem::ContactParameters contact = dem::species_own_contact(config.particle_contact, own);
+    sources.push_back({contact, entries[k], times(contact)});
+  }
+  return sources;
+}
+
 // The normal contact time of the time-step rule and the keys behind it.
-std::string normal_time_sources(const dem::ContactParameters& contact, double duration) {
+std::string normal_time_sources(const ContactSource& source) {
+  const dem::ContactParameters& contact = source.contact;
+  const double duration = source.times.normal_duration;
   if (contact.law == dem::ContactLawKind::hertz_mindlin)
     return "the elastic Hertz contact duration " + significant(duration) +
-           " s at contact.impact_speed = " + format_shortest(contact.impact_speed) +
-           " m/s from contact.young_modulus = " + format_shortest(contact.young_modulus) +
-           " Pa, contact.poisson_ratio = " + format_shortest(contact.poisson_ratio);
-  return "the normal contact duration " + significant(duration) +
-         " s from contact.normal_stiffness = " + format_shortest(contact.normal_stiffness) +
-         " N/m, contact.restitution = " + format_shortest(contact.restitution);
+           " s at contact.impact_speed = " + format_shortest(contact.impact_speed) + " m/s from " +
+           source.key("young_modulus") + " = " + format_shortest(contact.young_modulus) + " Pa, " +
+           source.key("poisson_ratio") + " = " + format_shortest(contact.poisson_ratio);
+  return "the normal contact duration " + significant(duration) + " s from " + source.key("normal_stiffness") + " = " +
+         format_shortest(contact.normal_stiffness) + " N/m, " + source.key("restitution") + " = " +
+         format_shortest(contact.restitution);
+}
+
+// The tangential period of the time-step rule and the key behind it.
+std::string tangential_time_sources(const ContactSource& source) {
+  const double period = source.times.tangential_period;
+  if (source.contact.law == dem::ContactLawKind::hertz_mindlin)
+    return "Mindlin's tangential period at the largest overlap of that impact " + significant(period) + " s";
+  if (std::isinf(period)) return "no tangential period as " + source.key("tangential_stiffness") + " = 0";
+  return "the tangential period " + significant(period) + " s from " + source.key("tangential_stiffness") + " = " +
+         format_shortest(source.contact.tangential_stiffness) + " N/m";
 }
 
 void check_time_step(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
-  const dem::ContactParameters& contact = config.particle_contact;
   const ParticleSizes sizes = particle_sizes(config.particles);
-  const ContactTimes times = particle_contact_times(contact, sizes.lightest_diameter, sizes.lightest_density);
-  const double limit = times.limiting / 10.0;
+  const std::vector<ContactSource> sources = contact_sources(config, values, sizes);
+  const ContactSource& source = *std::min_element(sources.begin(), sources.end(), [](const auto& a, const auto& b) {
+    return a.times.limiting < b.times.limiting;
+  });
+  const double limit = source.times.limiting / 10.0;
   if (config.run.time_step <= limit || config.run.force_time_step) return;
 
-  const bool is_hertz = contact.law == dem::ContactLawKind::hertz_mindlin;
-  std::string rule = "above t_c/10 = " + significant(limit) + " s (t_c = " + significant(times.limiting) +
-                     " s, the smaller of " + normal_time_sources(contact, times.normal_duration) + ", " +
-                     lightest_text(config.particles, sizes);
-  if (is_hertz) {
-    rule += ", and Mindlin's tangential period at the largest overlap of that impact " +
-            significant(times.tangential_period) + " s";
-  } else if (std::isinf(times.tangential_period)) {
-    rule += ", and no tangential period as contact.tangential_stiffness = 0";
-  } else {
-    rule += ", and the tangential period " + significant(times.tangential_period) +
-            " s from contact.tangential_stiffness = " + format_shortest(contact.tangential_stiffness) + " N/m";
-  }
-  rule += "); set run.force_time_step = true to allow";
-  const int line =
-      is_hertz ? first_line(values, {"run.time_step", "contact.young_modulus", "contact.impact_speed",
-                                     "particles.diameter", "particles.density"})
-               : first_line(values, {"run.time_step", "contact.normal_stiffness", "contact.tangential_stiffness",
-                                     "contact.restitution", "particles.diameter", "particles.density"});
+  const std::string rule = "above t_c/10 = " + significant(limit) + " s (t_c = " + significant(source.times.limiting) +
+                           " s, the smaller of " + normal_time_sources(source) + ", " +
+                           lightest_text(config.particles, sizes) + ", and " + tangential_time_sources(source) +
+                           "); set run.force_time_step = true to allow";
+  int line = values.line("run", "time_step");
+  if (line == 0)
+    line = source.contact.law == dem::ContactLawKind::hertz_mindlin
+               ? source.first_line(values, {"young_modulus", "poisson_ratio"})
+               : source.first_line(values, {"normal_stiffness", "tangential_stiffness", "restitution"});
+  if (line == 0) line = first_line(values, {"contact.impact_speed", "particles.diameter", "particles.density"});
   problems.push_back({line, "[run] time_step = " + format_toml_real(config.run.time_step), rule});
 }
 
@@ -104,16 +149,19 @@ void check_time_step(const CaseConfig& config, const ResolvedValues& values, Pro
 void check_overlap_limit(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
   // The lightest particle: its impact is the longest relative to its size among those the guard sees.
   const ParticleSizes sizes = particle_sizes(config.particles);
-  const ContactTimes times =
-      particle_contact_times(config.particle_contact, sizes.lightest_diameter, sizes.lightest_density);
+  const std::vector<ContactSource> sources = contact_sources(config, values, sizes);
+  const ContactSource& source = *std::max_element(sources.begin(), sources.end(), [](const auto& a, const auto& b) {
+    return a.times.largest_overlap < b.times.largest_overlap;
+  });
   const double allowed = config.overlap_limit * sizes.lightest_diameter;
-  if (times.largest_overlap < allowed) return;
+  if (source.times.largest_overlap < allowed) return;
   const int line = first_line(values, {"contact.overlap_limit", "contact.impact_speed"});
-  problems.push_back(
-      {line, "[contact] overlap_limit = " + format_toml_real(config.overlap_limit),
-       "allows overlaps up to " + significant(allowed) + " m, not above the largest overlap " +
-           significant(times.largest_overlap) + " m of a particle-particle impact at contact.impact_speed = " +
-           format_shortest(config.particle_contact.impact_speed) + " m/s; raise it or lower the impact speed"});
+  const std::string of_whom = source.entry ? " of two particles of " + source.entry->label : "";
+  problems.push_back({line, "[contact] overlap_limit = " + format_toml_real(config.overlap_limit),
+                      "allows overlaps up to " + significant(allowed) + " m, not above the largest overlap " +
+                          significant(source.times.largest_overlap) + " m of a particle-particle impact" + of_whom +
+                          " at contact.impact_speed = " + format_shortest(config.particle_contact.impact_speed) +
+                          " m/s; raise it or lower the impact speed"});
 }
 
 // Returns true if the fill box passed, so that the capacity rule only runs on a sensible box.

@@ -3,7 +3,8 @@
 // 0. The particle sources, [[species]] and [[particle]] entries (particle_checks.hpp); rules 1-4 take
 //    their sizes from them (the lightest, largest and smallest particle) and run only when they passed.
 // 1. DEM time step: run.time_step <= t_c/10, t_c the smaller of the particle-particle normal contact
-//    duration and tangential period (contact_time.hpp) of the lightest particle, unless
+//    duration and tangential period (contact_time.hpp) of the lightest particle, with the [contact]
+//    values and with every [[species]] entry's own (which bound the pairs of species and the walls), unless
 //    run.force_time_step = true. Ten steps per contact is the usual floor for resolving the oscillation.
 // 2. Fill box (when the case fills one): inside the domain [0, domain.size] and at least one
 //    (largest) particle diameter wide along every axis.

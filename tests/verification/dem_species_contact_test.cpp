@@ -13,6 +13,7 @@
 #include "core/random.hpp"
 #include "dem/dem_solver.hpp"
 #include "dem/filling.hpp"
+#include "dem/hertz_mindlin.hpp"
 #include "support/approx.hpp"
 #include "support/dem_builders.hpp"
 #include "support/dem_impacts.hpp"
@@ -95,6 +96,33 @@ TEST_CASE("the pair rule: geometric mean of e, smaller μ, own values for one sp
   CHECK(dem::species_wall_contact(contact, b).friction == 0.2);
   CHECK(dem::species_wall_contact(contact, b).restitution == 0.94);
   CHECK(dem::species_pair_contact(contact, unset, unset) == contact);
+  CHECK(dem::species_wall_contact(contact, unset) == contact);
+}
+
+TEST_CASE("the pair rule: springs in series, Hertz's two-material moduli, own values for one species",
+          "[verification][dem][species]") {
+  dem::ContactParameters contact;  // k_n = 1000 N/m, k_t = 500 N/m, E = 1e7 Pa, ν = 0.25
+  dem::SpeciesContact a, b;
+  a.normal_stiffness = 4000.0;
+  b.tangential_stiffness = 0.0;
+  b.young_modulus = 4e7;
+  b.poisson_ratio = 0.3;
+  const dem::ContactParameters pair = dem::species_pair_contact(contact, a, b);
+  CHECK(pair.normal_stiffness == approx(2.0 * 4000.0 * 1000.0 / 5000.0, 0.0, 1e-15));
+  CHECK(pair.tangential_stiffness == 0.0);  // in series with no spring, no spring
+  CHECK(dem::species_pair_contact(contact, a, a).normal_stiffness == 4000.0);
+  CHECK(dem::species_pair_contact(contact, b, b).young_modulus == 4e7);
+  CHECK(dem::species_pair_contact(contact, b, b).poisson_ratio == 0.3);
+  // The law's moduli of the equivalent material are Hertz's and Mindlin's for the two materials
+  // (Johnson 1985): 1/E* = Σ (1 - ν²)/E, 1/G* = Σ 2 (2 - ν)(1 + ν)/E, to round-off.
+  const double normal_compliance = (1.0 - 0.25 * 0.25) / 1e7 + (1.0 - 0.3 * 0.3) / 4e7;
+  const double shear_compliance = 2.0 * (2.0 - 0.25) * 1.25 / 1e7 + 2.0 * (2.0 - 0.3) * 1.3 / 4e7;
+  CHECK(dem::effective_young_modulus(pair) == approx(1.0 / normal_compliance, 0.0, 1e-13));
+  CHECK(dem::effective_shear_modulus(pair) == approx(1.0 / shear_compliance, 0.0, 1e-13));
+  // A species on a wall meets a body of the [contact] material.
+  const dem::ContactParameters wall = dem::species_wall_contact(contact, b);
+  CHECK(dem::effective_young_modulus(wall) == approx(1.0 / normal_compliance, 0.0, 1e-13));
+  CHECK(dem::species_wall_contact(contact, a).normal_stiffness == approx(1600.0, 0.0, 1e-15));
 }
 
 TEST_CASE("a species table with the [contact] values gives the single law's trajectory bitwise",
@@ -119,4 +147,81 @@ TEST_CASE("a species table with the [contact] values gives the single law's traj
   const std::vector<Vec3> single = run(settings), table = run(per_species);
   REQUIRE(single.size() == table.size());
   CHECK(std::memcmp(single.data(), table.data(), single.size() * sizeof(Vec3)) == 0);
+}
+
+namespace {
+
+// Two species: [contact] (species 0) and species 1 four times as stiff (linear law) or of E = 4e7 Pa,
+// ν = 0.3 against [contact]'s 1e7 Pa, 0.25 (Hertz-Mindlin), elastic, at the jet runs' step.
+dem::DemSettings elastic_two_species_settings(dem::ContactLawKind law) {
+  dem::DemSettings settings = testing::paper_settings(box);
+  settings.time_step = 5e-6;
+  for (dem::ContactParameters* contact : {&settings.particle_contact, &settings.wall_contact}) {
+    contact->law = law;
+    contact->restitution = 1.0;
+  }
+  settings.species_contact.resize(2);
+  settings.species_contact[1].normal_stiffness = 4000.0;
+  settings.species_contact[1].young_modulus = 4e7;
+  settings.species_contact[1].poisson_ratio = 0.3;
+  return settings;
+}
+
+testing::ImpactResult species_impact(const dem::DemSettings& settings, bool with_wall) {
+  dem::Particles p = with_wall ? testing::paper_particles({{{0.003, radius + 0.3e-4, 0.003}}})
+                               : testing::paper_particles({{{0.003 - radius - 0.3e-4, 0.003, 0.003}},
+                                                           {{0.003 + radius + 0.3e-4, 0.003, 0.003}}});
+  p.species.back() = 1;
+  if (with_wall) {
+    p.velocity[0] = {{0.0, -1.0, 0.0}};
+  } else {
+    p.velocity[0] = {{0.5, 0.0, 0.0}};
+    p.velocity[1] = {{-0.5, 0.0, 0.0}};
+  }
+  dem::DemSolver solver(settings, std::move(p));
+  return testing::run_impact(solver);
+}
+
+}  // namespace
+
+TEST_CASE("two species of different stiffness: an impact lasts the contact of the combined spring",
+          "[verification][dem][impact][species]") {
+  const testing::SingleThread single_thread;
+  const double mass = dem::sphere_mass(radius, testing::paper_density);
+  const dem::DemSettings settings = elastic_two_species_settings(dem::ContactLawKind::linear_spring_dashpot);
+  for (bool with_wall : {true, false}) {
+    // Pair: k_ab = 2 (1000)(4000)/5000 = 1600 N/m; wall (of the [contact] spring): also 1600 N/m.
+    dem::ContactParameters combined = settings.particle_contact;
+    combined.normal_stiffness = 1600.0;
+    const double expected = dem::contact_duration(combined, with_wall ? mass : 0.5 * mass);
+    const testing::ImpactResult result = species_impact(settings, with_wall);
+    CAPTURE(with_wall, result.duration, expected, result.restitution);
+    // 0.5 %: crossings interpolated at ~17 steps per contact; [contact]'s 1000 N/m or the stiff
+    // species' 4000 N/m alone would be 26 % or 37 % off.
+    CHECK(result.duration == approx(expected, 0.0, 5e-3));
+    // The calibrated elastic contact, but at y = ω_0 h = 0.18 for the pair, past the reference pair's
+    // 0.146, where AB3's start-up remainder at the events, growing as y⁴, is 0.09 % (docs/model.md §3a).
+    CHECK(result.restitution == approx(1.0, 0.0, 1.5e-3));
+  }
+}
+
+TEST_CASE("two species of different materials: a Hertz impact lasts the two-material Hertz contact",
+          "[verification][dem][impact][species][hertz]") {
+  const testing::SingleThread single_thread;
+  const double mass = dem::sphere_mass(radius, testing::paper_density);
+  const dem::DemSettings settings = elastic_two_species_settings(dem::ContactLawKind::hertz_mindlin);
+  // 1/E* = (1 - 0.25²)/1e7 + (1 - 0.3²)/4e7, for the pair and for species 1 on a wall of [contact]'s material.
+  const double effective_modulus = 1.0 / ((1.0 - 0.25 * 0.25) / 1e7 + (1.0 - 0.3 * 0.3) / 4e7);
+  for (bool with_wall : {true, false}) {
+    const double effective_mass = with_wall ? mass : 0.5 * mass;
+    const double effective_radius = with_wall ? radius : 0.5 * radius;
+    const double expected = 2.868 * std::pow(effective_mass * effective_mass /
+                                                 (effective_radius * effective_modulus * effective_modulus * 1.0),
+                                             0.2);
+    const testing::ImpactResult result = species_impact(settings, with_wall);
+    CAPTURE(with_wall, result.duration, expected, result.restitution);
+    // 0.5 %, as for one material (dem_hertz_impact_test.cpp; the closed form's constant has four digits);
+    // the species' own E* alone would be 31 % shorter, [contact]'s 21 % longer.
+    CHECK(result.duration == approx(expected, 0.0, 5e-3));
+  }
 }

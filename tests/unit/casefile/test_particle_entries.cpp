@@ -174,3 +174,30 @@ TEST_CASE("out-of-range [[species]] contact values are refused, naming the entry
   text = two_species + "wall_friction = 11.0\n";
   CHECK_THAT(case_error_message(text), Contains("[[species]] 2 wall_friction = 11") && Contains("[0, 10]"));
 }
+
+TEST_CASE("[[species]] stiffness and moduli are read, echoed and bound the time step", "[unit][casefile]") {
+  std::string text = two_species;
+  text.replace(text.find("frozen = true\n"), 14,
+               "normal_stiffness = 4000.0\nyoung_modulus = 4e7\npoisson_ratio = 0.3\n");
+  const CaseConfig config = read_case_text(text, "case.toml");
+  const dem::SpeciesContact& own = config.particles.species[1].contact;
+  CHECK(own.normal_stiffness == 4000.0);
+  CHECK(own.young_modulus == 4e7);
+  CHECK(own.poisson_ratio == 0.3);
+  CHECK_FALSE(own.tangential_stiffness.has_value());
+  CaseConfig echoed = read_case_text(config.resolved_text, "echo.toml");
+  echoed.source_path = config.source_path;
+  CHECK(echoed == config);
+  // A species 100 times stiffer than [contact]: its contact, of the lightest particle (0.8 mm, 2500
+  // kg/m^3), sets t_c, and the message names its key and line.
+  text.replace(text.find("normal_stiffness = 4000.0"), 25, "normal_stiffness = 1e5");
+  const std::string message = case_error_message(text);
+  CHECK_THAT(message,
+             Contains("[run] time_step = 2.5e-06: above t_c/10") &&
+                 Contains("from [[species]] 2 normal_stiffness = 1e+05 N/m, [[species]] 2 restitution = 0.94") &&
+                 Contains("the lightest particle of the [[species]] entries, of diameter 8e-04 m"));
+  CHECK_THAT(message, Contains("case.toml:21:"));
+  text = two_species;
+  text.replace(text.find("frozen = true\n"), 14, "tangential_stiffness = -1.0\n");
+  CHECK_THAT(case_error_message(text), Contains("[[species]] 2 tangential_stiffness = -1") && Contains("[0, 1e+12]"));
+}
