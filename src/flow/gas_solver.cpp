@@ -1,3 +1,5 @@
+// GasSolver: one gas step of SIMPLE or SIMPLEC outer iterations (docs/model.md §11-§14), the state
+// set-up and the residual and finiteness checks around them.
 #include "flow/gas_solver.hpp"
 
 #include <algorithm>
@@ -25,6 +27,21 @@ std::string index_text(const Index3& at) {
   std::ostringstream text;
   text << "(" << at[0] << ", " << at[1] << ", " << at[2] << ")";
   return text.str();
+}
+
+// eps_f of every momentum control volume: the interphase's when it carries one, the mean of the two
+// cells the face joins otherwise.
+void set_face_void_fraction(FlowState& state, const InterphaseMomentum& interphase) {
+  for (Axis axis : all_axes) {
+    FaceField& face_void_fraction = state.face_void_fraction[axis];
+    if (interphase.has_void_fraction()) {
+      face_void_fraction.values = interphase.void_fraction[axis].values;
+      continue;
+    }
+    for_each_interior(face_void_fraction.layout, [&](const Index3& face) {
+      face_void_fraction(face) = 0.5 * (state.void_fraction(shifted(face, axis, -1)) + state.void_fraction(face));
+    });
+  }
 }
 
 }  // namespace
@@ -100,25 +117,6 @@ std::string GasSolver::step_label() const {
   text << "flow step " << m_state.n_steps + 1 << " (t = " << m_state.time << " s)";
   return text.str();
 }
-
-namespace {
-
-// eps_f of every momentum control volume: the interphase's when it carries one, the mean of the two
-// cells the face joins otherwise.
-void set_face_void_fraction(FlowState& state, const InterphaseMomentum& interphase) {
-  for (Axis axis : all_axes) {
-    FaceField& face_void_fraction = state.face_void_fraction[axis];
-    if (interphase.has_void_fraction()) {
-      face_void_fraction.values = interphase.void_fraction[axis].values;
-      continue;
-    }
-    for_each_interior(face_void_fraction.layout, [&](const Index3& face) {
-      face_void_fraction(face) = 0.5 * (state.void_fraction(shifted(face, axis, -1)) + state.void_fraction(face));
-    });
-  }
-}
-
-}  // namespace
 
 // The working arrays of the outer iterations of one step.
 struct GasSolver::OuterIterationWork {
