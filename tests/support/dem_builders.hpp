@@ -20,6 +20,23 @@ inline dem::Particles paper_particles(const std::vector<Vec3>& centres) {
   return particles;
 }
 
+// A head-on impact of reference particles: one falling onto the floor at `speed` [m/s] from `gap` [m]
+// above it, or two closing along x at `speed` from `gap` apart (each at half the speed), about the
+// point (centre, centre, centre) [m].
+inline dem::Particles impact_particles(bool with_wall, double speed, double gap, double centre) {
+  const double radius = 0.5 * paper_diameter;
+  if (with_wall) {
+    dem::Particles particles = paper_particles({{{centre, radius + gap, centre}}});
+    particles.velocity[0] = {{0.0, -speed, 0.0}};
+    return particles;
+  }
+  dem::Particles particles = paper_particles(
+      {{{centre - radius - 0.5 * gap, centre, centre}}, {{centre + radius + 0.5 * gap, centre, centre}}});
+  particles.velocity[0] = {{0.5 * speed, 0.0, 0.0}};
+  particles.velocity[1] = {{-0.5 * speed, 0.0, 0.0}};
+  return particles;
+}
+
 // Settings of the reference bed (Table 1) in a box of the given size, gravity off unless asked.
 inline dem::DemSettings paper_settings(const Vec3& size, bool with_gravity = false) {
   dem::DemSettings settings;

@@ -37,15 +37,7 @@ dem::DemSettings hertz_settings(dem::IntegratorKind integrator, double restituti
 }
 
 testing::ImpactResult hertz_impact(const dem::DemSettings& settings, bool with_wall, double speed, double start_gap) {
-  dem::Particles p = with_wall ? testing::paper_particles({{{0.01, radius + start_gap, 0.01}}})
-                               : testing::paper_particles({{{0.01 - radius - 0.5 * start_gap, 0.01, 0.01}},
-                                                           {{0.01 + radius + 0.5 * start_gap, 0.01, 0.01}}});
-  if (with_wall) {
-    p.velocity[0] = {{0.0, -speed, 0.0}};
-  } else {
-    p.velocity[0] = {{0.5 * speed, 0.0, 0.0}};
-    p.velocity[1] = {{-0.5 * speed, 0.0, 0.0}};
-  }
+  dem::Particles p = testing::impact_particles(with_wall, speed, start_gap, 0.01);
   dem::DemSolver solver(settings, std::move(p));
   return testing::run_impact(solver);
 }

@@ -39,15 +39,7 @@ dem::DemSettings jet_settings(dem::IntegratorKind integrator, double restitution
 
 // Restitution of a wall impact at 1 m/s, or of a pair closing at 1 m/s, from `start_gap` [m].
 double impact_restitution(const dem::DemSettings& settings, bool with_wall, double start_gap) {
-  dem::Particles p = with_wall ? testing::paper_particles({{{0.003, radius + start_gap, 0.003}}})
-                               : testing::paper_particles({{{0.003 - radius - 0.5 * start_gap, 0.003, 0.003}},
-                                                           {{0.003 + radius + 0.5 * start_gap, 0.003, 0.003}}});
-  if (with_wall) {
-    p.velocity[0] = {{0.0, -1.0, 0.0}};
-  } else {
-    p.velocity[0] = {{0.5, 0.0, 0.0}};
-    p.velocity[1] = {{-0.5, 0.0, 0.0}};
-  }
+  dem::Particles p = testing::impact_particles(with_wall, 1.0, start_gap, 0.003);
   dem::DemSolver solver(settings, std::move(p));
   return testing::run_impact(solver).restitution;
 }

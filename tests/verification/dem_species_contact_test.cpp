@@ -39,21 +39,17 @@ dem::DemSettings two_species_settings() {
 
 // Restitution of a head-on pair of species a and b closing at 1 m/s.
 double pair_restitution(const dem::DemSettings& settings, std::uint16_t a, std::uint16_t b) {
-  dem::Particles p =
-      testing::paper_particles({{{0.003 - radius - 0.3e-4, 0.003, 0.003}}, {{0.003 + radius + 0.3e-4, 0.003, 0.003}}});
+  dem::Particles p = testing::impact_particles(false, 1.0, 0.6e-4, 0.003);
   p.species[0] = a;
   p.species[1] = b;
-  p.velocity[0] = {{0.5, 0.0, 0.0}};
-  p.velocity[1] = {{-0.5, 0.0, 0.0}};
   dem::DemSolver solver(settings, std::move(p));
   return testing::run_impact(solver).restitution;
 }
 
 // Restitution of a particle of species a falling onto the floor at 1 m/s.
 double wall_restitution(const dem::DemSettings& settings, std::uint16_t a) {
-  dem::Particles p = testing::paper_particles({{{0.003, radius + 0.3e-4, 0.003}}});
+  dem::Particles p = testing::impact_particles(true, 1.0, 0.3e-4, 0.003);
   p.species[0] = a;
-  p.velocity[0] = {{0.0, -1.0, 0.0}};
   dem::DemSolver solver(settings, std::move(p));
   return testing::run_impact(solver).restitution;
 }
@@ -168,16 +164,8 @@ dem::DemSettings elastic_two_species_settings(dem::ContactLawKind law) {
 }
 
 testing::ImpactResult species_impact(const dem::DemSettings& settings, bool with_wall) {
-  dem::Particles p = with_wall ? testing::paper_particles({{{0.003, radius + 0.3e-4, 0.003}}})
-                               : testing::paper_particles({{{0.003 - radius - 0.3e-4, 0.003, 0.003}},
-                                                           {{0.003 + radius + 0.3e-4, 0.003, 0.003}}});
+  dem::Particles p = testing::impact_particles(with_wall, 1.0, 0.3e-4, 0.003);
   p.species.back() = 1;
-  if (with_wall) {
-    p.velocity[0] = {{0.0, -1.0, 0.0}};
-  } else {
-    p.velocity[0] = {{0.5, 0.0, 0.0}};
-    p.velocity[1] = {{-0.5, 0.0, 0.0}};
-  }
   dem::DemSolver solver(settings, std::move(p));
   return testing::run_impact(solver);
 }
