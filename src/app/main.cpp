@@ -11,11 +11,13 @@
 #include <cctype>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/command_line.hpp"
 #include "core/build_info.hpp"
 #include "core/error.hpp"
+#include "run/stop_signal.hpp"
 
 namespace {
 
@@ -122,6 +124,9 @@ int run_given_command(const CLI::App& freeboard, const CommandTable& commands) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `freeboard run`: the stop handlers from the first instant (run/stop_signal.hpp), so that a signal
+  // during the parsing and the set-up is a clean stop too, not the default death.
+  if (argc > 1 && std::string_view(argv[1]) == "run") freeboard::run::install_stop_handlers();
   CLI::App freeboard("freeboard: CFD-DEM simulation of gas-fluidized beds", "freeboard");
   CommandTable commands;
   try {

@@ -16,7 +16,9 @@
 #include "io/compact_checkpoint.hpp"
 #include "run/case_run.hpp"
 #include "run/case_to_dem.hpp"
+#include "run/output_lock.hpp"
 #include "run/run_checkpoint.hpp"
+#include "run/stop_signal.hpp"
 
 namespace freeboard::app {
 
@@ -29,10 +31,18 @@ struct RunArguments {
   std::optional<int> threads;    // unset: OpenMP's default, or the checkpoint's with --resume
   std::int64_t max_steps = 0;    // 0: no limit
   bool quiet = false;
+  bool take_over = false;  // take over a stale lock of the output folder (run/output_lock.hpp)
 };
+
+// Exit status of a run command stopped by a signal before it wrote anything.
+int stopped_before_start() {
+  std::fprintf(stderr, "stopped by a signal during the set-up, before anything was written\n");
+  return 130;
+}
 
 // `freeboard run [CASE] --resume DIR`: the case and thread count of the checkpoint unless overridden.
 int resume_run(const RunArguments& arguments, const std::string& command_line) {
+  const run::OutputLock lock(arguments.resume, command_line, arguments.take_over);
   const std::filesystem::path checkpoint = arguments.resume / "checkpoint.h5";
   const run::CheckpointOrigin origin = run::read_checkpoint_origin(checkpoint);
   std::optional<casefile::CaseConfig> given;
@@ -52,6 +62,8 @@ int resume_run(const RunArguments& arguments, const std::string& command_line) {
   options.command_line = command_line;
   options.resume = true;
   options.max_steps = arguments.max_steps;
+  options.taken_over_lock = lock.taken_over_from();
+  if (run::stop_was_requested()) return stopped_before_start();
   return run::run_case(config, options);
 }
 
@@ -67,6 +79,9 @@ int fresh_run(const RunArguments& arguments, const std::string& command_line) {
   options.quiet = arguments.quiet;
   options.command_line = command_line;
   options.max_steps = arguments.max_steps;
+  const run::OutputLock lock(options.output_directory, command_line, arguments.take_over);
+  options.taken_over_lock = lock.taken_over_from();
+  if (run::stop_was_requested()) return stopped_before_start();
   return run::run_case(config, options);
 }
 
@@ -118,6 +133,8 @@ void add_run_command(CLI::App& freeboard, CommandTable& commands, const Invocati
                      "stop cleanly with a checkpoint after N time-loop steps (gas steps of a cfd-dem case)", "N",
                      integer_in(1, 1000000000000));
   add_quiet_flag(*command, arguments->quiet);
+  command->add_flag("--take-over", arguments->take_over,
+                    "take over the output folder's lock left by a run that ended without releasing it");
   commands.push_back({command, [arguments, invocation] {
                         if (!arguments->resume.empty()) return resume_run(*arguments, invocation.command_line);
                         return fresh_run(*arguments, invocation.command_line);

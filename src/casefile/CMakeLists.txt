@@ -3,6 +3,7 @@
 # solver and coupling settings and boundary conditions it fills in) and diagnostics (the eruption settings); toml++ stays private.
 add_library(freeboard_casefile STATIC
   boundary_checks.cpp
+  case_difference.cpp
   case_notes.cpp
   boundary_entries.cpp
   build_config.cpp

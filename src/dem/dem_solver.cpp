@@ -90,6 +90,9 @@ void DemSolver::restore(Particles particles, const std::vector<ContactRecord>& h
         if (laws.is_per_species()) check_species_in_table(m_particles, laws.n_species);
       },
       m_laws);
+  // A checkpoint written before the first step (a run stopped during its set-up) has no list yet: the
+  // first step builds it, as it does in a fresh run.
+  if (reference_position.empty() && history.empty()) return;
   m_list.restore(m_particles, m_walls, m_grid, history, reference_position);
 }
 

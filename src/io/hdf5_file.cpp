@@ -10,8 +10,12 @@ namespace freeboard::io {
 namespace {
 
 // HDF5 prints its whole error stack to stderr by default; Freeboard reports through IoError instead.
+// Nor does it close the library at exit: after a failed write (a full disk, `ulimit -f`) the file
+// stays half-closed in HDF5's tables, and closing it again at exit crashes; every file Freeboard writes
+// is closed by its handle, and the operating system reclaims the rest.
 void silence_hdf5_error_printing() {
   static const bool silenced = [] {
+    H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();
@@ -62,6 +66,14 @@ herr_t Handle::reset() noexcept {
 std::string hdf5_error_detail() {
   std::string detail;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost_description, &detail);
+  // A failed system call: "file write failed: time = ..., errno = 27, error message = 'File too large',
+  // ..." becomes "file write failed: File too large".
+  const std::string marker = "error message = '";
+  if (const std::size_t start = detail.find(marker); start != std::string::npos) {
+    const std::size_t end = detail.find('\'', start + marker.size());
+    detail =
+        detail.substr(0, detail.find(':')) + ": " + detail.substr(start + marker.size(), end - start - marker.size());
+  }
   return detail;
 }
 
@@ -154,7 +166,7 @@ File& File::operator=(File&& other) noexcept {
 
 void File::close() {
   m_root = Group();
-  check_hdf5(m_file.reset(), "close", file_description(m_path) + " (is a group or dataset still open?)");
+  check_hdf5(m_file.reset(), "close", file_description(m_path));
 }
 
 }  // namespace freeboard::io

@@ -112,15 +112,10 @@ ProgressTarget progress_target(const RunContext& context) {
   return target;
 }
 
-}  // namespace
-
-int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
-  // 1. The output folder, the provenance every file carries, and run.log.
-  RunContext context{config, options, options.output_directory, {}, nullptr, {}, {}, nullptr, nullptr, nullptr, 0};
-  std::filesystem::create_directories(context.out);
-  context.provenance = {config.resolved_text, config.source_path, options.threads, options.command_line};
-  context.journal = std::make_unique<RunJournal>(context.out / "run.log");
-
+// The run once run.log is open: steps 2-5 of run_case.
+int run_with_journal(RunContext& context) {
+  const casefile::CaseConfig& config = context.config;
+  const RunOptions& options = context.options;
   // 2. The simulation, fresh or from the checkpoint; then the banner and the resume's notes.
   std::vector<std::string> warnings;
   if (options.resume) resume_simulation(context, warnings);
@@ -128,6 +123,8 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   Simulation& simulation = *context.simulation;
   check_particle_probe_ids(config, simulation.dem().particles());
   context.journal->banner(context.provenance, {options.resume, simulation.time(), simulation.dem().step_count()});
+  if (!options.taken_over_lock.empty())
+    warnings.push_back("took over the output folder's stale lock of " + options.taken_over_lock);
   for (const std::string& warning : warnings) context.journal->warning(warning);
   for (const std::string& note : casefile::case_notes(config)) {
     if (!options.quiet) std::fprintf(stderr, "note: %s\n", note.c_str());
@@ -146,7 +143,8 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
   schedule.add(gas_frame_writer(context, gas_index));
   schedule.add(checkpoint_writer(context));
   const double h = simulation.step_length();
-  install_stop_handlers();  // from here a signal finishes the current output or step, then stops
+  // The stop handlers have been in place since the command began (app/main.cpp): a signal
+  // during the set-up above stops the loop before its first step, with the outputs of a stop.
   schedule.start(options.resume, simulation.time(), h);
 
   // 4. The time loop: step, report progress, write what is due, until a stop reason holds.
@@ -175,6 +173,25 @@ int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
                 {status_of(reason->kind), reason->kind == StopReason::Kind::finished_by_eruptions,
                  context.steps_since_start(), wall_seconds, schedule.output_seconds()});
   return reason->kind == StopReason::Kind::stopped_by_signal ? 130 : 0;
+}
+
+}  // namespace
+
+int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
+  // 1. The output folder, the provenance every file carries, and run.log.
+  RunContext context{config, options, options.output_directory, {}, nullptr, {}, {}, nullptr, nullptr, nullptr, 0};
+  std::filesystem::create_directories(context.out);
+  context.provenance = {config.resolved_text, config.source_path, options.threads, options.command_line};
+  context.journal = std::make_unique<RunJournal>(context.out / "run.log");
+  try {
+    return run_with_journal(context);
+  } catch (const SolverError&) {
+    throw;  // run.log has it from checked_step, with what became of the checkpoint
+  } catch (const std::exception& error) {
+    // A failed output (a full disk, a file-size limit) or resume: run.log says why the run ended.
+    context.journal->stop(std::string("error: ") + error.what());
+    throw;
+  }
 }
 
 }  // namespace freeboard::run

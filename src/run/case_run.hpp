@@ -40,8 +40,9 @@ struct RunOptions {
   int threads = 1;
   bool quiet = false;
   std::string command_line;
-  bool resume = false;         // continue from output_directory/checkpoint.h5
-  std::int64_t max_steps = 0;  // stop (with a checkpoint) after this many time-loop steps; 0 = no limit
+  bool resume = false;          // continue from output_directory/checkpoint.h5
+  std::int64_t max_steps = 0;   // stop (with a checkpoint) after this many time-loop steps; 0 = no limit
+  std::string taken_over_lock;  // the stale holder of the output folder's lock this run took over, if any
 };
 
 // Returns 0 when the run reached its end time or --max-steps, 130 when stopped by a signal (outputs

@@ -1,6 +1,10 @@
 // Run checkpoints: see run_checkpoint.hpp.
 #include "run/run_checkpoint.hpp"
 
+#include <string>
+#include <vector>
+
+#include "casefile/case_difference.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/average_fields.hpp"
@@ -11,6 +15,31 @@
 #include "io/tracer_checkpoint.hpp"
 
 namespace freeboard::run {
+
+namespace {
+
+// The keys a resume may change (case_to_resume), as casefile::differing_keys names them.
+const std::vector<std::string> keys_a_resume_may_change =
+    {"[run] end_time", "[output] gas_frame_interval", "[averages] start_time", "[neighbour] skin",        "[eruptions]",
+     "[probes]",       "[[particle_probe]]",          "[[point_probe]]",       "[output] particle_forces"};
+
+// Why a resume with `given` is refused: every key it changes that a resume may not, with both values.
+std::string changed_case_message(const std::filesystem::path& path, const casefile::CaseConfig& stored,
+                                 const casefile::CaseConfig& given) {
+  std::string message = given.source_path + ": differs from the case of checkpoint '" + path.string() + "'";
+  const auto differences =
+      casefile::differing_keys(stored.resolved_text, given.resolved_text, keys_a_resume_may_change);
+  if (differences.empty()) message += " (in a value the echoed case text does not show)";
+  for (const casefile::KeyDifference& difference : differences)
+    message += "\n  " + difference.key + ": " + difference.first + " in the checkpoint, " + difference.second + " in " +
+               given.source_path;
+  return message +
+         "\na resume may change only run.end_time, output.gas_frame_interval, averages.start_time, neighbour.skin, "
+         "[eruptions], the probes and output.particle_forces; resume with 'freeboard run --resume DIR' alone, or "
+         "start a new run in another directory";
+}
+
+}  // namespace
 
 void write_run_checkpoint(const std::filesystem::path& path, const Simulation& simulation,
                           const io::TimeLoopState& loop, const io::RunProvenance& provenance) {
@@ -61,12 +90,7 @@ casefile::CaseConfig case_to_resume(const std::filesystem::path& path, const Che
   comparable.output.particle_forces = stored.output.particle_forces;
   comparable.source_path = stored.source_path;
   comparable.resolved_text = stored.resolved_text;
-  FREEBOARD_CHECK(comparable == stored, CaseError,
-                  given->source_path
-                      << ": differs from the case of checkpoint '" << path.string()
-                      << "' in more than run.end_time, output.gas_frame_interval, averages.start_time, neighbour.skin, "
-                         "[eruptions], the probes and output.particle_forces; resume with 'freeboard run --resume DIR' "
-                         "alone, or start a new run in another directory");
+  if (!(comparable == stored)) throw CaseError(changed_case_message(path, stored, *given));
   return *given;
 }
 

@@ -22,6 +22,7 @@ void on_stop(int signal_number) {
 void install_stop_handlers() {
   std::signal(SIGINT, on_stop);
   std::signal(SIGTERM, on_stop);
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 bool stop_was_requested() { return stop_requested != 0; }

@@ -12,6 +12,10 @@ endforeach()
 add_test(NAME regression:command-line-contract
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command_line_contract.sh $<TARGET_FILE:freeboard>)
 set_tests_properties(regression:command-line-contract PROPERTIES LABELS regression)
+# The output folder's lock, signals from the first instant of a run, the file-size limit.
+add_test(NAME regression:output-folder-safety
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_safety.sh $<TARGET_FILE:freeboard>)
+set_tests_properties(regression:output-folder-safety PROPERTIES LABELS regression)
 
 # The reference bed scaled down: a slice of it through the whole coupled model.
 freeboard_add_tests(test_regression_paper_bed LABEL regression

@@ -25,7 +25,7 @@ while IFS='|' read -r command words; do
   done
 done <<'COMMANDS'
 |run check defaults analyse pool checkpoint bench --version exit
-run|CASE.toml --out --resume --threads --max-steps --quiet -q
+run|CASE.toml --out --resume --threads --max-steps --quiet -q --take-over
 check|CASE.toml
 defaults|
 analyse|DIR --threshold --averages-from --quiet eruptions vortices
@@ -299,6 +299,8 @@ code=$?
 set -e
 [ "$code" -eq 2 ] || fail "resume with another case: exit code $code, expected 2"
 grep -q "differs from the case of checkpoint" "$work/stderr.txt" || fail "resume with another case: no clear message"
+grep -q "\[particles\] count: 500 in the checkpoint, 400 in" "$work/stderr.txt" ||
+  fail "resume with another case: the message does not name the changed key with both values"
 set +e
 "$freeboard" run --resume "$work/nothing-here" 2> "$work/stderr.txt" > /dev/null
 code=$?

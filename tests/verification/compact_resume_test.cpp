@@ -49,7 +49,7 @@ name = "jet"
 
 int run_segment(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume,
                 std::int64_t max_steps) {
-  run::RunOptions options{out, 2, true, "compact_resume_test", resume, max_steps};
+  run::RunOptions options{out, 2, true, "compact_resume_test", resume, max_steps, {}};
   return run::run_case(config, options);
 }
 

@@ -90,7 +90,7 @@ void append_rows_after_checkpoint(const std::filesystem::path& path) {
 
 int run_segment(const casefile::CaseConfig& config, const std::filesystem::path& out, bool resume,
                 std::int64_t max_steps) {
-  run::RunOptions options{out, 2, true, "coupled_restart_test", resume, max_steps};
+  run::RunOptions options{out, 2, true, "coupled_restart_test", resume, max_steps, {}};
   return run::run_case(config, options);
 }
 
