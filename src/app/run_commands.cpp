@@ -144,12 +144,15 @@ void add_run_command(CLI::App& freeboard, CommandTable& commands, const Invocati
 void add_check_command(CLI::App& freeboard, CommandTable& commands, const Invocation&) {
   CLI::App* command = add_command(freeboard, "check", "validate a case file and report every problem; writes nothing");
   auto case_file = std::make_shared<std::string>();
+  auto bed_comes_later = std::make_shared<bool>(false);
   command->add_option("CASE.toml", *case_file, "the case file")->required()->type_name("")->check(existing_file());
-  commands.push_back({command, [case_file] {
+  command->add_flag("--bed-comes-later", *bed_comes_later,
+                    "do not read particles.initial_bed: a case of a chain whose earlier case has not written it yet");
+  commands.push_back({command, [case_file, bed_comes_later] {
                         const casefile::CaseConfig config = casefile::read_case_file(*case_file);
-                        // The initial bed as the run makes it, so that a particle file's rows are checked;
-                        // not a saved bed, which an earlier run of a chain of cases may not have written yet.
-                        if (config.particles.initial_bed.empty()) run::initial_particles(config);
+                        // The initial bed as the run makes it: a particle file's rows, a saved bed's
+                        // existence and its fit in the domain are checked too.
+                        if (config.particles.initial_bed.empty() || !*bed_comes_later) run::initial_particles(config);
                         std::printf("%s: ok\n", case_file->c_str());
                         for (const std::string& note : casefile::case_notes(config))
                           std::printf("note: %s\n", note.c_str());

@@ -339,6 +339,14 @@ void check_memory(const CaseConfig& config, const ResolvedValues& values, Proble
                           "), more than this machine's " + gibibytes(available)});
 }
 
+// The run writes its files into output.directory: a name is needed (--out overrides it, `run` only).
+void check_output_directory(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
+  const std::string& directory = config.output.directory;
+  if (directory.find_first_not_of(" \t") != std::string::npos) return;
+  problems.push_back({values.line("output", "directory"), "[output] directory = " + quote_toml_string(directory),
+                      "must name the folder the run writes its files into"});
+}
+
 }  // namespace
 
 void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, Problems& problems) {
@@ -361,6 +369,7 @@ void check_cross_fields(const CaseConfig& config, const ResolvedValues& values, 
     check_flow_cells(config, values, problems);
   }
   check_memory(config, values, problems);
+  check_output_directory(config, values, problems);
   check_boundary_entries(config, values, problems);
   check_tracer_entries(config, values, problems);
   check_probe_entries(config, values, problems);

@@ -21,6 +21,7 @@
 // 8. [eruptions]: the thresholds that bound one another in order (pocket aspect range, the three xi-bands,
 //    the R limits of the classes), and a named tracer among the [[tracer]] entries.
 // 9. The probes: particle ids, point names and positions (probe_checks.hpp).
+// 10. output.directory names a folder (not empty or blank).
 // Each message names every key involved with its value and states the rule with its numbers.
 #pragma once
 

@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 
+#include "core/digest.hpp"
 #include "core/error.hpp"
 #include "io/hdf5_attribute.hpp"
 #include "io/hdf5_type.hpp"
@@ -18,17 +21,45 @@ namespace {
 // An N x 3 dataset is read and written straight from the Vec3 array, which must be three packed doubles.
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
 
+// The attribute with the FNV-1a 64 digest of a scalar string dataset's stored bytes, in 16 hex digits.
+constexpr const char* string_digest_name = "fnv1a_64";
+
+std::string digest_text(std::string_view bytes) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(fnv1a_64(bytes)));
+  return text;
+}
+
 void write_annotation(hid_t dataset, const std::string& where, const Annotation& annotation) {
   write_string_attribute(dataset, where, "unit", annotation.unit);
   write_string_attribute(dataset, where, "location", annotation.location);
 }
 
-// How a dataset is laid out in the file: contiguous, or in deflated chunks (compact checkpoints).
+// How a dataset is stored: plain, or byte-shuffled and deflated (compact checkpoints). Either way in
+// chunks, each with a Fletcher-32 checksum that HDF5 verifies on every read: a flipped bit in a
+// checkpoint or snapshot is an error naming the file and the dataset, never a silently changed
+// state. (The shape, type and attributes live in the object headers, which carry checksums of their
+// own in the file format File::create asks for.)
 enum class Layout { contiguous, compressed };
 
-// Rows per chunk of a compressed dataset: 2^16 rows (0.8 MB of N x 3 doubles) keeps the deflate
-// window busy without holding a whole particle array twice.
-constexpr hsize_t rows_per_chunk = 65536;
+// Bytes per chunk: 1 MiB (2^16 rows of a particle's three doubles at most) keeps the deflate window
+// busy and a damaged chunk small without holding a whole particle array twice.
+constexpr hsize_t bytes_per_chunk = 1 << 20;
+
+// Chunked storage with a Fletcher-32 checksum (after the compression, so that it checks the stored bytes).
+void set_checksummed_chunks(hid_t properties, int rank, const std::array<hsize_t, 4>& dims, std::size_t value_size,
+                            Layout layout, const std::string& where) {
+  std::array<hsize_t, 4> chunk = dims;
+  hsize_t row_bytes = value_size;
+  for (int d = 1; d < rank; ++d) row_bytes *= dims[d];
+  chunk[0] = std::clamp<hsize_t>(bytes_per_chunk / std::max<hsize_t>(row_bytes, 1), 1, dims[0]);
+  check_hdf5(H5Pset_chunk(properties, rank, chunk.data()), "set the chunks of", where);
+  if (layout == Layout::compressed) {
+    check_hdf5(H5Pset_shuffle(properties), "set the byte shuffle of", where);
+    check_hdf5(H5Pset_deflate(properties, 6), "set the deflate filter of", where);
+  }
+  check_hdf5(H5Pset_fletcher32(properties), "set the checksum of", where);
+}
 
 // Creates dataset `name` of the given shape (rank 0 = scalar) in file type `file_type` and fills it from
 // `data` in memory type `type` (HDF5 converts, e.g. double to float); returns the open dataset.
@@ -39,17 +70,12 @@ Handle create_array(const Group& group, const std::string& name, hid_t type, con
   check_hdf5(H5Pset_obj_track_times(properties.get(), false), "disable time tracking for", where);
   // An empty selection needs no buffer, and an empty std::vector may not have one.
   const bool is_empty = rank > 0 && std::find(dims.begin(), dims.begin() + rank, hsize_t(0)) != dims.begin() + rank;
-  if (layout == Layout::compressed && rank > 0 && !is_empty) {
-    std::array<hsize_t, 4> chunk = dims;
-    chunk[0] = std::min(dims[0], rows_per_chunk);
-    check_hdf5(H5Pset_chunk(properties.get(), rank, chunk.data()), "set the chunks of", where);
-    check_hdf5(H5Pset_shuffle(properties.get()), "set the byte shuffle of", where);
-    check_hdf5(H5Pset_deflate(properties.get(), 6), "set the deflate filter of", where);
-  }
+  const hid_t stored_type = file_type == H5I_INVALID_HID ? type : file_type;
+  if (rank > 0 && !is_empty)
+    set_checksummed_chunks(properties.get(), rank, dims, H5Tget_size(stored_type), layout, where);
   const Handle space(checked_id(rank == 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(rank, dims.data(), nullptr),
                                 "create the dataspace of", where),
                      H5Sclose);
-  const hid_t stored_type = file_type == H5I_INVALID_HID ? type : file_type;
   Handle dataset(checked_id(H5Dcreate2(group.id(), name.c_str(), stored_type, space.get(), H5P_DEFAULT,
                                        properties.get(), H5P_DEFAULT),
                             "create dataset", where),
@@ -259,7 +285,10 @@ void write_string_dataset(const Group& group, const std::string& name, const std
                           const Annotation& annotation) {
   const Handle type = fixed_string_type(text.size(), group.describe(name));
   const std::string padded = text.empty() ? std::string(1, '\0') : text;
-  write_array(group, name, type.get(), padded.data(), 0, {0, 0, 0, 0}, annotation);
+  const Handle dataset = create_array(group, name, type.get(), padded.data(), 0, {0, 0, 0, 0}, Layout::contiguous);
+  write_annotation(dataset.get(), group.describe(name), annotation);
+  // A scalar cannot be chunked, so it carries its digest (checked by read_string_dataset) instead.
+  write_string_attribute(dataset.get(), group.describe(name), string_digest_name, digest_text(padded));
 }
 
 std::vector<double> read_double_dataset(const Group& group, const std::string& name) {
@@ -342,6 +371,9 @@ std::string read_string_dataset(const Group& group, const std::string& name) {
   std::string buffer(size, '\0');
   check_hdf5(H5Dread(opened.dataset.get(), opened.type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()),
              "read dataset", where);
+  if (has_attribute(opened.dataset.get(), where, string_digest_name))
+    FREEBOARD_CHECK(read_string_attribute(opened.dataset.get(), where, string_digest_name) == digest_text(buffer),
+                    IoError, "HDF5 dataset " << where << " does not match its stored digest: the file is damaged");
   return unpad(buffer.data(), buffer.size());
 }
 

@@ -34,6 +34,10 @@ Handle file_access_properties(const std::filesystem::path& path) {
   Handle properties(checked_id(H5Pcreate(H5P_FILE_ACCESS), "create file access properties for", path.string()),
                     H5Pclose);
   check_hdf5(H5Pset_fclose_degree(properties.get(), H5F_CLOSE_SEMI), "set the close degree of", path.string());
+  // The 1.8 file format: its superblock and object headers carry checksums (the 1.6 ones do not), so a
+  // damaged header is an error on reading; any HDF5 since 1.8 and h5py read it.
+  check_hdf5(H5Pset_libver_bounds(properties.get(), H5F_LIBVER_V18, H5F_LIBVER_V18), "set the file format of",
+             path.string());
   return properties;
 }
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -112,14 +113,14 @@ ProgressTarget progress_target(const RunContext& context) {
   return target;
 }
 
-// The run once run.log is open: steps 2-5 of run_case.
-int run_with_journal(RunContext& context) {
+// The run once run.log is open: steps 2-5 of run_case; `particles` is a fresh run's bed.
+int run_with_journal(RunContext& context, std::optional<dem::Particles> particles) {
   const casefile::CaseConfig& config = context.config;
   const RunOptions& options = context.options;
   // 2. The simulation, fresh or from the checkpoint; then the banner and the resume's notes.
   std::vector<std::string> warnings;
   if (options.resume) resume_simulation(context, warnings);
-  else context.simulation = std::make_unique<Simulation>(config, initial_particles(config));
+  else context.simulation = std::make_unique<Simulation>(config, std::move(*particles));
   Simulation& simulation = *context.simulation;
   check_particle_probe_ids(config, simulation.dem().particles());
   context.journal->banner(context.provenance, {options.resume, simulation.time(), simulation.dem().step_count()});
@@ -178,13 +179,17 @@ int run_with_journal(RunContext& context) {
 }  // namespace
 
 int run_case(const casefile::CaseConfig& config, const RunOptions& options) {
+  // 0. A fresh run's bed first: one the case cannot use (a saved bed of another domain, a bad particle
+  //    file) is refused before anything is written.
+  std::optional<dem::Particles> particles;
+  if (!options.resume) particles = initial_particles(config);
   // 1. The output folder, the provenance every file carries, and run.log.
   RunContext context{config, options, options.output_directory, {}, nullptr, {}, {}, nullptr, nullptr, nullptr, 0};
   std::filesystem::create_directories(context.out);
   context.provenance = {config.resolved_text, config.source_path, options.threads, options.command_line};
   context.journal = std::make_unique<RunJournal>(context.out / "run.log");
   try {
-    return run_with_journal(context);
+    return run_with_journal(context, std::move(particles));
   } catch (const SolverError&) {
     throw;  // run.log has it from checked_step, with what became of the checkpoint
   } catch (const std::exception& error) {

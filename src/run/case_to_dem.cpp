@@ -2,6 +2,13 @@
 #include "run/case_to_dem.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "core/axis.hpp"
+#include "core/error.hpp"
 
 #include "dem/filling.hpp"
 #include "dem/particle_list.hpp"
@@ -27,9 +34,42 @@ dem::DemSettings dem_settings_from(const casefile::CaseConfig& config) {
 
 namespace {
 
+// "cases/x.toml: particles.initial_bed = 'bed.h5'", the start of a message about the saved bed.
+std::string saved_bed_key(const casefile::CaseConfig& config) {
+  return config.source_path + ": particles.initial_bed = '" + config.particles.initial_bed + "'";
+}
+
+// Every sphere of the saved bed inside the case's domain, up to the overlap the guard allows with a
+// wall (contact.overlap_limit of its diameter): a bed of another domain is refused before it starts.
+void check_bed_fits_domain(const dem::Particles& particles, const casefile::CaseConfig& config) {
+  const Vec3& size = config.domain.size;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const double radius = particles.radius[i], allowed = 2.0 * radius * config.overlap_limit;
+    for (Axis axis : all_axes) {
+      const double x = particles.position[i][index(axis)];
+      if (x - radius >= -allowed && x + radius <= size[index(axis)] + allowed) continue;
+      double low = INFINITY, high = -INFINITY;
+      for (std::size_t k = 0; k < particles.size(); ++k) {
+        low = std::min(low, particles.position[k][index(axis)] - particles.radius[k]);
+        high = std::max(high, particles.position[k][index(axis)] + particles.radius[k]);
+      }
+      std::ostringstream message;
+      message << saved_bed_key(config) << ": particle " << particles.id[i] << " (" << name(axis) << " = " << x
+              << " m, radius " << radius << " m) lies outside domain.size = [" << size[0] << ", " << size[1] << ", "
+              << size[2] << "] m along " << name(axis) << "; the bed spans " << name(axis) << " from " << low
+              << " to " << high << " m: a bed of another domain?";
+      throw CaseError(message.str());
+    }
+  }
+}
+
 // The particles of a saved bed, with the case's density where the file has no masses.
 dem::Particles saved_bed(const casefile::CaseConfig& config) {
+  FREEBOARD_CHECK(std::filesystem::exists(config.particles.initial_bed), CaseError,
+                  saved_bed_key(config) << ": no such file (the final.h5 or a snapshot of the run that makes the "
+                                           "bed: run that case first)");
   io::ParticleSnapshot bed = io::read_particle_snapshot(config.particles.initial_bed);
+  check_bed_fits_domain(bed.particles, config);
   if (!bed.has_mass)
     for (std::size_t i = 0; i < bed.particles.size(); ++i)
       bed.particles.mass[i] = dem::sphere_mass(bed.particles.radius[i], config.particles.density);

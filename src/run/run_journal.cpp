@@ -7,15 +7,6 @@
 
 namespace freeboard::run {
 
-std::uint64_t fnv1a_64(std::string_view text) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (const char character : text) {
-    hash ^= std::uint64_t(static_cast<unsigned char>(character));
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
 RunJournal::RunJournal(const std::filesystem::path& path) : m_path(path), m_out(path, std::ios::app) {
   FREEBOARD_CHECK(m_out.good(), IoError, "cannot open the run log '" << path.string() << "'");
 }

@@ -13,12 +13,10 @@
 #include <string>
 #include <string_view>
 
+#include "core/digest.hpp"
 #include "io/provenance.hpp"
 
 namespace freeboard::run {
-
-// The FNV-1a 64-bit hash of `text` (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
-std::uint64_t fnv1a_64(std::string_view text);
 
 struct RunStart {
   bool is_resumed = false;

@@ -6,7 +6,8 @@ foreach(case_file IN LISTS case_files)
   get_filename_component(case_folder ${case_dir} NAME)
   get_filename_component(case_file_name ${case_file} NAME_WLE)   # jet-5.64 and jet-5.64-long: only .toml goes
   set(case_name ${case_folder}/${case_file_name})
-  add_test(NAME regression:check-case-${case_name} COMMAND freeboard check ${case_file})
+  # The jet cases start from the settled bed of an earlier case, which a fresh checkout lacks.
+  add_test(NAME regression:check-case-${case_name} COMMAND freeboard check --bed-comes-later ${case_file})
   set_tests_properties(regression:check-case-${case_name} PROPERTIES LABELS regression)
 endforeach()
 add_test(NAME regression:command-line-contract
@@ -16,6 +17,10 @@ set_tests_properties(regression:command-line-contract PROPERTIES LABELS regressi
 add_test(NAME regression:output-folder-safety
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_safety.sh $<TARGET_FILE:freeboard>)
 set_tests_properties(regression:output-folder-safety PROPERTIES LABELS regression)
+# Damaged checkpoints and snapshots are refused, naming the file and the dataset.
+add_test(NAME regression:checkpoint-corruption
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_corruption.sh $<TARGET_FILE:freeboard>)
+set_tests_properties(regression:checkpoint-corruption PROPERTIES LABELS regression)
 
 # The reference bed scaled down: a slice of it through the whole coupled model.
 freeboard_add_tests(test_regression_paper_bed LABEL regression

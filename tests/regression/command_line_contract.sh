@@ -26,7 +26,7 @@ while IFS='|' read -r command words; do
 done <<'COMMANDS'
 |run check defaults analyse pool checkpoint bench --version exit
 run|CASE.toml --out --resume --threads --max-steps --quiet -q --take-over
-check|CASE.toml
+check|CASE.toml --bed-comes-later
 defaults|
 analyse|DIR --threshold --averages-from --quiet eruptions vortices
 analyse eruptions|DIR --void-threshold --tracer-threshold --interstitial-velocity --tracer --out --quiet
@@ -268,6 +268,17 @@ snapshot_interval = 0.0
 TOML
 "$freeboard" run "$work/resume_bed.toml" --out "$work/from_bed" -q > "$work/from_bed.txt"   # -q: --quiet
 grep -q "particles=500" "$work/from_bed.txt" || fail "run from a saved bed lost particles"
+# check reads the saved bed: a missing one, or one wider than the domain, is refused naming the keys,
+# unless --bed-comes-later (a chain whose earlier case writes it).
+sed "s|run/final.h5|no-such-bed.h5|" "$work/resume_bed.toml" > "$work/missing_bed.toml"
+refused "particles.initial_bed no-such-bed.h5 such" check "$work/missing_bed.toml"
+"$freeboard" check --bed-comes-later "$work/missing_bed.toml" > /dev/null || fail "check --bed-comes-later"
+sed "s|size = \[0.03, 0.03, 0.0096\]|size = [0.02, 0.03, 0.0096]|" "$work/resume_bed.toml" > "$work/narrow_bed.toml"
+refused "particles.initial_bed outside domain.size along" check "$work/narrow_bed.toml"
+refused "particles.initial_bed domain.size" run "$work/narrow_bed.toml" --out "$work/narrow"
+[ ! -e "$work/narrow" ] || fail "a refused saved bed left an output folder"
+printf '[output]\ndirectory = ""\n' > "$work/no_directory.toml"
+refused "\[output\] directory folder" check "$work/no_directory.toml"
 grep -q "status=finished" "$work/from_bed.txt" || fail "run from a saved bed did not finish"
 # SIGTERM: the run finishes its step, writes final.h5 and checkpoint.h5, exits with 130; --resume
 # then continues it to the end, and a case that differs in more than end_time is refused.

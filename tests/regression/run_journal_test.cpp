@@ -54,7 +54,7 @@ TEST_CASE("run.log holds the banner, progress and stop reason of each start of a
   CHECK(has_line(lines, "command line: freeboard run slab.toml --max-steps 12"));
   char digest[32];
   std::snprintf(digest, sizeof(digest), "%016llx",
-                static_cast<unsigned long long>(run::fnv1a_64(config.resolved_text)));
+                static_cast<unsigned long long>(freeboard::fnv1a_64(config.resolved_text)));
   CHECK(has_line(lines, "case: slab.toml (resolved text FNV-1a 64: " + std::string(digest) + ")"));
   CHECK(has_line(lines, "threads: 1"));
   CHECK(has_line(lines, "start: fresh at t = 0 s, step 0"));

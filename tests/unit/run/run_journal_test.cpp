@@ -11,9 +11,9 @@
 using namespace freeboard;
 
 TEST_CASE("the case digest is FNV-1a 64", "[unit][run]") {
-  CHECK(run::fnv1a_64("") == 0xcbf29ce484222325ULL);
-  CHECK(run::fnv1a_64("a") == 0xaf63dc4c8601ec8cULL);
-  CHECK(run::fnv1a_64("foobar") == 0x85944171f73967e8ULL);
+  CHECK(freeboard::fnv1a_64("") == 0xcbf29ce484222325ULL);
+  CHECK(freeboard::fnv1a_64("a") == 0xaf63dc4c8601ec8cULL);
+  CHECK(freeboard::fnv1a_64("foobar") == 0x85944171f73967e8ULL);
 }
 
 TEST_CASE("a progress line gives time, steps, rates and the time left to the end of this start", "[unit][run]") {
