@@ -56,8 +56,8 @@ void check_bed_fits_domain(const dem::Particles& particles, const casefile::Case
       std::ostringstream message;
       message << saved_bed_key(config) << ": particle " << particles.id[i] << " (" << name(axis) << " = " << x
               << " m, radius " << radius << " m) lies outside domain.size = [" << size[0] << ", " << size[1] << ", "
-              << size[2] << "] m along " << name(axis) << "; the bed spans " << name(axis) << " from " << low
-              << " to " << high << " m: a bed of another domain?";
+              << size[2] << "] m along " << name(axis) << "; the bed spans " << name(axis) << " from " << low << " to "
+              << high << " m: a bed of another domain?";
       throw CaseError(message.str());
     }
   }
