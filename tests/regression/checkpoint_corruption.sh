@@ -9,26 +9,12 @@
 # 2. A flip inside the stored positions of the checkpoint and of the compact checkpoint is refused by
 #    `run --resume`, and one in a snapshot read as a saved bed by `check`, naming the file and dataset.
 set -euo pipefail
-freeboard="$1"
+freeboard="$(realpath "$1")"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
-export OMP_NUM_THREADS=1
+source "$(dirname "$0")/small_dem_run.sh"
 cd "$work"
-cat > case.toml <<'TOML'
-[run]
-model = "dem"
-end_time = 0.01
-[domain]
-size = [0.02, 0.04, 0.0096]
-[particles]
-count = 500
-fill_box_max = [0.02, 0.04, 0.0096]
-[output]
-directory = "out"
-snapshot_interval = 0.005
-checkpoint_interval = 0.005
-TOML
+write_small_dem_case case.toml 0.01 0.005
 sed 's/end_time = 0.01/end_time = 0.0105/' case.toml > more.toml
 "$freeboard" run case.toml --quiet > /dev/null
 cp -r out clean
@@ -45,13 +31,6 @@ if offset < 0:
 data = bytearray(open(path, "rb").read())
 data[offset] ^= 0x5A
 open(path, "wb").write(data)
-PYTHON
-}
-same_particles() {
-  /usr/bin/python3 - "$1" "$2" <<'PYTHON'
-import sys, h5py, numpy as np
-with h5py.File(sys.argv[1], "r") as a, h5py.File(sys.argv[2], "r") as b:
-    sys.exit(0 if all(np.array_equal(a["particles"][n][()], b["particles"][n][()]) for n in a["particles"]) else 1)
 PYTHON
 }
 
@@ -81,24 +60,23 @@ done
 echo "flips=30 refused=$refused unchanged=$unchanged"
 [ "$refused" -ge 15 ] || fail "only $refused of 30 flips were detected: are the checksums written?"
 
-# 2. Flips in the stored positions.
+# 2. Flips in the stored positions of a checkpoint, and of a compact one, refused by `run --resume`.
+# Usage: refused_resume DIR: DIR's checkpoint damaged in its positions must be refused, naming the file.
+refused_resume() {
+  flip "$1/checkpoint.h5" -1 /checkpoint/particles/position
+  set +e
+  "$freeboard" run --resume "$1" more.toml --quiet > /dev/null 2> "$1.err"
+  set -e
+  grep -q "'/checkpoint/particles/position' in file '$1/checkpoint.h5': data error detected by Fletcher32" "$1.err" ||
+    fail "a damaged checkpoint in $1: $(cat "$1.err")"
+}
 rm -rf damaged
 cp -r out damaged
-flip damaged/checkpoint.h5 -1 /checkpoint/particles/position
-set +e
-"$freeboard" run --resume damaged more.toml --quiet > /dev/null 2> damaged.err
-set -e
-grep -q "'/checkpoint/particles/position' in file 'damaged/checkpoint.h5': data error detected by Fletcher32" damaged.err ||
-  fail "a damaged checkpoint position: $(cat damaged.err)"
+refused_resume damaged
 "$freeboard" checkpoint compact out compact.h5 > /dev/null
 mkdir -p carried
 cp compact.h5 carried/checkpoint.h5
-flip carried/checkpoint.h5 -1 /checkpoint/particles/position
-set +e
-"$freeboard" run --resume carried more.toml --quiet > /dev/null 2> carried.err
-set -e
-grep -q "in file 'carried/checkpoint.h5': data error detected by Fletcher32" carried.err ||
-  fail "a damaged compact checkpoint: $(cat carried.err)"
+refused_resume carried
 flip damaged/particles_000001.h5 -1 /particles/position
 sed 's|^count = 500$|initial_bed = "damaged/particles_000001.h5"|' case.toml > from_bed.toml
 set +e

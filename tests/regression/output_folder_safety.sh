@@ -10,26 +10,12 @@
 # 3. A write past `ulimit -f` fails with an error message (exit 1, not a silent SIGXFSZ death), run.log
 #    says why, and the last checkpoint is kept byte for byte and resumes.
 set -euo pipefail
-freeboard="$1"
+freeboard="$(realpath "$1")"
 work="$(mktemp -d)"
 trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
-export OMP_NUM_THREADS=1
+source "$(dirname "$0")/small_dem_run.sh"
 cd "$work"
-cat > case.toml <<'TOML'
-[run]
-model = "dem"
-end_time = 0.02
-[domain]
-size = [0.02, 0.04, 0.0096]
-[particles]
-count = 500
-fill_box_max = [0.02, 0.04, 0.0096]
-[output]
-directory = "out"
-snapshot_interval = 0.005
-checkpoint_interval = 0.002
-TOML
+write_small_dem_case case.toml 0.02 0.002
 sed 's/end_time = 0.02/end_time = 5.0/' case.toml > long.toml
 
 # 1. The lock.
@@ -62,15 +48,6 @@ grep -q "took over the output folder's stale lock of pid $holder" out/run.log ||
 #    bit for bit where the run without a stop ends.
 sed 's/count = 500/count = 20000/; s/end_time = 0.02/end_time = 0.0005/; s/0.02, 0.04, 0.0096/0.1, 0.2, 0.0096/' case.toml > big.toml
 "$freeboard" run big.toml --out whole --threads 1 --quiet > /dev/null
-same_particles() {
-  /usr/bin/python3 - "$1" "$2" <<'PYTHON'
-import sys, h5py, numpy as np
-with h5py.File(sys.argv[1], "r") as a, h5py.File(sys.argv[2], "r") as b:
-    names = sorted(a["particles"].keys())
-    sys.exit(0 if names == sorted(b["particles"].keys()) and
-             all(np.array_equal(a["particles"][n][()], b["particles"][n][()]) for n in names) else 1)
-PYTHON
-}
 for delay in 0.0 0.02 0.05 0.1 0.2; do
   rm -rf out
   "$freeboard" run big.toml --threads 1 --quiet > term.txt 2> term.err &
