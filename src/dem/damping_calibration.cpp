@@ -4,6 +4,8 @@
 #include <cmath>
 #include <complex>
 
+#include "dem/impact_replica.hpp"
+
 namespace freeboard::dem {
 
 namespace {
@@ -65,10 +67,27 @@ double calibrated_damping_ratio(double restitution, double scaled_frequency, Int
   return std::fabs(zeta) < 1.0 ? zeta : continuous;
 }
 
+double event_calibrated_damping_ratio(double restitution, double scaled_frequency, IntegratorKind integrator) {
+  double zeta = calibrated_damping_ratio(restitution, scaled_frequency, integrator);
+  if (!(scaled_frequency > 0.0)) return zeta;
+  // Newton on the mean rebound of the replica, slope by a forward difference, from the eigenvalue's ζ:
+  // the events move e by at most a few 1e-4, so two or three iterations reach round-off.
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const double dz = 1e-7;
+    const double g = replica_mean_restitution(zeta, scaled_frequency, integrator) - restitution;
+    const double slope = (replica_mean_restitution(zeta + dz, scaled_frequency, integrator) - restitution - g) / dz;
+    if (!std::isfinite(g) || !(slope < 0.0)) break;
+    const double change = g / slope;
+    zeta -= change;
+    if (std::fabs(change) < 1e-13) break;
+  }
+  return zeta;
+}
+
 DampingTable::DampingTable(double restitution, double largest_scaled_frequency, IntegratorKind integrator)
     : m_inverse_spacing(double(n_intervals) / largest_scaled_frequency) {
   for (int k = 0; k <= n_intervals; ++k)
-    m_ratio[k] = calibrated_damping_ratio(restitution, largest_scaled_frequency * k / n_intervals, integrator);
+    m_ratio[k] = event_calibrated_damping_ratio(restitution, largest_scaled_frequency * k / n_intervals, integrator);
 }
 
 }  // namespace freeboard::dem

@@ -30,8 +30,16 @@ double discrete_restitution(double damping_ratio, double scaled_frequency, Integ
 // t_c/10 rule).
 double calibrated_damping_ratio(double restitution, double scaled_frequency, IntegratorKind integrator);
 
-// ζ_h on a uniform grid of y in [0, largest], read by linear interpolation (its error, y³-smooth data
-// on 256 intervals, is below 1e-6 of ζ at the reference bed's step, 1e-7 of e).
+// ζ_h refined for the contact events: the root of the mean rebound over onset phases of the impact
+// replica (impact_replica.hpp), from calibrated_damping_ratio. The eigenvalue sees the steady
+// oscillation only; the transients of the scheme at first touch and at separation add a shift that
+// grows as y⁴ (+0.034 % of e for a reference pair with AB3) and a part that depends on the onset
+// phase, which no ζ can remove. This is the ratio the force loop uses.
+double event_calibrated_damping_ratio(double restitution, double scaled_frequency, IntegratorKind integrator);
+
+// ζ_h (event_calibrated_damping_ratio) on a uniform grid of y in [0, largest], read by linear
+// interpolation (its error, piecewise smooth data on 256 intervals, is below 1e-5 of ζ at the reference
+// bed's step, 1e-6 of e).
 class DampingTable {
  public:
   DampingTable() = default;

@@ -1,12 +1,12 @@
 // Restitution at the time step the reference bed's jet runs use, 5e-6 s (cases/paper-bed/jet-*.toml),
 // against the set coefficient (docs/model.md §3a).
 //
-// With the damping calibrated to the integrator (contact.damping = "calibrated", the default) each
-// normal impact must rebound with e to 0.05 % for e = 0.94 and e = 0.8, particle-wall and
-// particle-particle, with Adams-Bashforth 3 and velocity Verlet, wherever in a step the contact
-// begins (20 start gaps spread over one step's travel). The part of the error that depends on that
-// phase grows with ζ² y²: at e = 0.7 AB3's pairs reach 0.051 % (bound 0.07 %), at e = 0.5 0.08 %
-// (AB3) and 0.13 % (velocity Verlet, pairs; bound 0.15 %). A bouncing particle's apex heights follow the rebound speeds, so over 10
+// With the damping calibrated to the integrator and its contact events (contact.damping =
+// "calibrated", the default) each normal impact must rebound with e to 0.05 % for e = 0.94, 0.8 and
+// 0.7, particle-wall and particle-particle, with Adams-Bashforth 3 and velocity Verlet, wherever in a
+// step the contact begins (20 start gaps spread over one step's travel). The part of the error that
+// depends on that phase grows with ζ y²: at e = 0.5 it reaches 0.10 % (AB3) and 0.14 % (velocity
+// Verlet, pairs; bound 0.15 %). A bouncing particle's apex heights follow the rebound speeds, so over 10
 // bounces they must stay within 2 n × 0.05 % of the exact sequence. A head-on impact of two unequal
 // particles must give the closed-form velocities of momentum conservation and e and last
 // t_n = π / (ω_0 sqrt(1 - ζ²)) with m_eff = m_1 m_2 / (m_1 + m_2).
@@ -69,9 +69,9 @@ TEST_CASE("calibrated damping: restitution to 0.05 % per impact at the jet runs'
   const testing::SingleThread single_thread;
   for (auto integrator : {dem::IntegratorKind::adams_bashforth_3, dem::IntegratorKind::velocity_verlet}) {
     for (double e : {0.94, 0.8, 0.7, 0.5}) {
-      // 0.05 %, the bound asked for, at e = 0.94 and 0.8; 0.07 % at e = 0.7 and 0.15 % at e = 0.5
-      // (header paragraph).
-      const double tolerance = e == 0.5 ? 1.5e-3 : e == 0.7 ? 7e-4 : 5e-4;
+      // 0.05 %, the bound asked for, down to e = 0.7 (measured: at most 0.025 % with AB3, 0.047 % with
+      // velocity Verlet); 0.15 % at e = 0.5 (header paragraph).
+      const double tolerance = e == 0.5 ? 1.5e-3 : 5e-4;
       const dem::DemSettings settings = jet_settings(integrator, e);
       for (bool with_wall : {true, false}) {
         double largest_error = 0.0;
@@ -128,7 +128,7 @@ TEST_CASE("bouncing particle at the jet runs' step: apex heights follow e^(2n) h
         const double exact = speed * speed / (2.0 * g);
         CAPTURE(int(integrator), bounce, apex, exact, drop_height * std::pow(e, 2 * bounce));
         // 2 n x 0.05 %: the height goes with the square of the rebound speeds (measured after 10
-        // bounces: AB3 +0.17 %, velocity Verlet -0.003 %).
+        // bounces: AB3 +0.003 %, velocity Verlet -0.002 %).
         CHECK(apex == approx(exact, 0.0, 2.0 * bounce * 5e-4));
         // Gravity during the 0.15 ms contacts (g t_c = 1.5 mm/s against 0.13-0.24 m/s impacts) lowers
         // the exact sequence below e^(2n) h0, by 0.43 % after 10 bounces; 0.6 % covers it.

@@ -1,8 +1,8 @@
 // Contact values per species (docs/model.md §3c): a head-on impact of particles of two species with
 // their own restitutions rebounds with the pair rule's e_ab = sqrt(e_a e_b), two particles of one
 // species with that species' e, and a particle of each species on a wall with its own wall
-// restitution, each to 0.1 % (the calibrated damping makes every impact exact to 0.05 % at e >= 0.8
-// and 0.13 % at e = 0.5, dem_restitution_step_test.cpp; the values here lie between 0.6 and 0.9).
+// restitution, each to 0.1 % (the calibrated damping makes every impact exact to 0.05 % at e >= 0.7
+// and 0.15 % at e = 0.5, dem_restitution_step_test.cpp; the values here lie between 0.6 and 0.9).
 // A friction set per species follows the pair rule's smaller value. A table of one species whose
 // values equal [contact] gives bitwise the trajectory of the single law.
 #include <catch2/catch.hpp>
@@ -187,9 +187,9 @@ TEST_CASE("two species of different stiffness: an impact lasts the contact of th
     // 0.5 %: crossings interpolated at ~17 steps per contact; [contact]'s 1000 N/m or the stiff
     // species' 4000 N/m alone would be 26 % or 37 % off.
     CHECK(result.duration == approx(expected, 0.0, 5e-3));
-    // The calibrated elastic contact, but at y = ω_0 h = 0.18 for the pair, past the reference pair's
-    // 0.146, where AB3's start-up remainder at the events, growing as y⁴, is 0.09 % (docs/model.md §3a).
-    CHECK(result.restitution == approx(1.0, 0.0, 1.5e-3));
+    // The calibrated elastic contact of the combined spring (y = ω_0 h = 0.18 for the pair), to the
+    // 0.05 % of docs/model.md §3a (measured: 0.002 %).
+    CHECK(result.restitution == approx(1.0, 0.0, 5e-4));
   }
 }
 

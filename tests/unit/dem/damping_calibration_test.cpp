@@ -8,6 +8,7 @@
 #include "dem/contact_law.hpp"
 #include "dem/damping_calibration.hpp"
 #include "dem/dem_solver.hpp"
+#include "dem/impact_replica.hpp"
 #include "support/approx.hpp"
 #include "support/dem_builders.hpp"
 
@@ -34,13 +35,32 @@ TEST_CASE("the calibrated damping ratio makes the discrete scheme rebound with e
         approx(1.0 - 3.0 * M_PI / 8.0 * std::pow(0.1031, 3), 1e-4, 0.0));
 }
 
+TEST_CASE("the impact replica reproduces the scheme's events, and the event calibration its mean rebound",
+          "[unit][dem][contact]") {
+  const auto ab3 = dem::IntegratorKind::adams_bashforth_3;
+  // The continuous ζ at the reference wall and pair steps: the particle engine's mean rebound errors,
+  // -0.12 % and -0.33 % (dem_restitution_step_test.cpp); the replica must see the same within 0.03 points.
+  CHECK(dem::replica_mean_restitution(dem::damping_ratio(0.94), 0.1031, ab3) / 0.94 == approx(1.0 - 1.2e-3, 3e-4, 0.0));
+  CHECK(dem::replica_mean_restitution(dem::damping_ratio(0.94), 0.1458, ab3) / 0.94 == approx(1.0 - 3.3e-3, 3e-4, 0.0));
+  for (auto integrator : {ab3, dem::IntegratorKind::velocity_verlet}) {
+    for (double e : {0.94, 0.7}) {
+      CAPTURE(int(integrator), e);
+      const double zeta = dem::event_calibrated_damping_ratio(e, 0.1458, integrator);
+      // Newton on the replica converges to round-off; the events move ζ off the eigenvalue's root.
+      CHECK(dem::replica_mean_restitution(zeta, 0.1458, integrator) == approx(e, 1e-11, 0.0));
+      CHECK(zeta != dem::calibrated_damping_ratio(e, 0.1458, integrator));
+    }
+  }
+}
+
 TEST_CASE("the damping table interpolates the calibrated ratio", "[unit][dem][contact]") {
   const dem::DampingTable table(0.94, 0.16, dem::IntegratorKind::adams_bashforth_3);
   for (double y : {0.0, 0.031, 0.1031, 0.1458, 0.16}) {
     CAPTURE(y);
-    // 1e-6 of ζ: linear interpolation of y³-smooth data on 256 intervals.
+    // 2e-5 of ζ (1e-6 of e): linear interpolation on 256 intervals of data that is only piecewise
+    // smooth in y, the replica's contacts lasting a whole number of steps (measured: 7e-6).
     CHECK(table.at(y) ==
-          approx(dem::calibrated_damping_ratio(0.94, y, dem::IntegratorKind::adams_bashforth_3), 0.0, 1e-6));
+          approx(dem::event_calibrated_damping_ratio(0.94, y, dem::IntegratorKind::adams_bashforth_3), 0.0, 2e-5));
   }
   // The linear law reads it per pair; without a step it keeps the continuous damping.
   dem::ContactParameters parameters;
@@ -49,9 +69,9 @@ TEST_CASE("the damping table interpolates the calibrated ratio", "[unit][dem][co
   const dem::LinearSpringDashpot continuous(parameters);
   const double y = 5e-6 * std::sqrt(1000.0 / mass);
   CHECK(calibrated.normal_damping(mass) ==
-        approx(2.0 * dem::calibrated_damping_ratio(0.94, y, dem::IntegratorKind::adams_bashforth_3) *
+        approx(2.0 * dem::event_calibrated_damping_ratio(0.94, y, dem::IntegratorKind::adams_bashforth_3) *
                    std::sqrt(1000.0 * mass),
-               0.0, 1e-6));
+               0.0, 2e-5));
   CHECK(continuous.normal_damping(mass) == 2.0 * dem::damping_ratio(0.94) * std::sqrt(1000.0) * std::sqrt(mass));
 }
 
