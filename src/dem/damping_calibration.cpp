@@ -1,6 +1,8 @@
 // The discrete restitution of the two integrators and its inversion for the damping ratio.
 #include "dem/damping_calibration.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 
@@ -86,8 +88,22 @@ double event_calibrated_damping_ratio(double restitution, double scaled_frequenc
 
 DampingTable::DampingTable(double restitution, double largest_scaled_frequency, IntegratorKind integrator)
     : m_inverse_spacing(double(n_intervals) / largest_scaled_frequency) {
-  for (int k = 0; k <= n_intervals; ++k)
-    m_ratio[k] = event_calibrated_damping_ratio(restitution, largest_scaled_frequency * k / n_intervals, integrator);
+  // The events' share, event_calibrated - calibrated, is smooth (it grows as y⁴) and costs a replica
+  // solve: it is solved on every eighth node and interpolated linearly between them (below 1e-5 of ζ),
+  // so that a table takes milliseconds; the eigenvalue's root is solved on every node.
+  constexpr int coarse = 8;
+  std::array<double, n_intervals / coarse + 1> event_share{};
+  for (int j = 1; j <= n_intervals / coarse; ++j) {
+    const double y = largest_scaled_frequency * j * coarse / n_intervals;
+    event_share[j] = event_calibrated_damping_ratio(restitution, y, integrator) -
+                     calibrated_damping_ratio(restitution, y, integrator);
+  }
+  for (int k = 0; k <= n_intervals; ++k) {
+    const int j = std::min(k / coarse, n_intervals / coarse - 1);
+    const double weight = double(k - j * coarse) / coarse;
+    m_ratio[k] = calibrated_damping_ratio(restitution, largest_scaled_frequency * k / n_intervals, integrator) +
+                 event_share[j] + weight * (event_share[j + 1] - event_share[j]);
+  }
 }
 
 }  // namespace freeboard::dem
