@@ -63,7 +63,9 @@ for name in "${names[@]}"; do
   if [ "$state" = started ]; then
     arguments=("$case_file")
   else
-    arguments=("$case_file" --resume "$directory")
+    # A lock left by this queue's own run, killed with the machine, is taken over; a live run's lock
+    # still refuses the resume (src/run/output_lock.hpp).
+    arguments=("$case_file" --resume "$directory" --take-over)
   fi
   echo "run=${name} state=$state threads=$threads"
   OMP_WAIT_POLICY=passive "$binary" run "${arguments[@]}" --threads "$threads" --quiet >> "$log" 2>&1 &

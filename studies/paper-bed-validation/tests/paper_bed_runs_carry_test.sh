@@ -33,7 +33,8 @@ fresh
 mkdir -p "$study/carry/paper-bed" && echo carried > "$study/carry/paper-bed/jet-5.64.h5"
 expect "carried: reported" "run=5.64-long state=carried threads=2" "$(pick_up)"
 expect "carried: copied in" carried "$(cat "$root/output/paper-bed/jet-5.64/checkpoint.h5")"
-expect "carried: resumed" "run cases/paper-bed/jet-5.64-long.toml --resume output/paper-bed/jet-5.64 --threads 2 --quiet" \
+expect "carried: resumed" \
+  "run cases/paper-bed/jet-5.64-long.toml --resume output/paper-bed/jet-5.64 --take-over --threads 2 --quiet" \
   "$(cat "$root/arguments")"
 
 # 2. The folder's own checkpoint wins over the carried one, which stays unused.
