@@ -8,15 +8,6 @@ namespace freeboard::dem {
 
 namespace {
 
-// θ of a contact that began (overlap > 0) or ended (overlap <= 0, the gap is -overlap) since the last
-// evaluation: the fraction of the step spent in contact, from the overlap or gap and the normal speed
-// (> 0 approaching). 1/2, which means no correction, when the speed gives no estimate, as for
-// particles placed overlapping.
-double event_step_fraction(double overlap, double normal_speed, double time_step) {
-  if (overlap > 0.0) return normal_speed > 0.0 ? std::min(1.0, overlap / (normal_speed * time_step)) : 0.5;
-  return normal_speed < 0.0 ? std::max(0.0, 1.0 - overlap / (normal_speed * time_step)) : 0.5;
-}
-
 // The contacts of one row i: its particle's state and law constants loaded once, the row's force and
 // torque and its tallies accumulated locally. Partner forces are written directly (the colouring makes
 // that safe). `per_species`: the evaluators are picked by the species of i and of the partner (from the
@@ -112,7 +103,7 @@ class RowForces {
       tangential_force += (step_fraction - 0.5) * tangential_jump;
       if (law->corrects_event_ramp()) {
         // The ramp term ± (h/2) B2(θ) s of contact_law.hpp, along -n (repulsive).
-        const double b2 = step_fraction * step_fraction - step_fraction + 1.0 / 6.0;
+        const double b2 = event_ramp_weight(step_fraction);
         const double rate = law->event_force_rate(normal, relative_velocity, pair);
         force -= ((touches ? 0.5 : -0.5) * m_time_step * b2 * rate) * normal;
       }

@@ -97,6 +97,20 @@ struct SpringStepping {
   double spring_step_fraction = 1.0;
 };
 
+// θ of a contact that began (overlap > 0) or ended (overlap <= 0, the gap is -overlap) since the last
+// evaluation: the fraction of the step spent in contact, from the overlap or gap and the normal speed
+// (> 0 approaching). 1/2, which means no correction, when the speed gives no estimate, as for
+// particles placed overlapping.
+inline double event_step_fraction(double overlap, double normal_speed, double time_step) {
+  if (overlap > 0.0) return normal_speed > 0.0 ? std::min(1.0, overlap / (normal_speed * time_step)) : 0.5;
+  return normal_speed < 0.0 ? std::max(0.0, 1.0 - overlap / (normal_speed * time_step)) : 0.5;
+}
+
+// B2(θ) = θ² - θ + 1/6, the weight of the ramp term of the event correction (header paragraph).
+inline double event_ramp_weight(double step_fraction) {
+  return step_fraction * step_fraction - step_fraction + 1.0 / 6.0;
+}
+
 // Scales `tangential` down to μ |F_n| if it is longer; returns whether it did (the contact slides).
 inline bool cap_at_coulomb_limit(Vec3& tangential, double friction, double normal_component) {
   const double coulomb_limit = friction * std::fabs(normal_component);

@@ -38,6 +38,23 @@ Complex velocity_verlet_root(double zeta, double y) {
   return {half_trace, std::sqrt(-discriminant)};
 }
 
+// The event stage of event_calibrated_damping_ratio, from the eigenvalue's root `zeta`.
+double refined_for_events(double restitution, double scaled_frequency, IntegratorKind integrator, double zeta) {
+  if (!(scaled_frequency > 0.0)) return zeta;
+  // Newton on the mean rebound of the replica, slope by a forward difference, from the eigenvalue's ζ:
+  // the events move e by at most a few 1e-4, so two or three iterations reach round-off.
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const double dz = 1e-7;
+    const double g = replica_mean_restitution(zeta, scaled_frequency, integrator) - restitution;
+    const double slope = (replica_mean_restitution(zeta + dz, scaled_frequency, integrator) - restitution - g) / dz;
+    if (!std::isfinite(g) || !(slope < 0.0)) break;
+    const double change = g / slope;
+    zeta -= change;
+    if (std::fabs(change) < 1e-13) break;
+  }
+  return zeta;
+}
+
 }  // namespace
 
 double discrete_restitution(double damping_ratio, double scaled_frequency, IntegratorKind integrator) {
@@ -70,20 +87,8 @@ double calibrated_damping_ratio(double restitution, double scaled_frequency, Int
 }
 
 double event_calibrated_damping_ratio(double restitution, double scaled_frequency, IntegratorKind integrator) {
-  double zeta = calibrated_damping_ratio(restitution, scaled_frequency, integrator);
-  if (!(scaled_frequency > 0.0)) return zeta;
-  // Newton on the mean rebound of the replica, slope by a forward difference, from the eigenvalue's ζ:
-  // the events move e by at most a few 1e-4, so two or three iterations reach round-off.
-  for (int iteration = 0; iteration < 8; ++iteration) {
-    const double dz = 1e-7;
-    const double g = replica_mean_restitution(zeta, scaled_frequency, integrator) - restitution;
-    const double slope = (replica_mean_restitution(zeta + dz, scaled_frequency, integrator) - restitution - g) / dz;
-    if (!std::isfinite(g) || !(slope < 0.0)) break;
-    const double change = g / slope;
-    zeta -= change;
-    if (std::fabs(change) < 1e-13) break;
-  }
-  return zeta;
+  return refined_for_events(restitution, scaled_frequency, integrator,
+                            calibrated_damping_ratio(restitution, scaled_frequency, integrator));
 }
 
 DampingTable::DampingTable(double restitution, double largest_scaled_frequency, IntegratorKind integrator)
@@ -92,17 +97,19 @@ DampingTable::DampingTable(double restitution, double largest_scaled_frequency, 
   // solve: it is solved on every eighth node and interpolated linearly between them (below 1e-5 of ζ),
   // so that a table takes milliseconds; the eigenvalue's root is solved on every node.
   constexpr int coarse = 8;
+  for (int k = 0; k <= n_intervals; ++k)
+    m_ratio[k] = calibrated_damping_ratio(restitution, largest_scaled_frequency * k / n_intervals, integrator);
   std::array<double, n_intervals / coarse + 1> event_share{};
   for (int j = 1; j <= n_intervals / coarse; ++j) {
-    const double y = largest_scaled_frequency * j * coarse / n_intervals;
-    event_share[j] = event_calibrated_damping_ratio(restitution, y, integrator) -
-                     calibrated_damping_ratio(restitution, y, integrator);
+    const double eigenvalue_root = m_ratio[j * coarse];
+    event_share[j] = refined_for_events(restitution, largest_scaled_frequency * j * coarse / n_intervals, integrator,
+                                        eigenvalue_root) -
+                     eigenvalue_root;
   }
   for (int k = 0; k <= n_intervals; ++k) {
     const int j = std::min(k / coarse, n_intervals / coarse - 1);
     const double weight = double(k - j * coarse) / coarse;
-    m_ratio[k] = calibrated_damping_ratio(restitution, largest_scaled_frequency * k / n_intervals, integrator) +
-                 event_share[j] + weight * (event_share[j + 1] - event_share[j]);
+    m_ratio[k] += event_share[j] + weight * (event_share[j + 1] - event_share[j]);
   }
 }
 

@@ -1,8 +1,9 @@
 // The one-dimensional impact of impact_replica.hpp.
 #include "dem/impact_replica.hpp"
 
-#include <algorithm>
 #include <array>
+
+#include "dem/contact_law.hpp"
 
 namespace freeboard::dem {
 
@@ -21,11 +22,9 @@ double replica_force(const ImpactState& state, double zeta, double h, bool& was_
   const bool touches = d > 0.0;
   double force = touches ? -d - eta * u : 0.0;
   if (touches != was_in_contact) {
-    const double theta =
-        touches ? (u > 0.0 ? std::min(1.0, d / (u * h)) : 0.5) : (u < 0.0 ? std::max(0.0, 1.0 - d / (u * h)) : 0.5);
+    const double theta = event_step_fraction(d, u, h);
     force += (theta - 0.5) * (-eta * u);
-    const double b2 = theta * theta - theta + 1.0 / 6.0;
-    force -= (touches ? 0.5 : -0.5) * h * b2 * (u * (1.0 - eta * eta));
+    force -= (touches ? 0.5 : -0.5) * h * event_ramp_weight(theta) * (u * (1.0 - eta * eta));
     was_in_contact = touches;
   }
   return force;

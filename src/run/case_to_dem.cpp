@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "core/axis.hpp"
 #include "core/error.hpp"
@@ -39,6 +40,16 @@ std::string saved_bed_key(const casefile::CaseConfig& config) {
   return config.source_path + ": particles.initial_bed = '" + config.particles.initial_bed + "'";
 }
 
+// The lowest and highest extent of the bed's spheres along `axis` [m].
+std::pair<double, double> bed_span(const dem::Particles& particles, Axis axis) {
+  double low = INFINITY, high = -INFINITY;
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    low = std::min(low, particles.position[k][index(axis)] - particles.radius[k]);
+    high = std::max(high, particles.position[k][index(axis)] + particles.radius[k]);
+  }
+  return {low, high};
+}
+
 // Every sphere of the saved bed inside the case's domain, up to the overlap the guard allows with a
 // wall (contact.overlap_limit of its diameter): a bed of another domain is refused before it starts.
 void check_bed_fits_domain(const dem::Particles& particles, const casefile::CaseConfig& config) {
@@ -48,11 +59,7 @@ void check_bed_fits_domain(const dem::Particles& particles, const casefile::Case
     for (Axis axis : all_axes) {
       const double x = particles.position[i][index(axis)];
       if (x - radius >= -allowed && x + radius <= size[index(axis)] + allowed) continue;
-      double low = INFINITY, high = -INFINITY;
-      for (std::size_t k = 0; k < particles.size(); ++k) {
-        low = std::min(low, particles.position[k][index(axis)] - particles.radius[k]);
-        high = std::max(high, particles.position[k][index(axis)] + particles.radius[k]);
-      }
+      const auto [low, high] = bed_span(particles, axis);
       std::ostringstream message;
       message << saved_bed_key(config) << ": particle " << particles.id[i] << " (" << name(axis) << " = " << x
               << " m, radius " << radius << " m) lies outside domain.size = [" << size[0] << ", " << size[1] << ", "
