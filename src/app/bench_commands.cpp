@@ -1,4 +1,4 @@
-// bench_commands: `freeboard bench dem|flow|coupled` (app/command_line.hpp). The options are bound to
+// bench_commands: `freeboard bench dem|flow|coupled|memory` (app/command_line.hpp). The options are bound to
 // the members of the bench module's option structs, whose values are the defaults shown in the help.
 #include <cstdint>
 #include <memory>
@@ -7,6 +7,7 @@
 #include "bench/coupled_benchmark.hpp"
 #include "bench/dem_benchmark.hpp"
 #include "bench/flow_benchmark.hpp"
+#include "bench/memory_benchmark.hpp"
 
 namespace freeboard::app {
 
@@ -77,6 +78,19 @@ void add_coupled(CLI::App& bench, CommandTable& commands) {
   commands.push_back({command, [options] { return bench::run_coupled_benchmark(*options); }});
 }
 
+void add_memory(CLI::App& bench, CommandTable& commands) {
+  CLI::App* command = add_command(bench, "memory", "measure the memory bandwidth (STREAM copy, scale and triad)");
+  auto options = std::make_shared<bench::MemoryBenchmarkOptions>();
+  add_checked_option(*command, "--megabytes", options->megabytes, "size of each of the three arrays", "M",
+                     integer_in(1, 65536))
+      ->capture_default_str();
+  add_checked_option(*command, "--repeats", options->repeats, "timed runs of each kernel (the best counts)", "R",
+                     integer_in(1, 1000))
+      ->capture_default_str();
+  add_threads(*command, options->threads);
+  commands.push_back({command, [options] { return bench::run_memory_benchmark(*options); }});
+}
+
 }  // namespace
 
 void add_bench_commands(CLI::App& freeboard, CommandTable& commands, const Invocation&) {
@@ -85,6 +99,7 @@ void add_bench_commands(CLI::App& freeboard, CommandTable& commands, const Invoc
   add_dem(*bench, commands);
   add_flow(*bench, commands);
   add_coupled(*bench, commands);
+  add_memory(*bench, commands);
 }
 
 }  // namespace freeboard::app

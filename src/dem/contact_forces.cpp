@@ -8,6 +8,15 @@ namespace freeboard::dem {
 
 namespace {
 
+// The constants of a row's equal pair and of its walls for the last particle they were computed for:
+// they depend on its species, mass and radius only, so in a bed of few sizes consecutive rows share
+// them and skip the square roots and the damping-table lookups of computing them again.
+struct RowConstants {
+  std::uint16_t species = 0;
+  double mass = -1.0, radius = -1.0;
+  PairConstants equal_pair{}, wall_pair{};
+};
+
 // The contacts of one row i: its particle's state and law constants loaded once, the row's force and
 // torque and its tallies accumulated locally. Partner forces are written directly (the colouring makes
 // that safe). `per_species`: the evaluators are picked by the species of i and of the partner (from the
@@ -17,7 +26,7 @@ template <typename Law, bool per_species>
 class RowForces {
  public:
   RowForces(std::uint32_t i, Particles& particles, std::span<const Wall> walls, const ContactLawPair<Law>& laws,
-            double time_step, double largest_overlap, Vec3* wall_force)
+            double time_step, double largest_overlap, double largest_radius, RowConstants& constants, Vec3* wall_force)
       : m_species_row(per_species ? laws.species_pairs.data() + std::size_t(particles.species[i]) * laws.n_species
                                   : nullptr),
         m_species(per_species ? particles.species.data() : nullptr),
@@ -40,12 +49,17 @@ class RowForces {
         m_wi(m_angular_velocity[i]),
         m_ri(m_radius[i]),
         m_mi(m_mass[i]),
+        m_farthest_touch_squared((m_ri + largest_radius) * (m_ri + largest_radius)),
         m_i_frozen(particles.is_frozen(i)),
-        // The constants of a pair of equal partners and of the walls, computed once per row: in a
-        // monodisperse bed this saves a division and a square root per contact.
-        m_equal_pair(own_species_law().pair(0.5 * m_mi, 0.5 * m_ri)),
-        m_wall_pair(wall_law().pair(m_mi, m_ri)),
-        m_largest_overlap(largest_overlap) {}
+        m_largest_overlap(largest_overlap) {
+    // The constants of a pair of equal partners and of the walls, computed once per row (or taken from
+    // the previous row's): in a monodisperse bed this saves a division and a square root per contact.
+    if (constants.species != m_species_i || constants.mass != m_mi || constants.radius != m_ri)
+      constants = {m_species_i, m_mi, m_ri, own_species_law().pair(0.5 * m_mi, 0.5 * m_ri),
+                   wall_law().pair(m_mi, m_ri)};
+    m_equal_pair = constants.equal_pair;
+    m_wall_pair = constants.wall_pair;
+  }
 
   // Adds the force of one entry whose flag is `was_in_contact` (known per part of the row, so the
   // compiler specialises the two loops). Returns whether the contact began or ended.
@@ -67,8 +81,11 @@ class RowForces {
       law = &wall_law();
     } else {
       const Vec3 d = m_position[j] - m_xi;
-      const double rj = m_radius[j];
       const double distance_squared = dot(d, d);
+      // A near miss farther than i's reach to the largest particle is apart whatever j's radius: most
+      // near misses end here without loading it (in a one-size bed this is the exact test).
+      if (!was_in_contact && distance_squared >= m_farthest_touch_squared) return false;
+      const double rj = m_radius[j];
       const double touching = m_ri + rj;
       if (!was_in_contact && distance_squared >= touching * touching) return false;
       const double distance = std::sqrt(distance_squared);
@@ -203,6 +220,7 @@ class RowForces {
   double m_time_step;
   Vec3 m_xi, m_vi, m_wi;
   double m_ri, m_mi;
+  double m_farthest_touch_squared;  // (R_i + the largest radius)^2
   bool m_i_frozen;
   PairConstants m_equal_pair, m_wall_pair;
   Vec3 m_force_i, m_torque_i, m_wall_force_i;
@@ -217,8 +235,9 @@ class RowForces {
 template <typename Law, bool per_species>
 void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, std::span<const Wall> walls,
                     const ContactLawPair<Law>& laws, double time_step, ContactStatistics& statistics,
-                    Vec3* wall_force) {
-  RowForces<Law, per_species> row(i, particles, walls, laws, time_step, statistics.largest_overlap, wall_force);
+                    RowConstants& constants, Vec3* wall_force) {
+  RowForces<Law, per_species> row(i, particles, walls, laws, time_step, statistics.largest_overlap,
+                                  list.largest_radius(), constants, wall_force);
   bool order_changed = false;
   const std::uint32_t contacts_end = list.contacts_end(i);
   for (std::uint32_t entry = list.row_begin(i); entry < contacts_end; ++entry)
@@ -244,10 +263,11 @@ ContactStatistics add_forces_of_law(Particles& particles, NeighbourList& list, s
 #pragma omp parallel if (concurrent)
     {
       ContactStatistics mine;
+      RowConstants constants;
 #pragma omp for schedule(dynamic, 1) nowait
       for (int block = colour; block < NeighbourList::n_blocks; block += 2)
         for (std::uint32_t i = list.block_start(block); i < list.block_start(block + 1); ++i)
-          add_row_forces<Law, per_species>(i, particles, list, walls, laws, time_step, mine, wall_force);
+          add_row_forces<Law, per_species>(i, particles, list, walls, laws, time_step, mine, constants, wall_force);
 #pragma omp critical(freeboard_contact_statistics)
       merge(total, mine);
     }

@@ -41,10 +41,7 @@ void NeighbourList::restore(const Particles& particles, std::span<const Wall> wa
 
 void NeighbourList::build_from_reference(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
                                          std::span<const ContactRecord> history) {
-  std::vector<Vec3> reference(particles.size());
-  for (std::size_t i = 0; i < particles.size(); ++i)
-    for (int a = 0; a < 3; ++a) reference[i][a] = double(m_reference_position[3 * i + a]);
-  search(particles, reference, walls, grid);
+  search(particles, walls, grid);
   restore_history(particles, history);
   m_contact_count.assign(n_rows(), 0);
 #pragma omp parallel for schedule(static)
@@ -53,9 +50,36 @@ void NeighbourList::build_from_reference(const Particles& particles, std::span<c
   ++m_n_builds;
 }
 
-void NeighbourList::search(const Particles& particles, std::span<const Vec3> reference, std::span<const Wall> walls,
-                           const CellGrid& grid) {
+namespace {
+
+// A particle as the search sees it: the reference centre and the radius side by side, so that testing
+// a candidate touches one cache line instead of two.
+struct SearchSphere {
+  Vec3 centre;
+  double radius;
+};
+
+// Sorts a row's few partners; they arrive nearly sorted (cells in lattice order, slots sorted by cell),
+// which is the insertion sort's best case.
+void sort_few(std::uint32_t* first, std::uint32_t* last) {
+  for (std::uint32_t* e = first + (first != last); e < last; ++e)
+    for (std::uint32_t* k = e; k > first && k[0] < k[-1]; --k) std::swap(k[0], k[-1]);
+}
+
+}  // namespace
+
+void NeighbourList::search(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid) {
   const std::size_t n = particles.size();
+  std::vector<Vec3> reference(n);
+  std::vector<SearchSphere> spheres(n);
+  double largest_radius = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest_radius)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) reference[i][a] = double(m_reference_position[3 * i + a]);
+    spheres[i] = {reference[i], particles.radius[i]};
+    largest_radius = std::max(largest_radius, particles.radius[i]);
+  }
+  m_largest_radius = largest_radius;
   const CellBins bins = grid.bin(reference);
   const auto& n_cells = grid.n_cells();
 
@@ -70,11 +94,11 @@ void NeighbourList::search(const Particles& particles, std::span<const Vec3> ref
     auto& lengths = chunk_lengths[thread];
     partners.reserve((last - first) * 8);
     lengths.reserve(last - first);
+    std::vector<std::uint32_t> row;  // the row's candidates; accepted ones are kept at the front
     for (std::size_t i = first; i < last; ++i) {
-      const Vec3 xi = reference[i];
-      const double ri = particles.radius[i];
-      const auto centre = grid.coordinates_of(xi);
-      const std::size_t row_first = partners.size();
+      const SearchSphere own = spheres[i];
+      const auto centre = grid.coordinates_of(own.centre);
+      std::size_t n_accepted = 0;
       for (int dx = -1; dx <= 1; ++dx) {
         const int cx = centre[0] + dx;
         if (cx < 0 || cx >= n_cells[0]) continue;
@@ -84,18 +108,27 @@ void NeighbourList::search(const Particles& particles, std::span<const Vec3> ref
           for (int dz = -1; dz <= 1; ++dz) {
             const int cz = centre[2] + dz;
             if (cz < 0 || cz >= n_cells[2]) continue;
-            for (const std::uint32_t j : bins.members_of({cx, cy, cz})) {
-              if (j <= i) continue;
-              const Vec3 d = reference[j] - xi;
-              const double reach = ri + particles.radius[j] + m_skin;
-              if (dot(d, d) < reach * reach) partners.push_back(j);
+            const std::span<const std::uint32_t> cell = bins.members_of({cx, cy, cz});
+            // Members ascend within a cell: the partners j > i are a tail of it.
+            const auto tail = std::upper_bound(cell.begin(), cell.end(), std::uint32_t(i));
+            if (row.size() < n_accepted + std::size_t(cell.end() - tail)) row.resize(2 * (n_accepted + cell.size()));
+            // Written every time, kept when it is close: whether a candidate is close is a coin toss
+            // for the branch predictor.
+            for (auto j = tail; j != cell.end(); ++j) {
+              const SearchSphere& other = spheres[*j];
+              const Vec3 d = other.centre - own.centre;
+              const double reach = own.radius + other.radius + m_skin;
+              row[n_accepted] = *j;
+              n_accepted += dot(d, d) < reach * reach ? 1 : 0;
             }
           }
         }
       }
-      std::sort(partners.begin() + std::ptrdiff_t(row_first), partners.end());
+      sort_few(row.data(), row.data() + n_accepted);
+      const std::size_t row_first = partners.size();
+      partners.insert(partners.end(), row.begin(), row.begin() + std::ptrdiff_t(n_accepted));
       for (std::size_t w = 0; w < walls.size(); ++w)
-        if (wall_distance(walls[w], xi) < ri + m_skin) partners.push_back(wall_partner(int(w)));
+        if (wall_distance(walls[w], own.centre) < own.radius + m_skin) partners.push_back(wall_partner(int(w)));
       lengths.push_back(std::uint32_t(partners.size() - row_first));
     }
   }

@@ -55,6 +55,8 @@ class NeighbourList {
   std::vector<ContactRecord> export_history(const Particles& particles) const;
 
   double skin() const { return m_skin; }
+  // The largest particle radius at the last build [m].
+  double largest_radius() const { return m_largest_radius; }
   std::size_t n_rows() const { return m_row_start.empty() ? 0 : m_row_start.size() - 1; }
   std::size_t n_entries() const { return m_partner.size(); }
   std::uint32_t row_begin(std::size_t row) const { return m_row_start[row]; }
@@ -90,8 +92,7 @@ class NeighbourList {
   // Rows, springs and blocks from m_reference_position: the one code path of build and restore.
   void build_from_reference(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid,
                             std::span<const ContactRecord> history);
-  void search(const Particles& particles, std::span<const Vec3> reference, std::span<const Wall> walls,
-              const CellGrid& grid);
+  void search(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid);
   void restore_history(const Particles& particles, std::span<const ContactRecord> history);
   void cut_blocks();
 
@@ -100,6 +101,7 @@ class NeighbourList {
   };
 
   double m_skin;
+  double m_largest_radius = 0.0;
   std::vector<std::uint32_t> m_row_start;
   std::vector<std::uint32_t> m_partner;
   std::vector<SpringStore> m_displacement;

@@ -6,23 +6,28 @@ namespace freeboard::flow {
 
 namespace {
 
-// Calls visit(ghost, source) for every ghost entry of `layout` on both sides of `axis`, over the whole
-// stored extent of the other two axes (so that edges and corners are filled when axes go in turn).
-// `source_of(ghost_coordinate)` names the coordinate the ghost copies from.
+// Calls visit(ghost, source, side) with the storage offsets of every ghost entry of `layout` on both
+// sides of `axis` and of the entry it copies from, over the whole stored extent of the other two axes
+// (so that edges and corners are filled when axes go in turn). `source_of(ghost_coordinate)` names the
+// coordinate the ghost copies from. The plane is walked by strides: across the one cell of a slab the
+// ghost planes are as large as the grid, and they are filled several times per outer iteration.
 template <class SourceOf, class Visit>
 void for_each_ghost_plane(const FieldLayout& layout, Axis axis, SourceOf&& source_of, Visit&& visit) {
   const int a = index(axis), b = (a + 1) % 3, c = (a + 2) % 3;
   const Index3& n = layout.interior();
+  const long stride_b = layout.stride(all_axes[b]), stride_c = layout.stride(all_axes[c]);
   for (int ghost : {-1, n[a]}) {
-    Index3 at;
-    at[a] = ghost;
-    Index3 from = at;
-    from[a] = source_of(ghost);
-    for (at[c] = -1; at[c] <= n[c]; ++at[c])
-      for (at[b] = -1; at[b] <= n[b]; ++at[b]) {
-        from[b] = at[b];
-        from[c] = at[c];
-        visit(at, from, ghost < 0 ? Side::low : Side::high);
+    Index3 corner;
+    corner[a] = ghost;
+    corner[b] = -1;
+    corner[c] = -1;
+    const long first = layout.offset(corner);
+    const long to_source = long(source_of(ghost) - ghost) * layout.stride(axis);
+    const Side side = ghost < 0 ? Side::low : Side::high;
+    for (int k = 0; k <= n[c] + 1; ++k)
+      for (int j = 0; j <= n[b] + 1; ++j) {
+        const long at = first + k * stride_c + j * stride_b;
+        visit(at, at + to_source, side);
       }
   }
 }
@@ -66,11 +71,12 @@ void fill_cell_ghosts(CellField& field, const BoundarySet& boundaries, OutletGho
     const int period = boundaries.is_periodic(axis) ? n : 0;
     for_each_ghost_plane(
         field.layout, axis, [&](int ghost) { return ghost_source(ghost, n, period); },
-        [&](const Index3& at, const Index3& from, Side side) {
+        [&](long at, long from, Side side) {
           const BoundaryCondition& condition = boundaries.at(axis, side);
+          std::vector<double>& values = field.values;
           if (condition.kind != BoundaryKind::outlet || at_outlets == OutletGhost::zero_gradient)
-            field(at) = field(from);
-          else field(at) = at_outlets == OutletGhost::outlet_pressure ? condition.pressure : 0.0;
+            values[at] = values[from];
+          else values[at] = at_outlets == OutletGhost::outlet_pressure ? condition.pressure : 0.0;
         });
   }
 }
@@ -116,16 +122,20 @@ void fill_face_ghosts(FaceField& field, const BoundarySet& boundaries, bool mirr
         from[index(axis)] = 0;
         field(at) = field(from);
       });
-    for_each_ghost_plane(
-        field.layout, axis, [&](int ghost) { return ghost_source(ghost, n, period); },
-        [&](const Index3& at, const Index3& from, Side side) {
-          if (period > 0 || along_normal || !mirror) {
-            field(at) = field(from);
-            return;
-          }
-          const TangentialClosure closure = tangential_closure(boundaries, field.normal, axis, side);
-          field(at) = closure.is_dirichlet ? 2.0 * closure.value - field(from) : field(from);
-        });
+    const auto source_of = [&](int ghost) { return ghost_source(ghost, n, period); };
+    if (period > 0 || along_normal || !mirror) {
+      for_each_ghost_plane(field.layout, axis, source_of,
+                           [&](long at, long from, Side) { field.values[at] = field.values[from]; });
+      continue;
+    }
+    // The closure of each side, looked up once per plane rather than once per ghost (across the one
+    // cell of a slab the ghost planes are as large as the grid).
+    const TangentialClosure low = tangential_closure(boundaries, field.normal, axis, Side::low);
+    const TangentialClosure high = tangential_closure(boundaries, field.normal, axis, Side::high);
+    for_each_ghost_plane(field.layout, axis, source_of, [&](long at, long from, Side side) {
+      const TangentialClosure& closure = side == Side::low ? low : high;
+      field.values[at] = closure.is_dirichlet ? 2.0 * closure.value - field.values[from] : field.values[from];
+    });
   }
 }
 

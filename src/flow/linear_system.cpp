@@ -3,6 +3,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <algorithm>
 
 #include "core/error.hpp"
 
@@ -24,6 +25,40 @@ LinearSolver::~LinearSolver() = default;
 LinearSolver::LinearSolver(LinearSolver&&) noexcept = default;
 LinearSolver& LinearSolver::operator=(LinearSolver&&) noexcept = default;
 
+void LinearSolver::load_matrix(const LinearSystem& system) {
+  const std::vector<Eigen::Triplet<double>>& entries = system.entries;
+  bool same_pattern = m_matrix.rows() == system.n_rows && m_value_of_entry.size() == entries.size();
+  for (std::size_t k = 0; k < entries.size() && same_pattern; ++k)
+    same_pattern = entries[k].row() == m_entry_position[k].first && entries[k].col() == m_entry_position[k].second;
+  if (same_pattern) {
+    // Repeated entries summed in entry order, as setFromTriplets sums them: bitwise the same values.
+    double* values = m_matrix.valuePtr();
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      double& value = values[m_value_of_entry[k]];
+      value = m_is_first_at_position[k] ? entries[k].value() : value + entries[k].value();
+    }
+    return;
+  }
+  // A new pattern: built afresh, and a direct solver analyses it again.
+  m_pattern_analysed = false;
+  m_matrix.resize(system.n_rows, system.n_rows);
+  m_matrix.setFromTriplets(entries.begin(), entries.end());
+  m_matrix.makeCompressed();
+  // Where each entry's coefficient lives in the compressed storage, for the next matrix of this pattern.
+  m_value_of_entry.resize(entries.size());
+  m_entry_position.resize(entries.size());
+  m_is_first_at_position.assign(entries.size(), 0);
+  std::vector<std::uint8_t> is_seen(std::size_t(m_matrix.nonZeros()), 0);
+  const double* values = m_matrix.valuePtr();
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const std::size_t position = std::size_t(&m_matrix.coeffRef(entries[k].row(), entries[k].col()) - values);
+    m_value_of_entry[k] = position;
+    m_entry_position[k] = {entries[k].row(), entries[k].col()};
+    m_is_first_at_position[k] = is_seen[position] == 0 ? 1 : 0;
+    is_seen[position] = 1;
+  }
+}
+
 void LinearSolver::solve(const LinearSystem& system, Eigen::VectorXd& solution, const std::string& what,
                          bool reuse_factorisation) {
   m_last_iterations = 0;
@@ -35,8 +70,7 @@ void LinearSolver::solve(const LinearSystem& system, Eigen::VectorXd& solution, 
                               : Eigen::VectorXd(m_backends->lu.solve(system.right_hand_side));
     return;
   }
-  m_matrix.resize(system.n_rows, system.n_rows);
-  m_matrix.setFromTriplets(system.entries.begin(), system.entries.end());
+  load_matrix(system);
   if (solution.size() != system.n_rows) solution.setZero(system.n_rows);
 
   if (is_direct) {

@@ -12,8 +12,10 @@
 #pragma once
 
 #include <Eigen/Sparse>
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flow/flow_settings.hpp"
@@ -57,6 +59,12 @@ class LinearSolver {
   int m_last_iterations = 0;
   bool m_pattern_analysed = false;
   Eigen::SparseMatrix<double> m_matrix;
+  // The assemblers push the same entries in the same order every time: after the first matrix, the
+  // coefficients are written straight into its storage (setFromTriplets sorts and merges them anew).
+  void load_matrix(const LinearSystem& system);
+  std::vector<std::size_t> m_value_of_entry;          // entry k -> its index in m_matrix's values
+  std::vector<std::pair<int, int>> m_entry_position;  // entry k's (row, column), to detect a new pattern
+  std::vector<std::uint8_t> m_is_first_at_position;   // entry k is the first at its position
   std::unique_ptr<Backends> m_backends;
 };
 

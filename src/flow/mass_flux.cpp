@@ -13,13 +13,21 @@ void compute_mass_fluxes(FlowState& state, const StaggeredGrid& grid, const Boun
     const double area = grid.face_area(axis);
     const int a = index(axis);
     const Index3& n = flux.layout.interior();
+    const CellField& void_density = state.void_density;
+    const long below = void_density.layout.stride(axis);  // the cell below a face, in cell storage
     Index3 at;
     // Every stored face with both neighbouring cells stored: the interior range along the axis, the
-    // ghost range across it (outlet faces read the flux of the ghost cell row beyond them).
+    // ghost range across it (outlet faces read the flux of the ghost cell row beyond them). Rows along
+    // x are walked by storage offsets (the face layout's x stride is 1, like the cell layout's).
+    at[0] = a == 0 ? 0 : -1;
+    const int row_length = n[0] + (a == 0 ? 0 : 2);
     for (at[2] = (a == 2 ? 0 : -1); at[2] < n[2] + (a == 2 ? 0 : 1); ++at[2])
-      for (at[1] = (a == 1 ? 0 : -1); at[1] < n[1] + (a == 1 ? 0 : 1); ++at[1])
-        for (at[0] = (a == 0 ? 0 : -1); at[0] < n[0] + (a == 0 ? 0 : 1); ++at[0])
-          flux(at) = face_void_density(state.void_density, axis, at) * velocity(at) * area;
+      for (at[1] = (a == 1 ? 0 : -1); at[1] < n[1] + (a == 1 ? 0 : 1); ++at[1]) {
+        const long face = flux.layout.offset(at), cell = void_density.layout.offset(at);
+        for (int i = 0; i < row_length; ++i)
+          flux.values[face + i] = 0.5 * (void_density.values[cell + i - below] + void_density.values[cell + i]) *
+                                  velocity.values[face + i] * area;
+      }
   }
   fill_flux_ghosts(state.mass_flux, boundaries);
 }

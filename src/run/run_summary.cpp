@@ -31,10 +31,12 @@ void print_summary(const RunContext& context, const PhaseSeconds& seconds, const
       context.options.threads, end.wall_seconds);
   const double dem_steps_since_start = double(end.steps_since_start) * std::llround(h / config.run.time_step);
   std::printf(
-      "particle_steps_per_second=%.4g\ncontacts=%lld\nwall_contacts=%lld\nlargest_overlap_m=%.4g\nsnapshots=%lld\n",
+      "particle_steps_per_second=%.4g\ncontacts=%lld\nwall_contacts=%lld\nlargest_overlap_m=%.4g\nsnapshots=%lld\n"
+      "neighbour_list_builds=%lld\n",
       dem_steps_since_start * double(dem.particles().size()) / std::max(end.wall_seconds, 1e-9),
       static_cast<long long>(statistics.n_contacts), static_cast<long long>(statistics.n_wall_contacts),
-      statistics.largest_overlap, static_cast<long long>(context.loop.counters.at("snapshots")));
+      statistics.largest_overlap, static_cast<long long>(context.loop.counters.at("snapshots")),
+      static_cast<long long>(dem.neighbour_list().n_builds()));
   if (simulation.has_gas()) {
     const double total = std::max(end.wall_seconds, 1e-9);
     std::printf("flow_steps=%lld\nouter_iterations_per_flow_step=%.2f\n", static_cast<long long>(context.loop_steps()),
