@@ -30,14 +30,23 @@ CellBins CellGrid::bin(std::span<const Vec3> positions) const {
   CellBins bins;
   bins.m_lattice = m_n_cells;
   std::vector<std::array<int, 3>> cells(positions.size());
-  std::array<int, 3> lower = m_n_cells, upper{-1, -1, -1};
+  int lower_x = m_n_cells[0], lower_y = m_n_cells[1], lower_z = m_n_cells[2];
+  int upper_x = -1, upper_y = -1, upper_z = -1;
+#pragma omp parallel for schedule(static) reduction(min                          \
+                                                    : lower_x, lower_y, lower_z) \
+    reduction(max                                                                \
+              : upper_x, upper_y, upper_z)
   for (std::size_t i = 0; i < positions.size(); ++i) {
-    cells[i] = coordinates_of(positions[i]);
-    for (int a = 0; a < 3; ++a) {
-      lower[a] = std::min(lower[a], cells[i][a]);
-      upper[a] = std::max(upper[a], cells[i][a]);
-    }
+    const std::array<int, 3> cell = coordinates_of(positions[i]);
+    cells[i] = cell;
+    lower_x = std::min(lower_x, cell[0]);
+    lower_y = std::min(lower_y, cell[1]);
+    lower_z = std::min(lower_z, cell[2]);
+    upper_x = std::max(upper_x, cell[0]);
+    upper_y = std::max(upper_y, cell[1]);
+    upper_z = std::max(upper_z, cell[2]);
   }
+  std::array<int, 3> lower{lower_x, lower_y, lower_z}, upper{upper_x, upper_y, upper_z};
   double box_cells = 1.0;
   for (int a = 0; a < 3; ++a) {
     if (positions.empty()) lower[a] = upper[a] = 0;

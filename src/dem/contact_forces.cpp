@@ -248,6 +248,28 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
   row.finish(i, statistics);
 }
 
+// Asks the memory system for the partner state that row `row` will read. Two thirds of a row's
+// partners lie in the next column of cells, thousands of slots ahead of the rows being worked on, where
+// the hardware's stream prefetch does not reach: without the hint every first touch of a particle in a
+// step waits for main memory. Contacts read the partner's whole state and write its force and torque;
+// near misses read its centre only.
+void prefetch_partners(const NeighbourList& list, const Particles& particles, std::uint32_t row) {
+  const std::uint32_t contacts_end = list.contacts_end(row), row_end = list.row_end(row);
+  for (std::uint32_t entry = list.row_begin(row); entry < row_end; ++entry) {
+    const std::uint32_t j = list.partner(entry);
+    if (is_wall_partner(j)) continue;
+    __builtin_prefetch(&particles.position[j]);
+    if (entry >= contacts_end) continue;
+    __builtin_prefetch(&particles.velocity[j]);
+    __builtin_prefetch(&particles.angular_velocity[j]);
+    __builtin_prefetch(&particles.force[j], 1);
+    __builtin_prefetch(&particles.torque[j], 1);
+  }
+}
+
+// Rows ahead of the one being worked on whose partners are prefetched: about one main-memory latency.
+constexpr std::uint32_t prefetch_distance = 8;
+
 void merge(ContactStatistics& into, const ContactStatistics& part) {
   into.n_contacts += part.n_contacts;
   into.n_wall_contacts += part.n_wall_contacts;
@@ -266,8 +288,11 @@ ContactStatistics add_forces_of_law(Particles& particles, NeighbourList& list, s
       RowConstants constants;
 #pragma omp for schedule(dynamic, 1) nowait
       for (int block = colour; block < NeighbourList::n_blocks; block += 2)
-        for (std::uint32_t i = list.block_start(block); i < list.block_start(block + 1); ++i)
+        for (std::uint32_t i = list.block_start(block); i < list.block_start(block + 1); ++i) {
+          if (i + prefetch_distance < list.block_start(block + 1))
+            prefetch_partners(list, particles, i + prefetch_distance);
           add_row_forces<Law, per_species>(i, particles, list, walls, laws, time_step, mine, constants, wall_force);
+        }
 #pragma omp critical(freeboard_contact_statistics)
       merge(total, mine);
     }

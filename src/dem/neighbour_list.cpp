@@ -157,9 +157,14 @@ void NeighbourList::restore_history(const Particles& particles, std::span<const 
   for (ParticleId id : particles.id) largest_id = std::max(largest_id, id);
   constexpr std::uint32_t absent = 0xFFFFFFFFu;
   std::vector<std::uint32_t> slot_of(std::size_t(largest_id) + 1, absent);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < particles.size(); ++i) slot_of[particles.id[i]] = std::uint32_t(i);
 
-  for (const ContactRecord& record : history) {
+    // The records name distinct pairs (export_history writes each contact once), so each sets its own
+    // entry and they can go in parallel.
+#pragma omp parallel for schedule(static)
+  for (std::size_t r = 0; r < history.size(); ++r) {
+    const ContactRecord& record = history[r];
     if (record.first > largest_id || slot_of[record.first] == absent) continue;
     std::uint32_t row = slot_of[record.first];
     std::uint32_t wanted;
@@ -209,18 +214,21 @@ void NeighbourList::cut_blocks() {
   const std::size_t n = n_rows();
   m_block_start.resize(n_blocks + 1);
   for (int b = 0; b <= n_blocks; ++b) m_block_start[b] = std::uint32_t(n * std::size_t(b) / n_blocks);
-  m_blocks_are_independent = true;
-  for (int b = 0; b < n_blocks && m_blocks_are_independent; ++b) {
+  bool independent = true;
+#pragma omp parallel for schedule(static) reduction(&& : independent)
+  for (int b = 0; b < n_blocks; ++b) {
     const std::uint32_t limit = b + 2 <= n_blocks ? m_block_start[b + 2] : std::uint32_t(n);
     // An empty block would let blocks b-1 and b+1 (same colour as each other) touch the same slots.
-    if (m_block_start[b + 1] == m_block_start[b]) m_blocks_are_independent = false;
-    for (std::uint32_t i = m_block_start[b]; i < m_block_start[b + 1] && m_blocks_are_independent; ++i)
+    bool block_is_independent = m_block_start[b + 1] != m_block_start[b];
+    for (std::uint32_t i = m_block_start[b]; i < m_block_start[b + 1] && block_is_independent; ++i)
       for (std::uint32_t e = m_row_start[i]; e < m_row_start[i + 1]; ++e)
         if (!is_wall_partner(m_partner[e]) && m_partner[e] >= limit) {
-          m_blocks_are_independent = false;
+          block_is_independent = false;
           break;
         }
+    independent = independent && block_is_independent;
   }
+  m_blocks_are_independent = independent;
 }
 
 bool NeighbourList::needs_rebuild(const Particles& particles) const {
@@ -242,14 +250,28 @@ bool NeighbourList::needs_rebuild(const Particles& particles) const {
 }
 
 std::vector<ContactRecord> NeighbourList::export_history(const Particles& particles) const {
-  std::vector<ContactRecord> records;
-  for (std::size_t i = 0; i + 1 < m_row_start.size(); ++i) {
-    for (std::uint32_t e = m_row_start[i]; e < m_row_start[i + 1]; ++e) {
-      if (!m_in_contact[e]) continue;
-      const std::uint32_t j = m_partner[e];
-      records.push_back({particles.id[i], is_wall_partner(j) ? j : particles.id[j], displacement(e)});
+  // Each thread collects the records of one contiguous run of rows; the runs are joined in row order,
+  // so the records come out in slot order for any thread count.
+  const int n_threads = omp_get_max_threads();
+  const std::size_t n = n_rows();
+  std::vector<std::vector<ContactRecord>> parts(static_cast<std::size_t>(n_threads));
+#pragma omp parallel num_threads(n_threads)
+  {
+    const int thread = omp_get_thread_num();
+    std::vector<ContactRecord>& mine = parts[std::size_t(thread)];
+    for (std::size_t i = n * thread / n_threads; i < n * (thread + 1) / n_threads; ++i) {
+      for (std::uint32_t e = m_row_start[i]; e < m_row_start[i + 1]; ++e) {
+        if (!m_in_contact[e]) continue;
+        const std::uint32_t j = m_partner[e];
+        mine.push_back({particles.id[i], is_wall_partner(j) ? j : particles.id[j], displacement(e)});
+      }
     }
   }
+  std::vector<ContactRecord> records;
+  std::size_t total = 0;
+  for (const auto& part : parts) total += part.size();
+  records.reserve(total);
+  for (const auto& part : parts) records.insert(records.end(), part.begin(), part.end());
   return records;
 }
 

@@ -11,6 +11,7 @@ template <typename T>
 void permute_array(std::vector<T>& values, std::span<const std::uint32_t> order) {
   if (values.empty()) return;
   std::vector<T> reordered(values.size());
+#pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < order.size(); ++k) reordered[k] = values[order[k]];
   values.swap(reordered);
 }
