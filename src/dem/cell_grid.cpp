@@ -27,34 +27,37 @@ std::array<int, 3> CellGrid::coordinates_of(const Vec3& position) const {
 }
 
 CellBins CellGrid::bin(std::span<const Vec3> positions) const {
+  std::vector<std::array<int, 3>> cells(positions.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < positions.size(); ++i) cells[i] = coordinates_of(positions[i]);
+  return bin(cells);
+}
+
+CellBins CellGrid::bin(std::span<const std::array<int, 3>> cells) const {
   CellBins bins;
   bins.m_lattice = m_n_cells;
-  std::vector<std::array<int, 3>> cells(positions.size());
   int lower_x = m_n_cells[0], lower_y = m_n_cells[1], lower_z = m_n_cells[2];
   int upper_x = -1, upper_y = -1, upper_z = -1;
 #pragma omp parallel for schedule(static) reduction(min                          \
                                                     : lower_x, lower_y, lower_z) \
     reduction(max                                                                \
               : upper_x, upper_y, upper_z)
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    const std::array<int, 3> cell = coordinates_of(positions[i]);
-    cells[i] = cell;
-    lower_x = std::min(lower_x, cell[0]);
-    lower_y = std::min(lower_y, cell[1]);
-    lower_z = std::min(lower_z, cell[2]);
-    upper_x = std::max(upper_x, cell[0]);
-    upper_y = std::max(upper_y, cell[1]);
-    upper_z = std::max(upper_z, cell[2]);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    lower_x = std::min(lower_x, cells[i][0]);
+    lower_y = std::min(lower_y, cells[i][1]);
+    lower_z = std::min(lower_z, cells[i][2]);
+    upper_x = std::max(upper_x, cells[i][0]);
+    upper_y = std::max(upper_y, cells[i][1]);
+    upper_z = std::max(upper_z, cells[i][2]);
   }
-  std::array<int, 3> lower{lower_x, lower_y, lower_z}, upper{upper_x, upper_y, upper_z};
+  const std::array<int, 3> lower{lower_x, lower_y, lower_z}, upper{upper_x, upper_y, upper_z};
   double box_cells = 1.0;
   for (int a = 0; a < 3; ++a) {
-    if (positions.empty()) lower[a] = upper[a] = 0;
-    bins.m_lower[a] = lower[a];
-    bins.m_extent[a] = upper[a] - lower[a] + 1;
+    bins.m_lower[a] = cells.empty() ? 0 : lower[a];
+    bins.m_extent[a] = cells.empty() ? 1 : upper[a] - lower[a] + 1;
     box_cells *= bins.m_extent[a];
   }
-  const double dense_limit = double(dense_cells_per_particle * positions.size() + dense_cell_allowance);
+  const double dense_limit = double(dense_cells_per_particle * cells.size() + dense_cell_allowance);
   bins.m_is_dense = box_cells <= dense_limit;
   if (bins.m_is_dense) bin_dense(cells, bins);
   else bin_sparse(cells, bins);

@@ -86,6 +86,8 @@ class CellGrid {
   // Bins the positions by cell: the dense form when the box around the occupied cells holds at most
   // dense_cells_per_particle cells per position (plus a fixed allowance), else the sparse one.
   CellBins bin(std::span<const Vec3> positions) const;
+  // The same from the lattice coordinates of the positions (coordinates_of of each).
+  CellBins bin(std::span<const std::array<int, 3>> cells) const;
   static constexpr std::size_t dense_cells_per_particle = 8;
   static constexpr std::size_t dense_cell_allowance = 1 << 16;
 

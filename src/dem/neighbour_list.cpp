@@ -52,11 +52,13 @@ void NeighbourList::build_from_reference(const Particles& particles, std::span<c
 
 namespace {
 
-// A particle as the search sees it: the reference centre and the radius side by side, so that testing
-// a candidate touches one cache line instead of two.
+// A particle as the search sees it: the reference centre (single precision, as stored) and the radius
+// side by side, so that testing a candidate touches one cache line instead of two; 24 bytes, as the
+// double-precision centre alone would be.
 struct SearchSphere {
-  Vec3 centre;
+  float centre[3];
   double radius;
+  Vec3 centre_in_double() const { return {{double(centre[0]), double(centre[1]), double(centre[2])}}; }
 };
 
 // Sorts a row's few partners; they arrive nearly sorted (cells in lattice order, slots sorted by cell),
@@ -70,17 +72,19 @@ void sort_few(std::uint32_t* first, std::uint32_t* last) {
 
 void NeighbourList::search(const Particles& particles, std::span<const Wall> walls, const CellGrid& grid) {
   const std::size_t n = particles.size();
-  std::vector<Vec3> reference(n);
   std::vector<SearchSphere> spheres(n);
+  std::vector<std::array<int, 3>> cells(n);
   double largest_radius = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest_radius)
   for (std::size_t i = 0; i < n; ++i) {
-    for (int a = 0; a < 3; ++a) reference[i][a] = double(m_reference_position[3 * i + a]);
-    spheres[i] = {reference[i], particles.radius[i]};
+    const float* reference = &m_reference_position[3 * i];
+    spheres[i] = {{reference[0], reference[1], reference[2]}, particles.radius[i]};
+    cells[i] = grid.coordinates_of(spheres[i].centre_in_double());
     largest_radius = std::max(largest_radius, particles.radius[i]);
   }
   m_largest_radius = largest_radius;
-  const CellBins bins = grid.bin(reference);
+  const CellBins bins = grid.bin(cells);
+  std::vector<std::array<int, 3>>().swap(cells);  // the peak memory of a build is part of the budget
   const auto& n_cells = grid.n_cells();
 
   // Each thread builds the rows of one contiguous chunk of slots; chunks are concatenated in order.
@@ -96,8 +100,9 @@ void NeighbourList::search(const Particles& particles, std::span<const Wall> wal
     lengths.reserve(last - first);
     std::vector<std::uint32_t> row;  // the row's candidates; accepted ones are kept at the front
     for (std::size_t i = first; i < last; ++i) {
-      const SearchSphere own = spheres[i];
-      const auto centre = grid.coordinates_of(own.centre);
+      const double own_radius = spheres[i].radius;
+      const Vec3 own_centre = spheres[i].centre_in_double();
+      const auto centre = grid.coordinates_of(own_centre);
       std::size_t n_accepted = 0;
       for (int dx = -1; dx <= 1; ++dx) {
         const int cx = centre[0] + dx;
@@ -116,8 +121,8 @@ void NeighbourList::search(const Particles& particles, std::span<const Wall> wal
             // for the branch predictor.
             for (auto j = tail; j != cell.end(); ++j) {
               const SearchSphere& other = spheres[*j];
-              const Vec3 d = other.centre - own.centre;
-              const double reach = own.radius + other.radius + m_skin;
+              const Vec3 d = other.centre_in_double() - own_centre;
+              const double reach = own_radius + other.radius + m_skin;
               row[n_accepted] = *j;
               n_accepted += dot(d, d) < reach * reach ? 1 : 0;
             }
@@ -128,7 +133,7 @@ void NeighbourList::search(const Particles& particles, std::span<const Wall> wal
       const std::size_t row_first = partners.size();
       partners.insert(partners.end(), row.begin(), row.begin() + std::ptrdiff_t(n_accepted));
       for (std::size_t w = 0; w < walls.size(); ++w)
-        if (wall_distance(walls[w], own.centre) < own.radius + m_skin) partners.push_back(wall_partner(int(w)));
+        if (wall_distance(walls[w], own_centre) < own_radius + m_skin) partners.push_back(wall_partner(int(w)));
       lengths.push_back(std::uint32_t(partners.size() - row_first));
     }
   }
@@ -250,28 +255,37 @@ bool NeighbourList::needs_rebuild(const Particles& particles) const {
 }
 
 std::vector<ContactRecord> NeighbourList::export_history(const Particles& particles) const {
-  // Each thread collects the records of one contiguous run of rows; the runs are joined in row order,
-  // so the records come out in slot order for any thread count.
+  // Each thread takes one contiguous run of rows: it counts its contacts, then writes them at its
+  // offset, so the records come out in slot order for any thread count and are allocated once (they
+  // are alive through the rebuild, at its peak memory).
   const int n_threads = omp_get_max_threads();
   const std::size_t n = n_rows();
-  std::vector<std::vector<ContactRecord>> parts(static_cast<std::size_t>(n_threads));
+  std::vector<std::size_t> offset(std::size_t(n_threads) + 1, 0);
+  std::vector<ContactRecord> records;
 #pragma omp parallel num_threads(n_threads)
   {
     const int thread = omp_get_thread_num();
-    std::vector<ContactRecord>& mine = parts[std::size_t(thread)];
-    for (std::size_t i = n * thread / n_threads; i < n * (thread + 1) / n_threads; ++i) {
+    const std::size_t first_row = n * thread / n_threads, last_row = n * (thread + 1) / n_threads;
+    const std::uint32_t first = first_row < n ? m_row_start[first_row] : 0;
+    const std::uint32_t last = last_row > first_row ? m_row_start[last_row] : first;
+    std::size_t count = 0;
+    for (std::uint32_t e = first; e < last; ++e) count += m_in_contact[e];
+    offset[std::size_t(thread) + 1] = count;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int t = 0; t < n_threads; ++t) offset[std::size_t(t) + 1] += offset[std::size_t(t)];
+      records.resize(offset.back());
+    }
+    std::size_t k = offset[std::size_t(thread)];
+    for (std::size_t i = first_row; i < last_row; ++i) {
       for (std::uint32_t e = m_row_start[i]; e < m_row_start[i + 1]; ++e) {
         if (!m_in_contact[e]) continue;
         const std::uint32_t j = m_partner[e];
-        mine.push_back({particles.id[i], is_wall_partner(j) ? j : particles.id[j], displacement(e)});
+        records[k++] = {particles.id[i], is_wall_partner(j) ? j : particles.id[j], displacement(e)};
       }
     }
   }
-  std::vector<ContactRecord> records;
-  std::size_t total = 0;
-  for (const auto& part : parts) total += part.size();
-  records.reserve(total);
-  for (const auto& part : parts) records.insert(records.end(), part.begin(), part.end());
   return records;
 }
 
