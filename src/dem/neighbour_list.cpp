@@ -90,14 +90,19 @@ void NeighbourList::search(const Particles& particles, std::span<const Wall> wal
   // Each thread builds the rows of one contiguous chunk of slots; chunks are concatenated in order.
   const int n_threads = omp_get_max_threads();
   std::vector<std::vector<std::uint32_t>> chunk_partners(n_threads), chunk_lengths(n_threads);
+  // Reserved by the main thread (see export_history: the workers' malloc arenas), with room for eight
+  // partners per particle, more than a settled bed's 6.5 with walls.
+  for (int thread = 0; thread < n_threads; ++thread) {
+    const std::size_t rows = n * (thread + 1) / n_threads - n * thread / n_threads;
+    chunk_partners[thread].reserve(rows * 8);
+    chunk_lengths[thread].reserve(rows);
+  }
 #pragma omp parallel num_threads(n_threads)
   {
     const int thread = omp_get_thread_num();
     const std::size_t first = n * thread / n_threads, last = n * (thread + 1) / n_threads;
     auto& partners = chunk_partners[thread];
     auto& lengths = chunk_lengths[thread];
-    partners.reserve((last - first) * 8);
-    lengths.reserve(last - first);
     std::vector<std::uint32_t> row;  // the row's candidates; accepted ones are kept at the front
     for (std::size_t i = first; i < last; ++i) {
       const double own_radius = spheres[i].radius;
@@ -261,22 +266,24 @@ std::vector<ContactRecord> NeighbourList::export_history(const Particles& partic
   const int n_threads = omp_get_max_threads();
   const std::size_t n = n_rows();
   std::vector<std::size_t> offset(std::size_t(n_threads) + 1, 0);
-  std::vector<ContactRecord> records;
+  const auto first_row_of = [&](int thread) { return n * std::size_t(thread) / std::size_t(n_threads); };
 #pragma omp parallel num_threads(n_threads)
   {
     const int thread = omp_get_thread_num();
-    const std::size_t first_row = n * thread / n_threads, last_row = n * (thread + 1) / n_threads;
-    const std::uint32_t first = first_row < n ? m_row_start[first_row] : 0;
-    const std::uint32_t last = last_row > first_row ? m_row_start[last_row] : first;
+    const std::size_t first_row = first_row_of(thread), last_row = first_row_of(thread + 1);
     std::size_t count = 0;
-    for (std::uint32_t e = first; e < last; ++e) count += m_in_contact[e];
+    if (last_row > first_row)
+      for (std::uint32_t e = m_row_start[first_row]; e < m_row_start[last_row]; ++e) count += m_in_contact[e];
     offset[std::size_t(thread) + 1] = count;
-#pragma omp barrier
-#pragma omp single
-    {
-      for (int t = 0; t < n_threads; ++t) offset[std::size_t(t) + 1] += offset[std::size_t(t)];
-      records.resize(offset.back());
-    }
+  }
+  for (int t = 0; t < n_threads; ++t) offset[std::size_t(t) + 1] += offset[std::size_t(t)];
+  // Allocated here, by the main thread: memory a worker allocates goes to its own malloc arena, which
+  // the main thread's later allocations cannot reuse, and the build's peak would grow with the threads.
+  std::vector<ContactRecord> records(offset.back());
+#pragma omp parallel num_threads(n_threads)
+  {
+    const int thread = omp_get_thread_num();
+    const std::size_t first_row = first_row_of(thread), last_row = first_row_of(thread + 1);
     std::size_t k = offset[std::size_t(thread)];
     for (std::size_t i = first_row; i < last_row; ++i) {
       for (std::uint32_t e = m_row_start[i]; e < m_row_start[i + 1]; ++e) {
