@@ -1,8 +1,9 @@
 // LinearSystem and LinearSolver: one sparse system A x = b of the gas solver and its solution.
 //
 // The assemblers push the same entries in the same order every time, so the sparsity pattern of each
-// system never changes and a direct solver analyses it once (fill-reducing ordering) and only
-// refactorises afterwards. Direct: Eigen's SimplicialLDLT for the symmetric pressure correction (its
+// system never changes: a direct solver analyses it once (fill-reducing ordering) and only
+// refactorises afterwards, and every later matrix is written straight into the stored one (a changed
+// pattern is noticed, built and analysed afresh). Direct: Eigen's SimplicialLDLT for the symmetric pressure correction (its
 // matrix is symmetric positive definite: a Dirichlet outlet, the compressibility term or a pinned cell
 // removes the constant null space) and SparseLU for the momentum equations. Iterative: conjugate
 // gradients with incomplete Cholesky, and BiCGSTAB with incomplete LU (threshold), started from the
