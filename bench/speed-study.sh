@@ -2,7 +2,7 @@
 # The speed record of docs/performance.md ("Speed: the engine against its bounds"), in one sitting:
 #  1. the memory bandwidth (STREAM kernels) on 1 and 2 threads;
 #  2. Freeboard against LAMMPS on the settled 50,000 and 250,000 beds, 1 and 2 threads, three
-#     alternating repeats each (bench/compare-lammps.sh);
+#     alternating repeats each (bench/dem-study.sh --lammps-only);
 #  3. with BASELINE (an older freeboard binary): bench dem of both binaries alternating, three repeats
 #     per thread count on the 250,000 bed, and bench coupled of both, three repeats per thread count.
 # Usage: bench/speed-study.sh [BASELINE]     (about 25 minutes on 2 cores; run it on a quiet machine)
@@ -18,12 +18,7 @@ for threads in 1 2; do
   echo
 done
 for particles in 50000 250000; do
-  for threads in 1 2; do
-    bash bench/compare-lammps.sh --particles "$particles" --steps "$steps" --threads "$threads" --repeats 3 |
-      grep -E '^(particles|threads|freeboard_particle_steps_per_second|lammps_particle_steps_per_second|ratio|freeboard_runs|lammps_runs|freeboard_contacts_per_particle|lammps_contacts_per_particle)=' |
-      tr '\n' ' '
-    echo
-  done
+  bash bench/dem-study.sh --particles "$particles" --steps "$steps" --lammps-only | grep -v '^study='
 done
 [ -n "$baseline" ] || exit 0
 bed=bench/beds/bed_250000.h5

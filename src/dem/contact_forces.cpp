@@ -248,11 +248,11 @@ void add_row_forces(std::uint32_t i, Particles& particles, NeighbourList& list, 
   row.finish(i, statistics);
 }
 
-// Asks the memory system for the partner state that row `row` will read. Two thirds of a row's
-// partners lie in the next column of cells, thousands of slots ahead of the rows being worked on, where
-// the hardware's stream prefetch does not reach: without the hint every first touch of a particle in a
-// step waits for main memory. Contacts read the partner's whole state and write its force and torque;
-// near misses read its centre only.
+// Asks the memory system for the partner state that row `row` will read. Slots are sorted by cell in
+// x-major order, so the partners in the next column of cells lie a column's worth of slots ahead of the
+// rows being worked on, beyond the reach of the hardware's stream prefetch; their first touch in a step
+// would wait for main memory (the hint saved 4 % of the fluidised bed's DEM step on one thread).
+// Contacts read the partner's whole state and write its force and torque; near misses read its centre.
 void prefetch_partners(const NeighbourList& list, const Particles& particles, std::uint32_t row) {
   const std::uint32_t contacts_end = list.contacts_end(row), row_end = list.row_end(row);
   for (std::uint32_t entry = list.row_begin(row); entry < row_end; ++entry) {

@@ -84,7 +84,9 @@ void NeighbourList::search(const Particles& particles, std::span<const Wall> wal
   }
   m_largest_radius = largest_radius;
   const CellBins bins = grid.bin(cells);
-  std::vector<std::array<int, 3>>().swap(cells);  // the peak memory of a build is part of the budget
+  // Freed before the rows are built, when the build's memory peaks (12 bytes a particle of the 500 the
+  // engine may hold); a row recomputes its own cell from its centre.
+  std::vector<std::array<int, 3>>().swap(cells);
   const auto& n_cells = grid.n_cells();
 
   // Each thread builds the rows of one contiguous chunk of slots; chunks are concatenated in order.
@@ -170,10 +172,10 @@ void NeighbourList::restore_history(const Particles& particles, std::span<const 
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < particles.size(); ++i) slot_of[particles.id[i]] = std::uint32_t(i);
 
-    // The records name distinct pairs (export_history writes each contact once), so each sets its own
-    // entry and they can go in parallel.
 #pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < history.size(); ++r) {
+    // The records name distinct pairs (export_history writes each contact once), so each sets its own
+    // entry and they can go in parallel.
     const ContactRecord& record = history[r];
     if (record.first > largest_id || slot_of[record.first] == absent) continue;
     std::uint32_t row = slot_of[record.first];
